@@ -34,17 +34,25 @@ pub enum SplineError {
     /// The degree is outside `1..=MAX_DEGREE`.
     Degree(usize),
     /// Fewer than two control points.
-    TooFewPoints(usize),
+    TooFewPoints {
+        /// How many the curve needs.
+        needed: usize,
+        /// How many were given.
+        got: usize,
+    },
     /// A control point is NaN or infinite.
     NotFinite(usize),
+    /// The knot vector does not fit the control points and degree.
+    Knots(String),
 }
 
 impl fmt::Display for SplineError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SplineError::Degree(k) => write!(f, "degree must be in 1..={MAX_DEGREE}, got {k}"),
-            SplineError::TooFewPoints(n) => write!(f, "a curve needs at least 2 control points, got {n}"),
+            SplineError::TooFewPoints { needed, got } => write!(f, "a curve needs at least {needed} control points, got {got}"),
             SplineError::NotFinite(i) => write!(f, "control_points[{i}] must be finite"),
+            SplineError::Knots(why) => write!(f, "knots {why}"),
         }
     }
 }
@@ -107,7 +115,7 @@ impl BSpline {
             return Err(SplineError::Degree(degree));
         }
         if control_points.len() < 2 {
-            return Err(SplineError::TooFewPoints(control_points.len()));
+            return Err(SplineError::TooFewPoints { needed: 2, got: control_points.len() });
         }
         if let Some(i) = control_points.iter().position(|p| !p.is_finite()) {
             return Err(SplineError::NotFinite(i));
@@ -116,6 +124,35 @@ impl BSpline {
             split_longest_edge(&mut control_points);
         }
         let knots = clamped_uniform_knots(control_points.len(), degree);
+        Ok(BSpline { degree, knots, control_points })
+    }
+
+    /// A spline from its parts, as written by `bppt plan --json`, checked: degree in
+    /// `1..=MAX_DEGREE`, at least `degree + 1` finite control points, `n + degree + 1` finite
+    /// non-decreasing knots with a non-empty domain.
+    pub fn new(degree: usize, knots: Vec<f64>, control_points: Vec<Point>) -> Result<Self, SplineError> {
+        if !(1..=MAX_DEGREE).contains(&degree) {
+            return Err(SplineError::Degree(degree));
+        }
+        let n = control_points.len();
+        if n < degree + 1 {
+            return Err(SplineError::TooFewPoints { needed: degree + 1, got: n });
+        }
+        if let Some(i) = control_points.iter().position(|p| !p.is_finite()) {
+            return Err(SplineError::NotFinite(i));
+        }
+        if knots.len() != n + degree + 1 {
+            return Err(SplineError::Knots(format!("must have {} entries for {n} control points of degree {degree}, got {}", n + degree + 1, knots.len())));
+        }
+        if let Some(i) = knots.iter().position(|u| !u.is_finite()) {
+            return Err(SplineError::Knots(format!("[{i}] must be finite")));
+        }
+        if let Some(i) = knots.windows(2).position(|w| w[1] < w[0]) {
+            return Err(SplineError::Knots(format!("must not decrease, but [{}] < [{i}]", i + 1)));
+        }
+        if knots[n] <= knots[degree] {
+            return Err(SplineError::Knots("leave an empty domain".into()));
+        }
         Ok(BSpline { degree, knots, control_points })
     }
 
@@ -469,6 +506,21 @@ mod tests {
     }
 
     #[test]
+    fn new_checks_every_part() {
+        let cp = zigzag(5);
+        let good = clamped_uniform_knots(5, 3);
+        assert!(BSpline::new(3, good.clone(), cp.clone()).is_ok());
+        let e = |k, u: Vec<f64>, c: Vec<Point>| BSpline::new(k, u, c).unwrap_err().to_string();
+        assert_eq!(e(3, good[1..].to_vec(), cp.clone()), "knots must have 9 entries for 5 control points of degree 3, got 8");
+        let mut bad = good.clone();
+        bad.swap(4, 5);
+        assert_eq!(e(3, bad, cp.clone()), "knots must not decrease, but [5] < [4]");
+        assert_eq!(e(0, good.clone(), cp.clone()), "degree must be in 1..=7, got 0");
+        assert_eq!(e(3, vec![0.0; 9], cp.clone()), "knots leave an empty domain");
+        assert_eq!(e(5, clamped_uniform_knots(5, 3), cp), "a curve needs at least 6 control points, got 5");
+    }
+
+    #[test]
     fn straight_segment_length_and_spacing() {
         let s = BSpline::clamped_uniform(vec![Point::new(0.0, 0.0), Point::new(30.0, 40.0)], 3).unwrap();
         assert_eq!(s.control_points.len(), 4);
@@ -528,7 +580,7 @@ mod tests {
     fn bad_input_is_an_error() {
         assert_eq!(BSpline::clamped_uniform(zigzag(5), 0).unwrap_err(), SplineError::Degree(0));
         assert_eq!(BSpline::clamped_uniform(zigzag(5), 8).unwrap_err().to_string(), "degree must be in 1..=7, got 8");
-        assert_eq!(BSpline::clamped_uniform(zigzag(1), 3).unwrap_err(), SplineError::TooFewPoints(1));
+        assert_eq!(BSpline::clamped_uniform(zigzag(1), 3).unwrap_err(), SplineError::TooFewPoints { needed: 2, got: 1 });
         let mut p = zigzag(5);
         p[2].x = f64::NAN;
         assert_eq!(BSpline::clamped_uniform(p, 3).unwrap_err(), SplineError::NotFinite(2));

@@ -1,0 +1,201 @@
+//! The WebAssembly bindings: a thin layer over the core for the page's worker and for anyone
+//! embedding the planner. Plain JSON-like values in and out (serde-wasm-bindgen), bulk point
+//! data as flat `Float64Array`s `[x0, y0, x1, y1, ...]`, every error a thrown `Error` whose
+//! message is the core's error text.
+//!
+//! ```js
+//! import init, { plan } from './pkg/bppt.js';
+//! await init();
+//! const map = await (await fetch('maps/paper-area-1.json')).json();
+//! const result = plan(map, { samples: 200, step: 5, seed: 7, trace: true });
+//! console.log(result.status, result.stats.length, result.stats.plan_ms);
+//! ```
+
+use crate::bspline::BSpline;
+use crate::map::Map;
+use crate::planner::{Plan, PlanRequest};
+use crate::point::Point;
+use crate::trace::Trace;
+use js_sys::{Array, Float64Array, Int32Array, Object, Reflect, Uint8Array, Uint32Array};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+/// Installs the panic hook, so that a bug prints a readable message to the console.
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+/// The crate version, for the page's footer and bug reports.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
+/// A fresh seed from the browser's entropy (`crypto.getRandomValues`), below `2^53` so that
+/// JavaScript holds it exactly. The planner itself never draws entropy: this is for the
+/// page's "new seed" button.
+#[wasm_bindgen(js_name = randomSeed)]
+pub fn random_seed() -> Result<f64, JsError> {
+    let v = getrandom::u64().map_err(|e| JsError::new(&format!("no entropy source: {e}")))?;
+    Ok((v & ((1u64 << 53) - 1)) as f64)
+}
+
+/// Validates a map object and returns it normalised (defaults filled in); throws naming the
+/// first field that is wrong.
+#[wasm_bindgen(js_name = validateMap)]
+pub fn validate_map(map: JsValue) -> Result<JsValue, JsError> {
+    let map = read_map(map)?;
+    to_js(&map)
+}
+
+/// Validates plan parameters against a map; throws naming the parameter that is wrong.
+#[wasm_bindgen(js_name = validateRequest)]
+pub fn validate_request(map: JsValue, request: JsValue) -> Result<(), JsError> {
+    let map = read_map(map)?;
+    read_request(request)?.validate(&map).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// Plans on `map` with `request` (any subset of `samples, step, seed, degree, criterion,
+/// subarea_samples, mode, max_iterations, neighbours, trace`).
+///
+/// Returns `{status, reason?, spline, stats: {..., plan_ms}, trace?}`; trace point lists are
+/// flat `Float64Array`s.
+#[wasm_bindgen]
+pub fn plan(map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
+    let map = read_map(map)?;
+    let request = read_request(request)?;
+    let started = now_ms();
+    let result = crate::planner::plan(&map, &request).map_err(|e| JsError::new(&e.to_string()))?;
+    let plan_ms = now_ms() - started;
+    plan_to_js(&result, plan_ms)
+}
+
+/// Evaluates a spline `{degree, knots, control_points}` at the parameters `ts`.
+///
+/// Returns `{points, d1, d2}` as flat `Float64Array`s and `curvature` as a `Float64Array`.
+#[wasm_bindgen(js_name = evalCurve)]
+pub fn eval_curve(spline: JsValue, ts: &[f64]) -> Result<JsValue, JsError> {
+    let s = read_spline(spline)?;
+    let d = s.derivatives();
+    let (lo, hi) = s.domain();
+    let mut points = Vec::with_capacity(ts.len());
+    let mut d1 = Vec::with_capacity(ts.len());
+    let mut d2 = Vec::with_capacity(ts.len());
+    let mut curvature = Vec::with_capacity(ts.len());
+    for (i, &t) in ts.iter().enumerate() {
+        if !t.is_finite() || t < lo || t > hi {
+            return Err(JsError::new(&format!("ts[{i}] must be a parameter in [{lo}, {hi}], got {t}")));
+        }
+        points.push(s.eval(t));
+        d1.push(d.d1.eval(t));
+        d2.push(d.d2.eval(t));
+        curvature.push(d.curvature(t));
+    }
+    let out = Object::new();
+    set(&out, "points", &flat(&points))?;
+    set(&out, "d1", &flat(&d1))?;
+    set(&out, "d2", &flat(&d2))?;
+    set(&out, "curvature", &Float64Array::from(curvature.as_slice()))?;
+    Ok(out.into())
+}
+
+/// Points along a spline at arc-length spacing `step` (Step 7's check points), flat.
+#[wasm_bindgen(js_name = pointsAtSpacing)]
+pub fn points_at_spacing(spline: JsValue, step: f64) -> Result<Float64Array, JsError> {
+    let s = read_spline(spline)?;
+    if !step.is_finite() || step < crate::planner::MIN_STEP {
+        return Err(JsError::new(&format!("step must be a number >= {} m, got {step}", crate::planner::MIN_STEP)));
+    }
+    let pts: Vec<Point> = s.points_at_spacing(step).into_iter().map(|c| c.point).collect();
+    Ok(flat(&pts))
+}
+
+fn read_map(map: JsValue) -> Result<Map, JsError> {
+    let value: serde_json::Value = serde_wasm_bindgen::from_value(map).map_err(|e| JsError::new(&format!("map: {e}")))?;
+    Map::from_value(&value).map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn read_request(request: JsValue) -> Result<PlanRequest, JsError> {
+    if request.is_undefined() || request.is_null() {
+        return Ok(PlanRequest::default());
+    }
+    // Through serde_json, which (unlike serde-wasm-bindgen) sees and refuses unknown keys.
+    let value: serde_json::Value = serde_wasm_bindgen::from_value(request).map_err(|e| JsError::new(&format!("request: {e}")))?;
+    serde_json::from_value(value).map_err(|e| JsError::new(&format!("request: {e}")))
+}
+
+fn read_spline(spline: JsValue) -> Result<BSpline, JsError> {
+    #[derive(serde::Deserialize)]
+    struct Raw {
+        degree: usize,
+        knots: Vec<f64>,
+        control_points: Vec<Point>,
+    }
+    let raw: Raw = serde_wasm_bindgen::from_value(spline).map_err(|e| JsError::new(&format!("spline: {e}")))?;
+    BSpline::new(raw.degree, raw.knots, raw.control_points).map_err(|e| JsError::new(&format!("spline: {e}")))
+}
+
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
+    value.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
+    Reflect::set(obj, &JsValue::from_str(key), value).map(|_| ()).map_err(|_| JsError::new("cannot build the result object"))
+}
+
+fn flat(points: &[Point]) -> Float64Array {
+    let v: Vec<f64> = points.iter().flat_map(|p| [p.x, p.y]).collect();
+    Float64Array::from(v.as_slice())
+}
+
+fn plan_to_js(result: &Plan, plan_ms: f64) -> Result<JsValue, JsError> {
+    let out = Object::new();
+    set(&out, "status", &JsValue::from_str(result.status.name()))?;
+    if let Some(reason) = &result.reason {
+        set(&out, "reason", &JsValue::from_str(reason))?;
+    }
+    set(&out, "spline", &to_js(&result.spline)?)?;
+    let stats = to_js(&result.stats)?;
+    set(&stats.clone().into(), "plan_ms", &JsValue::from_f64(plan_ms))?;
+    set(&out, "stats", &stats)?;
+    if let Some(trace) = &result.trace {
+        set(&out, "trace", &trace_to_js(trace)?)?;
+    }
+    Ok(out.into())
+}
+
+fn trace_to_js(t: &Trace) -> Result<JsValue, JsError> {
+    let out = Object::new();
+    set(&out, "samples", &flat(&t.samples))?;
+    let free: Vec<u8> = t.free.iter().map(|&f| u8::from(f)).collect();
+    set(&out, "free", &Uint8Array::from(free.as_slice()))?;
+    set(&out, "sample_origin", &Int32Array::from(t.sample_origin.as_slice()))?;
+    let subareas: Vec<f64> = t.subareas.iter().flat_map(|r| [r.x0, r.y0, r.x1, r.y1]).collect();
+    set(&out, "subareas", &Float64Array::from(subareas.as_slice()))?;
+    set(&out, "chain", &flat(&t.chain))?;
+    let edges: Vec<Point> = t.roadmap_edges.iter().flat_map(|e| [e[0], e[1]]).collect();
+    set(&out, "roadmap_edges", &flat(&edges))?;
+    set(&out, "shortcut", &flat(&t.shortcut))?;
+    let fits = Array::new();
+    for f in &t.fits {
+        let o = Object::new();
+        set(&o, "control_points", &flat(&f.control_points))?;
+        let removed: Vec<u32> = f.removed.iter().map(|&i| i as u32).collect();
+        set(&o, "removed", &Uint32Array::from(removed.as_slice()))?;
+        set(&o, "hits", &flat(&f.hits))?;
+        set(&o, "curve", &flat(&f.curve))?;
+        fits.push(&o);
+    }
+    set(&out, "fits", &fits)?;
+    set(&out, "curve", &flat(&t.curve))?;
+    Ok(out.into())
+}
+
+/// `performance.now()` of the window or worker (never `std::time`, which wasm lacks).
+fn now_ms() -> f64 {
+    Reflect::get(&js_sys::global(), &JsValue::from_str("performance"))
+        .ok()
+        .and_then(|p| p.dyn_into::<web_sys::Performance>().ok())
+        .map_or(0.0, |p| p.now())
+}

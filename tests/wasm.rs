@@ -1,0 +1,118 @@
+//! The JavaScript-facing API, run in Node by `wasm-pack test --node`.
+#![cfg(target_arch = "wasm32")]
+
+mod common;
+
+use common::{FixedRun, PAPER_AREA_1};
+use js_sys::{Float64Array, JSON, Reflect, Uint8Array};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    Reflect::get(v, &JsValue::from_str(key)).unwrap()
+}
+
+fn num(v: &JsValue, key: &str) -> f64 {
+    get(v, key).as_f64().unwrap_or_else(|| panic!("{key} is not a number"))
+}
+
+fn map() -> JsValue {
+    JSON::parse(PAPER_AREA_1).unwrap()
+}
+
+fn request(extra: &str) -> JsValue {
+    JSON::parse(&format!(r#"{{"samples": {}, "step": {}, "seed": {}{extra}}}"#, FixedRun::SAMPLES, FixedRun::STEP, FixedRun::SEED)).unwrap()
+}
+
+fn error_message(e: JsValue) -> String {
+    let e: js_sys::Error = e.dyn_into().expect("a thrown Error");
+    e.message().into()
+}
+
+#[wasm_bindgen_test]
+fn fixed_seed_plan_matches_the_native_numbers() {
+    let result = bppt::wasm::plan(map(), request("")).map_err(JsValue::from).unwrap();
+    assert_eq!(get(&result, "status").as_string().unwrap(), "found");
+    let stats = get(&result, "stats");
+    assert_eq!(num(&stats, "free_samples") as usize, FixedRun::FREE_SAMPLES);
+    assert_eq!(num(&stats, "selected") as usize, FixedRun::SELECTED);
+    assert_eq!(num(&stats, "positions_used") as usize, FixedRun::POSITIONS_USED);
+    assert_eq!(num(&stats, "iterations") as usize, FixedRun::ITERATIONS);
+    assert_eq!(num(&stats, "length"), FixedRun::LENGTH);
+    assert!(num(&stats, "plan_ms") >= 0.0);
+    let spline = get(&result, "spline");
+    assert_eq!(num(&spline, "degree"), 3.0);
+    let cps: js_sys::Array = get(&spline, "control_points").dyn_into().unwrap();
+    assert_eq!(cps.length() as usize, FixedRun::POSITIONS_USED);
+}
+
+#[wasm_bindgen_test]
+fn trace_has_the_expected_shape() {
+    let result = bppt::wasm::plan(map(), request(r#", "trace": true"#)).map_err(JsValue::from).unwrap();
+    let trace = get(&result, "trace");
+    let samples: Float64Array = get(&trace, "samples").dyn_into().unwrap();
+    let free: Uint8Array = get(&trace, "free").dyn_into().unwrap();
+    assert_eq!(samples.length() as usize, 2 * FixedRun::SAMPLES);
+    assert_eq!(free.length() as usize, FixedRun::SAMPLES);
+    assert_eq!(free.to_vec().iter().filter(|&&f| f == 1).count(), FixedRun::FREE_SAMPLES);
+    let chain: Float64Array = get(&trace, "chain").dyn_into().unwrap();
+    assert_eq!(chain.length() as usize, 2 * (FixedRun::SELECTED + 2));
+    let fits: js_sys::Array = get(&trace, "fits").dyn_into().unwrap();
+    assert_eq!(fits.length() as usize, FixedRun::ITERATIONS);
+    let first = fits.get(0);
+    let removed: js_sys::Uint32Array = get(&first, "removed").dyn_into().unwrap();
+    assert!(removed.length() > 0, "the first fit of this run hits a building");
+    let last = fits.get(fits.length() - 1);
+    let cp: Float64Array = get(&last, "control_points").dyn_into().unwrap();
+    assert_eq!(cp.length() as usize, 2 * FixedRun::POSITIONS_USED);
+    let curve: Float64Array = get(&trace, "curve").dyn_into().unwrap();
+    assert!(curve.length() > 100);
+}
+
+#[wasm_bindgen_test]
+fn bad_maps_throw_naming_the_field() {
+    let mut bad = map();
+    Reflect::set(&Reflect::get(&get(&bad, "obstacles"), &JsValue::from(3)).unwrap(), &"w".into(), &JsValue::from(-2)).unwrap();
+    let e = bppt::wasm::plan(bad.clone(), request("")).map_err(JsValue::from).unwrap_err();
+    assert_eq!(error_message(e), "obstacles[3].w must be > 0, got -2");
+    bad = map();
+    Reflect::set(&bad, &"start".into(), &JSON::parse("[250, 10]").unwrap()).unwrap();
+    let e = bppt::wasm::validate_map(bad).map_err(JsValue::from).unwrap_err();
+    assert_eq!(error_message(e), "start [250, 10] lies outside the 200 x 150 m area");
+    let e = bppt::wasm::validate_map(JsValue::from_str("not a map")).map_err(JsValue::from).unwrap_err();
+    assert!(error_message(e).starts_with("map"), "names the map");
+}
+
+#[wasm_bindgen_test]
+fn bad_parameters_throw_naming_the_parameter() {
+    let e = bppt::wasm::plan(map(), request(r#", "degree": 9"#)).map_err(JsValue::from).unwrap_err();
+    assert_eq!(error_message(e), "degree must be in 1..=7, got 9");
+    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"step": 0}"#).unwrap()).map_err(JsValue::from).unwrap_err();
+    assert_eq!(error_message(e), "step must be a number >= 0.001 m, got 0");
+    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"samplez": 10}"#).unwrap()).map_err(JsValue::from).unwrap_err();
+    assert!(error_message(e).contains("samplez"), "names the unknown field");
+    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"criterion": "best"}"#).unwrap()).map_err(JsValue::from).unwrap_err();
+    assert!(error_message(e).contains("best"));
+}
+
+#[wasm_bindgen_test]
+fn curve_evaluation_matches_the_planned_spline() {
+    let result = bppt::wasm::plan(map(), request("")).map_err(JsValue::from).unwrap();
+    let spline = get(&result, "spline");
+    let out = bppt::wasm::eval_curve(spline.clone(), &[0.0, 1.0]).map_err(JsValue::from).unwrap();
+    let pts: Float64Array = get(&out, "points").dyn_into().unwrap();
+    let m: bppt::Map = bppt::Map::from_json_str(PAPER_AREA_1).unwrap();
+    assert_eq!(pts.to_vec(), vec![m.start.x, m.start.y, m.goal.x, m.goal.y]);
+    let e = bppt::wasm::eval_curve(spline.clone(), &[2.0]).map_err(JsValue::from).unwrap_err();
+    assert_eq!(error_message(e), "ts[0] must be a parameter in [0, 1], got 2");
+    let check = bppt::wasm::points_at_spacing(spline, 5.0).map_err(JsValue::from).unwrap();
+    assert!(check.length() > 2 * 60);
+}
+
+#[wasm_bindgen_test]
+fn random_seeds_are_safe_integers() {
+    let a = bppt::wasm::random_seed().map_err(JsValue::from).unwrap();
+    let b = bppt::wasm::random_seed().map_err(JsValue::from).unwrap();
+    assert!(a.fract() == 0.0 && a < 9007199254740992.0);
+    assert_ne!(a, b);
+}
