@@ -1,3 +1,4 @@
+#![allow(dead_code)]
 //! What both targets must agree on: one fixed-seed run on a paper map, asserted by the native
 //! tests (`tests/paper_maps.rs`) and by the wasm tests (`tests/wasm.rs`, `wasm-pack test --node`).
 
@@ -19,5 +20,4 @@ impl FixedRun {
     pub const LENGTH: f64 = 302.1872311678801;
 }
 
-#[allow(dead_code)]
 pub mod independent;

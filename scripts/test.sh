@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Sets up what is missing and runs every test: native (`cargo test`), the wasm API in Node
+# (`wasm-pack test --node`) and the page in headless Chromium.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
+bash scripts/setup.sh --browser
+echo "[test] cargo test"
+cargo test --quiet
+echo "[test] wasm-pack test --node"
+wasm-pack test --node
+if [ -f scripts/test-browser.sh ]; then
+  echo "[test] browser tests (headless Chromium)"
+  bash scripts/test-browser.sh
+fi
+echo "[test] all passed"
