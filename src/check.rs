@@ -30,6 +30,30 @@ pub fn check_at_spacing(curve: &BSpline, world: &World, step: f64) -> PointCheck
     PointCheck { checked: points.len(), hits }
 }
 
+/// Step 7 on one knot span `j`: points no more than `step` apart along the span, both ends
+/// included, placed evenly in the parameter using a bound on the speed (`d1` is the curve's
+/// derivative), so no arc-length table is needed. Returns the colliding ones.
+///
+/// This is at least as dense as the paper's check and lets the paper loop re-check only the
+/// spans a removal changed.
+pub fn span_hits(curve: &BSpline, d1: &BSpline, world: &World, j: usize, step: f64) -> Vec<CurvePoint> {
+    let (a, b) = (curve.knots[j], curve.knots[j + 1]);
+    let k = curve.degree;
+    // |s'(t)| on span j is at most the largest derivative control point of the span.
+    let max_speed = (j - k..j).map(|i| d1.control_points[i].to_vec2().length()).fold(0.0, f64::max);
+    let pieces = ((max_speed * (b - a) / step).ceil() as usize).clamp(1, MAX_SPAN_CHECK_POINTS);
+    (0..=pieces)
+        .filter_map(|i| {
+            let t = a + (b - a) * i as f64 / pieces as f64;
+            let point = curve.eval(t);
+            (!world.point_free(point)).then_some(CurvePoint { t, point })
+        })
+        .collect()
+}
+
+/// Most points checked on one span by [`span_hits`].
+const MAX_SPAN_CHECK_POINTS: usize = 1 << 16;
+
 /// The first place the curve comes within the clearance of an obstacle or leaves the area,
 /// found by Bézier subdivision (`None`: the whole curve is clear, to `tolerance`).
 pub fn first_continuous_hit(curve: &BSpline, world: &World, tolerance: f64) -> Option<Point> {

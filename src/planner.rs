@@ -16,7 +16,8 @@
 
 use crate::bspline::{BSpline, MAX_DEGREE};
 use crate::certify::fit_certified;
-use crate::check::{CONTINUOUS_TOLERANCE, check_at_spacing, first_continuous_hit};
+use crate::bspline::CurvePoint;
+use crate::check::{CONTINUOUS_TOLERANCE, check_at_spacing, first_continuous_hit, span_hits};
 use crate::map::{Map, MapError};
 use crate::neighbors::PointGrid;
 use crate::point::Point;
@@ -28,6 +29,7 @@ use crate::world::World;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
 use std::fmt;
 use std::str::FromStr;
 
@@ -380,22 +382,30 @@ impl Run<'_> {
         if let Some(t) = &mut self.trace {
             t.chain = polygon.clone();
         }
+        // Each polygon vertex keeps an id, so that a span's check result can be reused while
+        // the k + 1 control points it depends on (and its place among the clamped end spans)
+        // stay the same: a uniform B-spline's span is fixed by its control points alone.
+        let mut ids: Vec<u32> = (0..polygon.len() as u32).collect();
+        let mut cache: HashMap<SpanKey, Vec<f64>> = HashMap::new();
         loop {
             // Step 6: the curve through the current control points.
             let spline = BSpline::clamped_uniform(polygon.clone(), k).expect("degree validated, points finite");
             self.stats.iterations += 1;
-            // Step 7: check it at spacing Δ.
-            let check = check_at_spacing(&spline, self.world, self.request.step);
-            self.stats.check_points = check.checked;
-            if check.hits.is_empty() {
+            // Step 7: check it, span by span, then at spacing Δ along the whole curve.
+            let mut hits = self.span_checks(&spline, &ids, &mut cache);
+            if hits.is_empty() {
+                let check = check_at_spacing(&spline, self.world, self.request.step);
+                self.stats.check_points = check.checked;
+                hits = check.hits;
+            }
+            if hits.is_empty() {
                 self.stats.positions_used = polygon.len();
                 self.record_fit(&spline, &polygon, Vec::new(), Vec::new());
                 return Ok(self.finish(Status::Found, Some(spline), None));
             }
             // Step 8: remove the control points that carry a colliding point.
-            let removed = removals(&spline, &polygon, &check.hits);
-            let hits: Vec<Point> = check.hits.iter().map(|h| h.point).collect();
-            self.record_fit(&spline, &polygon, removed.clone(), hits);
+            let removed = removals(&spline, &polygon, &hits);
+            self.record_fit(&spline, &polygon, removed.clone(), hits.iter().map(|h| h.point).collect());
             if removed.is_empty() {
                 return Ok(self.no_path(
                     "the curve still hits an obstacle after every removable control point was removed: \
@@ -406,20 +416,38 @@ impl Run<'_> {
                 return Ok(self.no_path("the iteration limit was reached before the curve was clear: raise max_iterations"));
             }
             self.stats.removed += removed.len();
-            let mut drop = removed.into_iter().peekable();
-            polygon = polygon
-                .into_iter()
-                .enumerate()
-                .filter(|(i, _)| {
-                    let gone = drop.peek() == Some(i);
-                    if gone {
-                        drop.next();
-                    }
-                    !gone
-                })
-                .map(|(_, p)| p)
-                .collect();
+            polygon = without(polygon, &removed);
+            ids = without(ids, &removed);
         }
+    }
+
+    /// Step 7 span by span, reusing the result of every span whose control points did not
+    /// change since an earlier fit. Hits are returned in curve order.
+    fn span_checks(&self, spline: &BSpline, ids: &[u32], cache: &mut HashMap<SpanKey, Vec<f64>>) -> Vec<CurvePoint> {
+        let k = spline.degree;
+        let n = spline.control_points.len();
+        let d1 = spline.derivative();
+        let mut hits = Vec::new();
+        for j in spline.spans() {
+            // With padding (fewer positions than k + 1) the control points are not the ids'.
+            let key = (n == ids.len()).then(|| SpanKey { ids: ids[j - k..=j].to_vec(), from_start: (j - k).min(k) as u8, from_end: (n - 1 - j).min(k) as u8 });
+            let (a, b) = (spline.knots[j], spline.knots[j + 1]);
+            let local = match key.as_ref().and_then(|key| cache.get(key)) {
+                Some(fractions) => fractions.clone(),
+                None => {
+                    let found: Vec<f64> = span_hits(spline, &d1, self.world, j, self.request.step).iter().map(|h| (h.t - a) / (b - a)).collect();
+                    if let Some(key) = key {
+                        cache.insert(key, found.clone());
+                    }
+                    found
+                }
+            };
+            hits.extend(local.into_iter().map(|f| {
+                let t = a + f * (b - a);
+                CurvePoint { t, point: spline.eval(t) }
+            }));
+        }
+        hits
     }
 
     /// The certified mode: roadmap, shortcut, certified fit.
@@ -487,13 +515,39 @@ impl Run<'_> {
     }
 }
 
+/// What fixes the shape of one span of a clamped uniform spline: its control points and how
+/// near it is to either clamped end.
+#[derive(Clone, PartialEq, Eq, Hash)]
+struct SpanKey {
+    ids: Vec<u32>,
+    from_start: u8,
+    from_end: u8,
+}
+
+/// `items` without the entries at the ascending indices `drop`.
+fn without<T>(items: Vec<T>, drop: &[usize]) -> Vec<T> {
+    let mut drop = drop.iter().peekable();
+    items
+        .into_iter()
+        .enumerate()
+        .filter(|(i, _)| {
+            let gone = drop.peek() == Some(&i);
+            if gone {
+                drop.next();
+            }
+            !gone
+        })
+        .map(|(_, x)| x)
+        .collect()
+}
+
 /// Step 8: for each colliding check point, the interior control point of its span with the
 /// largest basis weight there (the one that pulls the curve into the obstacle most).
 /// Returns polygon indices, ascending and distinct; start and goal are never removed.
 ///
 /// When the fit had to add midpoints (fewer positions than `degree + 1`), the interior
 /// position nearest the hit is removed instead.
-fn removals(spline: &BSpline, polygon: &[Point], hits: &[crate::bspline::CurvePoint]) -> Vec<usize> {
+fn removals(spline: &BSpline, polygon: &[Point], hits: &[CurvePoint]) -> Vec<usize> {
     let n = polygon.len();
     if n <= 2 {
         return Vec::new();
@@ -639,7 +693,7 @@ mod tests {
         let s = BSpline::clamped_uniform(polygon.clone(), 3).unwrap();
         // The curve's peak is pulled by control point 3.
         let t = 0.5;
-        let hit = crate::bspline::CurvePoint { t, point: s.eval(t) };
+        let hit = CurvePoint { t, point: s.eval(t) };
         assert_eq!(removals(&s, &polygon, &[hit]), vec![3]);
         let two = vec![Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
         let s2 = BSpline::clamped_uniform(two.clone(), 3).unwrap();
