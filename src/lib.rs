@@ -21,25 +21,33 @@
 pub mod bspline;
 pub mod certify;
 pub mod check;
+pub mod flight;
+pub mod guidance;
 pub mod map;
 pub mod neighbors;
 pub mod planner;
 pub mod point;
 pub mod rect;
+pub mod rk4;
 pub mod roadmap;
 pub mod sampling;
 pub mod selection;
+pub mod timing;
 pub mod trace;
+pub mod uav;
 pub mod world;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
 pub use bspline::BSpline;
+pub use flight::{Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError, fly, fly_from};
 pub use map::{Map, MapError, Obstacle};
 pub use planner::{Mode, Plan, PlanError, PlanRequest, RequestError, Stats, Status, plan};
 pub use point::{Point, Vec2};
 pub use rect::Rect;
 pub use selection::Criterion;
+pub use timing::{PathTiming, TightSection, TimingSample, timing_law};
 pub use trace::{FitTrace, Trace};
+pub use uav::{AutopilotGains, CourseModel, PathGenerator, Pose, SixStateModel};
 pub use world::World;
