@@ -100,6 +100,8 @@ pub struct FlightRequest {
     pub max_steps: usize,
     /// Arc-length spacing of the closest-point table and the feasibility check, metres.
     pub timing_spacing: f64,
+    /// Feed forward the curvature half a step ahead of the closest point.
+    pub feed_forward_ahead: bool,
 }
 
 impl Default for FlightRequest {
@@ -115,6 +117,7 @@ impl Default for FlightRequest {
             goal_tolerance: DEFAULT_GOAL_TOLERANCE,
             max_steps: DEFAULT_MAX_STEPS,
             timing_spacing: DEFAULT_TIMING_SPACING,
+            feed_forward_ahead: true,
         }
     }
 }
@@ -334,7 +337,12 @@ impl<'r> Simulation<'r> {
         let reach = travel * TRACKER_REACH_STEPS;
         let mut steps = 0;
         loop {
-            let cp = tracker.project(self.pose.position(), reach);
+            let mut cp = tracker.project(self.pose.position(), reach);
+            if req.feed_forward_ahead {
+                // The held command acts over the whole step: feed forward the curvature at its
+                // middle, not at its start.
+                cp.curvature = tracker.curvature_at(cp.s + 0.5 * travel);
+            }
             let u = turn_rate_command(&cp, self.pose.psi, req.speed, &self.gains);
             let (rate, next) = self.advance(u);
             self.trajectory.push([self.time, self.pose.x, self.pose.y, self.pose.psi, rate]);

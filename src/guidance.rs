@@ -88,6 +88,12 @@ impl<'a> Tracker<'a> {
         self.geometry(p, t, s, segment)
     }
 
+    /// The signed curvature at arc length `s` (clamped to the curve).
+    pub fn curvature_at(&self, s: f64) -> f64 {
+        let t = self.table.t_at(s.clamp(0.0, self.table.length));
+        signed_curvature(self.derivatives.d1.eval(t).to_vec2(), self.derivatives.d2.eval(t).to_vec2())
+    }
+
     /// The table segment nearest `p` among those within reach, and the fraction along it.
     fn nearest_segment(&self, p: Point, reach: f64) -> (usize, f64) {
         let pts = &self.table.points;
