@@ -6,11 +6,10 @@
 //! the end of the curve, or when the step budget `max_steps` is spent: never on the clock.
 
 use crate::bspline::{BSpline, MAX_DEGREE};
-use crate::guidance::{FollowGains, Tracker, turn_rate_command};
+use crate::guidance::{DEFAULT_HEADING_GAIN, DEFAULT_LOOKAHEAD_TIME, FollowGains, Tracker, turn_rate_command};
 use crate::point::Point;
 use crate::timing::{ArcLengthTable, DEFAULT_TIMING_SPACING, PathTiming, timing_from_table};
 use crate::uav::{AutopilotGains, CourseModel, DEFAULT_BANK_ANGLE_DEG, PathGenerator, Pose, bank_limited_turn_rate};
-use crate::guidance::{DEFAULT_HEADING_GAIN, DEFAULT_LOOKAHEAD_TIME};
 use crate::world::World;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -37,7 +36,10 @@ pub const MAX_DT: f64 = 1.0;
 /// Most arc-length table points a flight may need (`length / timing_spacing`).
 pub const MAX_TABLE_POINTS: f64 = 2_000_000.0;
 
-/// The closest-point search reaches this many metres of flight beyond one step's travel.
+/// Fraction of the domain probed for the start heading where `s'(t0) = 0`.
+const START_PROBE: f64 = 1e-6;
+
+/// The closest-point search reaches this many steps of travel (`v dt`) along the curve.
 const TRACKER_REACH_STEPS: f64 = 3.0;
 
 /// Which model flies.
@@ -258,11 +260,11 @@ pub struct Flight {
 pub fn fly(spline: &BSpline, world: &World, request: &FlightRequest) -> Result<Flight, FlightError> {
     request.validate()?;
     validate_curve(spline, request.timing_spacing)?;
-    let (t0, _) = spline.domain();
+    let (t0, t1) = spline.domain();
     let start = spline.eval(t0);
-    let ahead = spline.eval(t0 + 1e-6 * (spline.domain().1 - t0));
     let tangent = spline.derivative().eval(t0).to_vec2();
-    let dir = if tangent.length() > 0.0 { tangent } else { ahead - start };
+    // A curve that starts at rest (repeated first control points) heads towards its next point.
+    let dir = if tangent.length() > 0.0 { tangent } else { spline.eval(t0 + START_PROBE * (t1 - t0)) - start };
     fly_from(spline, world, request, Pose::new(start.x, start.y, dir.y.atan2(dir.x)))
 }
 
@@ -301,7 +303,7 @@ fn validate_curve(spline: &BSpline, spacing: f64) -> Result<(), FlightError> {
     }
     let (t0, t1) = spline.domain();
     let length = if t1 > t0 { spline.length() } else { 0.0 };
-    if !(length > 0.0) {
+    if length.is_nan() || length <= 0.0 {
         return bad(format!("must have a positive length, got {length} m"));
     }
     if length / spacing > MAX_TABLE_POINTS {

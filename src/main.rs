@@ -4,11 +4,12 @@
 //! bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion NAME]
 //!                    [--subarea-samples M] [--mode paper|certified] [--neighbours N]
 //!                    [--max-iterations N] [--trace] [--json]
+//!                    [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
 //! bppt bench [MAP.json ...] [--samples 100,1000,...] [--steps 0.5,5] [--mode M] [--budget-ms T]
 //! ```
 //! Bad input exits with status 2 and one line on stderr naming the problem.
 
-use bppt::{Map, Plan, PlanRequest, plan};
+use bppt::{Flight, FlightRequest, Map, Plan, PlanRequest, World, fly, plan};
 use serde_json::{Value, json};
 use std::process::ExitCode;
 use std::str::FromStr;
@@ -17,7 +18,7 @@ use std::time::Instant;
 const USAGE: &str = "usage:
   bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion nearest|closer_of_two]
                      [--subarea-samples M] [--mode paper|certified] [--neighbours N] [--max-iterations N]
-                     [--trace] [--json]
+                     [--trace] [--json] [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
   bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5] [--mode paper|certified]
                      [--budget-ms T]";
 
@@ -124,16 +125,25 @@ fn request_from(args: &mut Args) -> Result<PlanRequest, String> {
 fn cmd_plan(mut args: Args) -> Result<(), String> {
     let path = args.next_positional().ok_or("plan needs a MAP.json")?;
     let request = request_from(&mut args)?;
+    let flight_request = flight_request_from(&mut args)?;
     let as_json = args.flag("--json");
     args.finish()?;
     let map = load_map(&path)?;
     let started = Instant::now();
     let result = plan(&map, &request).map_err(|e| e.to_string())?;
     let plan_ms = started.elapsed().as_secs_f64() * 1e3;
+    let flight = flight_request.map(|fr| fly_plan(&map, &result, &fr)).transpose()?;
     if as_json {
-        println!("{}", plan_json(&result, &request, plan_ms));
+        let mut out = plan_json(&result, &request, plan_ms);
+        if let Some(f) = &flight {
+            out["flight"] = serde_json::to_value(f).expect("flight serialises");
+        }
+        println!("{out}");
     } else {
         print_summary(&path, &result, &request, plan_ms);
+        if let Some(f) = &flight {
+            print_flight(f.as_ref());
+        }
     }
     Ok(())
 }
@@ -232,4 +242,49 @@ fn bench_case(map: &Map, request: PlanRequest, budget_ms: f64) -> Result<(f64, u
     let n = times.len();
     let median = if n % 2 == 1 { times[n / 2] } else { 0.5 * (times[n / 2 - 1] + times[n / 2]) };
     Ok((median, n, found))
+}
+
+/// `--fly` and its options, validated; `None` without `--fly`.
+fn flight_request_from(args: &mut Args) -> Result<Option<FlightRequest>, String> {
+    let d = FlightRequest::default();
+    let r = FlightRequest {
+        speed: args.value("--speed", "a speed in m/s")?.unwrap_or(d.speed),
+        max_turn_rate: args.value("--max-turn-rate", "a turn rate in rad/s")?.or(d.max_turn_rate),
+        dt: args.value("--dt", "a time step in seconds")?.unwrap_or(d.dt),
+        model: args.value("--model", "a model name")?.unwrap_or(d.model),
+        ..d
+    };
+    if !args.flag("--fly") {
+        return if r == FlightRequest::default() { Ok(None) } else { Err("--speed, --max-turn-rate, --dt and --model need --fly".into()) };
+    }
+    r.validate().map_err(|e| e.to_string())?;
+    Ok(Some(r))
+}
+
+/// The flight of the plan's curve (`None` when no curve was found).
+fn fly_plan(map: &Map, result: &Plan, request: &FlightRequest) -> Result<Option<Flight>, String> {
+    result.spline.as_ref().map(|s| fly(s, &World::new(map), request)).transpose().map_err(|e| e.to_string())
+}
+
+fn print_flight(flight: Option<&Flight>) {
+    let Some(f) = flight else {
+        println!("  flight: no curve to fly");
+        return;
+    };
+    let how = if f.reached_goal { "reached the goal" } else { "did not reach the goal" };
+    let clear = if f.collision_free { "collision-free".to_string() } else { format!("hits an obstacle at t = {:.2} s", f.collision_at.unwrap_or(0.0)) };
+    println!(
+        "  flight ({}, {} m/s, u_max {:.3} rad/s): {how} in {:.2} s, cross-track max {:.3} m rms {:.3} m, |u| max {:.3} rad/s, {clear}",
+        f.model.name(),
+        f.speed,
+        f.turn_rate_limit,
+        f.duration_s,
+        f.max_cross_track,
+        f.rms_cross_track,
+        f.max_turn_rate
+    );
+    let t = &f.timing;
+    if !t.feasible {
+        println!("  curve too tight in {} section(s): max curvature {:.4} > u_max / v = {:.4} 1/m", t.tight_sections.len(), t.max_curvature, t.curvature_limit);
+    }
 }
