@@ -4,6 +4,15 @@
 //!
 //! The flight stops when the UAV is within `goal_tolerance` of the goal, when it has passed
 //! the end of the curve, or when the step budget `max_steps` is spent: never on the clock.
+//!
+//! ```
+//! use bppt::{BSpline, FlightRequest, Map, Point, World, fly};
+//! let map = Map::new(100.0, 60.0, Point::new(5.0, 30.0), Point::new(95.0, 30.0));
+//! let line = BSpline::clamped_uniform(vec![map.start, map.goal], 3).unwrap();
+//! let flight = fly(&line, &World::new(&map), &FlightRequest::default()).unwrap();
+//! assert!(flight.reached_goal && flight.collision_free && flight.timing.feasible);
+//! assert!((flight.duration_s - 9.0).abs() <= 0.1); // 90 m at 10 m/s
+//! ```
 
 use crate::bspline::{BSpline, MAX_DEGREE};
 use crate::guidance::{DEFAULT_HEADING_GAIN, DEFAULT_LOOKAHEAD_TIME, FollowGains, Tracker, turn_rate_command};
@@ -265,7 +274,7 @@ pub fn fly(spline: &BSpline, world: &World, request: &FlightRequest) -> Result<F
     let tangent = spline.derivative().eval(t0).to_vec2();
     // A curve that starts at rest (repeated first control points) heads towards its next point.
     let dir = if tangent.length() > 0.0 { tangent } else { spline.eval(t0 + START_PROBE * (t1 - t0)) - start };
-    fly_from(spline, world, request, Pose::new(start.x, start.y, dir.y.atan2(dir.x)))
+    Ok(fly_checked(spline, world, request, Pose::new(start.x, start.y, dir.y.atan2(dir.x))))
 }
 
 /// Flies `spline` from the pose `start` (which need not be on the curve).
@@ -275,6 +284,11 @@ pub fn fly_from(spline: &BSpline, world: &World, request: &FlightRequest, start:
     if !(start.x.is_finite() && start.y.is_finite() && start.psi.is_finite()) {
         return Err(FlightError::Curve(format!("start pose must be finite, got {start:?}")));
     }
+    Ok(fly_checked(spline, world, request, start))
+}
+
+/// The flight, request and curve already validated.
+fn fly_checked(spline: &BSpline, world: &World, request: &FlightRequest, start: Pose) -> Flight {
     let d = spline.derivatives();
     let table = ArcLengthTable::new(spline, &d.d1, request.timing_spacing);
     let timing = timing_from_table(spline, &d, &table, request.speed, request.turn_rate_limit());
@@ -282,7 +296,7 @@ pub fn fly_from(spline: &BSpline, world: &World, request: &FlightRequest, start:
     let mut sim = Simulation::new(request, start);
     let goal = spline.eval(spline.domain().1);
     let end = sim.run(&mut tracker, goal, table.length);
-    Ok(sim.finish(world, goal, end, timing))
+    sim.finish(world, goal, end, timing)
 }
 
 /// Rejects splines whose evaluation would be meaningless or panic.
@@ -556,4 +570,55 @@ mod tests {
     }
 
     const GRAVITY_TAN_30: f64 = crate::uav::GRAVITY * 0.577_350_269_189_625_8;
+
+    mod properties {
+        use super::*;
+        use proptest::prelude::*;
+
+        fn any_number() -> impl Strategy<Value = f64> {
+            prop_oneof![-100.0..100.0f64, Just(0.0), Just(f64::NAN), Just(f64::INFINITY), Just(-f64::INFINITY), 1e-9..1e-3f64]
+        }
+
+        proptest! {
+            // A fixed seed: the same cases on every run (house style), nothing written to disk.
+            #![proptest_config(ProptestConfig {
+                cases: 64,
+                rng_seed: proptest::test_runner::RngSeed::Fixed(5),
+                failure_persistence: None,
+                ..ProptestConfig::default()
+            })]
+
+            /// Any request is either an error naming a field or a flight within the limits.
+            #[test]
+            fn any_request_is_an_error_or_a_bounded_flight(
+                speed in any_number(), dt in any_number(), u in any_number(), alpha in any_number(), eq9 in any::<bool>()
+            ) {
+                let req = FlightRequest {
+                    speed, dt, max_turn_rate: Some(u), model: if eq9 { FlightModel::Eq9 } else { FlightModel::Eq10 },
+                    gains: AutopilotGains { alpha_psi: alpha, ..AutopilotGains::DEFAULT }, max_steps: 2_000,
+                    ..FlightRequest::default()
+                };
+                match fly(&half_circle(30.0), &open_world(), &req) {
+                    Err(FlightError::Request(e)) => prop_assert!(e.to_string().starts_with(e.field)),
+                    Err(e) => prop_assert!(false, "unexpected {e}"),
+                    Ok(f) => {
+                        prop_assert!(f.trajectory.len() <= 2_001);
+                        prop_assert!(f.trajectory.iter().all(|s| s.iter().all(|v| v.is_finite()) && s[4].abs() <= u + 1e-12));
+                    }
+                }
+            }
+
+            /// Random curves fly without panicking and keep |u| <= u_max.
+            #[test]
+            fn random_curves_fly(pts in proptest::collection::vec((0.0..400.0f64, 0.0..400.0f64), 2..12), degree in 1usize..=5) {
+                let pts: Vec<Point> = pts.into_iter().map(|(x, y)| Point::new(x, y)).collect();
+                let spline = BSpline::clamped_uniform(pts, degree).unwrap();
+                let req = FlightRequest { max_steps: 5_000, ..FlightRequest::default() };
+                match fly(&spline, &open_world(), &req) {
+                    Ok(f) => prop_assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12),
+                    Err(e) => prop_assert!(matches!(e, FlightError::Curve(_)), "{e}"),
+                }
+            }
+        }
+    }
 }

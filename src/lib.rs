@@ -4,6 +4,9 @@
 //! Objects": random positions in a city area, a chain chosen by a selection criterion, a
 //! B-spline through it, control points removed where the curve hits a building, and a refit
 //! (paper §2, Steps 1 to 9), plus a certified mode whose curves are clear everywhere.
+//! [`fly`] then flies a curve with the paper's UAV models (§3, eqs. 8 to 10) and reports the
+//! tracking error, the turn rate used, collisions of the flown trajectory, and where the curve
+//! is too tight for the UAV ([`timing_law`]).
 //!
 //! The crate is pure: no clock, no OS entropy, no browser code outside `wasm` (compiled only
 //! for `wasm32`). Same map, parameters and seed give the same plan on every target.
