@@ -11,7 +11,8 @@
 //! let line = BSpline::clamped_uniform(vec![map.start, map.goal], 3).unwrap();
 //! let flight = fly(&line, &World::new(&map), &FlightRequest::default()).unwrap();
 //! assert!(flight.reached_goal && flight.collision_free && flight.timing.feasible);
-//! assert!((flight.duration_s - 9.0).abs() <= 0.1); // 90 m at 10 m/s
+//! // 90 m at 10 m/s, ending within `goal_tolerance` (1 m) of the goal.
+//! assert!(flight.duration_s > 8.85 && flight.duration_s < 9.0);
 //! ```
 
 use crate::bspline::{BSpline, MAX_DEGREE};
