@@ -376,8 +376,9 @@ impl<'r> Simulation<'r> {
                 return FlightEnd::StepBudget;
             }
             self.pose = next;
-            self.time += req.dt;
             steps += 1;
+            // From the step count, not summed: no drift over long flights.
+            self.time = steps as f64 * req.dt;
         }
     }
 
