@@ -4,6 +4,9 @@
 //! Objects": random positions in a city area, a chain chosen by a selection criterion, a
 //! B-spline through it, control points removed where the curve hits a building, and a refit
 //! (paper §2, Steps 1 to 9), plus a certified mode whose curves are clear everywhere.
+//! [`fly`] then flies a curve with the paper's UAV models (§3, eqs. 8 to 10) and reports the
+//! tracking error, the turn rate used, collisions of the flown trajectory, and where the curve
+//! is too tight for the UAV ([`timing_law`]).
 //!
 //! The crate is pure: no clock, no OS entropy, no browser code outside `wasm` (compiled only
 //! for `wasm32`). Same map, parameters and seed give the same plan on every target.
@@ -21,25 +24,33 @@
 pub mod bspline;
 pub mod certify;
 pub mod check;
+pub mod flight;
+pub mod guidance;
 pub mod map;
 pub mod neighbors;
 pub mod planner;
 pub mod point;
 pub mod rect;
+pub mod rk4;
 pub mod roadmap;
 pub mod sampling;
 pub mod selection;
+pub mod timing;
 pub mod trace;
+pub mod uav;
 pub mod world;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
 pub use bspline::BSpline;
+pub use flight::{Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError, fly, fly_from};
 pub use map::{Map, MapError, Obstacle};
 pub use planner::{Mode, Plan, PlanError, PlanRequest, RequestError, Stats, Status, plan};
 pub use point::{Point, Vec2};
 pub use rect::Rect;
 pub use selection::Criterion;
+pub use timing::{PathTiming, TightSection, TimingSample, timing_law};
 pub use trace::{FitTrace, Trace};
+pub use uav::{AutopilotGains, CourseModel, PathGenerator, Pose, SixStateModel};
 pub use world::World;
