@@ -71,6 +71,31 @@ pub fn plan(map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
     plan_to_js(&result, plan_ms)
 }
 
+/// Flies a planned spline with the UAV model of eq. (10) or eq. (9) (paper §3).
+///
+/// `request` takes any of `speed, max_turn_rate, dt, model ('eq9' | 'eq10'), ...` (see
+/// `FlightRequest`). Returns the flight with `trajectory` as a flat `Float64Array` of rows
+/// `[t, x, y, psi, u]`, and `duration_s, max_cross_track, rms_cross_track, max_turn_rate,
+/// collision_free, reached_goal, timing, ...`.
+#[wasm_bindgen]
+pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
+    let s = read_spline(spline)?;
+    let map = read_map(map)?;
+    let request: crate::flight::FlightRequest = if request.is_undefined() || request.is_null() {
+        crate::flight::FlightRequest::default()
+    } else {
+        let value: serde_json::Value = serde_wasm_bindgen::from_value(request).map_err(|e| JsError::new(&format!("flight: {e}")))?;
+        serde_json::from_value(value).map_err(|e| JsError::new(&format!("flight: {e}")))?
+    };
+    let world = crate::world::World::new(&map);
+    let mut flight = crate::flight::fly(&s, &world, &request).map_err(|e| JsError::new(&e.to_string()))?;
+    let rows = std::mem::take(&mut flight.trajectory);
+    let out = to_js(&flight)?;
+    let flat: Vec<f64> = rows.iter().flatten().copied().collect();
+    set(&out.clone().into(), "trajectory", &Float64Array::from(flat.as_slice()))?;
+    Ok(out)
+}
+
 /// Evaluates a spline `{degree, knots, control_points}` at the parameters `ts`.
 ///
 /// Returns `{points, d1, d2}` as flat `Float64Array`s and `curvature` as a `Float64Array`.

@@ -116,3 +116,21 @@ fn random_seeds_are_safe_integers() {
     assert!(a.fract() == 0.0 && a < 9007199254740992.0);
     assert_ne!(a, b);
 }
+
+#[wasm_bindgen_test]
+fn flying_the_fixed_plan_gives_a_flat_trajectory() {
+    let result = bppt::wasm::plan(map(), request("")).map_err(JsValue::from).unwrap();
+    let spline = get(&result, "spline");
+    let req = JSON::parse(r#"{"speed": 2, "model": "eq10"}"#).unwrap();
+    let flight = bppt::wasm::fly(spline.clone(), map(), req).map_err(JsValue::from).unwrap();
+    let traj: Float64Array = get(&flight, "trajectory").dyn_into().unwrap();
+    assert!(traj.length() > 50 && traj.length() % 5 == 0);
+    let rows = traj.to_vec();
+    let m = bppt::Map::from_json_str(PAPER_AREA_1).unwrap();
+    assert_eq!((rows[0], rows[1], rows[2]), (0.0, m.start.x, m.start.y));
+    // Constant speed: the duration is about the length over the speed.
+    assert!((num(&flight, "duration_s") - FixedRun::LENGTH / 2.0).abs() < 0.05 * FixedRun::LENGTH / 2.0);
+    let bad = JSON::parse(r#"{"speed": -1}"#).unwrap();
+    let e = bppt::wasm::fly(spline, map(), bad).map_err(JsValue::from).unwrap_err();
+    assert_eq!(error_message(e), "speed must be > 0 m/s, got -1");
+}
