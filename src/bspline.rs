@@ -7,6 +7,7 @@
 //! finite differences. The knot vector is the full one, so any standard evaluator
 //! (`scipy.interpolate.BSpline(knots, control_points, degree)`) reproduces the curve.
 
+use crate::pieces::{Piece, pieces};
 use crate::point::{Point, Vec2};
 use serde::Serialize;
 use std::fmt;
@@ -83,17 +84,7 @@ pub fn uniform_cubic_basis(t: f64) -> f64 {
     }
 }
 
-/// Gauss–Legendre nodes and weights on `[-1, 1]`, 5 points (exact to degree 9).
-const GAUSS_5: [(f64, f64); 5] = [
-    (0.0, 0.568_888_888_888_888_9),
-    (-0.538_469_310_105_683, 0.478_628_670_499_366_5),
-    (0.538_469_310_105_683, 0.478_628_670_499_366_5),
-    (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
-    (0.906_179_845_938_664, 0.236_926_885_056_189_1),
-];
 
-/// Pieces each knot span is split into when integrating arc length.
-const LENGTH_PIECES_PER_SPAN: usize = 4;
 
 /// Table points per check step when placing points at equal arc length.
 const ARC_TABLE_PER_STEP: f64 = 2.0;
@@ -230,12 +221,17 @@ impl BSpline {
 
     /// The basis functions `N_{j-k..=j, k}(t)` that are non-zero on span `j` (Cox–de Boor).
     pub fn basis_functions(&self, j: usize, t: f64) -> Vec<f64> {
+        self.basis_array(j, t)[..=self.degree].to_vec()
+    }
+
+    /// [`BSpline::basis_functions`] without allocating: the first `degree + 1` entries.
+    pub fn basis_array(&self, j: usize, t: f64) -> [f64; MAX_DEGREE + 1] {
         let k = self.degree;
         let u = &self.knots;
-        let mut n = vec![0.0; k + 1];
+        let mut n = [0.0; MAX_DEGREE + 1];
         n[0] = 1.0;
-        let mut left = vec![0.0; k + 1];
-        let mut right = vec![0.0; k + 1];
+        let mut left = [0.0; MAX_DEGREE + 1];
+        let mut right = [0.0; MAX_DEGREE + 1];
         for r in 1..=k {
             left[r] = t - u[j + 1 - r];
             right[r] = u[j + r] - t;
@@ -265,67 +261,56 @@ impl BSpline {
 
     /// The arc length, by Gauss–Legendre quadrature of `|s'(t)|`.
     pub fn length(&self) -> f64 {
-        let d1 = self.derivative();
-        self.spans().map(|j| span_length(&d1, self.knots[j], self.knots[j + 1])).sum()
+        pieces(self).iter().map(Piece::length).sum()
     }
 
     /// Points along the curve at arc-length spacing `step`, both ends included (Step 7).
     ///
     /// Consecutive points are `step` apart along the curve to about `1e-9` of the step (the
     /// last gap may be shorter): a table of Gauss–Legendre arc lengths brackets each target,
-    /// and Newton steps on `|s'(t)|` refine it.
+    /// and Newton steps on `|s'|` refine it, all on the curve's polynomial pieces.
     pub fn points_at_spacing(&self, step: f64) -> Vec<CurvePoint> {
-        let d1 = self.derivative();
-        let table = self.arc_table(&d1, step);
-        let total = table.last().map_or(0.0, |e| e.1);
+        let pieces = pieces(self);
+        // (piece, u, arc length from the curve's start to there)
+        let mut table: Vec<(usize, f64, f64)> = Vec::new();
+        let mut s = 0.0;
+        for (pi, p) in pieces.iter().enumerate() {
+            let n = ((p.length() * ARC_TABLE_PER_STEP / step).ceil() as usize).clamp(1, ARC_TABLE_MAX_PER_SPAN);
+            table.push((pi, 0.0, s));
+            for q in 1..=n {
+                let (u0, u1) = ((q - 1) as f64 / n as f64, q as f64 / n as f64);
+                s += p.arc(u0, u1);
+                table.push((pi, u1, s));
+            }
+        }
+        let total = s;
         let mut out = Vec::with_capacity((total / step) as usize + 2);
-        let mut target = 0.0;
+        let (t_start, t_end) = self.domain();
+        out.push(CurvePoint { t: t_start, point: self.control_points[0] });
+        let mut target = step;
         let mut i = 0;
         // The end point is pushed below; a target within rounding of the end is that point.
         while target < total - 1e-9 * total.max(step) {
-            while table[i + 1].1 < target {
+            while table[i + 1].2 < target || table[i + 1].0 != table[i].0 {
                 i += 1;
             }
-            let (t0, s0) = table[i];
-            let (t1, s1) = table[i + 1];
+            let (pi, u0, s0) = table[i];
+            let (_, u1, s1) = table[i + 1];
+            let p = &pieces[pi];
             let want = target - s0;
-            let mut t = if s1 > s0 { t0 + (t1 - t0) * want / (s1 - s0) } else { t0 };
+            let mut u = if s1 > s0 { u0 + (u1 - u0) * want / (s1 - s0) } else { u0 };
             for _ in 0..NEWTON_STEPS {
-                let speed = d1.eval(t).to_vec2().length();
+                let speed = p.velocity_u(u).length();
                 if speed <= 0.0 {
                     break;
                 }
-                t = (t - (gauss_arc(&d1, t0, t) - want) / speed).clamp(t0, t1);
+                u = (u - (p.arc(u0, u) - want) / speed).clamp(u0, u1);
             }
-            out.push(CurvePoint { t, point: self.eval(t) });
+            out.push(CurvePoint { t: p.t(u), point: p.point(u) });
             target += step;
         }
-        let (_, t_end) = self.domain();
-        out.push(CurvePoint { t: t_end, point: self.eval(t_end) });
+        out.push(CurvePoint { t: t_end, point: *self.control_points.last().expect("a curve has control points") });
         out
-    }
-
-    /// A table of `(t, arc length to t)`, a few entries per `step`, each piece within one span.
-    fn arc_table(&self, d1: &BSpline, step: f64) -> Vec<(f64, f64)> {
-        let (t0, _) = self.domain();
-        let mut table = vec![(t0, 0.0)];
-        let mut s = 0.0;
-        for j in self.spans() {
-            let (a, b) = (self.knots[j], self.knots[j + 1]);
-            let len = span_length(d1, a, b);
-            let pieces = ((len * ARC_TABLE_PER_STEP / step).ceil() as usize).clamp(1, ARC_TABLE_MAX_PER_SPAN);
-            let mut lo = a;
-            for p in 1..=pieces {
-                let hi = if p == pieces { b } else { a + (b - a) * p as f64 / pieces as f64 };
-                s += gauss_arc(d1, lo, hi);
-                table.push((hi, s));
-                lo = hi;
-            }
-        }
-        if table.len() == 1 {
-            table.push((t0, 0.0));
-        }
-        table
     }
 
     /// Evenly spaced points in the parameter, for drawing.
@@ -372,23 +357,6 @@ pub fn clamped_uniform_knots(n: usize, k: usize) -> Vec<f64> {
 
 fn last_nonempty_span(knots: &[f64], k: usize, n: usize) -> usize {
     (k..n).rev().find(|&j| knots[j + 1] > knots[j]).unwrap_or(k)
-}
-
-fn span_length(d1: &BSpline, a: f64, b: f64) -> f64 {
-    let h = (b - a) / LENGTH_PIECES_PER_SPAN as f64;
-    (0..LENGTH_PIECES_PER_SPAN)
-        .map(|p| {
-            let (lo, hi) = (a + h * p as f64, a + h * (p + 1) as f64);
-            let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
-            GAUSS_5.iter().map(|&(x, w)| w * d1.eval(mid + half * x).to_vec2().length()).sum::<f64>() * half
-        })
-        .sum()
-}
-
-/// Arc length over `[a, b]` (inside one span) by one 5-point Gauss–Legendre rule.
-fn gauss_arc(d1: &BSpline, a: f64, b: f64) -> f64 {
-    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-    GAUSS_5.iter().map(|&(x, w)| w * d1.eval(mid + half * x).to_vec2().length()).sum::<f64>() * half
 }
 
 fn split_longest_edge(points: &mut Vec<Point>) {

@@ -4,6 +4,7 @@
 //! provably clear (convex-hull property) or shorter than a tolerance.
 
 use crate::bspline::{BSpline, CurvePoint};
+use crate::pieces::Piece;
 use crate::point::Point;
 use crate::rect::Rect;
 use crate::world::World;
@@ -30,23 +31,20 @@ pub fn check_at_spacing(curve: &BSpline, world: &World, step: f64) -> PointCheck
     PointCheck { checked: points.len(), hits }
 }
 
-/// Step 7 on one knot span `j`: points no more than `step` apart along the span, both ends
-/// included, placed evenly in the parameter using a bound on the speed (`d1` is the curve's
-/// derivative), so no arc-length table is needed. Returns the colliding ones.
+/// Step 7 on one polynomial piece: points no more than `step` apart along it, both ends
+/// included, placed evenly in the parameter using a bound on the speed (the largest
+/// coefficient sum of `|dp/du|`), so no arc-length table is needed. Returns the colliding ones.
 ///
 /// This is at least as dense as the paper's check and lets the paper loop re-check only the
 /// spans a removal changed.
-pub fn span_hits(curve: &BSpline, d1: &BSpline, world: &World, j: usize, step: f64) -> Vec<CurvePoint> {
-    let (a, b) = (curve.knots[j], curve.knots[j + 1]);
-    let k = curve.degree;
-    // |s'(t)| on span j is at most the largest derivative control point of the span.
-    let max_speed = (j - k..j).map(|i| d1.control_points[i].to_vec2().length()).fold(0.0, f64::max);
-    let pieces = ((max_speed * (b - a) / step).ceil() as usize).clamp(1, MAX_SPAN_CHECK_POINTS);
-    (0..=pieces)
+pub fn piece_hits(piece: &Piece, world: &World, step: f64) -> Vec<CurvePoint> {
+    let max_speed = piece.speed_bound();
+    let n = ((max_speed / step).ceil() as usize).clamp(1, MAX_SPAN_CHECK_POINTS);
+    (0..=n)
         .filter_map(|i| {
-            let t = a + (b - a) * i as f64 / pieces as f64;
-            let point = curve.eval(t);
-            (!world.point_free(point)).then_some(CurvePoint { t, point })
+            let u = i as f64 / n as f64;
+            let point = piece.point(u);
+            (!world.point_free(point)).then_some(CurvePoint { t: piece.t(u), point })
         })
         .collect()
 }

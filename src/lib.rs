@@ -28,6 +28,7 @@ pub mod flight;
 pub mod guidance;
 pub mod map;
 pub mod neighbors;
+pub mod pieces;
 pub mod planner;
 pub mod point;
 pub mod rect;

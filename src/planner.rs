@@ -17,7 +17,9 @@
 use crate::bspline::{BSpline, MAX_DEGREE};
 use crate::certify::fit_certified;
 use crate::bspline::CurvePoint;
-use crate::check::{CONTINUOUS_TOLERANCE, check_at_spacing, first_continuous_hit, span_hits};
+use crate::check::{CONTINUOUS_TOLERANCE, check_at_spacing, first_continuous_hit, piece_hits};
+use crate::pieces::{Piece, pieces};
+use crate::bspline::signed_curvature;
 use crate::map::{Map, MapError};
 use crate::neighbors::PointGrid;
 use crate::point::Point;
@@ -386,7 +388,7 @@ impl Run<'_> {
         // the k + 1 control points it depends on (and its place among the clamped end spans)
         // stay the same: a uniform B-spline's span is fixed by its control points alone.
         let mut ids: Vec<u32> = (0..polygon.len() as u32).collect();
-        let mut cache: HashMap<SpanKey, Vec<f64>> = HashMap::new();
+        let mut cache: HashMap<SpanKey, Vec<(f64, Point)>> = HashMap::new();
         loop {
             // Step 6: the curve through the current control points.
             let spline = BSpline::clamped_uniform(polygon.clone(), k).expect("degree validated, points finite");
@@ -423,29 +425,25 @@ impl Run<'_> {
 
     /// Step 7 span by span, reusing the result of every span whose control points did not
     /// change since an earlier fit. Hits are returned in curve order.
-    fn span_checks(&self, spline: &BSpline, ids: &[u32], cache: &mut HashMap<SpanKey, Vec<f64>>) -> Vec<CurvePoint> {
+    fn span_checks(&self, spline: &BSpline, ids: &[u32], cache: &mut HashMap<SpanKey, Vec<(f64, Point)>>) -> Vec<CurvePoint> {
         let k = spline.degree;
         let n = spline.control_points.len();
-        let d1 = spline.derivative();
         let mut hits = Vec::new();
         for j in spline.spans() {
             // With padding (fewer positions than k + 1) the control points are not the ids'.
             let key = (n == ids.len()).then(|| SpanKey { ids: ids[j - k..=j].to_vec(), from_start: (j - k).min(k) as u8, from_end: (n - 1 - j).min(k) as u8 });
             let (a, b) = (spline.knots[j], spline.knots[j + 1]);
-            let local = match key.as_ref().and_then(|key| cache.get(key)) {
-                Some(fractions) => fractions.clone(),
+            // Cached hits are (local fraction, point): the span's shape is the same.
+            match key.as_ref().and_then(|key| cache.get(key)) {
+                Some(found) => hits.extend(found.iter().map(|&(f, point)| CurvePoint { t: a + f * (b - a), point })),
                 None => {
-                    let found: Vec<f64> = span_hits(spline, &d1, self.world, j, self.request.step).iter().map(|h| (h.t - a) / (b - a)).collect();
+                    let found = piece_hits(&Piece::new(spline, j), self.world, self.request.step);
                     if let Some(key) = key {
-                        cache.insert(key, found.clone());
+                        cache.insert(key, found.iter().map(|h| ((h.t - a) / (b - a), h.point)).collect());
                     }
-                    found
+                    hits.extend(found);
                 }
-            };
-            hits.extend(local.into_iter().map(|f| {
-                let t = a + f * (b - a);
-                CurvePoint { t, point: spline.eval(t) }
-            }));
+            }
         }
         hits
     }
@@ -561,7 +559,7 @@ fn removals(spline: &BSpline, polygon: &[Point], hits: &[CurvePoint]) -> Vec<usi
             } else {
                 let j = spline.span(h.t);
                 let k = spline.degree;
-                let w = spline.basis_functions(j, h.t);
+                let w = spline.basis_array(j, h.t);
                 (0..=k)
                     .map(|r| (j - k + r, w[r]))
                     .filter(|&(i, _)| i > 0 && i < n - 1)
@@ -586,13 +584,12 @@ pub fn max_curvature(spline: &BSpline) -> f64 {
     if spline.degree < 2 {
         return 0.0;
     }
-    let d = spline.derivatives();
     let mut best: f64 = 0.0;
-    for j in spline.spans() {
-        let (a, b) = (spline.knots[j], spline.knots[j + 1]);
+    for p in pieces(spline) {
         for s in 0..=CURVATURE_SAMPLES_PER_SPAN {
-            let t = a + (b - a) * s as f64 / CURVATURE_SAMPLES_PER_SPAN as f64;
-            let kappa = d.curvature(t).abs();
+            let u = s as f64 / CURVATURE_SAMPLES_PER_SPAN as f64;
+            // The local parameter's scale cancels in the curvature.
+            let kappa = signed_curvature(p.velocity_u(u), p.acceleration_u(u)).abs();
             if kappa.is_finite() {
                 best = best.max(kappa);
             }

@@ -17,7 +17,7 @@ impl FixedRun {
     pub const POSITIONS_USED: usize = 28;
     pub const ITERATIONS: usize = 2;
     /// Bit for bit: the planner uses only IEEE-exact operations, so both targets agree.
-    pub const LENGTH: f64 = 302.1872311678801;
+    pub const LENGTH: f64 = 302.18723116788;
 }
 
 pub mod independent;
