@@ -17,7 +17,7 @@ use std::time::Instant;
 
 const USAGE: &str = "usage:
   bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion nearest|closer_of_two]
-                     [--subarea-samples M] [--mode paper|certified] [--neighbours N] [--max-iterations N]
+                     [--subarea-samples M] [--mode paper|certified] [--neighbours N] [--margin M] [--max-iterations N]
                      [--trace] [--json] [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
   bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5] [--mode paper|certified]
                      [--budget-ms T]";
@@ -118,6 +118,7 @@ fn request_from(args: &mut Args) -> Result<PlanRequest, String> {
         mode: args.value("--mode", "a mode name")?.unwrap_or(d.mode),
         max_iterations: args.value("--max-iterations", "a whole number")?.unwrap_or(d.max_iterations),
         neighbours: args.value("--neighbours", "a whole number")?.unwrap_or(d.neighbours),
+        margin: args.value("--margin", "a distance in metres")?.unwrap_or(d.margin),
         trace: args.flag("--trace"),
     })
 }

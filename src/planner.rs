@@ -41,6 +41,9 @@ pub const MAX_TOTAL_SAMPLES: usize = 2_000_000;
 /// The smallest discretization step accepted, metres.
 pub const MIN_STEP: f64 = 1e-3;
 
+/// The certified mode's default [`PlanRequest::margin`], metres.
+pub const DEFAULT_MARGIN: f64 = 2.0;
+
 /// Curvature is sampled at this many parameters per knot span for the report.
 const CURVATURE_SAMPLES_PER_SPAN: usize = 16;
 
@@ -102,6 +105,10 @@ pub struct PlanRequest {
     pub max_iterations: usize,
     /// Roadmap neighbours per node (certified mode).
     pub neighbours: usize,
+    /// Extra distance, metres, the certified mode first keeps its path from obstacles, so
+    /// that corners can be rounded widely (lower curvature, flyable at higher speed); it falls
+    /// back to no margin when no path keeps it.
+    pub margin: f64,
     /// Record a [`Trace`] for animation.
     pub trace: bool,
 }
@@ -118,6 +125,7 @@ impl Default for PlanRequest {
             mode: Mode::Paper,
             max_iterations: 10_000,
             neighbours: DEFAULT_NEIGHBOURS,
+            margin: DEFAULT_MARGIN,
             trace: false,
         }
     }
@@ -187,6 +195,9 @@ impl PlanRequest {
         }
         if self.max_iterations == 0 {
             return err("max_iterations", "must be at least 1, got 0".into());
+        }
+        if !self.margin.is_finite() || self.margin < 0.0 || self.margin > map.width.max(map.height) {
+            return err("margin", format!("must be a number of metres in [0, {}], got {}", map.width.max(map.height), self.margin));
         }
         if !(1..=64).contains(&self.neighbours) {
             return err("neighbours", format!("must be in 1..=64, got {}", self.neighbours));
@@ -264,6 +275,9 @@ pub struct Stats {
     pub roadmap_edges: usize,
     /// Corners the certified fit had to make sharp.
     pub sharp_corners: usize,
+    /// The margin the certified path keeps from obstacles (the request's, or 0 after the
+    /// fallback).
+    pub margin_used: f64,
 }
 
 /// The result of a run.
@@ -450,27 +464,40 @@ impl Run<'_> {
 
     /// The certified mode: roadmap, shortcut, certified fit.
     fn certified(mut self, free: Vec<Point>) -> Result<Plan, PlanError> {
-        let (start, goal) = (self.map.start, self.map.goal);
-        let mut nodes = Vec::with_capacity(free.len() + 2);
-        nodes.push(start);
-        nodes.push(goal);
-        nodes.extend(free);
-        let grid = PointGrid::new(nodes, self.world.area());
-        let search = shortest_path(&grid, self.world, self.request.neighbours, self.trace.is_some());
-        self.stats.roadmap_edges = search.edges_tested.len().max(search.edges_clear);
-        let path: Vec<Point> = search.path.iter().map(|&v| grid.points()[v as usize]).collect();
-        self.stats.selected = path.len().saturating_sub(2);
-        if let Some(t) = &mut self.trace {
-            t.roadmap_edges = search.edges_tested.iter().map(|&(a, b)| [grid.points()[a as usize], grid.points()[b as usize]]).collect();
-            t.chain = path.clone();
+        // First with the margin (when start and goal allow it), then without.
+        let mut margin_map = self.map.clone();
+        margin_map.clearance += self.request.margin;
+        let wide = World::new(&margin_map);
+        let mut attempts = Vec::new();
+        if self.request.margin > 0.0 && wide.point_free(self.map.start) && wide.point_free(self.map.goal) {
+            attempts.push((&wide, self.request.margin));
         }
+        attempts.push((self.world, 0.0));
+        let mut found = None;
+        for (i, &(world, margin)) in attempts.iter().enumerate() {
+            let last = i + 1 == attempts.len();
+            let (path, grid, search) = self.roadmap_path(world, &free);
+            if path.is_empty() && !last {
+                continue;
+            }
+            self.stats.roadmap_edges += search.edges_tested.len().max(search.edges_clear);
+            self.stats.selected = path.len().saturating_sub(2);
+            self.stats.margin_used = margin;
+            if let Some(t) = &mut self.trace {
+                t.roadmap_edges = search.edges_tested.iter().map(|&(a, b)| [grid.points()[a as usize], grid.points()[b as usize]]).collect();
+                t.chain = path.clone();
+            }
+            found = Some((path, world));
+            break;
+        }
+        let (path, path_world) = found.expect("the last attempt always returns");
         if path.is_empty() {
             return Ok(self.no_path(
                 "no chain of clear straight moves joins start and goal through the free positions: \
                  try more positions (L), more neighbours, or sub-area positions (M)",
             ));
         }
-        let short = shortcut(&path, self.world);
+        let short = shortcut(&path, path_world);
         self.stats.removed = path.len() - short.len();
         let fit = fit_certified(&short, self.request.degree, self.world).expect("degree validated, points finite");
         self.stats.iterations = fit.rounds;
@@ -487,6 +514,18 @@ impl Run<'_> {
         let control = spline.control_points.clone();
         self.record_fit(&spline, &control, Vec::new(), Vec::new());
         Ok(self.finish(Status::Found, Some(spline), None))
+    }
+
+    /// Lazy A* over the roadmap of start, goal and the positions free in `world`.
+    fn roadmap_path(&self, world: &World, free: &[Point]) -> (Vec<Point>, PointGrid, crate::roadmap::RoadmapSearch) {
+        let mut nodes = Vec::with_capacity(free.len() + 2);
+        nodes.push(self.map.start);
+        nodes.push(self.map.goal);
+        nodes.extend(free.iter().copied().filter(|&p| std::ptr::eq(world, self.world) || world.point_free(p)));
+        let grid = PointGrid::new(nodes, world.area());
+        let search = shortest_path(&grid, world, self.request.neighbours, self.trace.is_some());
+        let path = search.path.iter().map(|&v| grid.points()[v as usize]).collect();
+        (path, grid, search)
     }
 
     fn record_fit(&mut self, spline: &BSpline, polygon: &[Point], removed: Vec<usize>, hits: Vec<Point>) {

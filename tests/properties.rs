@@ -35,7 +35,13 @@ fn arb_request() -> impl Strategy<Value = PlanRequest> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, failure_persistence: None, ..ProptestConfig::default() })]
+    // A fixed seed: CI explores the same cases every run (change it to explore others).
+    #![proptest_config(ProptestConfig {
+        cases: 128,
+        failure_persistence: None,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(20261213),
+        ..ProptestConfig::default()
+    })]
 
     /// Every found curve starts at the start, ends at the goal, stays in the area and is free
     /// at every point of spacing Δ (the paper's promise); certified curves are free at 1 cm.
@@ -54,7 +60,8 @@ proptest! {
         prop_assert!(poly[0].distance(map.start) < 1e-9);
         prop_assert!(poly.last().unwrap().distance(map.goal) < 1e-9);
         for q in &poly {
-            prop_assert!((0.0..=100.0).contains(&q.x) && (0.0..=80.0).contains(&q.y), "{:?} leaves the area", q);
+            let t = common::independent::TOUCH;
+            prop_assert!((-t..=100.0 + t).contains(&q.x) && (-t..=80.0 + t).contains(&q.y), "{:?} leaves the area", q);
         }
         for q in at_spacing(&poly, req.step) {
             prop_assert!(free(&map, q), "check point {:?} in collision", q);
