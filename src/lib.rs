@@ -21,6 +21,9 @@
 pub mod bspline;
 pub mod certify;
 pub mod check;
+pub mod export;
+pub mod geo;
+pub mod import;
 pub mod map;
 pub mod neighbors;
 pub mod planner;
@@ -36,6 +39,7 @@ pub mod world;
 pub mod wasm;
 
 pub use bspline::BSpline;
+pub use import::{Cover, ImportError};
 pub use map::{Map, MapError, Obstacle};
 pub use planner::{Mode, Plan, PlanError, PlanRequest, RequestError, Stats, Status, plan};
 pub use point::{Point, Vec2};

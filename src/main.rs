@@ -8,6 +8,8 @@
 //! ```
 //! Bad input exits with status 2 and one line on stderr naming the problem.
 
+mod io_commands;
+
 use bppt::{Map, Plan, PlanRequest, plan};
 use serde_json::{Value, json};
 use std::process::ExitCode;
@@ -37,8 +39,10 @@ fn run(args: Vec<String>) -> Result<(), String> {
     match args.next_positional().as_deref() {
         Some("plan") => cmd_plan(args),
         Some("bench") => cmd_bench(args),
+        Some("import") => io_commands::cmd_import(args),
+        Some("export") => io_commands::cmd_export(args),
         Some("help" | "--help" | "-h") => {
-            println!("{USAGE}");
+            println!("{USAGE}\n{}", io_commands::IMPORT_USAGE);
             Ok(())
         }
         Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
