@@ -189,6 +189,18 @@ mod tests {
     }
 
     #[test]
+    fn atlanta_tile_corner_matches_proj() {
+        // PROJ 9 via pyproj: EPSG:32616 (733601, 3724689) -> EPSG:4326, and its meridian
+        // convergence there (pyproj Proj.get_factors).
+        let zone = UtmZone::from_epsg(32616).unwrap();
+        let g = utm_to_geo(zone, 733_601.0, 3_724_689.0);
+        let d = LocalFrame::new(GeoOrigin { lat: 33.636_418_038_931_47, lon: -84.481_419_243_056_75 }).to_local(g.lat, g.lon);
+        assert!(d.to_vec2().length() < 0.005, "{d:?}");
+        let gamma = utm_grid_convergence(zone, 733_601.0, 3_724_689.0);
+        assert!((gamma - 1.395_736).abs() < 1e-3, "{gamma}");
+    }
+
+    #[test]
     fn inverse_undoes_forward_to_a_millimetre() {
         let zone = UtmZone::from_epsg(32616).unwrap();
         for (lat, lon) in [(33.65, -84.48), (0.5, -87.0), (60.0, -90.5), (10.0, -85.0)] {

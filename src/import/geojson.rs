@@ -15,6 +15,9 @@ use crate::point::Point;
 use crate::rect::Rect;
 use serde_json::Value;
 
+/// Obstacle edges are rounded outward to this many metres (keeps map files short).
+pub const EDGE_RESOLUTION: f64 = 0.01;
+
 /// Storey height used when a building gives `levels` but no `height`, metres.
 pub const LEVEL_HEIGHT: f64 = 3.0;
 
@@ -166,9 +169,24 @@ fn cover_footprint(rings: &[Vec<Point>], area: Rect, cover: Cover, cell: f64, f:
     };
     rects
         .into_iter()
+        .filter_map(|r| round_outward(r).intersection(area))
         .filter(|r| r.width() > 0.0 && r.height() > 0.0)
-        .map(|r| Obstacle { height: f.height, label: f.label.clone(), ..Obstacle::new(r.x0, r.y0, r.width(), r.height()) })
+        .map(|r| Obstacle { height: f.height, label: f.label.clone(), ..Obstacle::new(r.x0, r.y0, snap(r.width()), snap(r.height())) })
         .collect()
+}
+
+/// The smallest rectangle on the [`EDGE_RESOLUTION`] lattice holding `r`.
+fn round_outward(r: Rect) -> Rect {
+    let q = EDGE_RESOLUTION;
+    // Snap values within rounding noise of a lattice line to it before taking floor/ceil.
+    let down = |v: f64| ((v / q) + 1e-6).floor() * q;
+    let up = |v: f64| ((v / q) - 1e-6).ceil() * q;
+    Rect { x0: snap(down(r.x0)), y0: snap(down(r.y0)), x1: snap(up(r.x1)), y1: snap(up(r.y1)) }
+}
+
+/// The nearest double to a multiple of [`EDGE_RESOLUTION`], so it prints short.
+fn snap(v: f64) -> f64 {
+    (v / EDGE_RESOLUTION).round() / (1.0 / EDGE_RESOLUTION)
 }
 
 fn read_crs(root: &Value) -> Result<Crs, ImportError> {
