@@ -86,6 +86,8 @@ pub fn import_geojson(text: &str, options: &GeoJsonOptions) -> Result<Map, Impor
         Crs::Geographic => geographic_frame(&footprints, options)?,
         Crs::Projected(zone) => projected_frame(&footprints, options, zone)?,
     };
+    // On the edge lattice, so that obstacles clipped to it keep short sizes.
+    let area = round_outward(area);
     let mut map = Map::new(area.width(), area.height(), Point::ORIGIN, Point::ORIGIN);
     map.origin = origin;
     for f in &footprints {
