@@ -89,7 +89,7 @@ pub fn utm_to_geo(zone: UtmZone, easting: f64, northing: f64) -> GeoOrigin {
     let chi = (xi1.sin() / eta1.cosh()).asin();
     let lat = chi + (1..=3).zip(k.delta).map(|(j, d)| d * (2.0 * f64::from(j) * chi).sin()).sum::<f64>();
     let lon = zone.central_meridian().to_radians() + eta1.sinh().atan2(xi1.cos());
-    GeoOrigin { lat: lat.to_degrees(), lon: lon.to_degrees() }
+    GeoOrigin::new(lat.to_degrees(), lon.to_degrees())
 }
 
 /// UTM easting and northing of a latitude and longitude (degrees) in the given zone.
@@ -123,10 +123,19 @@ pub fn utm_grid_convergence(zone: UtmZone, easting: f64, northing: f64) -> f64 {
     d.x.atan2(d.y).to_degrees()
 }
 
-/// Local metres east and north of a geographic origin (equirectangular on the ellipsoid).
+/// Map metres around a geographic origin: equirectangular on the ellipsoid, turned by the
+/// origin's `rotation` (the bearing of the map's `+y` axis).
+///
+/// ```text
+/// east  = x cos γ + y sin γ        x = east cos γ - north sin γ
+/// north = y cos γ - x sin γ        y = east sin γ + north cos γ
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LocalFrame {
     origin: GeoOrigin,
+    /// `sin γ`, `cos γ` of the rotation.
+    sin: f64,
+    cos: f64,
     /// Metres per radian of longitude at the origin: `N cos φ0`.
     east_radius: f64,
     /// Metres per radian of latitude at the origin: the meridian radius `M`.
@@ -140,8 +149,11 @@ impl LocalFrame {
         let s = origin.lat.to_radians().sin();
         let w = (1.0 - e2 * s * s).sqrt();
         let prime_vertical = WGS84_A / w;
+        let (sin, cos) = origin.rotation.to_radians().sin_cos();
         LocalFrame {
             origin,
+            sin,
+            cos,
             east_radius: prime_vertical * origin.lat.to_radians().cos(),
             north_radius: WGS84_A * (1.0 - e2) / (w * w * w),
         }
@@ -154,18 +166,19 @@ impl LocalFrame {
 
     /// Map metres of a latitude and longitude (degrees).
     pub fn to_local(&self, lat: f64, lon: f64) -> Point {
-        Point::new(
-            (lon - self.origin.lon).to_radians() * self.east_radius,
-            (lat - self.origin.lat).to_radians() * self.north_radius,
-        )
+        let east = (lon - self.origin.lon).to_radians() * self.east_radius;
+        let north = (lat - self.origin.lat).to_radians() * self.north_radius;
+        Point::new(east * self.cos - north * self.sin, east * self.sin + north * self.cos)
     }
 
     /// Latitude and longitude (degrees) of a map point.
     pub fn to_geo(&self, p: Point) -> GeoOrigin {
-        GeoOrigin {
-            lat: self.origin.lat + (p.y / self.north_radius).to_degrees(),
-            lon: self.origin.lon + (p.x / self.east_radius).to_degrees(),
-        }
+        let east = p.x * self.cos + p.y * self.sin;
+        let north = p.y * self.cos - p.x * self.sin;
+        GeoOrigin::new(
+            self.origin.lat + (north / self.north_radius).to_degrees(),
+            self.origin.lon + (east / self.east_radius).to_degrees(),
+        )
     }
 }
 
@@ -184,7 +197,7 @@ mod tests {
         let (e, n) = geo_to_utm(ZONE_17N, lat, lon);
         assert!((e - 630_084.0).abs() < 1.5 && (n - 4_833_438.0).abs() < 1.5, "{e} {n}");
         let g = utm_to_geo(ZONE_17N, 630_084.0, 4_833_438.0);
-        let back = LocalFrame::new(GeoOrigin { lat, lon }).to_local(g.lat, g.lon);
+        let back = LocalFrame::new(GeoOrigin::new(lat, lon)).to_local(g.lat, g.lon);
         assert!(back.x.abs() < 1.5 && back.y.abs() < 1.5, "{back:?}");
     }
 
@@ -194,10 +207,30 @@ mod tests {
         // convergence there (pyproj Proj.get_factors).
         let zone = UtmZone::from_epsg(32616).unwrap();
         let g = utm_to_geo(zone, 733_601.0, 3_724_689.0);
-        let d = LocalFrame::new(GeoOrigin { lat: 33.636_418_038_931_47, lon: -84.481_419_243_056_75 }).to_local(g.lat, g.lon);
+        let d = LocalFrame::new(GeoOrigin::new(33.636_418_038_931_47, -84.481_419_243_056_75)).to_local(g.lat, g.lon);
         assert!(d.to_vec2().length() < 0.005, "{d:?}");
         let gamma = utm_grid_convergence(zone, 733_601.0, 3_724_689.0);
         assert!((gamma - 1.395_736).abs() < 1e-3, "{gamma}");
+    }
+
+    #[test]
+    fn a_frame_turned_by_the_grid_convergence_follows_the_utm_grid() {
+        // PROJ: the tile's north-east corner, UTM (734051, 3725139), is at these lon/lat.
+        let zone = UtmZone::from_epsg(32616).unwrap();
+        let corner = utm_to_geo(zone, 733_601.0, 3_724_689.0);
+        let rotation = utm_grid_convergence(zone, 733_601.0, 3_724_689.0);
+        let ne_by_proj = GeoOrigin::new(33.640_373_952_840_52, -84.476_453_301_811_96);
+        let miss = |frame: LocalFrame| {
+            let g = frame.to_geo(Point::new(450.0, 450.0));
+            LocalFrame::new(ne_by_proj).to_local(g.lat, g.lon).to_vec2().length()
+        };
+        // Within the UTM scale error (k = 1.00027 here, 0.17 m over 636 m), and 15 m without the turn.
+        assert!(miss(LocalFrame::new(GeoOrigin { rotation, ..corner })) < 0.3);
+        assert!(miss(LocalFrame::new(corner)) > 10.0);
+        let frame = LocalFrame::new(GeoOrigin { rotation, ..corner });
+        let p = Point::new(123.0, -45.0);
+        let g = frame.to_geo(p);
+        assert!((frame.to_local(g.lat, g.lon) - p).length() < 1e-9);
     }
 
     #[test]
@@ -206,7 +239,7 @@ mod tests {
         for (lat, lon) in [(33.65, -84.48), (0.5, -87.0), (60.0, -90.5), (10.0, -85.0)] {
             let (e, n) = geo_to_utm(zone, lat, lon);
             let g = utm_to_geo(zone, e, n);
-            let d = LocalFrame::new(GeoOrigin { lat, lon }).to_local(g.lat, g.lon);
+            let d = LocalFrame::new(GeoOrigin::new(lat, lon)).to_local(g.lat, g.lon);
             assert!(d.x.abs() < 1e-3 && d.y.abs() < 1e-3, "{lat} {lon}: {d:?}");
         }
     }
@@ -235,7 +268,7 @@ mod tests {
 
     #[test]
     fn local_frame_round_trips_and_scales() {
-        let frame = LocalFrame::new(GeoOrigin { lat: 60.17, lon: 24.94 });
+        let frame = LocalFrame::new(GeoOrigin::new(60.17, 24.94));
         let p = Point::new(812.5, -1234.0);
         let g = frame.to_geo(p);
         let q = frame.to_local(g.lat, g.lon);

@@ -69,7 +69,7 @@ impl ImportArgs {
     fn read(args: &mut Args) -> Result<Self, String> {
         let origin = args.list::<f64>("--origin", "LAT,LON in degrees")?.map(|v| pair(&v, "--origin")).transpose()?;
         Ok(ImportArgs {
-            origin: origin.map(|(lat, lon)| GeoOrigin { lat, lon }),
+            origin: origin.map(|(lat, lon)| GeoOrigin::new(lat, lon)),
             cell: args.value("--cell", "a cell size in metres")?,
             cover: args.value("--cover", "bbox or cells")?.unwrap_or_default(),
             start: args.list::<f64>("--start", "X,Y in metres")?.map(|v| pair(&v, "--start").map(|(x, y)| Point::new(x, y))).transpose()?,
@@ -176,10 +176,9 @@ fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
     if scale.len() < 2 || tie.len() < 6 {
         return Err(format!("{path}: malformed GeoTIFF georeferencing tags"));
     }
-    if let Ok(keys) = d.get_tag_u16_vec(Tag::Unknown(TAG_GEO_KEY_DIRECTORY)) {
-        if let Some(code) = keys.chunks_exact(4).skip(1).find(|k| k[0] == GEOKEY_PROJECTED_CS).map(|k| k[3]) {
-            eprintln!("bppt: {path}: EPSG:{code}, {} x {} px at {} x {} units", width, height, scale[0], scale[1]);
-        }
+    let keys = d.get_tag_u16_vec(Tag::Unknown(TAG_GEO_KEY_DIRECTORY)).unwrap_or_default();
+    if let Some(code) = keys.chunks_exact(4).skip(1).find(|k| k[0] == GEOKEY_PROJECTED_CS).map(|k| k[3]) {
+        eprintln!("bppt: {path}: EPSG:{code}, {width} x {height} px at {} x {} units", scale[0], scale[1]);
     }
     // The tie point maps raster (i, j) to (X, Y); the corner is raster (0, 0).
     let corner = (tie[3] - tie[0] * scale[0], tie[4] + tie[1] * scale[1]);

@@ -88,6 +88,18 @@ pub struct GeoOrigin {
     pub lat: f64,
     /// Longitude, degrees east.
     pub lon: f64,
+    /// Bearing of the map's `+y` axis, degrees clockwise from true north: 0 for maps drawn
+    /// north up (the default), the grid convergence for maps on a UTM grid (about 1.4° for
+    /// the Atlanta tile), so geo-referenced exports land where the buildings are.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub rotation: f64,
+}
+
+impl GeoOrigin {
+    /// An origin whose map is drawn north up.
+    pub const fn new(lat: f64, lon: f64) -> Self {
+        GeoOrigin { lat, lon, rotation: 0.0 }
+    }
 }
 
 /// What is wrong with a map, naming the field and the value.
@@ -253,6 +265,9 @@ impl Map {
             if !(o.lon.is_finite() && (-180.0..=180.0).contains(&o.lon)) {
                 return Err(MapError::WrongType { field: "origin.lon".into(), expected: "a longitude in [-180, 180]" });
             }
+            if !(o.rotation.is_finite() && (-180.0..=180.0).contains(&o.rotation)) {
+                return Err(MapError::WrongType { field: "origin.rotation".into(), expected: "an angle in [-180, 180] degrees" });
+            }
         }
         Ok(())
     }
@@ -314,7 +329,7 @@ fn read_background(b: &Fields) -> Result<Background, MapError> {
 }
 
 fn read_origin(o: &Fields) -> Result<GeoOrigin, MapError> {
-    Ok(GeoOrigin { lat: o.number("lat")?, lon: o.number("lon")? })
+    Ok(GeoOrigin { lat: o.number("lat")?, lon: o.number("lon")?, rotation: o.opt_number("rotation")?.unwrap_or(0.0) })
 }
 
 fn finite(field: &str, v: f64) -> Result<f64, MapError> {
@@ -446,6 +461,18 @@ mod tests {
         assert_eq!(error_of(&with("clearance", "-1")), "clearance must be >= 0, got -1");
         assert!(error_of("{not json").starts_with("not a valid map file"));
         assert_eq!(error_of("[1, 2]"), "map must be an object");
+    }
+
+    #[test]
+    fn origin_rotation_is_optional_and_round_trips() {
+        let m = Map::from_json_str(&with("origin", r#"{"lat": 33.6, "lon": -84.5, "rotation": 1.4}"#)).unwrap();
+        assert_eq!(m.origin, Some(GeoOrigin { rotation: 1.4, ..GeoOrigin::new(33.6, -84.5) }));
+        assert_eq!(Map::from_json_str(&m.to_json_string()).unwrap(), m);
+        let plain = Map::from_json_str(&with("origin", r#"{"lat": 60, "lon": 25}"#)).unwrap();
+        assert_eq!(plain.origin, Some(GeoOrigin::new(60.0, 25.0)));
+        assert!(!plain.to_json_string().contains("rotation"));
+        let bad = with("origin", r#"{"lat": 60, "lon": 25, "rotation": 400}"#);
+        assert_eq!(error_of(&bad), "origin.rotation must be an angle in [-180, 180] degrees");
     }
 
     #[test]

@@ -68,7 +68,7 @@ mod tests {
         let (h, r) = parse(&trajectory_csv(&rows, None));
         assert_eq!(h, ["t", "x", "y", "psi", "u"]);
         assert_eq!(r, vec![rows[0].to_vec(), rows[1].to_vec()]);
-        let (h, r) = parse(&trajectory_csv(&rows, Some(GeoOrigin { lat: 60.0, lon: 25.0 })));
+        let (h, r) = parse(&trajectory_csv(&rows, Some(GeoOrigin::new(60.0, 25.0))));
         assert_eq!(h, ["t", "x", "y", "psi", "u", "lat", "lon"]);
         assert!(r.iter().all(|row| row.len() == 7));
         assert!((r[0][5] - 60.0).abs() < 1e-4 && (r[0][6] - 25.0).abs() < 1e-4 && r[1][5] > r[0][5]);

@@ -47,7 +47,7 @@ mod tests {
 
     #[test]
     fn geo_referenced_paths_parse_back_as_lon_lat() {
-        let origin = GeoOrigin { lat: 60.1641551, lon: 24.9351846 };
+        let origin = GeoOrigin::new(60.1641551, 24.9351846);
         let path = [Point::new(0.0, 0.0), Point::new(100.0, 0.0), Point::new(100.0, 50.0)];
         let text = path_geojson(&map_with(Some(origin)), &path);
         let gj: geojson::GeoJson = text.parse().expect("a real GeoJSON parser reads it");

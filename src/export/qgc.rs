@@ -142,7 +142,7 @@ mod tests {
 
     fn atlanta_like() -> Map {
         let mut m = Map::new(450.0, 450.0, Point::new(10.0, 10.0), Point::new(440.0, 440.0));
-        m.origin = Some(GeoOrigin { lat: 33.6416, lon: -84.4887 });
+        m.origin = Some(GeoOrigin::new(33.6416, -84.4887));
         m.altitude = Some(25.0);
         m.obstacles.push(Obstacle::new(100.0, 100.0, 20.0, 30.0));
         m.obstacles.push(Obstacle { height: Some(8.0), ..Obstacle::new(200.0, 200.0, 10.0, 10.0) });

@@ -49,9 +49,9 @@ impl Canvas {
             return;
         }
         let i = (y as usize * self.w + x as usize) * 4;
-        for k in 0..3 {
-            let old = f64::from(self.rgba[i + k]);
-            self.rgba[i + k] = (old + (f64::from(c[k]) - old) * alpha).round() as u8;
+        for (dst, &src) in self.rgba[i..i + 3].iter_mut().zip(&c) {
+            let old = f64::from(*dst);
+            *dst = (old + (f64::from(src) - old) * alpha).round() as u8;
         }
     }
 

@@ -220,7 +220,7 @@ mod tests {
                 state ^= state << 13;
                 state ^= state >> 7;
                 state ^= state << 17;
-                *c = state % 3 == 0;
+                *c = state.is_multiple_of(3);
             }
             assert_exact_cover(&g, &g.merge_rectangles());
         }
@@ -234,7 +234,7 @@ mod tests {
             .iter()
             .map(|&(x, y)| Point::new(x, y))
             .collect();
-        let g = rasterize_polygon(&[ring.clone()], Point::ORIGIN, 1.0, 20, 20);
+        let g = rasterize_polygon(std::slice::from_ref(&ring), Point::ORIGIN, 1.0, 20, 20);
         // Every point of the polygon lies in a blocked cell; far corners stay free.
         for i in 0..=40 {
             for j in 0..=40 {

@@ -9,7 +9,7 @@
 
 use super::cover::rasterize_polygon;
 use super::{Cover, DEFAULT_CELL, ImportError, check_cell, place_start_goal};
-use crate::geo::{LocalFrame, UtmZone, utm_to_geo};
+use crate::geo::{LocalFrame, UtmZone, utm_grid_convergence, utm_to_geo};
 use crate::map::{GeoOrigin, Map, Obstacle};
 use crate::point::Point;
 use crate::rect::Rect;
@@ -115,7 +115,7 @@ fn geographic_frame(footprints: &[Footprint], options: &GeoJsonOptions) -> Resul
         }
     }
     let bounds = data_bounds(footprints);
-    let origin = options.origin.unwrap_or(GeoOrigin { lat: bounds.y0, lon: bounds.x0 });
+    let origin = options.origin.unwrap_or(GeoOrigin::new(bounds.y0, bounds.x0));
     let frame = LocalFrame::new(origin);
     let ne = frame.to_local(bounds.y1, bounds.x1);
     if ne.x <= 0.0 || ne.y <= 0.0 {
@@ -137,7 +137,10 @@ fn projected_frame(
     if !(e.width > 0.0 && e.height > 0.0 && e.west.is_finite() && e.south.is_finite()) {
         return Err(ImportError::BadOption { option: "extent", message: format!("must have a size > 0, got {} x {}", e.width, e.height) });
     }
-    let origin = zone.map(|z| utm_to_geo(z, e.west, e.south)).or(options.origin);
+    // A UTM map's +y is grid north, which the origin's rotation records.
+    let origin = zone
+        .map(|z| GeoOrigin { rotation: utm_grid_convergence(z, e.west, e.south), ..utm_to_geo(z, e.west, e.south) })
+        .or(options.origin);
     let (west, south) = (e.west, e.south);
     Ok((Rect::from_origin_size(0.0, 0.0, e.width, e.height), origin, Box::new(move |[x, y]| Point::new(x - west, y - south))))
 }
@@ -324,7 +327,7 @@ mod tests {
 
     /// An L-shaped building of 20 x 20 m with a 10 x 10 m notch, near Helsinki.
     fn l_building() -> String {
-        let frame = LocalFrame::new(GeoOrigin { lat: 60.0, lon: 25.0 });
+        let frame = LocalFrame::new(GeoOrigin::new(60.0, 25.0));
         let ring: Vec<[f64; 2]> = [(0.0, 0.0), (20.0, 0.0), (20.0, 10.0), (10.0, 10.0), (10.0, 20.0), (0.0, 20.0), (0.0, 0.0)]
             .iter()
             .map(|&(x, y)| {
@@ -365,7 +368,7 @@ mod tests {
         assert!(l.len() >= 2 && l.len() <= 4, "{}", l.len());
         let area: f64 = l.iter().map(|o| o.w * o.h).sum();
         // 300 m² of building; the cover may add up to a cell along each edge.
-        assert!(area >= 299.0 && area < 390.0, "{area}");
+        assert!((299.0..390.0).contains(&area), "{area}");
         let world = World::new(&map);
         assert!(world.point_free(Point::new(45.0, 45.0)), "the notch is open");
         assert!(!world.point_free(Point::new(35.0, 45.0)) && !world.point_free(Point::new(45.0, 35.0)));
