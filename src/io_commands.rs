@@ -92,6 +92,9 @@ impl ImportArgs {
         if self.attribution.is_some() {
             map.attribution.clone_from(&self.attribution);
         }
+        if map.origin.is_none() {
+            map.origin = self.origin; // grids and images: geo-referenced only when told
+        }
         map.altitude = self.altitude.or(map.altitude);
         map.clearance = self.clearance.unwrap_or(map.clearance);
         match (self.start, self.goal) {

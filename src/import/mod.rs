@@ -26,6 +26,9 @@ pub use occupancy::{OccupancyOptions, import_occupancy_png};
 /// The cell size used when none is given, metres.
 pub const DEFAULT_CELL: f64 = 1.0;
 
+/// Start and goal are rounded to this many metres (short, readable map files).
+const ENDPOINT_RESOLUTION: f64 = 1e-3;
+
 /// Candidate positions per side of the area when looking for a free start and goal.
 const ENDPOINT_SEARCH_STEPS: usize = 100;
 
@@ -170,8 +173,10 @@ fn free_near(map: &Map, corner: Point) -> Option<Point> {
     let area = map.area();
     let step = area.width().max(area.height()) / ENDPOINT_SEARCH_STEPS as f64;
     let (nx, ny) = ((area.width() / step) as usize, (area.height() / step) as usize);
+    let round = |v: f64| (v / ENDPOINT_RESOLUTION).round() / (1.0 / ENDPOINT_RESOLUTION);
     let mut candidates: Vec<Point> = (0..nx * ny)
-        .map(|i| Point::new(area.x0 + ((i % nx) as f64 + 0.5) * step, area.y0 + ((i / nx) as f64 + 0.5) * step))
+        .map(|i| Point::new(round(area.x0 + ((i % nx) as f64 + 0.5) * step), round(area.y0 + ((i / nx) as f64 + 0.5) * step)))
+        .filter(|&p| area.contains(p))
         .collect();
     candidates.sort_by(|a, b| a.distance_squared(corner).total_cmp(&b.distance_squared(corner)));
     let roomy = |p: Point| {
