@@ -18,6 +18,10 @@ use serde_json::Value;
 /// Obstacle edges are rounded outward to this many metres (keeps map files short).
 pub const EDGE_RESOLUTION: f64 = 0.01;
 
+/// Most cells one footprint may rasterize into with [`Cover::Cells`] (a guard against a
+/// huge polygon or a tiny cell exhausting memory).
+pub const MAX_CELLS_PER_FOOTPRINT: f64 = 4.0e6;
+
 /// Storey height used when a building gives `levels` but no `height`, metres.
 pub const LEVEL_HEIGHT: f64 = 3.0;
 
@@ -92,7 +96,7 @@ pub fn import_geojson(text: &str, options: &GeoJsonOptions) -> Result<Map, Impor
     map.origin = origin;
     for f in &footprints {
         let rings: Vec<Vec<Point>> = f.rings.iter().map(|r| r.iter().map(|&p| project(p)).collect()).collect();
-        map.obstacles.extend(cover_footprint(&rings, map.area(), options.cover, cell, f));
+        map.obstacles.extend(cover_footprint(&rings, map.area(), options.cover, cell, f)?);
     }
     if map.obstacles.is_empty() {
         return Err(ImportError::NothingInArea);
@@ -151,8 +155,17 @@ fn data_bounds(footprints: &[Footprint]) -> Rect {
 }
 
 /// The rectangles of one footprint, clipped to the area.
-fn cover_footprint(rings: &[Vec<Point>], area: Rect, cover: Cover, cell: f64, f: &Footprint) -> Vec<Obstacle> {
-    let Some(bounds) = Rect::bounding(&rings[0]).and_then(|b| b.intersection(area)) else { return Vec::new() };
+fn cover_footprint(rings: &[Vec<Point>], area: Rect, cover: Cover, cell: f64, f: &Footprint) -> Result<Vec<Obstacle>, ImportError> {
+    let Some(bounds) = Rect::bounding(&rings[0]).and_then(|b| b.intersection(area)) else { return Ok(Vec::new()) };
+    let cells = (bounds.width() / cell + 2.0) * (bounds.height() / cell + 2.0);
+    if cover == Cover::Cells && cells > MAX_CELLS_PER_FOOTPRINT {
+        let message = format!(
+            "a footprint of {:.0} x {:.0} m needs {cells:.0} cells of {cell} m, more than {MAX_CELLS_PER_FOOTPRINT}: use a larger cell",
+            bounds.width(),
+            bounds.height()
+        );
+        return Err(ImportError::BadGeometry { feature: f.feature, message });
+    }
     let rects = match cover {
         Cover::BoundingBox => vec![bounds],
         Cover::Cells => {
@@ -172,12 +185,12 @@ fn cover_footprint(rings: &[Vec<Point>], area: Rect, cover: Cover, cell: f64, f:
                 .collect()
         }
     };
-    rects
+    Ok(rects
         .into_iter()
         .filter_map(|r| round_outward(r).intersection(area))
         .filter(|r| r.width() > 0.0 && r.height() > 0.0)
         .map(|r| Obstacle { height: f.height, label: f.label.clone(), ..Obstacle::new(r.x0, r.y0, snap(r.width()), snap(r.height())) })
-        .collect()
+        .collect())
 }
 
 /// The smallest rectangle on the [`EDGE_RESOLUTION`] lattice holding `r`.
@@ -402,6 +415,9 @@ mod tests {
         );
         assert_eq!(err(r#"{"type": "Polygon", "coordinates": [[[1, 2], [3, 4]]]}"#), "features[0]: a ring needs at least 4 positions, got 2");
         assert_eq!(err(r#"{"type": "Polygon", "coordinates": [[[1, 2], [3, "x"], [1, 1], [1, 2]]]}"#), r#"features[0]: position [3,"x"] must be [x, y] numbers"#);
+        let huge = r#"{"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 0]]]}"#;
+        let fine = GeoJsonOptions { cover: Cover::Cells, cell: 0.5, ..GeoJsonOptions::default() };
+        assert!(import_geojson(huge, &fine).unwrap_err().to_string().contains("use a larger cell"));
         let cell = GeoJsonOptions { cover: Cover::Cells, cell: -1.0, ..GeoJsonOptions::default() };
         assert!(import_geojson(&l_building(), &cell).unwrap_err().to_string().starts_with("cell must be"));
     }
