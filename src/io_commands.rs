@@ -1,6 +1,11 @@
 //! `bppt import` and `bppt export`: the file side of the importers and exporters.
 //!
 //! Kept apart from `main.rs` so the command table there only gains two lines.
+//!
+//! The format is told by the extension. `--line N` is a line number of the `.scen` file as an
+//! editor shows it (from 1; line 1 is `version 1`). A `.tif` is a GeoTIFF tile: it becomes
+//! `MAP.png` next to `-o MAP.json` as the background, and `--labels` gives its footprints in
+//! the tile's projected CRS. Without `-o`, the map goes to stdout.
 
 use super::{Args, load_map, request_from};
 use bppt::export::{self, MissionOptions, Waypoints};
@@ -18,7 +23,7 @@ const TAG_GEO_KEY_DIRECTORY: u16 = 34735;
 const GEOKEY_PROJECTED_CS: u16 = 3072;
 
 pub const IMPORT_USAGE: &str = "  bppt import FILE.geojson|FILE.map|FILE.png|FILE.tif [--origin LAT,LON] [--cell M] [--cover bbox|cells]
-                     [--scen FILE --line N] [--start X,Y --goal X,Y] [--labels FOOTPRINTS.geojson]
+                     [--scen FILE.scen --line N] [--start X,Y --goal X,Y] [--labels FOOTPRINTS.geojson]
                      [--name TEXT] [--attribution TEXT] [--altitude M] [--clearance M] [-o MAP.json]
   bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options] [--spacing M | --tolerance M]
                      [--speed M/S] [--scale PX/M] [-o FILE]";

@@ -42,7 +42,7 @@ pub fn map_svg(map: &Map, path: Option<&[Point]>) -> String {
         let _ = writeln!(s, r#"<circle class="{class}" cx="{}" cy="{}" r="{r}" fill="{colour}"/>"#, p.x, flip(p.y));
     }
     if let Some(a) = &map.attribution {
-        let _ = writeln!(s, r#"<text class="attribution" x="{}" y="{}" font-size="{}" fill="white" stroke="black" stroke-width="0.1">{}</text>"#, r, h - r, 2.0 * r, escape(a));
+        let _ = writeln!(s, r#"<text class="attribution" x="{}" y="{}" font-size="{}" fill="white" stroke="black" stroke-width="0.3" paint-order="stroke">{}</text>"#, r, h - r, 2.0 * r, escape(a));
     }
     s.push_str("</svg>\n");
     s
