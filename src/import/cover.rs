@@ -56,8 +56,28 @@ impl Grid {
     ///
     /// Cells are scanned row by row; at the first blocked cell not yet covered, the rectangle
     /// of largest area growing east and north from it over blocked, uncovered cells is taken.
-    /// Not the minimum cover (that problem is NP-hard), but few rectangles on city grids.
+    /// The same is done column by column, and the shorter list wins (strips along a rotated
+    /// building's long side are fewer). Not the minimum partition (NP-hard with holes), but
+    /// few rectangles on city grids.
     pub fn merge_rectangles(&self) -> Vec<CellRect> {
+        let by_rows = self.merge_scanning_rows();
+        let by_columns: Vec<CellRect> =
+            self.transposed().merge_scanning_rows().into_iter().map(|r| CellRect { x: r.y, y: r.x, w: r.h, h: r.w }).collect();
+        if by_columns.len() < by_rows.len() { by_columns } else { by_rows }
+    }
+
+    /// The grid mirrored about its diagonal (columns become rows).
+    fn transposed(&self) -> Grid {
+        let mut t = Grid::new(self.height, self.width);
+        for row in 0..self.height {
+            for col in 0..self.width {
+                t.cells[col * self.height + row] = self.cells[row * self.width + col];
+            }
+        }
+        t
+    }
+
+    fn merge_scanning_rows(&self) -> Vec<CellRect> {
         let mut covered = vec![false; self.cells.len()];
         let mut out = Vec::new();
         for row in 0..self.height {

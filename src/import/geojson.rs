@@ -63,6 +63,8 @@ pub struct ProjectedExtent {
 enum Crs {
     /// WGS84 lon/lat (RFC 7946, the default).
     Geographic,
+    /// EPSG:3857, the web map tiles' spherical Mercator.
+    WebMercator,
     /// Projected metres, with the UTM zone when the EPSG code names one.
     Projected(Option<UtmZone>),
 }
@@ -82,12 +84,17 @@ struct Footprint {
 pub fn import_geojson(text: &str, options: &GeoJsonOptions) -> Result<Map, ImportError> {
     let cell = check_cell(options.cell)?;
     let value: Value = serde_json::from_str(text).map_err(|e| ImportError::NotGeoJson(e.to_string()))?;
-    let footprints = read_footprints(&value)?;
+    let mut footprints = read_footprints(&value)?;
     if footprints.is_empty() {
         return Err(ImportError::NoPolygons);
     }
     let (area, origin, project) = match read_crs(&value)? {
         Crs::Geographic => geographic_frame(&footprints, options)?,
+        Crs::WebMercator => {
+            // Its metres stretch by 1 / cos(latitude): back to lon/lat, then a true local frame.
+            footprints.iter_mut().flat_map(|f| f.rings.iter_mut().flatten()).for_each(|p| *p = web_mercator_to_lon_lat(*p));
+            geographic_frame(&footprints, options)?
+        }
         Crs::Projected(zone) => projected_frame(&footprints, options, zone)?,
     };
     // On the edge lattice, so that obstacles clipped to it keep short sizes.
@@ -134,6 +141,9 @@ fn projected_frame(
     options: &GeoJsonOptions,
     zone: Option<UtmZone>,
 ) -> Result<(Rect, Option<GeoOrigin>, Projection), ImportError> {
+    if zone.is_some() {
+        check_utm_range(footprints)?;
+    }
     let e = options.extent.unwrap_or_else(|| {
         let b = data_bounds(footprints);
         ProjectedExtent { west: b.x0, south: b.y0, width: b.width(), height: b.height() }
@@ -147,6 +157,29 @@ fn projected_frame(
         .or(options.origin);
     let (west, south) = (e.west, e.south);
     Ok((Rect::from_origin_size(0.0, 0.0, e.width, e.height), origin, Box::new(move |[x, y]| Point::new(x - west, y - south))))
+}
+
+/// Radius of the EPSG:3857 sphere, metres.
+const WEB_MERCATOR_RADIUS: f64 = 6_378_137.0;
+
+fn web_mercator_to_lon_lat([x, y]: [f64; 2]) -> [f64; 2] {
+    [(x / WEB_MERCATOR_RADIUS).to_degrees(), (y / WEB_MERCATOR_RADIUS).sinh().atan().to_degrees()]
+}
+
+/// UTM eastings and northings a zone can hold, metres.
+const UTM_EASTING_RANGE: std::ops::RangeInclusive<f64> = 0.0..=1_000_000.0;
+const UTM_NORTHING_RANGE: std::ops::RangeInclusive<f64> = 0.0..=10_000_000.0;
+
+fn check_utm_range(footprints: &[Footprint]) -> Result<(), ImportError> {
+    for f in footprints {
+        for &[e, n] in f.rings.iter().flatten() {
+            if !(UTM_EASTING_RANGE.contains(&e) && UTM_NORTHING_RANGE.contains(&n)) {
+                let expected = "UTM easting in [0, 1000000] m, northing in [0, 10000000] m".into();
+                return Err(ImportError::OutOfRange { feature: f.feature, position: [e, n], expected });
+            }
+        }
+    }
+    Ok(())
 }
 
 fn data_bounds(footprints: &[Footprint]) -> Rect {
@@ -215,6 +248,7 @@ fn read_crs(root: &Value) -> Result<Crs, ImportError> {
     let code = name.rsplit(':').next().and_then(|c| c.parse::<u32>().ok());
     match code {
         Some(4326) => Ok(Crs::Geographic),
+        Some(3857 | 900_913) => Ok(Crs::WebMercator),
         Some(c) => Ok(Crs::Projected(UtmZone::from_epsg(c))),
         None => Err(ImportError::NotGeoJson(format!("crs name '{name}' is not an EPSG code"))),
     }
@@ -404,6 +438,27 @@ mod tests {
     }
 
     #[test]
+    fn web_mercator_is_taken_back_to_true_metres() {
+        // A 20 m square near 60°N is about 40 x 40 EPSG:3857 "metres" (scale 1 / cos φ, about 2).
+        let (x, y) = (2_775_000.0, 8_430_000.0);
+        let square = serde_json::json!({"type": "Feature", "crs": {"type": "name", "properties": {"name": "EPSG:3857"}}, "properties": {},
+            "geometry": {"type": "Polygon", "coordinates": [[[x, y], [x + 40.0, y], [x + 40.0, y + 40.0], [x, y + 40.0], [x, y]]]}});
+        let map = import_geojson(&square.to_string(), &GeoJsonOptions::default());
+        // One building filling the whole area leaves no room for a start: the message says so.
+        assert_eq!(map, Err(ImportError::NoFreeSpace("start")));
+        let fc = serde_json::json!({"type": "FeatureCollection", "crs": square["crs"], "features": [square,
+            {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [x, y]}},
+            {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [[[x + 400.0, y + 400.0], [x + 401.0, y + 400.0], [x + 401.0, y + 401.0], [x + 400.0, y + 400.0]]]}}]});
+        let map = import_geojson(&fc.to_string(), &GeoJsonOptions::default()).unwrap();
+        let o = &map.obstacles[0];
+        let lat = (y / WEB_MERCATOR_RADIUS).sinh().atan();
+        // 40 cos φ on the sphere; the ellipsoid's radii at 60°N are 0.1 to 0.3 % longer.
+        let expect = 40.0 * lat.cos();
+        assert!((o.w / expect - 1.0).abs() < 0.004 && (o.h / expect - 1.0).abs() < 0.004, "{o:?} vs {expect}");
+        assert!((map.origin.unwrap().lat - lat.to_degrees()).abs() < 1e-9);
+    }
+
+    #[test]
     fn bad_files_say_what_is_wrong() {
         let err = |t: &str| import_geojson(t, &GeoJsonOptions::default()).unwrap_err().to_string();
         assert!(err("{oops").starts_with("not GeoJSON: "));
@@ -418,6 +473,8 @@ mod tests {
         let huge = r#"{"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 0]]]}"#;
         let fine = GeoJsonOptions { cover: Cover::Cells, cell: 0.5, ..GeoJsonOptions::default() };
         assert!(import_geojson(huge, &fine).unwrap_err().to_string().contains("use a larger cell"));
+        let utm = r#"{"type": "Polygon", "crs": {"type": "name", "properties": {"name": "EPSG:32616"}}, "coordinates": [[[-5, 0], [10, 0], [10, 10], [-5, 0]]]}"#;
+        assert_eq!(err(utm), "features[0]: coordinates [-5, 0] out of range (UTM easting in [0, 1000000] m, northing in [0, 10000000] m)");
         let cell = GeoJsonOptions { cover: Cover::Cells, cell: -1.0, ..GeoJsonOptions::default() };
         assert!(import_geojson(&l_building(), &cell).unwrap_err().to_string().starts_with("cell must be"));
     }
