@@ -147,6 +147,41 @@ impl From<MapError> for ImportError {
     }
 }
 
+/// The options of [`import_by_name`], for a file dropped on the page.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DroppedFileOptions {
+    /// Cell size in metres: per grid cell or pixel, or of [`Cover::Cells`] (default [`DEFAULT_CELL`]).
+    pub cell: Option<f64>,
+    /// How footprints become rectangles.
+    pub cover: Cover,
+    /// The map's geographic origin (for lon/lat data: its `(0, 0)`; for grids: recorded as is).
+    pub origin: Option<crate::map::GeoOrigin>,
+}
+
+/// Imports a file by the extension of its name: `.geojson`/`.json`, `.map` or `.png`.
+pub fn import_by_name(name: &str, bytes: &[u8], options: &DroppedFileOptions) -> Result<Map, ImportError> {
+    let ext = name.rsplit_once('.').map_or(String::new(), |(_, e)| e.to_ascii_lowercase());
+    let cell = options.cell.unwrap_or(DEFAULT_CELL);
+    let text = || std::str::from_utf8(bytes).map_err(|e| ImportError::BadOption { option: "file", message: format!("is not UTF-8 text: {e}") });
+    let mut map = match ext.as_str() {
+        "geojson" | "json" => {
+            let o = GeoJsonOptions { origin: options.origin, cover: options.cover, cell, extent: None };
+            import_geojson(text()?, &o)?
+        }
+        "map" => import_movingai(text()?, None, cell)?,
+        "png" => import_occupancy_png(bytes, &OccupancyOptions { cell, ..OccupancyOptions::default() })?,
+        _ => {
+            let message = format!("'{name}': the format is told by the extension: .geojson, .map or .png");
+            return Err(ImportError::BadOption { option: "file", message });
+        }
+    };
+    if map.origin.is_none() {
+        map.origin = options.origin;
+    }
+    map.name = name.rsplit_once('.').map_or(name, |(stem, _)| stem).to_string();
+    Ok(map)
+}
+
 /// Checks a cell size option: finite and `> 0`.
 pub fn check_cell(cell: f64) -> Result<f64, ImportError> {
     if cell.is_finite() && cell > 0.0 {
@@ -209,6 +244,17 @@ mod tests {
         let mut map = Map::new(10.0, 10.0, Point::ORIGIN, Point::ORIGIN);
         map.obstacles.push(Obstacle::new(0.0, 0.0, 10.0, 10.0));
         assert_eq!(place_start_goal(&mut map), Err(ImportError::NoFreeSpace("start")));
+    }
+
+    #[test]
+    fn dropped_files_are_told_by_their_extension() {
+        let grid = b"type octile\nheight 2\nwidth 3\nmap\n@..\n...\n";
+        let map = import_by_name("tiny.MAP", grid, &DroppedFileOptions { cell: Some(2.0), ..DroppedFileOptions::default() }).unwrap();
+        assert_eq!((map.width, map.height, map.name.as_str()), (6.0, 4.0, "tiny"));
+        let e = import_by_name("city.kml", b"<kml/>", &DroppedFileOptions::default()).unwrap_err();
+        assert_eq!(e.to_string(), "file 'city.kml': the format is told by the extension: .geojson, .map or .png");
+        let e = import_by_name("b.geojson", b"\xff\xfe", &DroppedFileOptions::default()).unwrap_err();
+        assert!(e.to_string().starts_with("file is not UTF-8 text"), "{e}");
     }
 
     #[test]
