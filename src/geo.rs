@@ -2,8 +2,9 @@
 //!
 //! Maps are flat, in metres east (`x`) and north (`y`) of their `(0, 0)` corner. A map with a
 //! [`GeoOrigin`] is tied to the Earth by [`LocalFrame`], an equirectangular projection scaled
-//! by the ellipsoid's radii of curvature at the origin: within a few kilometres of the origin
-//! it is good to well under a metre, which is all a city block map needs.
+//! by the ellipsoid's radii of curvature at the origin. Its error grows with the square of the
+//! distance: 0.48 m at the far corner of the 1.0 x 1.7 km Helsinki map, against PROJ's
+//! azimuthal equidistant projection about the same origin; fine for city block maps.
 //!
 //! UTM is there because imagery comes in it (the Atlanta tile is EPSG:32616): [`utm_to_geo`]
 //! and [`geo_to_utm`] are Krüger's series to third order in `n` (Karney 2011, as given in
