@@ -24,7 +24,8 @@ const GEOKEY_PROJECTED_CS: u16 = 3072;
 
 pub const IMPORT_USAGE: &str = "  bppt import FILE.geojson|FILE.map|FILE.png|FILE.tif [--origin LAT,LON] [--cell M] [--cover bbox|cells]
                      [--scen FILE.scen --line N] [--start X,Y --goal X,Y] [--labels FOOTPRINTS.geojson]
-                     [--name TEXT] [--attribution TEXT] [--altitude M] [--clearance M] [-o MAP.json]
+                     [--threshold 0..255] [--name TEXT] [--attribution TEXT] [--altitude M] [--clearance M]
+                     [-o MAP.json]
   bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options] [--spacing M | --tolerance M]
                      [--speed M/S] [--scale PX/M] [-o FILE]";
 
@@ -38,7 +39,11 @@ pub fn cmd_import(mut args: Args) -> Result<(), String> {
         "geojson" | "json" => import::import_geojson(&read_text(&path)?, &opts.geojson()).map_err(|e| format!("{path}: {e}"))?,
         "map" => import_movingai_file(&path, &mut args, opts.cell.unwrap_or(import::DEFAULT_CELL))?,
         "png" => {
-            let o = OccupancyOptions { cell: opts.cell.unwrap_or(import::DEFAULT_CELL), ..OccupancyOptions::default() };
+            let threshold = args.value("--threshold", "a luminance 0..255 below which pixels are obstacles")?;
+            let o = OccupancyOptions {
+                cell: opts.cell.unwrap_or(import::DEFAULT_CELL),
+                threshold: threshold.unwrap_or(import::occupancy::DEFAULT_DARK_THRESHOLD),
+            };
             import::import_occupancy_png(&read_bytes(&path)?, &o).map_err(|e| format!("{path}: {e}"))?
         }
         "tif" | "tiff" => import_geotiff(&path, &opts, out.as_deref())?,
@@ -46,6 +51,7 @@ pub fn cmd_import(mut args: Args) -> Result<(), String> {
     };
     args.finish()?;
     opts.apply(&mut map, &path)?;
+    eprintln!("bppt: {path}: {} obstacles over {} x {} m", map.obstacles.len(), map.width, map.height);
     let text = map.to_json_string();
     match out {
         Some(o) => std::fs::write(&o, text + "\n").map_err(|e| format!("cannot write {o}: {e}")),
