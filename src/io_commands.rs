@@ -24,7 +24,7 @@ const GEOKEY_PROJECTED_CS: u16 = 3072;
 
 pub const IMPORT_USAGE: &str = "  bppt import FILE.geojson|FILE.map|FILE.png|FILE.tif [--origin LAT,LON] [--cell M] [--cover bbox|cells]
                      [--scen FILE.scen --line N] [--start X,Y --goal X,Y] [--labels FOOTPRINTS.geojson]
-                     [--threshold 0..255] [--name TEXT] [--attribution TEXT] [--altitude M] [--clearance M]
+                     [--extent WEST,SOUTH,WIDTH,HEIGHT] [--threshold 0..255] [--name TEXT] [--attribution TEXT] [--altitude M] [--clearance M]
                      [-o MAP.json]
   bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options] [--spacing M | --tolerance M]
                      [--speed M/S] [--scale PX/M] [-o FILE]";
@@ -70,6 +70,7 @@ struct ImportArgs {
     start: Option<Point>,
     goal: Option<Point>,
     labels: Option<String>,
+    extent: Option<ProjectedExtent>,
     name: Option<String>,
     attribution: Option<String>,
     altitude: Option<f64>,
@@ -86,6 +87,7 @@ impl ImportArgs {
             start: args.list::<f64>("--start", "X,Y in metres")?.map(|v| pair(&v, "--start").map(|(x, y)| Point::new(x, y))).transpose()?,
             goal: args.list::<f64>("--goal", "X,Y in metres")?.map(|v| pair(&v, "--goal").map(|(x, y)| Point::new(x, y))).transpose()?,
             labels: args.value("--labels", "a GeoJSON file of footprints")?,
+            extent: args.list::<f64>("--extent", "WEST,SOUTH,WIDTH,HEIGHT in the data's projected units")?.map(|v| extent(&v)).transpose()?,
             name: args.value("--name", "a map name")?,
             attribution: args.value("--attribution", "a credit line")?,
             altitude: args.value("--altitude", "a flight altitude in metres")?,
@@ -94,7 +96,7 @@ impl ImportArgs {
     }
 
     fn geojson(&self) -> GeoJsonOptions {
-        GeoJsonOptions { origin: self.origin, cover: self.cover, cell: self.cell.unwrap_or(import::DEFAULT_CELL), extent: None }
+        GeoJsonOptions { origin: self.origin, cover: self.cover, cell: self.cell.unwrap_or(import::DEFAULT_CELL), extent: self.extent }
     }
 
     /// Name, endpoints and flight settings given on the command line, then a final check.
@@ -121,6 +123,13 @@ fn pair(v: &[f64], name: &str) -> Result<(f64, f64), String> {
     match v {
         [a, b] => Ok((*a, *b)),
         _ => Err(format!("{name} expects two numbers separated by a comma, got {}", v.len())),
+    }
+}
+
+fn extent(v: &[f64]) -> Result<ProjectedExtent, String> {
+    match *v {
+        [west, south, width, height] => Ok(ProjectedExtent { west, south, width, height }),
+        _ => Err(format!("--extent expects WEST,SOUTH,WIDTH,HEIGHT, got {} numbers", v.len())),
     }
 }
 
@@ -155,7 +164,7 @@ fn import_geotiff(path: &str, opts: &ImportArgs, out: Option<&str>) -> Result<Ma
     eprintln!("bppt: wrote {} ({} bytes)", image_path.display(), png.len());
     let (w, h) = (f64::from(tile.width) * tile.pixel.0, f64::from(tile.height) * tile.pixel.1);
     let extent = ProjectedExtent { west: tile.corner.0, south: tile.corner.1 - h, width: w, height: h };
-    let options = GeoJsonOptions { extent: Some(extent), ..opts.geojson() };
+    let options = GeoJsonOptions { extent: Some(opts.extent.unwrap_or(extent)), ..opts.geojson() };
     let mut map = import::import_geojson(&read_text(labels)?, &options).map_err(|e| format!("{labels}: {e}"))?;
     let image = image_path.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
     map.background = Some(Background { image, x: 0.0, y: 0.0, width: w, height: h });
