@@ -26,6 +26,9 @@ pub mod certify;
 pub mod check;
 pub mod flight;
 pub mod guidance;
+pub mod export;
+pub mod geo;
+pub mod import;
 pub mod map;
 pub mod neighbors;
 pub mod pieces;
@@ -46,6 +49,7 @@ pub mod wasm;
 
 pub use bspline::BSpline;
 pub use flight::{Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError, fly, fly_from};
+pub use import::{Cover, ImportError};
 pub use map::{Map, MapError, Obstacle};
 pub use planner::{Mode, Plan, PlanError, PlanRequest, RequestError, Stats, Status, plan};
 pub use point::{Point, Vec2};

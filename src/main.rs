@@ -10,17 +10,39 @@
 //! Bad input exits with status 2 and one line on stderr naming the problem.
 
 use bppt::{Flight, FlightRequest, Map, Plan, PlanRequest, World, fly, plan};
+mod io_commands;
+
 use serde_json::{Value, json};
 use std::process::ExitCode;
 use std::str::FromStr;
 use std::time::Instant;
+
+/// `println!` that ends the program quietly when stdout is closed (`bppt plan ... | head`).
+macro_rules! out {
+    ($($arg:tt)*) => { emit(&format!($($arg)*)) };
+}
+
+fn emit(line: &str) {
+    use std::io::Write;
+    if let Err(e) = writeln!(std::io::stdout(), "{line}") {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("bppt: cannot write the output: {e}");
+        std::process::exit(2);
+    }
+}
 
 const USAGE: &str = "usage:
   bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion nearest|closer_of_two]
                      [--subarea-samples M] [--mode paper|certified] [--neighbours N] [--margin M] [--max-iterations N]
                      [--trace] [--json] [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
   bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5] [--mode paper|certified]
-                     [--budget-ms T]";
+                     [--budget-ms T]
+  bppt import FILE.geojson|.map|.png|.tif [--origin LAT,LON] [--cell M] [--cover bbox|cells] [--labels FILE]
+                     [--scen FILE --line N] [--start X,Y --goal X,Y] [-o MAP.json]
+  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options] [--spacing M] [--tolerance M]
+                     [--speed V] [-o FILE]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -38,8 +60,10 @@ fn run(args: Vec<String>) -> Result<(), String> {
     match args.next_positional().as_deref() {
         Some("plan") => cmd_plan(args),
         Some("bench") => cmd_bench(args),
+        Some("import") => io_commands::cmd_import(args),
+        Some("export") => io_commands::cmd_export(args),
         Some("help" | "--help" | "-h") => {
-            println!("{USAGE}");
+            out!("{USAGE}\n{}", io_commands::IMPORT_USAGE);
             Ok(())
         }
         Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
@@ -139,7 +163,7 @@ fn cmd_plan(mut args: Args) -> Result<(), String> {
         if let Some(f) = &flight {
             out["flight"] = serde_json::to_value(f).expect("flight serialises");
         }
-        println!("{out}");
+        out!("{out}");
     } else {
         print_summary(&path, &result, &request, plan_ms);
         if let Some(f) = &flight {
@@ -170,20 +194,20 @@ fn plan_json(result: &Plan, request: &PlanRequest, plan_ms: f64) -> Value {
 
 fn print_summary(path: &str, result: &Plan, request: &PlanRequest, plan_ms: f64) {
     let s = &result.stats;
-    println!("{path}: {} ({} mode, seed {})", result.status.name(), request.mode.name(), request.seed);
+    out!("{path}: {} ({} mode, seed {})", result.status.name(), request.mode.name(), request.seed);
     if let Some(reason) = &result.reason {
-        println!("  {reason}");
+        out!("  {reason}");
     }
-    println!("  positions: {} drawn, {} free, {} selected, {} used by the final curve", s.samples, s.free_samples, s.selected, s.positions_used);
-    println!("  iterations: {}, control points removed: {}", s.iterations, s.removed);
+    out!("  positions: {} drawn, {} free, {} selected, {} used by the final curve", s.samples, s.free_samples, s.selected, s.positions_used);
+    out!("  iterations: {}, control points removed: {}", s.iterations, s.removed);
     if result.spline.is_some() {
-        println!("  length {:.2} m, max curvature {:.4} 1/m, {} check points at {} m", s.length, s.max_curvature, s.check_points, request.step);
+        out!("  length {:.2} m, max curvature {:.4} 1/m, {} check points at {} m", s.length, s.max_curvature, s.check_points, request.step);
         match s.corner_cut_at {
-            None => println!("  clear everywhere (continuous check to 1 mm)"),
-            Some(p) => println!("  clear at every check point, but cuts an obstacle between them near [{:.2}, {:.2}]", p.x, p.y),
+            None => out!("  clear everywhere (continuous check to 1 mm)"),
+            Some(p) => out!("  clear at every check point, but cuts an obstacle between them near [{:.2}, {:.2}]", p.x, p.y),
         }
     }
-    println!("  plan time {plan_ms:.3} ms");
+    out!("  plan time {plan_ms:.3} ms");
 }
 
 fn cmd_bench(mut args: Args) -> Result<(), String> {
@@ -199,9 +223,9 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
     if maps.is_empty() {
         maps = vec!["maps/paper-area-1.json".into(), "maps/paper-area-2.json".into()];
     }
-    println!("# bppt bench: median plan time over repeated runs (seeds 1, 2, ...), {} mode", mode_name(mode));
-    println!("# ratio: median / median of the smallest L on the same map and step; L log L ratio for reference");
-    println!("{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7}", "map", "step", "L", "runs", "median_ms", "ratio", "LlogL", "found");
+    out!("# bppt bench: median plan time over repeated runs (seeds 1, 2, ...), {} mode", mode_name(mode));
+    out!("# ratio: median / median of the smallest L on the same map and step; L log L ratio for reference");
+    out!("{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7}", "map", "step", "L", "runs", "median_ms", "ratio", "LlogL", "found");
     for path in &maps {
         let map = load_map(path)?;
         let name = std::path::Path::new(path).file_name().map_or(path.clone(), |n| n.to_string_lossy().into_owned());
@@ -211,7 +235,7 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
                 let (median, runs, found) = bench_case(&map, PlanRequest { samples: l, step, mode, ..PlanRequest::default() }, budget_ms)?;
                 let (l0, m0) = *base.get_or_insert((l, median));
                 let nlogn = |n: usize| (n.max(2) as f64) * (n.max(2) as f64).ln();
-                println!(
+                out!(
                     "{name:<28} {step:>6} {l:>8} {runs:>6} {median:>11.4} {:>9.2} {:>9.2} {:>6.0}%",
                     median / m0,
                     nlogn(l) / nlogn(l0),
@@ -269,12 +293,12 @@ fn fly_plan(map: &Map, result: &Plan, request: &FlightRequest) -> Result<Option<
 
 fn print_flight(flight: Option<&Flight>) {
     let Some(f) = flight else {
-        println!("  flight: no curve to fly");
+        out!("  flight: no curve to fly");
         return;
     };
     let how = if f.reached_goal { "reached the goal" } else { "did not reach the goal" };
     let clear = if f.collision_free { "collision-free".to_string() } else { format!("hits an obstacle at t = {:.2} s", f.collision_at.unwrap_or(0.0)) };
-    println!(
+    out!(
         "  flight ({}, {} m/s, u_max {:.3} rad/s): {how} in {:.2} s, cross-track max {:.3} m rms {:.3} m, |u| max {:.3} rad/s, {clear}",
         f.model.name(),
         f.speed,
@@ -286,6 +310,6 @@ fn print_flight(flight: Option<&Flight>) {
     );
     let t = &f.timing;
     if !t.feasible {
-        println!("  curve too tight in {} section(s): max curvature {:.4} > u_max / v = {:.4} 1/m", t.tight_sections.len(), t.max_curvature, t.curvature_limit);
+        out!("  curve too tight in {} section(s): max curvature {:.4} > u_max / v = {:.4} 1/m", t.tight_sections.len(), t.max_curvature, t.curvature_limit);
     }
 }
