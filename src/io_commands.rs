@@ -182,6 +182,14 @@ struct GeoTiff {
     pixel: (f64, f64),
 }
 
+/// The CLI is native; `wasm-pack test` still compiles it for wasm32, where the `tiff` crate
+/// (a native-only dependency) is absent.
+#[cfg(target_arch = "wasm32")]
+fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
+    Err(format!("{path}: GeoTIFF import needs the native bppt"))
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
     use tiff::decoder::{Decoder, DecodingResult};
     use tiff::tags::Tag;

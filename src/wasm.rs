@@ -96,6 +96,77 @@ pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, J
     Ok(out)
 }
 
+/// Imports a dropped file by its name's extension (`.geojson`/`.json` building footprints,
+/// Moving AI `.map`, occupancy `.png`) into a new map; throws naming what is wrong. Nothing of
+/// the current map is touched: the page replaces it only with what this returns.
+///
+/// `options`: `{cell?: metres, cover?: 'bbox' | 'cells', origin?: {lat, lon}}`.
+#[wasm_bindgen(js_name = importFile)]
+pub fn import_file(name: &str, bytes: &[u8], options: JsValue) -> Result<JsValue, JsError> {
+    #[derive(serde::Deserialize, Default)]
+    #[serde(deny_unknown_fields, default)]
+    struct Raw {
+        cell: Option<f64>,
+        cover: Option<String>,
+        origin: Option<[f64; 2]>,
+    }
+    let raw: Raw = if options.is_undefined() || options.is_null() {
+        Raw::default()
+    } else {
+        let value: serde_json::Value = serde_wasm_bindgen::from_value(options).map_err(|e| JsError::new(&format!("import options: {e}")))?;
+        serde_json::from_value(value).map_err(|e| JsError::new(&format!("import options: {e}")))?
+    };
+    let cover = match raw.cover.as_deref() {
+        None => crate::import::Cover::default(),
+        Some(c) => c.parse().map_err(|e: String| JsError::new(&e))?,
+    };
+    let opts = crate::import::DroppedFileOptions { cell: raw.cell, cover, origin: raw.origin.map(|[lat, lon]| crate::map::GeoOrigin::new(lat, lon)) };
+    let map = crate::import::import_by_name(name, bytes, &opts).map_err(|e| JsError::new(&format!("{name}: {e}")))?;
+    to_js(&map)
+}
+
+/// Exports a planned spline on `map` as text: `format` is `geojson` (a LineString, lon/lat
+/// when the map is geo-referenced), `plan` (QGroundControl mission), `wpl` (QGC WPL 110),
+/// `svg` (the map and path) or `csv` (the eq. (10) flight at `speed`).
+///
+/// `options`: `{spacing?: metres between waypoints, speed?: m/s}`.
+#[wasm_bindgen(js_name = exportPath)]
+pub fn export_path(map: JsValue, spline: JsValue, format: &str, options: JsValue) -> Result<String, JsError> {
+    #[derive(serde::Deserialize, Default)]
+    #[serde(deny_unknown_fields, default)]
+    struct Raw {
+        spacing: Option<f64>,
+        speed: Option<f64>,
+    }
+    let map = read_map(map)?;
+    let s = read_spline(spline)?;
+    let raw: Raw = if options.is_undefined() || options.is_null() {
+        Raw::default()
+    } else {
+        let value: serde_json::Value = serde_wasm_bindgen::from_value(options).map_err(|e| JsError::new(&format!("export options: {e}")))?;
+        serde_json::from_value(value).map_err(|e| JsError::new(&format!("export options: {e}")))?
+    };
+    let spacing = raw.spacing.unwrap_or(crate::export::DEFAULT_WAYPOINT_SPACING);
+    if !spacing.is_finite() || spacing <= 0.0 {
+        return Err(JsError::new(&format!("spacing must be > 0 m, got {spacing}")));
+    }
+    let mission = crate::export::MissionOptions { cruise_speed: raw.speed.unwrap_or(crate::export::MissionOptions::default().cruise_speed), ..Default::default() };
+    let points = || crate::export::waypoints(&s, crate::export::Waypoints::Spacing(spacing));
+    let err = |e: crate::export::ExportError| JsError::new(&e.to_string());
+    match format {
+        "geojson" => Ok(crate::export::path_geojson(&map, &points())),
+        "plan" => crate::export::qgc_plan(&map, &points(), &mission).map_err(err),
+        "wpl" => crate::export::qgc_wpl(&map, &points(), &mission).map_err(err),
+        "svg" => Ok(crate::export::map_svg(&map, Some(&s.polyline(crate::export::DRAW_SAMPLES)))),
+        "csv" => {
+            let request = crate::flight::FlightRequest { speed: mission.cruise_speed, ..Default::default() };
+            let flight = crate::flight::fly(&s, &crate::world::World::new(&map), &request).map_err(|e| JsError::new(&e.to_string()))?;
+            Ok(crate::export::trajectory_csv(&flight.trajectory, map.origin))
+        }
+        other => Err(JsError::new(&format!("format must be one of geojson, plan, wpl, svg, csv, got '{other}'"))),
+    }
+}
+
 /// Evaluates a spline `{degree, knots, control_points}` at the parameters `ts`.
 ///
 /// Returns `{points, d1, d2}` as flat `Float64Array`s and `curvature` as a `Float64Array`.

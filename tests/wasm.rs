@@ -134,3 +134,33 @@ fn flying_the_fixed_plan_gives_a_flat_trajectory() {
     let e = bppt::wasm::fly(spline, map(), bad).map_err(JsValue::from).unwrap_err();
     assert_eq!(error_message(e), "speed must be > 0 m/s, got -1");
 }
+
+#[wasm_bindgen_test]
+fn a_dropped_grid_file_imports_and_a_bad_one_throws() {
+    let grid = "type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n";
+    let map = bppt::wasm::import_file("tiny.map", grid.as_bytes(), JSON::parse(r#"{"cell": 2}"#).unwrap()).map_err(JsValue::from).unwrap();
+    assert_eq!(num(&map, "width"), 8.0);
+    assert_eq!(num(&map, "height"), 6.0);
+    let obstacles: js_sys::Array = get(&map, "obstacles").dyn_into().unwrap();
+    assert_eq!(obstacles.length(), 1, "the two blocked cells merge into one rectangle");
+    let e = bppt::wasm::import_file("tiny.map", b"type octile\nheight 3\nwidth 4\nmap\n....\n", JsValue::UNDEFINED).map_err(JsValue::from).unwrap_err();
+    assert!(error_message(e).starts_with("tiny.map: "), "names the file");
+    let e = bppt::wasm::import_file("city.geojson", b"{\"type\": \"Point\"}", JsValue::UNDEFINED).map_err(JsValue::from).unwrap_err();
+    assert!(error_message(e).starts_with("city.geojson: "));
+}
+
+#[wasm_bindgen_test]
+fn exports_parse_back() {
+    let result = bppt::wasm::plan(map(), request("")).map_err(JsValue::from).unwrap();
+    let spline = get(&result, "spline");
+    let text = bppt::wasm::export_path(map(), spline.clone(), "geojson", JsValue::UNDEFINED).map_err(JsValue::from).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["geometry"]["type"].as_str().or(v["features"][0]["geometry"]["type"].as_str()), Some("LineString"));
+    // The paper map has no geographic origin: a QGroundControl mission cannot be placed.
+    let e = bppt::wasm::export_path(map(), spline.clone(), "plan", JsValue::UNDEFINED).map_err(JsValue::from).unwrap_err();
+    assert_eq!(error_message(e), "a QGroundControl plan needs latitude and longitude, but the map has no \"origin\"");
+    let csv = bppt::wasm::export_path(map(), spline.clone(), "csv", JSON::parse(r#"{"speed": 3}"#).unwrap()).map_err(JsValue::from).unwrap();
+    assert!(csv.starts_with("t,x,y,psi,u\n") && csv.lines().count() > 10);
+    let e = bppt::wasm::export_path(map(), spline, "kml", JsValue::UNDEFINED).map_err(JsValue::from).unwrap_err();
+    assert_eq!(error_message(e), "format must be one of geojson, plan, wpl, svg, csv, got 'kml'");
+}
