@@ -1,0 +1,208 @@
+//! The animation timeline: a plan's trace cut into stages named after the paper's steps, and
+//! the clock that plays, pauses and steps through them.
+
+/** Length of a stage at speed 1, milliseconds. */
+export const STAGE_MS = { samples: 1800, classify: 900, subareas: 1000, roadmap: 1200, chain: 1400, shortcut: 900, fit: 900, check: 700, remove: 800, final: 1100, flight: 7000 };
+/** The step chips of the timeline, in order (`id` matches a stage's `step`). */
+export const STEP_CHIPS = [
+  { id: '3', label: 'Step 3', hint: 'random positions' },
+  { id: '4', label: 'Step 4', hint: 'free positions' },
+  { id: '5', label: 'Step 5', hint: 'chain' },
+  { id: '6', label: 'Step 6', hint: 'fit B-spline' },
+  { id: '7', label: 'Step 7', hint: 'check at Δ' },
+  { id: '8', label: 'Step 8', hint: 'remove points' },
+  { id: '9', label: 'Step 9', hint: 'clear curve' },
+  { id: 'fly', label: 'Flight', hint: 'UAV' },
+];
+/** Most fits animated one by one; beyond it the middle fits are skipped (the caption says so). */
+export const MAX_ANIMATED_FITS = 40;
+
+const plural = (n, one, many = one + 's') => `${n.toLocaleString('en')} ${n === 1 ? one : many}`;
+const fmt = (v, d = 1) => Number(v).toFixed(d);
+
+/** The stages of a plan `result` (with `trace`), for `request` and the prepared `flight`. */
+export function buildStages(result, request, flight) {
+  const t = result.trace;
+  if (!t) return [];
+  const n = t.samples.length / 2;
+  const free = result.stats.free_samples;
+  const M = request.subarea_samples || 0;
+  const certified = request.mode === 'certified';
+  const stages = [];
+  const add = (step, kind, caption, scene) => stages.push({ step, kind, caption, scene, ms: STAGE_MS[kind] });
+  const samples = (count, classified, alpha = 1) => ({ count, classified, alpha });
+  const background = { samples: samples(n, true, 0.35), subareas: t.subareas.length ? t.subareas : null, subareasAlpha: 0.35 };
+
+  add('3', 'samples', `<strong>Step 3</strong> · ${plural(n, 'random position')} drawn on the Δ = ${fmt(request.step, 2)} m grid over the area${M ? `, ${M} more in each sub-area` : ''}.`,
+    (p) => ({ samples: samples(Math.ceil(p * n), false), subareas: t.subareas.length && p > 0.5 ? t.subareas : null }));
+  add('4', 'classify', `<strong>Step 4</strong> · ${plural(free, 'free position')} kept (blue), ${plural(n - free, 'position')} inside buildings rejected (red).`,
+    () => ({ samples: samples(n, true), subareas: t.subareas.length ? t.subareas : null, subareasAlpha: 0.6 }));
+  if (t.subareas.length) {
+    add('4', 'subareas', `<strong>§4, sub-areas</strong> · ${plural(t.subareas.length / 4, 'sub-area')} around the buildings that block the straight line, ${M} extra positions each (Fig. 13).`,
+      () => ({ samples: samples(n, true), subareas: t.subareas }));
+  }
+  if (certified) addRoadmapStages(add, t, result, background);
+  else {
+    const crit = request.criterion === 'closer_of_two' ? 'eq. (4): of the two nearest forward positions, the one closer to the goal' : 'eq. (3): the nearest forward position';
+    add('5', 'chain', `<strong>Step 5</strong> · a chain of ${plural(t.chain.length / 2 - 2, 'position')} from start to goal, each chosen by ${crit}.`,
+      (p) => ({ ...background, chain: { points: t.chain, progress: p } }));
+  }
+  addFitStages(add, t, result, request, background, certified);
+  addFinalStages(add, t, result, request, background, flight);
+  return stages;
+}
+
+function addRoadmapStages(add, t, result, background) {
+  add('5', 'roadmap', `<strong>Certified, Step 5 replaced</strong> · a roadmap over the free positions: ${plural(result.stats.roadmap_edges, 'edge')} tested by lazy A*.`,
+    (p) => ({ ...background, roadmap: Math.min(1, p * 2) }));
+  add('5', 'chain', `<strong>Certified</strong> · the shortest roadmap path from start to goal (${plural(t.chain.length / 2, 'point')}).`,
+    (p) => ({ ...background, roadmap: 0.5, chain: { points: t.chain, progress: p } }));
+  if (t.shortcut.length) {
+    add('5', 'shortcut', `<strong>Certified</strong> · the path shortened where a straight segment is clear (${plural(t.shortcut.length / 2, 'point')} left).`,
+      (p) => ({ ...background, chain: { points: t.chain, alpha: 0.3 }, shortcut: { points: t.shortcut, progress: p } }));
+  }
+}
+
+function fitIndices(count) {
+  if (count <= MAX_ANIMATED_FITS) return [...Array(count).keys()];
+  const half = MAX_ANIMATED_FITS / 2;
+  return [...Array(half).keys(), ...Array.from({ length: half }, (_, i) => count - half + i)];
+}
+
+function addFitStages(add, t, result, request, background, certified) {
+  const fits = t.fits;
+  const indices = fitIndices(fits.length);
+  const degreeName = { 1: 'linear', 2: 'quadratic', 3: 'cubic' }[request.degree] || `degree-${request.degree}`;
+  const under = certified && t.shortcut.length ? { shortcut: { points: t.shortcut, alpha: 0.35 } } : { chain: { points: t.chain, alpha: 0.25 } };
+  indices.forEach((i, k) => {
+    const f = fits[i];
+    const skipped = k > 0 && indices[k - 1] !== i - 1 ? ` (fits ${indices[k - 1] + 2} to ${i} not shown)` : '';
+    const label = `fit ${i + 1} of ${fits.length}${skipped}`;
+    const removed = new Set(f.removed);
+    const base = { ...background, ...under, samples: { ...background.samples, alpha: 0.2 } };
+    const fitScene = (extra) => (p) => ({ ...base, fit: { controlPoints: f.control_points, curve: f.curve, curveProgress: extra.grow ? p : 1, hits: f.hits, removed, ...extra } });
+    add('6', 'fit', `<strong>Step 6</strong> · ${label}: a clamped uniform ${degreeName} B-spline on ${plural(f.control_points.length / 2, 'control point')}.`, fitScene({ grow: true }));
+    const nh = f.hits.length / 2;
+    if (certified) {
+      if (nh) add('7', 'check', `<strong>Certified check</strong> · ${label}: ${plural(nh, 'corner')} where the curve would leave free space are tightened.`, fitScene({ showHits: true }));
+      return;
+    }
+    const checkText = nh
+      ? `${plural(nh, 'check point')} at spacing Δ lie inside a building (red diamonds).`
+      : 'every check point at spacing Δ is clear.';
+    add('7', 'check', `<strong>Step 7</strong> · ${label}: ${checkText}`, fitScene({ showHits: true }));
+    if (f.removed.length) {
+      add('8', 'remove', `<strong>Step 8</strong> · ${label}: ${plural(f.removed.length, 'control point')} carrying a colliding point removed (circled); refit.`, fitScene({ showHits: true, showRemoved: true }));
+    }
+  });
+}
+
+function addFinalStages(add, t, result, request, background, flight) {
+  const s = result.stats;
+  if (result.status !== 'found' || t.curve.length < 4) return;
+  const clear = s.continuous_clear
+    ? 'clear everywhere, not only at the check points'
+    : `<span class="warn-text">clear at the check points but it cuts a building between them</span>`;
+  add('9', 'final', `<strong>Step 9</strong> · the curve: ${fmt(s.length)} m long, ${plural(s.check_points, 'check point')} clear; ${clear}.`,
+    (p) => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, cornerCut: s.corner_cut_at && p > 0.3 ? s.corner_cut_at : null }));
+  if (flight) {
+    const what = flight.kind === 'trajectory'
+      ? `the eq. (10) trajectory at ${fmt(flight.speed)} m/s, turn rate limited to ${fmt(flight.maxTurnRate, 2)} rad/s; largest cross-track error ${fmt(flight.maxCrossTrack, 2)} m`
+      : `curve at constant speed ${fmt(flight.speed)} m/s, heading along the tangent (UAV dynamics not simulated)`;
+    add('fly', 'flight', `<strong>Flight</strong> · ${what}.`,
+      (p) => {
+        const st = flight.at(p);
+        return { samples: { ...background.samples, alpha: 0.12 }, curve: { points: t.curve, width: 3 }, trail: flight.trail(p), uav: st, clock: st.t };
+      });
+  }
+}
+
+/**
+ * Plays `stages`: `onFrame(stage, index, progress)` is called on every frame while playing
+ * and on every seek. Stepping pauses and shows the stage complete.
+ */
+export class Timeline {
+  constructor(onFrame, onState) {
+    this.onFrame = onFrame;
+    this.onState = onState;
+    this.stages = [];
+    this.index = 0;
+    this.progress = 0;
+    this.playing = false;
+    this.speed = 1;
+    this.last = 0;
+    this.raf = 0;
+  }
+
+  load(stages, autoplay) {
+    this.pause();
+    this.stages = stages;
+    this.index = 0;
+    this.progress = stages.length ? 0 : 1;
+    this.emit();
+    if (autoplay && stages.length) this.play();
+  }
+
+  clear() {
+    this.load([], false);
+  }
+
+  current() {
+    return this.stages[this.index] || null;
+  }
+
+  emit() {
+    this.onFrame(this.current(), this.index, this.progress);
+    this.onState(this);
+  }
+
+  play() {
+    if (!this.stages.length) return;
+    if (this.index === this.stages.length - 1 && this.progress >= 1) { this.index = 0; this.progress = 0; }
+    this.playing = true;
+    this.last = performance.now();
+    this.onState(this);
+    this.raf = requestAnimationFrame((now) => this.tick(now));
+  }
+
+  pause() {
+    this.playing = false;
+    cancelAnimationFrame(this.raf);
+    this.onState(this);
+  }
+
+  toggle() {
+    if (this.playing) this.pause(); else this.play();
+  }
+
+  tick(now) {
+    if (!this.playing) return;
+    const dt = Math.min(100, now - this.last) * this.speed;
+    this.last = now;
+    const stage = this.current();
+    this.progress += dt / stage.ms;
+    if (this.progress >= 1) {
+      if (this.index < this.stages.length - 1) { this.index += 1; this.progress = 0; }
+      else { this.progress = 1; this.playing = false; }
+    }
+    this.emit();
+    if (this.playing) this.raf = requestAnimationFrame((t) => this.tick(t));
+  }
+
+  seek(index, progress = 1) {
+    if (!this.stages.length) return;
+    this.pause();
+    this.index = Math.max(0, Math.min(this.stages.length - 1, index));
+    this.progress = progress;
+    this.emit();
+  }
+
+  next() {
+    if (this.progress < 1 && !this.playing) this.seek(this.index, 1);
+    else this.seek(this.index + 1);
+  }
+
+  prev() {
+    this.seek(this.index - 1);
+  }
+}

@@ -1,0 +1,94 @@
+//! The map and selected-building forms: keyboard-friendly editing of the same model the canvas
+//! edits (area size, start, goal, altitude, clearance; a building's place, size and height).
+
+const num = (el) => (el.value.trim() === '' ? null : Number(el.value));
+const $ = (id) => document.getElementById(id);
+
+/**
+ * Sets the area size. A photo that covers the area scales with it (the area width in metres is
+ * the photo's scale), and when only the width was changed the height follows the photo.
+ */
+function resizeArea(m, width, height) {
+  const bg = m.background;
+  if (bg && bg.x === 0 && bg.y === 0 && Math.abs(bg.width - m.width) < 1e-6 && width !== m.width) {
+    const factor = width / m.width;
+    bg.width = width;
+    bg.height *= factor;
+    if (height === m.height) height = Math.round(m.height * factor * 100) / 100;
+  }
+  m.width = width;
+  m.height = height;
+  const inside = ([x, y]) => [Math.min(x, width), Math.min(y, height)];
+  m.start = inside(m.start);
+  m.goal = inside(m.goal);
+}
+
+export class Inspector {
+  constructor(model) {
+    this.model = model;
+    this.selected = null;
+    $('map-form').addEventListener('change', () => this.commitMap());
+    $('sel-form').addEventListener('change', () => this.commitSelection());
+    for (const f of ['map-form', 'sel-form']) $(f).addEventListener('submit', (e) => e.preventDefault());
+  }
+
+  commitMap() {
+    const err = $('map-err');
+    const width = num($('m-width')), height = num($('m-height'));
+    const start = [num($('m-sx')), num($('m-sy'))], goal = [num($('m-gx')), num($('m-gy'))];
+    const alt = num($('m-alt')), clear = num($('m-clear')) ?? 0;
+    const problems = [];
+    if (!(width > 0) || !(height > 0)) problems.push('The area needs a width and height above 0 m.');
+    for (const [name, p] of [['start', start], ['goal', goal]]) {
+      if (!p.every(Number.isFinite) || p[0] < 0 || p[1] < 0 || p[0] > width || p[1] > height) problems.push(`The ${name} must lie inside the ${width} × ${height} m area.`);
+    }
+    if (alt != null && !(alt >= 0)) problems.push('The altitude must be 0 m or more (or empty).');
+    if (!(clear >= 0)) problems.push('The clearance must be 0 m or more.');
+    err.textContent = problems.join(' ');
+    if (problems.length) return;
+    this.model.commit((m) => {
+      m.name = $('m-name').value;
+      m.start = start;
+      m.goal = goal;
+      if (width !== m.width || height !== m.height) resizeArea(m, width, height);
+      if (alt == null) delete m.altitude; else m.altitude = alt;
+      if (clear) m.clearance = clear; else delete m.clearance;
+    });
+  }
+
+  commitSelection() {
+    const i = this.selected;
+    if (i == null) return;
+    const err = $('sel-err');
+    const x = num($('o-x')), y = num($('o-y')), w = num($('o-w')), h = num($('o-h')), height = num($('o-height'));
+    const problems = [];
+    if (![x, y].every(Number.isFinite)) problems.push('Enter the corner as numbers.');
+    if (!(w > 0) || !(h > 0)) problems.push('Width and depth must be above 0 m.');
+    if (height != null && !(height >= 0)) problems.push('The height must be 0 m or more (or empty).');
+    err.textContent = problems.join(' ');
+    if (problems.length) return;
+    const label = $('o-label').value.trim();
+    this.model.commit((m) => {
+      const o = m.obstacles[i];
+      Object.assign(o, { x, y, w, h });
+      if (height == null) delete o.height; else o.height = height;
+      if (label) o.label = label; else delete o.label;
+    });
+  }
+
+  /** Shows the map's values (and the selection's) in the forms, leaving a field being typed in alone. */
+  refresh(selected) {
+    this.selected = selected;
+    const m = this.model.map;
+    const put = (id, v) => { const el = $(id); if (document.activeElement !== el) el.value = v ?? ''; };
+    put('m-name', m.name || '');
+    put('m-width', m.width); put('m-height', m.height);
+    put('m-sx', m.start[0]); put('m-sy', m.start[1]);
+    put('m-gx', m.goal[0]); put('m-gy', m.goal[1]);
+    put('m-alt', m.altitude); put('m-clear', m.clearance || 0);
+    const o = selected != null ? m.obstacles[selected] : null;
+    $('sel-panel').hidden = !o;
+    if (!o) return;
+    put('o-label', o.label || ''); put('o-x', o.x); put('o-y', o.y); put('o-w', o.w); put('o-h', o.h); put('o-height', o.height);
+  }
+}

@@ -1,0 +1,105 @@
+//! The map being edited: one source of truth, change notifications and undo/redo history.
+
+/** Most snapshots the undo history keeps. */
+export const HISTORY_LIMIT = 200;
+
+/** A fresh empty map (the "New" button and the fallback when nothing else loads). */
+export function emptyMap() {
+  return { version: 1, name: 'Untitled map', width: 200, height: 150, start: [10, 10], goal: [190, 140], obstacles: [] };
+}
+
+function clone(value) {
+  return JSON.parse(JSON.stringify(value));
+}
+
+/**
+ * The edited map plus the directory its relative background image resolves against (`base`).
+ * Every change goes through `commit` (recorded for undo) or `preview` (live dragging, recorded
+ * once by the `commit` that ends the drag).
+ */
+export class MapModel {
+  constructor(map, base = null) {
+    this.map = clone(map);
+    this.base = base;
+    this.undoStack = [];
+    this.redoStack = [];
+    this.listeners = new Set();
+    this.dragStart = null;
+  }
+
+  /** Calls `fn(kind)` on every change; `kind` is 'preview', 'commit', 'replace', 'undo' or 'redo'. */
+  subscribe(fn) {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  }
+
+  emit(kind) {
+    for (const fn of this.listeners) fn(kind);
+  }
+
+  snapshot() {
+    return JSON.stringify({ map: this.map, base: this.base });
+  }
+
+  restore(text) {
+    const { map, base } = JSON.parse(text);
+    this.map = map;
+    this.base = base;
+  }
+
+  pushUndo(text) {
+    this.undoStack.push(text);
+    if (this.undoStack.length > HISTORY_LIMIT) this.undoStack.shift();
+    this.redoStack.length = 0;
+  }
+
+  /** Applies `mutate(map)` as one undoable edit. */
+  commit(mutate) {
+    const before = this.dragStart ?? this.snapshot();
+    this.dragStart = null;
+    mutate(this.map);
+    if (this.snapshot() === before) return;
+    this.pushUndo(before);
+    this.emit('commit');
+  }
+
+  /** Applies `mutate(map)` during a drag; the drag's closing `commit` records it once. */
+  preview(mutate) {
+    if (this.dragStart === null) this.dragStart = this.snapshot();
+    mutate(this.map);
+    this.emit('preview');
+  }
+
+  /** Abandons a drag, restoring the map as it was before it began. */
+  cancelPreview() {
+    if (this.dragStart === null) return;
+    this.restore(this.dragStart);
+    this.dragStart = null;
+    this.emit('preview');
+  }
+
+  /** Replaces the whole map (load, import, new), undoably. */
+  replace(map, base = null) {
+    this.pushUndo(this.snapshot());
+    this.map = clone(map);
+    this.base = base;
+    this.emit('replace');
+  }
+
+  canUndo() { return this.undoStack.length > 0; }
+  canRedo() { return this.redoStack.length > 0; }
+
+  undo() {
+    if (!this.canUndo()) return;
+    this.redoStack.push(this.snapshot());
+    this.restore(this.undoStack.pop());
+    this.emit('undo');
+  }
+
+  redo() {
+    if (!this.canRedo()) return;
+    this.undoStack.push(this.snapshot());
+    this.restore(this.redoStack.pop());
+    this.emit('redo');
+  }
+}

@@ -1,0 +1,62 @@
+//! The page's side of the planning worker: one request at a time, a promise per request, and
+//! cancel by terminating the worker (the core has no way to stop midway, by design).
+
+export const WORKER_URL = new URL('./worker.js', import.meta.url);
+
+export class PlannerClient {
+  constructor() {
+    this.worker = null;
+    this.pending = null;
+    this.nextId = 1;
+  }
+
+  spawn() {
+    this.worker = new Worker(WORKER_URL, { type: 'module' });
+    this.worker.onmessage = (e) => this.receive(e.data);
+    this.worker.onerror = (e) => {
+      e.preventDefault();
+      this.fail(new Error(`the planning worker failed: ${e.message || 'could not load the planner'}`));
+      this.worker?.terminate();
+      this.worker = null;
+    };
+  }
+
+  receive(msg) {
+    const p = this.pending;
+    if (!p || p.id !== msg.id) return;
+    this.pending = null;
+    if (msg.ok) p.resolve(msg);
+    else p.reject(new Error(msg.error));
+  }
+
+  fail(err) {
+    const p = this.pending;
+    this.pending = null;
+    p?.reject(err);
+  }
+
+  /** Plans `request` on `map`; resolves to `{result, trajectory?, flyError?}`. */
+  plan(map, request, flight) {
+    this.cancel();
+    if (!this.worker) this.spawn();
+    const id = this.nextId++;
+    return new Promise((resolve, reject) => {
+      this.pending = { id, resolve, reject };
+      this.worker.postMessage({ id, map, request, flight });
+    });
+  }
+
+  /** Stops a running plan; its promise rejects with `{cancelled: true}`. */
+  cancel() {
+    if (!this.pending) return;
+    const err = new Error('cancelled');
+    err.cancelled = true;
+    this.fail(err);
+    this.worker?.terminate();
+    this.worker = null;
+  }
+
+  get busy() {
+    return this.pending !== null;
+  }
+}

@@ -1,0 +1,82 @@
+//! Small line plots for the result panel (curvature along the path, turn rate over time).
+
+/** Plot padding in CSS pixels: left, right, top, bottom. */
+export const PLOT_PAD = [38, 8, 8, 18];
+
+function niceTicks(max, count = 3) {
+  if (!(max > 0)) return [0];
+  const raw = max / count;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw);
+  const ticks = [];
+  for (let v = 0; v <= max * 1.0001; v += step) ticks.push(v);
+  return ticks;
+}
+
+function label(v) {
+  if (v === 0) return '0';
+  if (Math.abs(v) >= 100) return v.toFixed(0);
+  if (Math.abs(v) >= 1) return String(Number(v.toPrecision(3)));
+  return v.toPrecision(2);
+}
+
+/**
+ * Draws `ys` against `xs` (typed arrays) into `canvas`, with y from `yMin` (0 unless negative
+ * values) and an optional vertical `marker` at x.
+ */
+export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fill = true } = {}) {
+  const dpr = Math.min(window.devicePixelRatio || 1, 2);
+  const cssW = canvas.clientWidth || 300, cssH = canvas.clientHeight || 120;
+  if (canvas.width !== Math.round(cssW * dpr)) canvas.width = Math.round(cssW * dpr);
+  if (canvas.height !== Math.round(cssH * dpr)) canvas.height = Math.round(cssH * dpr);
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, cssW, cssH);
+  const [pl, pr, pt, pb] = PLOT_PAD;
+  const w = cssW - pl - pr, h = cssH - pt - pb;
+  let xMax = 0, yMax = 0, yMin = 0;
+  for (let i = 0; i < xs.length; i++) {
+    if (Number.isFinite(ys[i])) { yMax = Math.max(yMax, ys[i]); yMin = Math.min(yMin, ys[i]); }
+    xMax = Math.max(xMax, xs[i]);
+  }
+  const span = yMax - yMin || 1;
+  const X = (x) => pl + (x / (xMax || 1)) * w;
+  const Y = (y) => pt + h - ((y - yMin) / span) * h;
+  ctx.font = '10px system-ui, sans-serif';
+  ctx.fillStyle = '#5d6778';
+  ctx.strokeStyle = '#e3e7ec';
+  ctx.lineWidth = 1;
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  const yTicks = yMin < 0 ? [yMin, 0, yMax] : niceTicks(yMax);
+  for (const v of yTicks) {
+    ctx.beginPath(); ctx.moveTo(pl, Y(v)); ctx.lineTo(pl + w, Y(v)); ctx.stroke();
+    ctx.fillText(label(v), pl - 4, Y(v));
+  }
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (const v of niceTicks(xMax, 4)) ctx.fillText(label(v), X(v), pt + h + 4);
+  ctx.beginPath();
+  for (let i = 0; i < xs.length; i++) {
+    const y = Number.isFinite(ys[i]) ? ys[i] : 0;
+    if (i === 0) ctx.moveTo(X(xs[i]), Y(y)); else ctx.lineTo(X(xs[i]), Y(y));
+  }
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = 1.6;
+  ctx.stroke();
+  if (fill && yMin >= 0) {
+    ctx.lineTo(X(xs[xs.length - 1]), Y(0));
+    ctx.lineTo(X(xs[0]), Y(0));
+    ctx.closePath();
+    ctx.globalAlpha = 0.12;
+    ctx.fillStyle = colour;
+    ctx.fill();
+    ctx.globalAlpha = 1;
+  }
+  if (marker != null) {
+    ctx.strokeStyle = '#111827';
+    ctx.setLineDash([3, 3]);
+    ctx.beginPath(); ctx.moveTo(X(marker), pt); ctx.lineTo(X(marker), pt + h); ctx.stroke();
+    ctx.setLineDash([]);
+  }
+}

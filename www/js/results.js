@@ -1,0 +1,133 @@
+//! The result panel: status in words, the numbers of the run, warnings and errors a person can
+//! act on, and the plots.
+
+import { linePlot } from './plots.js';
+
+/** Parameters at which the curvature is evaluated for the plot. */
+export const CURVATURE_PLOT_SAMPLES = 400;
+
+const fmt = (v, d) => (Number.isFinite(v) ? Number(v).toFixed(d) : '–');
+const xy = (p) => `(${fmt(p[0], 1)}, ${fmt(p[1], 1)})`;
+const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
+
+function setStatus(text, kind) {
+  const el = document.getElementById('status');
+  el.textContent = text;
+  el.className = `status status-${kind}`;
+}
+
+function setMessage(html, kind = 'bad') {
+  const el = document.getElementById('message');
+  el.hidden = !html;
+  el.className = `message ${kind === 'warn' ? 'warn' : ''}`;
+  el.innerHTML = html || '';
+}
+
+function setStats(rows) {
+  document.getElementById('stats').innerHTML = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('');
+}
+
+function hidePlots() {
+  document.getElementById('plot-curv-fig').hidden = true;
+  document.getElementById('plot-turn-fig').hidden = true;
+}
+
+export function showIdle(text = 'Not planned yet') {
+  setStatus(text, 'idle');
+  setMessage('');
+  setStats([]);
+  hidePlots();
+}
+
+export function showBusy(request) {
+  setStatus(`Planning with L = ${Number(request.samples).toLocaleString('en')}…`, 'busy');
+  setMessage('');
+}
+
+/** A failure to run at all (bad map, worker crash): the core's message in a sentence. */
+export function showError(message) {
+  setStatus('Could not plan', 'bad');
+  setMessage(`<p>${esc(message)}</p>`);
+  setStats([]);
+  hidePlots();
+}
+
+const NO_PATH_ADVICE = [
+  'more positions <var>L</var> (try doubling it)',
+  'sub-area positions <var>M</var> (e.g. 20) to sample around the buildings in the way',
+  'another seed (the “New seed” button)',
+  'the certified mode, which searches a roadmap instead of a greedy chain',
+];
+
+function failureMessage(result) {
+  const reason = result.reason ? `<p>${esc(result.reason)}</p>` : '';
+  if (result.status === 'invalid_start') {
+    return `<p><strong>The start lies inside an obstacle.</strong> Drag the green S marker onto open ground, or move or delete the building under it.</p>${reason}`;
+  }
+  if (result.status === 'invalid_goal') {
+    return `<p><strong>The goal lies inside an obstacle.</strong> Drag the pink G marker onto open ground, or move or delete the building under it.</p>${reason}`;
+  }
+  return `<p><strong>No path found with these settings.</strong></p>${reason}<p>Things to try:</p><ul>${NO_PATH_ADVICE.map((a) => `<li>${a}</li>`).join('')}</ul>`;
+}
+
+const STATUS_TEXT = { found: 'Path found', no_path: 'No path found', invalid_start: 'Start inside an obstacle', invalid_goal: 'Goal inside an obstacle' };
+
+/** Shows a plan's result; `extra` carries the flight, the fly error and the request. */
+export function showResult(result, { request, flight, flyError }) {
+  const s = result.stats;
+  const found = result.status === 'found';
+  const warn = found && !s.continuous_clear;
+  setStatus(`${STATUS_TEXT[result.status] || result.status}${found ? ` · ${fmt(s.length, 1)} m` : ''}`, found ? (warn ? 'warn' : 'found') : 'bad');
+  document.getElementById('status').dataset.status = result.status;
+  if (!found) setMessage(failureMessage(result));
+  else if (warn) {
+    const at = s.corner_cut_at ? ` near ${xy(s.corner_cut_at)}` : '';
+    setMessage(`<p><strong>Warning:</strong> the curve cuts an obstacle between check points${at} (circled on the map).</p><p>Try a smaller Δ, or the certified mode, which checks the whole curve.</p>`, 'warn');
+  } else if (flyError) setMessage(`<p>The flight could not be simulated: ${esc(flyError)}. The animation shows the curve at constant speed instead.</p>`, 'warn');
+  else setMessage('');
+  const rows = [
+    ['Status', `<span data-stat="status">${esc(result.status)}</span>`],
+    ['Positions drawn', s.samples.toLocaleString('en')],
+    ['Free positions', s.free_samples.toLocaleString('en')],
+    ['Positions used', s.positions_used.toLocaleString('en')],
+    ['Iterations', s.iterations.toLocaleString('en')],
+    ['Control points removed', s.removed.toLocaleString('en')],
+  ];
+  if (request.mode === 'certified') rows.push(['Roadmap edges tested', s.roadmap_edges.toLocaleString('en')], ['Sharp corners', s.sharp_corners]);
+  if (found) {
+    rows.push(['Length', `${fmt(s.length, 1)} m`], ['Max curvature', `${fmt(s.max_curvature, 4)} 1/m`],
+      ['Min turn radius', s.max_curvature > 0 ? `${fmt(1 / s.max_curvature, 1)} m` : '∞'],
+      ['Check points', s.check_points.toLocaleString('en')],
+      ['Clear between checks', s.continuous_clear ? 'yes' : '<span class="bad-text">no</span>']);
+    if (flight) rows.push(['Flight time', `${fmt(flight.duration, 1)} s at ${fmt(flight.speed, 1)} m/s`]);
+  }
+  rows.push(['Plan time', `${fmt(s.plan_ms, 1)} ms`]);
+  setStats(rows);
+  hidePlots();
+}
+
+/** Curvature along the path (by arc length) from the core's `evalCurve`; returns the plot's data. */
+export function curvatureSeries(wasm, spline) {
+  const k = spline.degree;
+  const lo = spline.knots[k], hi = spline.knots[spline.knots.length - k - 1];
+  const ts = new Float64Array(CURVATURE_PLOT_SAMPLES);
+  for (let i = 0; i < ts.length; i++) ts[i] = lo + ((hi - lo) * i) / (ts.length - 1);
+  const out = wasm.evalCurve(spline, ts);
+  const s = new Float64Array(ts.length);
+  for (let i = 1; i < ts.length; i++) {
+    s[i] = s[i - 1] + Math.hypot(out.points[2 * i] - out.points[2 * i - 2], out.points[2 * i + 1] - out.points[2 * i - 1]);
+  }
+  return { s, kappa: out.curvature.map(Math.abs) };
+}
+
+/** Draws the plots; `marker` (metres along the path, seconds of flight) follows the UAV. */
+export function drawPlots(series, marker = null) {
+  if (series.curvature) {
+    document.getElementById('plot-curv-fig').hidden = false;
+    linePlot(document.getElementById('plot-curv'), series.curvature.s, series.curvature.kappa, { marker: marker?.s ?? null });
+  }
+  if (series.turn) {
+    document.getElementById('plot-turn-fig').hidden = false;
+    linePlot(document.getElementById('plot-turn'), series.turn.ts, series.turn.us, { colour: '#1f5fbf', marker: marker?.t ?? null, fill: false });
+  }
+}
