@@ -1,0 +1,309 @@
+// End-to-end tests of the planner page in headless Chromium (Debian's, driven by playwright-core).
+// Starts its own static server on a free port; fails on any console error or page error.
+//   node tests/browser/run.mjs            (scripts/test-browser.sh builds the wasm first)
+// Screenshots go to $SCREENSHOT_DIR (default /tmp): bppt-desktop.png, bppt-phone.png, ...
+import { chromium } from 'playwright-core';
+import { readFile, writeFile, mkdtemp } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startServer } from './server.mjs';
+
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const SHOTS = process.env.SCREENSHOT_DIR || '/tmp';
+const DESKTOP = { width: 1280, height: 800 };
+const PHONE = { width: 390, height: 844 };
+const TIMEOUT_MS = 60000;
+
+const results = [];
+const problems = [];
+
+function check(cond, what) {
+  if (!cond) throw new Error(what);
+}
+
+async function test(name, fn) {
+  const t0 = Date.now();
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`ok   ${name} (${Date.now() - t0} ms)`);
+  } catch (e) {
+    results.push({ name, ok: false });
+    console.log(`FAIL ${name}: ${e.message.split('\n')[0]}`);
+  }
+}
+
+/** A page that records every console error and uncaught exception into `problems`. */
+async function openPage(context, url, label) {
+  const page = await context.newPage();
+  page.setDefaultTimeout(TIMEOUT_MS);
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`${label}: console error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`${label}: page error: ${e.message}`));
+  await page.goto(url);
+  await waitReady(page);
+  return page;
+}
+
+async function waitReady(page) {
+  await page.waitForFunction(() => document.body.dataset.ready);
+  check(await page.evaluate(() => document.body.dataset.ready) === 'true', 'the page did not start');
+}
+
+/** Screen position of map point (x, y) metres: y points north, the canvas's y down. */
+async function screenAt(page, x, y) {
+  const box = await page.locator('#map-canvas').boundingBox();
+  const map = await mapDims(page);
+  return [box.x + (x / map.width) * box.width, box.y + (1 - y / map.height) * box.height];
+}
+
+async function mapDims(page) {
+  return page.evaluate(() => ({ width: Number(document.getElementById('m-width').value), height: Number(document.getElementById('m-height').value) }));
+}
+
+async function drag(page, from, to) {
+  const a = await screenAt(page, ...from), b = await screenAt(page, ...to);
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  await page.mouse.move((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, { steps: 4 });
+  await page.mouse.move(b[0], b[1], { steps: 4 });
+  await page.mouse.up();
+}
+
+const buildings = async (page) => Number(/(\d+) building/.exec(await page.textContent('#map-size'))[1]);
+const inputValue = (page, id) => page.inputValue(`#${id}`);
+
+async function canvasHash(page) {
+  return page.evaluate(() => {
+    const c = document.getElementById('map-canvas');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let h = 0;
+    for (let i = 0; i < d.length; i += 7) h = (h * 31 + d[i]) | 0;
+    return h;
+  });
+}
+
+async function planAndWait(page) {
+  await page.evaluate(() => { delete document.getElementById('status').dataset.status; });
+  await page.click('#btn-plan');
+  await page.waitForFunction(() => document.getElementById('status').dataset.status);
+  return page.evaluate(() => document.getElementById('status').dataset.status);
+}
+
+async function main() {
+  const server = await startServer();
+  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: ARGS });
+  const context = await browser.newContext({ viewport: DESKTOP, acceptDownloads: true });
+  const page = await openPage(context, server.url, 'desktop');
+  const tmp = await mkdtemp(join(tmpdir(), 'bppt-browser-'));
+
+  await test('loads the first map of the collection with no errors', async () => {
+    check((await page.textContent('#map-name')).includes('Paper area 1'), 'the default map is not paper area 1');
+    check(await buildings(page) === 7, 'paper area 1 should have 7 buildings');
+  });
+
+  await test('draws a building by dragging on open ground', async () => {
+    const before = await buildings(page);
+    await drag(page, [150, 4], [176, 18]);
+    check(await buildings(page) === before + 1, `expected ${before + 1} buildings, got ${await buildings(page)}`);
+    check(await page.isVisible('#sel-panel'), 'the new building is not selected');
+    const w = Number(await inputValue(page, 'o-w'));
+    check(Math.abs(w - 26) < 1.5, `the new building should be about 26 m wide, is ${w}`);
+  });
+
+  await test('moves start and goal by dragging the markers', async () => {
+    await drag(page, [8, 8], [5, 70]);
+    await drag(page, [192, 142], [190, 74]);
+    const s = [Number(await inputValue(page, 'm-sx')), Number(await inputValue(page, 'm-sy'))];
+    const g = [Number(await inputValue(page, 'm-gx')), Number(await inputValue(page, 'm-gy'))];
+    check(Math.hypot(s[0] - 5, s[1] - 70) < 1.5, `start should be near (5, 70), is (${s})`);
+    check(Math.hypot(g[0] - 190, g[1] - 74) < 1.5, `goal should be near (190, 74), is (${g})`);
+  });
+
+  let before;
+  await test('plans in the worker, shows "found" and draws on the canvas', async () => {
+    before = await canvasHash(page);
+    const status = await planAndWait(page);
+    check(status === 'found', `status is ${status}: ${await page.textContent('#message')}`);
+    check((await page.textContent('[data-stat=status]')) === 'found', 'the stats table does not say found');
+    check(/Length/.test(await page.textContent('#stats')), 'no length in the stats');
+    check(await page.isVisible('#plot-curv'), 'no curvature plot');
+    await page.waitForTimeout(600);
+    check(await canvasHash(page) !== before, 'the canvas did not change after planning');
+  });
+
+  await test('steps the animation forward and back by stage', async () => {
+    await page.click('#btn-play');
+    await page.locator('#scrub').fill('0');
+    const first = await page.textContent('#caption');
+    check(/Step 3/.test(first), `the first stage should be Step 3, caption: ${first}`);
+    check((await page.getAttribute('#steps li.current', 'data-step')) === '3', 'the timeline does not mark Step 3');
+    const h3 = await canvasHash(page);
+    await page.click('#btn-next');
+    const second = await page.textContent('#caption');
+    check(/Step 4/.test(second), `the second stage should be Step 4, caption: ${second}`);
+    check(await canvasHash(page) !== h3, 'stepping did not change the canvas');
+    await page.click('#btn-next');
+    check(/Step 5/.test(await page.textContent('#caption')), 'the third stage should be Step 5');
+    await page.click('#btn-prev');
+    check(/Step 4/.test(await page.textContent('#caption')), 'stepping back did not return to Step 4');
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    await page.locator('#scrub').fill(String(max));
+    const last = await page.textContent('#caption');
+    check(/Flight/.test(last), `the last stage should be the flight, caption: ${last}`);
+    check(/curve at constant speed|eq\. \(10\) trajectory/.test(last), 'the flight stage does not say what it shows');
+    await page.locator('#scrub').fill(String(max - 1));
+    check(/Step 9/.test(await page.textContent('#caption')), 'the stage before the flight should be Step 9');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-step9.png') });
+    await page.click('#btn-play');
+    await page.waitForTimeout(2500);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop.png') });
+    await page.click('#btn-play');
+  });
+
+  let exported;
+  await test('exports the map as JSON and imports it back', async () => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#btn-export')]);
+    exported = join(tmp, dl.suggestedFilename());
+    await dl.saveAs(exported);
+    const map = JSON.parse(await readFile(exported, 'utf8'));
+    check(map.obstacles.length === 8, `the export has ${map.obstacles.length} buildings, not 8`);
+    check(Math.hypot(map.start[0] - 5, map.start[1] - 70) < 1.5, 'the export lost the moved start');
+    await page.click('#btn-new');
+    check(await buildings(page) === 0, 'New did not clear the map');
+    await page.setInputFiles('#file-import', exported);
+    await page.waitForFunction(() => /8 buildings/.test(document.getElementById('map-size').textContent));
+    check(Number(await inputValue(page, 'm-sx')) === map.start[0], 'the import lost the start');
+  });
+
+  await test('refuses a bad map file with a message and changes nothing', async () => {
+    const bad = join(tmp, 'bad.json');
+    await writeFile(bad, JSON.stringify({ version: 1, width: 100, height: 100, start: [1, 1], goal: [9, 9], obstacles: [{ x: 1, y: 1, w: -2, h: 3 }] }));
+    await page.setInputFiles('#file-import', bad);
+    await page.waitForSelector('#notice.bad:not([hidden])');
+    const text = await page.textContent('#notice');
+    check(/obstacles\[0\]\.w must be > 0/.test(text) && /not changed/.test(text), `unexpected message: ${text}`);
+    check(await buildings(page) === 8, 'a bad import changed the map');
+    await page.click('#notice button');
+  });
+
+  await test('undo and redo with Ctrl+Z / Ctrl+Y', async () => {
+    await page.locator('#map-canvas').focus();
+    await page.keyboard.press('Control+z');
+    check(await buildings(page) === 0, 'undo did not return to the empty map');
+    await page.keyboard.press('Control+y');
+    check(await buildings(page) === 8, 'redo did not bring the import back');
+  });
+
+  await test('selects and deletes a building with the Delete key, undo brings it back', async () => {
+    const [x, y] = await screenAt(page, 40, 40);
+    await page.mouse.click(x, y);
+    check(await page.isVisible('#sel-panel'), 'clicking a building did not select it');
+    check((await inputValue(page, 'o-label')) === 'block A', 'the wrong building was selected');
+    await page.keyboard.press('Delete');
+    check(await buildings(page) === 7, 'Delete did not remove the building');
+    await page.keyboard.press('Control+z');
+    check(await buildings(page) === 8, 'undo did not restore the building');
+  });
+
+  await test('refuses invalid parameters at the input and disables Plan', async () => {
+    await page.fill('#p-samples', '-5');
+    check((await page.textContent('#p-samples-err')).length > 0, 'no message for L = -5');
+    check(await page.isDisabled('#btn-plan'), 'Plan is enabled with L = -5');
+    await page.fill('#p-samples', '200');
+    await page.fill('#p-step', '1000');
+    const msg = await page.textContent('#p-step-err');
+    check(/exceed/.test(msg), `no core message for Δ = 1000: "${msg}"`);
+    check(await page.isDisabled('#btn-plan'), 'Plan is enabled with Δ = 1000');
+    await page.fill('#p-step', '5');
+    check(!(await page.isDisabled('#btn-plan')), 'Plan stays disabled after fixing Δ');
+  });
+
+  await test('keeps the map across a reload (localStorage)', async () => {
+    await page.waitForTimeout(400);
+    await page.reload();
+    await waitReady(page);
+    check(await buildings(page) === 8, `after reload: ${await buildings(page)} buildings, not 8`);
+    check(Math.abs(Number(await inputValue(page, 'm-sx')) - 5) < 1.5, 'after reload the start moved back');
+  });
+
+  await test('a start inside a building shows the error in words', async () => {
+    await drag(page, [5, 70], [99, 34]);
+    const status = await planAndWait(page);
+    check(status === 'invalid_start', `status is ${status}`);
+    const msg = await page.textContent('#message');
+    check(/The start lies inside an obstacle/.test(msg), `message: ${msg}`);
+    check(await page.isVisible('#message'), 'the message is not visible');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-invalid-start.png') });
+    await page.keyboard.press('Control+z');
+  });
+
+  let shared;
+  await test('share link carries the scenario; embed mode hides the editing chrome', async () => {
+    await page.fill('#p-seed', '42');
+    await page.click('#btn-share');
+    await page.waitForSelector('.share-url');
+    shared = await page.inputValue('.share-url');
+    check(/#s=/.test(shared), `not a share link: ${shared}`);
+    const other = await browser.newContext({ viewport: DESKTOP });
+    const p2 = await openPage(other, shared, 'shared');
+    await p2.waitForFunction(() => document.getElementById('status').dataset.status);
+    check(await buildings(p2) === 8, 'the shared link did not carry the map');
+    check((await p2.inputValue('#p-seed')) === '42', 'the shared link did not carry the seed');
+    check((await p2.getAttribute('#status', 'data-status')) === 'found', 'the shared scenario did not plan');
+    const embedUrl = shared.replace('#s=', '#embed&s=');
+    const p3 = await openPage(other, embedUrl, 'embed');
+    await p3.waitForFunction(() => document.getElementById('status').dataset.status);
+    check(!(await p3.isVisible('.topbar')) && !(await p3.isVisible('#params')), 'embed mode shows the editing chrome');
+    check(await p3.isVisible('#btn-play') && await p3.isVisible('#stats'), 'embed mode lacks the player or the stats');
+    await p3.waitForTimeout(2000);
+    await p3.screenshot({ path: join(SHOTS, 'bppt-embed.png') });
+    await other.close();
+  });
+
+  await test('L = 100000 plans in the worker while the page stays responsive', async () => {
+    await page.fill('#p-samples', '100000');
+    await page.evaluate(() => { delete document.getElementById('status').dataset.status; });
+    await page.click('#btn-plan');
+    let worst = 0, polls = 0;
+    while (!(await page.evaluate(() => document.getElementById('status').dataset.status))) {
+      const t0 = Date.now();
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+      worst = Math.max(worst, Date.now() - t0);
+      polls++;
+      await page.waitForTimeout(50);
+    }
+    const status = await page.evaluate(() => document.getElementById('status').dataset.status);
+    check(status === 'found', `status ${status}`);
+    check(worst < 1000, `the page froze for ${worst} ms while planning`);
+    console.log(`     (${polls} responsiveness polls, worst frame wait ${worst} ms; ${(await page.textContent('#stats')).match(/Plan time([\d.]+ ms)/)?.[1] ?? ''})`);
+    await page.locator('#scrub').fill('1');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-100k.png') });
+    await page.fill('#p-samples', '200');
+  });
+
+  await test('works at phone width (390 px)', async () => {
+    const phone = await browser.newContext({ viewport: PHONE, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+    const p = await openPage(phone, server.url, 'phone');
+    const status = await planAndWait(p);
+    check(status === 'found', `status ${status}`);
+    const overflow = await p.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    check(overflow <= 0, `the page is ${overflow} px wider than the phone`);
+    await p.waitForTimeout(3000);
+    await p.screenshot({ path: join(SHOTS, 'bppt-phone.png') });
+    await p.screenshot({ path: join(SHOTS, 'bppt-phone-full.png'), fullPage: true });
+    await phone.close();
+  });
+
+  await test('no console errors and no page errors', async () => {
+    check(problems.length === 0, problems.join('; '));
+  });
+
+  await browser.close();
+  await server.close();
+  const failed = results.filter((r) => !r.ok).length;
+  console.log(`\n${results.length - failed} passed, ${failed} failed; screenshots in ${SHOTS}/bppt-*.png`);
+  process.exit(failed ? 1 : 0);
+}
+
+main().catch((e) => { console.error(e); process.exit(1); });
