@@ -90,12 +90,42 @@ async function planAndWait(page) {
   return page.evaluate(() => document.getElementById('status').dataset.status);
 }
 
+/** A synthetic aerial photo (800 x 500: streets, roofs, a park along the north edge) and a map that uses it. */
+async function writePhotoFixtures(page, dir) {
+  const dataUrl = await page.evaluate(() => {
+    const c = document.createElement('canvas');
+    c.width = 800; c.height = 500;
+    const g = c.getContext('2d');
+    g.fillStyle = '#8d8f86'; g.fillRect(0, 0, 800, 500);
+    g.fillStyle = '#5f8f3e'; g.fillRect(0, 0, 800, 70);
+    const roofs = ['#b3563f', '#a7a49c', '#6d7076', '#c2b8a3'];
+    for (let x = 20; x < 800; x += 130) for (let y = 100; y < 480; y += 120) {
+      g.fillStyle = roofs[(x + y) % 4]; g.fillRect(x, y, 95, 85);
+      g.fillStyle = 'rgba(0,0,0,0.25)'; g.fillRect(x + 95, y + 6, 6, 85);
+    }
+    g.strokeStyle = '#d9d6c8'; g.setLineDash([12, 10]); g.lineWidth = 2;
+    for (let y = 95; y < 500; y += 120) { g.beginPath(); g.moveTo(0, y - 6); g.lineTo(800, y - 6); g.stroke(); }
+    return c.toDataURL('image/png');
+  });
+  await writeFile(join(dir, 'photo.png'), Buffer.from(dataUrl.split(',')[1], 'base64'));
+  const blocks = [];
+  for (let x = 20; x < 800; x += 130) for (let y = 100; y < 480; y += 120) {
+    blocks.push({ x: x / 4, y: (500 - y - 85) / 4, w: 95 / 4, h: 85 / 4, height: 12 + ((x + y) % 5) * 4 });
+  }
+  const map = {
+    version: 1, name: 'Fixture photo map', width: 200, height: 125, start: [2, 2], goal: [198, 115], altitude: 30,
+    obstacles: blocks, background: { image: 'photo.png', x: 0, y: 0, width: 200, height: 125 }, attribution: 'synthetic test image',
+  };
+  await writeFile(join(dir, 'photo-map.json'), JSON.stringify(map));
+}
+
 async function main() {
-  const server = await startServer();
+  const tmp = await mkdtemp(join(tmpdir(), 'bppt-browser-'));
+  const server = await startServer({ mounts: { '/fixtures/': tmp }, manifestExtra: [{ file: '../fixtures/photo-map.json', name: 'Fixture: map with a photo' }] });
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: ARGS });
   const context = await browser.newContext({ viewport: DESKTOP, acceptDownloads: true });
   const page = await openPage(context, server.url, 'desktop');
-  const tmp = await mkdtemp(join(tmpdir(), 'bppt-browser-'));
+  await writePhotoFixtures(page, tmp);
 
   await test('loads the first map of the collection with no errors', async () => {
     check((await page.textContent('#map-name')).includes('Paper area 1'), 'the default map is not paper area 1');
@@ -293,6 +323,63 @@ async function main() {
     await p.screenshot({ path: join(SHOTS, 'bppt-phone.png') });
     await p.screenshot({ path: join(SHOTS, 'bppt-phone-full.png'), fullPage: true });
     await phone.close();
+  });
+
+  await test('loads a photo of ones own and scales it by the area width', async () => {
+    const h0 = await canvasHash(page);
+    await page.setInputFiles('#file-photo', join(tmp, 'photo.png'));
+    await page.waitForFunction(() => /Photo loaded/.test(document.getElementById('notice').textContent));
+    await page.waitForTimeout(300);
+    check((await mapDims(page)).height === 125, `an 800 x 500 photo over 200 m should make the area 125 m deep, got ${(await mapDims(page)).height}`);
+    check(await canvasHash(page) !== h0, 'the photo did not change the canvas');
+    await page.fill('#m-width', '320');
+    await page.press('#m-width', 'Enter');
+    await page.locator('#m-width').blur();
+    await page.waitForFunction(() => Number(document.getElementById('m-height').value) === 200);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-own-photo.png') });
+    await page.click('#btn-undo');
+    await page.click('#btn-undo');
+    check((await mapDims(page)).width === 200, 'undo did not remove the photo scaling');
+  });
+
+  await test('a collection map with a photo beside it shows the photo (relative image URL)', async () => {
+    await page.selectOption('#map-select', '../fixtures/photo-map.json');
+    await page.waitForFunction(() => /Fixture photo map/.test(document.getElementById('map-name').textContent));
+    await page.waitForTimeout(400);
+    const [r, g] = await page.evaluate(() => {
+      const c = document.getElementById('map-canvas');
+      return Array.from(c.getContext('2d').getImageData(Math.round(c.width * 0.5), Math.round(c.height * 0.08), 1, 1).data);
+    });
+    check(g > r + 20, `the photo's green park is not drawn (pixel r=${r}, g=${g})`);
+    const status = await planAndWait(page);
+    check(status === 'found', `status ${status}`);
+    await page.waitForTimeout(4500);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-photo-map.png') });
+  });
+
+  await test('certified mode with sub-area positions plans and animates its roadmap', async () => {
+    await page.selectOption('#map-select', 'paper-area-2.json');
+    await page.waitForFunction(() => /Paper area 2/.test(document.getElementById('map-name').textContent));
+    await page.selectOption('#p-mode', 'certified');
+    await page.fill('#p-subarea', '20');
+    const status = await planAndWait(page);
+    check(status === 'found', `status ${status}: ${await page.textContent('#message')}`);
+    let sawRoadmap = false, sawSub = false;
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    for (let i = 0; i <= max; i++) {
+      await page.locator('#scrub').fill(String(i));
+      const c = await page.textContent('#caption');
+      sawRoadmap ||= /roadmap/.test(c);
+      sawSub ||= /sub-area/.test(c);
+      if (/roadmap/.test(c) && !sawRoadmap) await page.screenshot({ path: join(SHOTS, 'bppt-desktop-roadmap.png') });
+    }
+    check(sawRoadmap && sawSub, `stages lack the roadmap (${sawRoadmap}) or the sub-areas (${sawSub})`);
+    await page.locator('#scrub').fill('2');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-subareas.png') });
+    await page.locator('#scrub').fill(String(max - 1));
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-certified.png') });
+    await page.selectOption('#p-mode', 'paper');
+    await page.fill('#p-subarea', '0');
   });
 
   await test('no console errors and no page errors', async () => {

@@ -12,15 +12,21 @@ const TYPES = {
   '.png': 'image/png', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.svg': 'image/svg+xml', '.webp': 'image/webp',
 };
 
-/** Starts the server; resolves to `{url, close()}`. */
-export function startServer(root = WWW) {
+/**
+ * Starts the server; resolves to `{url, close()}`. `mounts` maps URL prefixes to extra
+ * directories (test fixtures); `manifestExtra` entries are appended to maps/index.json.
+ */
+export function startServer({ root = WWW, mounts = {}, manifestExtra = [] } = {}) {
   const server = createServer(async (req, res) => {
     try {
       const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-      let file = normalize(join(root, path));
-      if (!file.startsWith(root)) throw Object.assign(new Error('outside'), { code: 'ENOENT' });
+      const prefix = Object.keys(mounts).find((p) => path.startsWith(p));
+      const base = prefix ? mounts[prefix] : root;
+      let file = normalize(join(base, prefix ? path.slice(prefix.length) : path));
+      if (!file.startsWith(base)) throw Object.assign(new Error('outside'), { code: 'ENOENT' });
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
-      const body = await readFile(file);
+      let body = await readFile(file);
+      if (path === '/maps/index.json' && manifestExtra.length) body = JSON.stringify([...JSON.parse(body), ...manifestExtra]);
       res.writeHead(200, { 'content-type': TYPES[extname(file)] || 'application/octet-stream', 'cache-control': 'no-store' });
       res.end(body);
     } catch {

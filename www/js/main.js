@@ -163,7 +163,7 @@ function applyResult(reply, request) {
   if (result.status === 'found') series.curvature = curvatureSeries(wasm, result.spline);
   if (flight?.turnRate) { const { ts, us } = flight.turnRate(); series.turn = { ts, us }; }
   app.run = { result, request, flight, series, marked: false };
-  app.renderer.setTrace(result.trace || null);
+  app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError });
   drawPlots(series);
   const stages = result.status.startsWith('invalid') ? [] : buildStages(result, request, flight);

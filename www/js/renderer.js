@@ -47,12 +47,16 @@ function layer(w, h) {
   return c;
 }
 
-/** Sample dot size in CSS pixels, smaller as the positions get denser. */
-function dotSize(count) {
-  if (count > 50000) return 1.3;
-  if (count > 10000) return 1.8;
-  if (count > 2000) return 2.6;
-  return 4;
+/** Largest sample dot, CSS pixels. */
+export const MAX_DOT_PX = 4;
+
+/**
+ * Sample dot size in CSS pixels: smaller as the positions get denser, but positions lie on the
+ * Δ grid, so a dot may grow to a fraction of the grid spacing without hiding its neighbours.
+ */
+function dotSize(count, gridPx) {
+  const byCount = count > 50000 ? 1.3 : count > 10000 ? 1.8 : count > 2000 ? 2.6 : MAX_DOT_PX;
+  return Math.min(MAX_DOT_PX, Math.max(byCount, 0.45 * gridPx));
 }
 
 /** A "nice" grid / scale-bar length near `target` metres: 1, 2 or 5 times a power of ten. */
@@ -88,7 +92,7 @@ export class Renderer {
     this.samples = layer(w, h);
     this.roadmap = layer(w, h);
     this.setMap(map, this.image);
-    this.setTrace(this.trace);
+    this.setTrace(this.trace, this.step);
   }
 
   /** Redraws the base layer (photo, grid, buildings) for `map`. */
@@ -186,8 +190,9 @@ export class Renderer {
   }
 
   /** A new plan's trace (or null): the sample and roadmap layers are rebuilt on demand. */
-  setTrace(trace) {
+  setTrace(trace, step = 0) {
     this.trace = trace;
+    this.step = step;
     this.samplesState = { count: 0, classified: null };
     if (!this.view) return;
     this.samples.getContext('2d').clearRect(0, 0, this.samples.width, this.samples.height);
@@ -222,7 +227,7 @@ export class Renderer {
     }
     const v = this.view;
     const total = t.samples.length / 2;
-    const s = dotSize(total) * v.dpr;
+    const s = dotSize(total, (this.step || 0) * v.cssScale) * v.dpr;
     const half = s / 2;
     const pts = t.samples;
     for (const pass of classified ? [0, 1] : [2]) {
