@@ -110,7 +110,7 @@ async function writePhotoFixtures(page, dir) {
   await writeFile(join(dir, 'photo.png'), Buffer.from(dataUrl.split(',')[1], 'base64'));
   const blocks = [];
   for (let x = 20; x < 800; x += 130) for (let y = 100; y < 480; y += 120) {
-    blocks.push({ x: x / 4, y: (500 - y - 85) / 4, w: 95 / 4, h: 85 / 4, height: 12 + ((x + y) % 5) * 4 });
+    blocks.push({ x: x / 4, y: (500 - y - 85) / 4, w: 95 / 4, h: 85 / 4, height: 8 + (blocks.length % 5) * 9 });
   }
   const map = {
     version: 1, name: 'Fixture photo map', width: 200, height: 125, start: [2, 2], goal: [198, 115], altitude: 30,
@@ -369,9 +369,9 @@ async function main() {
     for (let i = 0; i <= max; i++) {
       await page.locator('#scrub').fill(String(i));
       const c = await page.textContent('#caption');
+      if (/a roadmap over/.test(c)) await page.screenshot({ path: join(SHOTS, 'bppt-desktop-roadmap.png') });
       sawRoadmap ||= /roadmap/.test(c);
       sawSub ||= /sub-area/.test(c);
-      if (/roadmap/.test(c) && !sawRoadmap) await page.screenshot({ path: join(SHOTS, 'bppt-desktop-roadmap.png') });
     }
     check(sawRoadmap && sawSub, `stages lack the roadmap (${sawRoadmap}) or the sub-areas (${sawSub})`);
     await page.locator('#scrub').fill('2');

@@ -47,8 +47,9 @@ export function buildStages(result, request, flight) {
     add('5', 'chain', `<strong>Step 5</strong> · a chain of ${plural(t.chain.length / 2 - 2, 'position')} from start to goal, each chosen by ${crit}.`,
       (p) => ({ ...background, chain: { points: t.chain, progress: p } }));
   }
-  addFitStages(add, t, result, request, background, certified);
-  addFinalStages(add, t, result, request, background, flight);
+  const quiet = { samples: samples(n, true, 0.35) };
+  addFitStages(add, t, result, request, quiet, certified);
+  addFinalStages(add, t, result, request, quiet, flight);
   return stages;
 }
 
