@@ -58,8 +58,16 @@ function requestDraw() {
   });
 }
 
+/** With no stages (start or goal inside a building), a ring marks the point that is blocked. */
+function blockedScene() {
+  const status = app.run?.result.status;
+  if (status === 'invalid_start') return { cornerCut: app.model.map.start };
+  if (status === 'invalid_goal') return { cornerCut: app.model.map.goal };
+  return null;
+}
+
 function drawFrame(stage, index, progress) {
-  const scene = stage ? stage.scene(progress) : null;
+  const scene = stage ? stage.scene(progress) : blockedScene();
   app.renderer.draw(scene, app.embed ? null : app.editor.marks());
   if (app.run?.series) {
     const flying = stage?.kind === 'flight';
