@@ -320,6 +320,7 @@ async function main() {
     const overflow = await p.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
     check(overflow <= 0, `the page is ${overflow} px wider than the phone`);
     await p.waitForTimeout(3000);
+    await p.evaluate(() => window.scrollTo(0, 0));
     await p.screenshot({ path: join(SHOTS, 'bppt-phone.png') });
     await p.screenshot({ path: join(SHOTS, 'bppt-phone-full.png'), fullPage: true });
     await phone.close();
@@ -340,6 +341,37 @@ async function main() {
     await page.click('#btn-undo');
     await page.click('#btn-undo');
     check((await mapDims(page)).width === 200, 'undo did not remove the photo scaling');
+  });
+
+  await test('sets the scale with two clicks on a known distance', async () => {
+    const w0 = (await mapDims(page)).width;
+    await page.click('#btn-measure');
+    for (const x of [20, 70]) {
+      const [px, py] = await screenAt(page, x, 100);
+      await page.mouse.click(px, py);
+    }
+    await page.waitForSelector('#measure-m');
+    const shown = Number(await page.inputValue('#measure-m'));
+    check(Math.abs(shown - 50) < 1, `the two clicks should be about 50 m apart, shown ${shown}`);
+    await page.fill('#measure-m', String(shown * 2));
+    await page.click('#measure-apply');
+    const w1 = (await mapDims(page)).width;
+    check(Math.abs(w1 - 2 * w0) < 0.5, `the area should double from ${w0} m, is ${w1} m`);
+    await page.click('#btn-undo');
+    check((await mapDims(page)).width === w0, 'undo did not restore the scale');
+  });
+
+  await test('keyboard: ] selects a building, arrows move it, Escape deselects', async () => {
+    await page.locator('#map-canvas').focus();
+    await page.keyboard.press(']');
+    check(await page.isVisible('#sel-panel'), '] did not select a building');
+    const x0 = Number(await inputValue(page, 'o-x'));
+    await page.locator('#map-canvas').focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    check(Math.abs(Number(await inputValue(page, 'o-x')) - (x0 + 10)) < 1e-6, 'Shift+→ did not move the building 10 m east');
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Escape');
+    check(!(await page.isVisible('#sel-panel')), 'Escape did not deselect');
   });
 
   await test('a collection map with a photo beside it shows the photo (relative image URL)', async () => {

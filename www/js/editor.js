@@ -33,6 +33,7 @@ export class Editor {
     this.draft = null;
     this.active = null;
     this.gesture = null;
+    this.measure = null;
     canvas.addEventListener('pointerdown', (e) => this.down(e));
     canvas.addEventListener('pointermove', (e) => this.move(e));
     canvas.addEventListener('pointerup', (e) => this.up(e));
@@ -43,7 +44,21 @@ export class Editor {
 
   /** What the renderer needs to draw the editor's marks. */
   marks() {
-    return { selected: this.selected, draft: this.draft, active: this.active };
+    const m = this.measure;
+    const measure = m ? (m.points.length === 1 && m.hover ? [m.points[0], m.hover] : m.points) : null;
+    return { selected: this.selected, draft: this.draft, active: this.active, measure };
+  }
+
+  /** The next two clicks mark a known distance; `done(a, b)` gets the two points (metres). */
+  startMeasure(done) {
+    this.measure = { points: [], done };
+    this.canvas.style.cursor = 'crosshair';
+    this.onChange();
+  }
+
+  stopMeasure() {
+    this.measure = null;
+    this.onChange();
   }
 
   select(index) {
@@ -78,8 +93,14 @@ export class Editor {
   down(e) {
     if (!this.enabled || e.button !== 0) return;
     this.canvas.focus({ preventScroll: true });
-    this.canvas.setPointerCapture(e.pointerId);
     const p = this.metres(e);
+    if (this.measure) {
+      this.measure.points.push(p);
+      if (this.measure.points.length === 2) this.measure.done(...this.measure.points);
+      this.onChange();
+      return;
+    }
+    this.canvas.setPointerCapture(e.pointerId);
     const target = this.hit(p);
     const o = target.index != null ? this.model.map.obstacles[target.index] : null;
     this.gesture = { target, from: p, x: e.clientX, y: e.clientY, moved: false, orig: o ? { ...o } : null };
@@ -93,7 +114,8 @@ export class Editor {
     this.onCursor?.(p);
     const g = this.gesture;
     if (!g) {
-      if (this.enabled) this.canvas.style.cursor = this.cursorFor(this.hit(p));
+      if (this.measure?.points.length === 1) { this.measure.hover = p; this.onChange(); }
+      if (this.enabled && !this.measure) this.canvas.style.cursor = this.cursorFor(this.hit(p));
       return;
     }
     if (!g.moved && Math.hypot(e.clientX - g.x, e.clientY - g.y) < CLICK_SLOP_PX) return;
@@ -157,8 +179,16 @@ export class Editor {
   key(e) {
     if (!this.enabled) return;
     if (e.key === 'Escape') {
-      if (this.gesture) this.cancel();
+      if (this.measure) this.measure.done(null);
+      else if (this.gesture) this.cancel();
       else this.select(null);
+      return;
+    }
+    const n = this.model.map.obstacles.length;
+    if ((e.key === ']' || e.key === '[') && n) {
+      const step = e.key === ']' ? 1 : n - 1;
+      this.select(this.selected == null ? (e.key === ']' ? 0 : n - 1) : (this.selected + step) % n);
+      e.preventDefault();
       return;
     }
     if (this.selected == null) return;

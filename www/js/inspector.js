@@ -1,20 +1,20 @@
 //! The map and selected-building forms: keyboard-friendly editing of the same model the canvas
 //! edits (area size, start, goal, altitude, clearance; a building's place, size and height).
 
+import { scaleMap } from './model.js';
+
 const num = (el) => (el.value.trim() === '' ? null : Number(el.value));
 const $ = (id) => document.getElementById(id);
 
 /**
- * Sets the area size. A photo that covers the area scales with it (the area width in metres is
- * the photo's scale), and when only the width was changed the height follows the photo.
+ * Sets the area size. With a photo covering the area, the area width is the photo's scale, so
+ * the whole map (photo, buildings, start, goal) scales with it; without one, only the area changes.
  */
 function resizeArea(m, width, height) {
   const bg = m.background;
   if (bg && bg.x === 0 && bg.y === 0 && Math.abs(bg.width - m.width) < 1e-6 && width !== m.width) {
-    const factor = width / m.width;
-    bg.width = width;
-    bg.height *= factor;
-    if (height === m.height) height = Math.round(m.height * factor * 100) / 100;
+    scaleMap(m, width / m.width);
+    return;
   }
   m.width = width;
   m.height = height;
@@ -39,7 +39,9 @@ export class Inspector {
     const alt = num($('m-alt')), clear = num($('m-clear')) ?? 0;
     const problems = [];
     if (!(width > 0) || !(height > 0)) problems.push('The area needs a width and height above 0 m.');
+    const scaling = this.model.map.background && width !== this.model.map.width;
     for (const [name, p] of [['start', start], ['goal', goal]]) {
+      if (scaling) break;
       if (!p.every(Number.isFinite) || p[0] < 0 || p[1] < 0 || p[0] > width || p[1] > height) problems.push(`The ${name} must lie inside the ${width} × ${height} m area.`);
     }
     if (alt != null && !(alt >= 0)) problems.push('The altitude must be 0 m or more (or empty).');
@@ -48,8 +50,7 @@ export class Inspector {
     if (problems.length) return;
     this.model.commit((m) => {
       m.name = $('m-name').value;
-      m.start = start;
-      m.goal = goal;
+      if (!scaling) { m.start = start; m.goal = goal; }
       if (width !== m.width || height !== m.height) resizeArea(m, width, height);
       if (alt == null) delete m.altitude; else m.altitude = alt;
       if (clear) m.clearance = clear; else delete m.clearance;

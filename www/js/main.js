@@ -2,7 +2,7 @@
 //! first map of the collection) and wires the editor, parameters, worker, animation and results.
 
 import init, * as wasm from '../pkg/bppt.js';
-import { MapModel, emptyMap } from './model.js';
+import { MapModel, emptyMap, scaleMap } from './model.js';
 import { Renderer } from './renderer.js';
 import { fitWidth } from './view.js';
 import { Editor } from './editor.js';
@@ -21,6 +21,7 @@ export const SAVE_DELAY_MS = 250;
 const $ = (id) => document.getElementById(id);
 const PLAY_ICON = '<svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2v12l10-6z" fill="currentColor"/></svg>';
 const PAUSE_ICON = '<svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M3 2h4v12H3zM9 2h4v12H9z" fill="currentColor"/></svg>';
+const HINT = 'Drag on open ground to draw a building';
 const FLY_AVAILABLE = typeof wasm.fly === 'function';
 
 const app = {
@@ -263,6 +264,30 @@ async function loadPhoto(file) {
   }
 }
 
+/** Two clicks on a known distance, then its length in metres: the whole map scales to match. */
+function measure() {
+  if (app.editor.measure) { app.editor.stopMeasure(); $('edit-hint').textContent = HINT; return; }
+  $('edit-hint').textContent = 'Click two points a known distance apart (Escape cancels)';
+  app.editor.startMeasure((a, b) => {
+    $('edit-hint').textContent = HINT;
+    if (!a) { app.editor.stopMeasure(); return; }
+    const d = Math.hypot(b[0] - a[0], b[1] - a[1]);
+    notify(`<label>Those points are <strong>${d.toFixed(1)} m</strong> apart on the map. Their real distance: <input id="measure-m" type="number" min="0.1" step="any" value="${d.toFixed(1)}" style="width:7em"> m</label> <button type="button" id="measure-apply">Apply scale</button>`, 'info', { html: true, sticky: true });
+    const input = $('measure-m');
+    input.focus();
+    input.select();
+    const apply = () => {
+      const real = Number(input.value);
+      if (!(real > 0) || !(d > 0)) { input.setAttribute('aria-invalid', 'true'); return; }
+      app.editor.stopMeasure();
+      app.model.commit((m) => scaleMap(m, real / d));
+      notify(`Scaled the map by ${(real / d).toFixed(3)}: it is now ${app.model.map.width} × ${app.model.map.height} m.`);
+    };
+    $('measure-apply').onclick = apply;
+    input.onkeydown = (e) => { if (e.key === 'Enter') apply(); if (e.key === 'Escape') { app.editor.stopMeasure(); $('notice').hidden = true; } };
+  });
+}
+
 function scenarioForLink() {
   const map = JSON.parse(JSON.stringify(app.model.map));
   let dropped = false;
@@ -300,6 +325,7 @@ function wireButtons() {
   $('file-import').onchange = (e) => { const f = e.target.files[0]; e.target.value = ''; if (f) importFile(f); };
   $('btn-photo').onclick = () => $('file-photo').click();
   $('file-photo').onchange = (e) => { const f = e.target.files[0]; e.target.value = ''; if (f) loadPhoto(f); };
+  $('btn-measure').onclick = measure;
   $('btn-photo-clear').onclick = () => app.model.commit((m) => { delete m.background; });
   $('btn-share').onclick = () => share().catch((e) => notify(`Could not make the link: ${e.message}`, 'bad'));
   $('btn-seed').onclick = () => app.params.setSeed(wasm.randomSeed());

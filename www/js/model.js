@@ -8,6 +8,20 @@ export function emptyMap() {
   return { version: 1, name: 'Untitled map', width: 200, height: 150, start: [10, 10], goal: [190, 140], obstacles: [] };
 }
 
+/**
+ * Scales everything on the map by `f` about its south-west corner: the area, the photo, the
+ * buildings, start and goal (a photo's scale changed, and what was drawn on it stays on it).
+ */
+export function scaleMap(m, f) {
+  const r = (v) => Math.round(v * f * 100) / 100;
+  m.width = r(m.width);
+  m.height = r(m.height);
+  m.start = m.start.map(r);
+  m.goal = m.goal.map(r);
+  for (const o of m.obstacles) Object.assign(o, { x: r(o.x), y: r(o.y), w: r(o.w), h: r(o.h) });
+  if (m.background) Object.assign(m.background, { x: r(m.background.x), y: r(m.background.y), width: r(m.background.width), height: r(m.background.height) });
+}
+
 function clone(value) {
   return JSON.parse(JSON.stringify(value));
 }

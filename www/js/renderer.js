@@ -253,6 +253,7 @@ export class Renderer {
     ctx.drawImage(this.base, 0, 0);
     if (scene) this.drawScene(ctx, scene);
     if (edit?.draft) this.drawDraft(ctx, edit.draft);
+    if (edit?.measure?.length) this.drawMeasure(ctx, edit.measure);
     if (edit && edit.selected != null && this.map.obstacles[edit.selected]) this.drawSelection(ctx, this.map.obstacles[edit.selected]);
     this.drawMarker(ctx, this.map.start, COLOURS.start, 'S', edit?.active === 'start');
     this.drawMarker(ctx, this.map.goal, COLOURS.goal, 'G', edit?.active === 'goal');
@@ -415,6 +416,26 @@ export class Renderer {
     ctx.fillStyle = COLOURS.selection;
     ctx.font = `${11 * v.dpr}px system-ui, sans-serif`;
     ctx.fillText(`${r.w.toFixed(1)} × ${r.h.toFixed(1)} m`, x + 4 * v.dpr, y - 5 * v.dpr);
+  }
+
+  drawMeasure(ctx, pts) {
+    const v = this.view;
+    ctx.strokeStyle = COLOURS.selection;
+    ctx.fillStyle = COLOURS.selection;
+    ctx.lineWidth = 2 * v.dpr;
+    ctx.setLineDash([6 * v.dpr, 4 * v.dpr]);
+    if (pts.length === 2) {
+      ctx.beginPath();
+      ctx.moveTo(v.px(pts[0][0]), v.py(pts[0][1]));
+      ctx.lineTo(v.px(pts[1][0]), v.py(pts[1][1]));
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+    for (const [x, y] of pts) {
+      ctx.beginPath();
+      ctx.arc(v.px(x), v.py(y), 4 * v.dpr, 0, Math.PI * 2);
+      ctx.fill();
+    }
   }
 
   drawSelection(ctx, o) {
