@@ -268,6 +268,19 @@ async function main() {
     await page.keyboard.press('Control+z');
   });
 
+  await test('no path: the reason and what to try are shown in words', async () => {
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /7 buildings/.test(document.getElementById('map-size').textContent));
+    await page.fill('#p-seed', '2589957771806472');
+    const status = await planAndWait(page);
+    check(status === 'no_path', `expected no_path for this seed, got ${status}`);
+    const msg = await page.textContent('#message');
+    check(/No path found with these settings/.test(msg) && /certified mode/.test(msg), `message: ${msg}`);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-no-path.png') });
+    await page.click('#btn-undo');
+    await page.waitForFunction(() => /8 buildings/.test(document.getElementById('map-size').textContent));
+  });
+
   let shared;
   await test('share link carries the scenario; embed mode hides the editing chrome', async () => {
     await page.fill('#p-seed', '42');

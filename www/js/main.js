@@ -156,7 +156,7 @@ async function plan({ autoplay = true } = {}) {
     reply = await app.client.plan(map, request, FLY_AVAILABLE ? app.params.flight() : null);
   } catch (e) {
     if (!e.cancelled) showError(e.message);
-    else showIdle('Planning cancelled');
+    else if (!app.client.busy) showIdle('Planning cancelled');
     return;
   } finally {
     if (!app.client.busy) $('busy').hidden = true;

@@ -53,21 +53,27 @@ export function showError(message) {
 }
 
 const NO_PATH_ADVICE = [
-  'more positions <var>L</var> (try doubling it)',
+  'more positions <var>L</var> (double it)',
   'sub-area positions <var>M</var> (e.g. 20) to sample around the buildings in the way',
   'another seed (the “New seed” button)',
   'the certified mode, which searches a roadmap instead of a greedy chain',
 ];
 
+/** The core's reason as a sentence. */
+function sentence(text) {
+  const t = String(text).trim();
+  return t ? `${t.charAt(0).toUpperCase()}${t.slice(1)}${/[.!?]$/.test(t) ? '' : '.'}` : '';
+}
+
 function failureMessage(result) {
-  const reason = result.reason ? `<p>${esc(result.reason)}</p>` : '';
+  const reason = result.reason ? `<p>${esc(sentence(result.reason))}</p>` : '';
   if (result.status === 'invalid_start') {
     return `<p><strong>The start lies inside an obstacle.</strong> Drag the green S marker onto open ground, or move or delete the building under it.</p>${reason}`;
   }
   if (result.status === 'invalid_goal') {
     return `<p><strong>The goal lies inside an obstacle.</strong> Drag the pink G marker onto open ground, or move or delete the building under it.</p>${reason}`;
   }
-  return `<p><strong>No path found with these settings.</strong></p>${reason}<p>Things to try:</p><ul>${NO_PATH_ADVICE.map((a) => `<li>${a}</li>`).join('')}</ul>`;
+  return `<p><strong>No path found with these settings.</strong></p>${reason}<p>Things to try, one at a time:</p><ul>${NO_PATH_ADVICE.map((a) => `<li>${a}</li>`).join('')}</ul>`;
 }
 
 const STATUS_TEXT = { found: 'Path found', no_path: 'No path found', invalid_start: 'Start inside an obstacle', invalid_goal: 'Goal inside an obstacle' };
