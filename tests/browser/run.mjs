@@ -304,8 +304,9 @@ async function main() {
     await other.close();
   });
 
-  await test('L = 100000 plans in the worker while the page stays responsive', async () => {
+  await test('L = 100000 (Δ = 0.5 m) plans in the worker while the page stays responsive', async () => {
     await page.fill('#p-samples', '100000');
+    await page.fill('#p-step', '0.5');
     await page.evaluate(() => { delete document.getElementById('status').dataset.status; });
     await page.click('#btn-plan');
     let worst = 0, polls = 0;
@@ -322,7 +323,42 @@ async function main() {
     console.log(`     (${polls} responsiveness polls, worst frame wait ${worst} ms; ${(await page.textContent('#stats')).match(/Plan time([\d.]+ ms)/)?.[1] ?? ''})`);
     await page.locator('#scrub').fill('1');
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-100k.png') });
+    const memory = await page.evaluate(() => performance.memory?.usedJSHeapSize ?? 0);
+    console.log(`     (JS heap after the run: ${(memory / 1e6).toFixed(0)} MB)`);
+    const fps = await page.evaluate(() => new Promise((done) => {
+      document.getElementById('btn-play').click();
+      let frames = 0;
+      const t0 = performance.now();
+      const count = () => { frames++; if (performance.now() - t0 < 1500) requestAnimationFrame(count); else done(frames / 1.5); };
+      requestAnimationFrame(count);
+    }));
+    console.log(`     (animation: ${fps.toFixed(0)} frames/s while playing the 100000-position stages)`);
+    await page.click('#btn-play');
+    check(fps > 20, `the animation ran at ${fps.toFixed(0)} frames/s`);
     await page.fill('#p-samples', '200');
+    await page.fill('#p-step', '5');
+  });
+
+  await test('L = 2000000 (the most allowed) plans without freezing the page', async () => {
+    await page.fill('#p-samples', '2000000');
+    await page.fill('#p-step', '0.1');
+    await page.evaluate(() => { delete document.getElementById('status').dataset.status; });
+    const t0 = Date.now();
+    await page.click('#btn-plan');
+    let worst = 0, polls = 0;
+    while (!(await page.evaluate(() => document.getElementById('status').dataset.status))) {
+      const t = Date.now();
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+      worst = Math.max(worst, Date.now() - t);
+      polls++;
+      await page.waitForTimeout(50);
+    }
+    const status = await page.evaluate(() => document.getElementById('status').dataset.status);
+    console.log(`     (${Date.now() - t0} ms to the result, ${polls} polls while planning, worst frame wait ${worst} ms)`);
+    check(status === 'found', `status ${status}`);
+    check(worst < 1000, `the page froze for ${worst} ms`);
+    await page.fill('#p-samples', '200');
+    await page.fill('#p-step', '5');
   });
 
   await test('works at phone width (390 px)', async () => {

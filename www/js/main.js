@@ -144,7 +144,8 @@ function makeFlight(reply, request) {
   return constantSpeedFlight(wasm, r.spline, r.stats.length, v.speed);
 }
 
-async function plan({ autoplay = true } = {}) {
+/** Plans the current map; `showFinal` leaves the animation on the finished curve instead of at Step 3. */
+async function plan({ autoplay = true, showFinal = false } = {}) {
   if (!app.params.validate()) return;
   const map = JSON.parse(JSON.stringify(app.model.map));
   const request = app.params.request();
@@ -163,6 +164,10 @@ async function plan({ autoplay = true } = {}) {
   }
   applyResult(reply, request);
   if (autoplay) app.timeline.play();
+  else if (showFinal) {
+    const i = app.timeline.stages.findIndex((st) => st.kind === 'final');
+    if (i >= 0) app.timeline.seek(i);
+  }
 }
 
 function applyResult(reply, request) {
@@ -423,6 +428,7 @@ async function main() {
   const loc = readLocation();
   app.embed = loc.embed;
   document.body.classList.toggle('embed', app.embed);
+  if (app.embed) $('open-full').href = window.location.href.replace(/[?&]embed=1/, '').replace(/#embed&?/, '#').replace(/#$/, '');
   $('version').textContent = `bppt ${wasm.version()}${FLY_AVAILABLE ? '' : ' · UAV dynamics not yet available: the flight is shown along the curve'}`;
   const list = await loadManifest();
   const start = await initialScenario(list, loc);
@@ -461,6 +467,7 @@ async function main() {
     history.replaceState(null, '', window.location.pathname + window.location.search);
   }
   if (start.shared || app.embed) await plan({ autoplay: true });
+  else await plan({ autoplay: false, showFinal: true });
   document.body.dataset.ready = 'true';
 }
 
