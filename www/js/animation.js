@@ -113,7 +113,8 @@ function addFinalStages(add, t, result, request, background, flight) {
     add('fly', 'flight', `<strong>Flight</strong> · ${what}.`,
       (p) => {
         const st = flight.at(p);
-        return { samples: { ...background.samples, alpha: 0.12 }, curve: { points: t.curve, width: 3 }, trail: flight.trail(p), uav: st, clock: st.t };
+        const label = `t = ${fmt(st.t)} s of ${fmt(flight.duration)} s · ${fmt(flight.speed)} m/s`;
+        return { samples: { ...background.samples, alpha: 0.12 }, curve: { points: t.curve, width: 3 }, trail: flight.trail(p), uav: st, clock: st.t, clockLabel: label };
       });
   }
 }

@@ -279,6 +279,22 @@ export class Renderer {
     if (sc.curve) this.drawPolyline(ctx, sc.curve.points, { colour: COLOURS.curve, width: sc.curve.width ?? 3.5, progress: sc.curve.progress, halo: true });
     if (sc.cornerCut) this.drawCornerCut(ctx, sc.cornerCut);
     if (sc.trail) this.drawPolyline(ctx, sc.trail, { colour: COLOURS.uav, width: 1.5, alpha: 0.55 });
+    if (sc.clockLabel) this.drawClock(ctx, sc.clockLabel);
+  }
+
+  /** The flight's simulated time, top right. */
+  drawClock(ctx, text) {
+    const v = this.view;
+    ctx.font = `600 ${12 * v.dpr}px system-ui, sans-serif`;
+    const w = ctx.measureText(text).width + 16 * v.dpr;
+    const x = v.pixelWidth - w - 8 * v.dpr, y = 8 * v.dpr;
+    ctx.fillStyle = 'rgba(22, 32, 46, 0.85)';
+    ctx.beginPath();
+    ctx.roundRect(x, y, w, 24 * v.dpr, 12 * v.dpr);
+    ctx.fill();
+    ctx.fillStyle = '#fff';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(text, x + 8 * v.dpr, y + 12 * v.dpr);
   }
 
   drawSubareas(ctx, r, alpha) {
