@@ -277,6 +277,19 @@ async function main() {
     const msg = await page.textContent('#message');
     check(/No path found with these settings/.test(msg) && /certified mode/.test(msg), `message: ${msg}`);
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-no-path.png') });
+  });
+
+  await test('a curve that cuts a corner between check points is flagged with where', async () => {
+    await page.fill('#p-seed', '3');
+    const status = await planAndWait(page);
+    check(status === 'found', `expected found for seed 3, got ${status}`);
+    const msg = await page.textContent('#message');
+    check(/the curve cuts an obstacle between check points near \(140\.5, 30\.2\)/.test(msg), `message: ${msg}`);
+    check(/no/.test(await page.textContent('#stats')), 'the stats do not say the curve is not clear');
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    await page.locator('#scrub').fill(String(max - 1));
+    check(/cuts a building between them/.test(await page.textContent('#caption')), 'the Step 9 caption does not warn');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-corner-cut.png') });
     await page.click('#btn-undo');
     await page.waitForFunction(() => /8 buildings/.test(document.getElementById('map-size').textContent));
   });
