@@ -177,6 +177,8 @@ async function main() {
     check(/Step 5/.test(await page.textContent('#caption')), 'the third stage should be Step 5');
     await page.click('#btn-prev');
     check(/Step 4/.test(await page.textContent('#caption')), 'stepping back did not return to Step 4');
+    await page.click('#steps li[data-step="6"] button');
+    check(/Step 6/.test(await page.textContent('#caption')), 'the Step 6 chip did not jump to Step 6');
     const max = Number(await page.getAttribute('#scrub', 'max'));
     await page.locator('#scrub').fill(String(max));
     const last = await page.textContent('#caption');

@@ -95,7 +95,12 @@ function fitCanvas() {
 // ---------------------------------------------------------------- animation chrome
 
 function buildStepChips() {
-  $('steps').innerHTML = STEP_CHIPS.map((c) => `<li data-step="${c.id}"><b>${c.label.replace(/^Step /, '<span class="chip-word">Step </span>')}</b><span class="chip-hint">${c.hint}</span></li>`).join('');
+  $('steps').innerHTML = STEP_CHIPS.map((c) => `<li data-step="${c.id}"><button type="button" aria-label="Go to ${c.label}: ${c.hint}"><b>${c.label.replace(/^Step /, '<span class="chip-word">Step </span>')}</b><span class="chip-hint">${c.hint}</span></button></li>`).join('');
+  $('steps').addEventListener('click', (e) => {
+    const li = e.target.closest('li');
+    const i = li ? app.timeline.stages.findIndex((st) => st.step === li.dataset.step) : -1;
+    if (i >= 0) app.timeline.seek(i);
+  });
 }
 
 function updatePlayer(t) {
@@ -119,6 +124,7 @@ function updatePlayer(t) {
     li.classList.toggle('current', i === cur);
     li.classList.toggle('done', cur >= 0 && i < cur && present.has(li.dataset.step));
     li.classList.toggle('absent', n > 0 && !present.has(li.dataset.step));
+    li.firstElementChild.disabled = !present.has(li.dataset.step);
     if (i === cur) li.setAttribute('aria-current', 'step'); else li.removeAttribute('aria-current');
   }
 }
