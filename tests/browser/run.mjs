@@ -478,6 +478,32 @@ async function main() {
     await page.fill('#p-subarea', '0');
   });
 
+  await test('a fly() trajectory drives the flight stage (synthetic circle, radius v/u)', async () => {
+    const out = await page.evaluate(async () => {
+      const { trajectoryFlight } = await import('./js/flight.js');
+      const { buildStages } = await import('./js/animation.js');
+      const v = 10, u = 0.5, dt = 0.1, rows = 63;
+      const tr = new Float64Array(rows * 5);
+      for (let i = 0; i < rows; i++) {
+        const t = i * dt, psi = u * t;
+        tr.set([t, (v / u) * Math.sin(psi), (v / u) * (1 - Math.cos(psi)), psi, u], i * 5);
+      }
+      const flight = trajectoryFlight({ trajectory: tr, duration_s: (rows - 1) * dt, max_cross_track: 0.25 }, v, u);
+      const mid = flight.at(0.5);
+      const curve = new Float64Array([0, 0, 10, 0]);
+      const trace = { samples: new Float64Array(4), free: new Uint8Array([1, 1]), sample_origin: new Int32Array(0), subareas: new Float64Array(0),
+        chain: curve, roadmap_edges: new Float64Array(0), shortcut: new Float64Array(0), fits: [], curve };
+      const result = { status: 'found', trace, stats: { free_samples: 2, length: 10, check_points: 3, continuous_clear: true, roadmap_edges: 0 } };
+      const stages = buildStages(result, { step: 5, mode: 'paper', degree: 3 }, flight);
+      const fly = stages[stages.length - 1];
+      return { radius: Math.hypot(mid.x, mid.y - v / u), t: mid.t, trail: flight.trail(0.5).length, caption: fly.caption, scene: Object.keys(fly.scene(0.5)) };
+    });
+    check(Math.abs(out.radius - 20) < 0.05, `the interpolated UAV should stay on the r = v/u = 20 m circle, r = ${out.radius}`);
+    check(Math.abs(out.t - 3.1) < 1e-9, `halfway through 6.2 s should be t = 3.1 s, got ${out.t}`);
+    check(out.trail > 2 && /eq\. \(10\) trajectory/.test(out.caption) && /0\.25 m/.test(out.caption), `caption: ${out.caption}`);
+    check(out.scene.includes('uav') && out.scene.includes('trail'), 'the flight scene lacks the UAV or its trail');
+  });
+
   await test('no console errors and no page errors', async () => {
     check(problems.length === 0, problems.join('; '));
   });
