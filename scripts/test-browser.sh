@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Browser tests of the planner page: headless Debian Chromium driven by playwright-core.
-# Builds the wasm core first if it is missing (pass --rebuild to build it anyway).
+# Browser tests of the planner page: headless Debian Chromium driven by playwright-core
+# (tests/browser/run.mjs starts its own static server on a free port).
+# Installs what is missing (skips what is there) and rebuilds the wasm core when it is missing
+# or older than the Rust sources; --rebuild builds it anyway.
 #   scripts/test-browser.sh [--rebuild]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ ! -f www/pkg/bppt_bg.wasm ] || [ "${1:-}" = "--rebuild" ]; then
-  bash scripts/setup.sh --browser
+bash scripts/setup.sh --browser
+wasm=www/pkg/bppt_bg.wasm
+if [ ! -f "$wasm" ] || [ "${1:-}" = "--rebuild" ] || [ -n "$(find src Cargo.toml Cargo.lock -newer "$wasm" -print -quit)" ]; then
   bash scripts/build-wasm.sh
 fi
-[ -d node_modules/playwright-core ] || npm ci --no-audit --no-fund --silent
 exec node tests/browser/run.mjs
