@@ -230,12 +230,18 @@ export class Renderer {
     const s = dotSize(total, (this.step || 0) * v.cssScale) * v.dpr;
     const half = s / 2;
     const pts = t.samples;
-    for (const pass of classified ? [0, 1] : [2]) {
-      ctx.fillStyle = pass === 0 ? COLOURS.rejected : pass === 1 ? COLOURS.free : COLOURS.plain;
+    // Before Step 4 classifies them, positions are told apart by where they were drawn:
+    // over the whole area (dark) or in a sub-area of §4 (amber).
+    const origin = t.sample_origin;
+    const fromSubarea = (i) => origin.length > 0 && origin[i] >= 0;
+    for (const pass of classified ? [0, 1] : [2, 3]) {
+      ctx.fillStyle = [COLOURS.rejected, COLOURS.free, COLOURS.plain, COLOURS.subarea][pass];
       ctx.beginPath();
       for (let i = st.count; i < count; i++) {
         if (pass === 0 && t.free[i]) continue;
         if (pass === 1 && !t.free[i]) continue;
+        if (pass === 2 && fromSubarea(i)) continue;
+        if (pass === 3 && !fromSubarea(i)) continue;
         const x = v.px(pts[2 * i]) - half, y = v.py(pts[2 * i + 1]) - half;
         ctx.rect(x, y, s, s);
       }
