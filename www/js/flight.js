@@ -64,11 +64,15 @@ export function trajectoryFlight(out, speed, maxTurnRate) {
       const i = rowAt(Math.min(1, Math.max(0, p)) * duration);
       return xy.subarray(0, 2 * (i + 1));
     },
-    /** Time and turn rate columns, for the plot. */
+    /** Time, heading and turn-rate columns, for the plots. */
     turnRate() {
-      const ts = new Float64Array(rows), us = new Float64Array(rows);
-      for (let i = 0; i < rows; i++) { ts[i] = tr[i * TRAJECTORY_STRIDE]; us[i] = tr[i * TRAJECTORY_STRIDE + 4]; }
-      return { ts, us };
+      const ts = new Float64Array(rows), us = new Float64Array(rows), psis = new Float64Array(rows);
+      for (let i = 0; i < rows; i++) {
+        ts[i] = tr[i * TRAJECTORY_STRIDE];
+        psis[i] = tr[i * TRAJECTORY_STRIDE + 3];
+        us[i] = tr[i * TRAJECTORY_STRIDE + 4];
+      }
+      return { ts, us, psis };
     },
   };
 }

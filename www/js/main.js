@@ -181,7 +181,7 @@ function applyResult(reply, request) {
   const flight = makeFlight(reply, request);
   const series = {};
   if (result.status === 'found') series.curvature = curvatureSeries(wasm, result.spline);
-  if (flight?.turnRate) { const { ts, us } = flight.turnRate(); series.turn = { ts, us }; }
+  if (flight?.turnRate) series.turn = flight.turnRate();
   app.run = { result, request, flight, series, marked: false };
   app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError });
@@ -472,7 +472,8 @@ async function main() {
     saveNow();
     history.replaceState(null, '', window.location.pathname + window.location.search);
   }
-  if (start.shared || app.embed) await plan({ autoplay: true });
+  const calm = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+  if (start.shared || app.embed) await plan({ autoplay: !calm, showFinal: calm });
   else await plan({ autoplay: false, showFinal: true });
   document.body.dataset.ready = 'true';
 }

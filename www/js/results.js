@@ -28,8 +28,7 @@ function setStats(rows) {
 }
 
 function hidePlots() {
-  document.getElementById('plot-curv-fig').hidden = true;
-  document.getElementById('plot-turn-fig').hidden = true;
+  for (const id of ['plot-curv-fig', 'plot-turn-fig', 'plot-heading-fig']) document.getElementById(id).hidden = true;
 }
 
 export function showIdle(text = 'Not planned yet') {
@@ -133,6 +132,8 @@ export function drawPlots(series, marker = null) {
     linePlot(document.getElementById('plot-curv'), series.curvature.s, series.curvature.kappa, { marker: marker?.s ?? null });
   }
   if (series.turn) {
+    document.getElementById('plot-heading-fig').hidden = false;
+    linePlot(document.getElementById('plot-heading'), series.turn.ts, series.turn.psis, { colour: '#111827', marker: marker?.t ?? null, fill: false });
     document.getElementById('plot-turn-fig').hidden = false;
     linePlot(document.getElementById('plot-turn'), series.turn.ts, series.turn.us, { colour: '#1f5fbf', marker: marker?.t ?? null, fill: false });
   }
