@@ -496,12 +496,16 @@ async function main() {
       const result = { status: 'found', trace, stats: { free_samples: 2, length: 10, check_points: 3, continuous_clear: true, roadmap_edges: 0 } };
       const stages = buildStages(result, { step: 5, mode: 'paper', degree: 3 }, flight);
       const fly = stages[stages.length - 1];
-      return { radius: Math.hypot(mid.x, mid.y - v / u), t: mid.t, trail: flight.trail(0.5).length, caption: fly.caption, scene: Object.keys(fly.scene(0.5)) };
+      const { drawPlots } = await import('./js/results.js');
+      drawPlots({ turn: flight.turnRate() }, { t: 3.1 });
+      const plotsShown = !document.getElementById('plot-turn-fig').hidden && !document.getElementById('plot-heading-fig').hidden;
+      return { plotsShown, radius: Math.hypot(mid.x, mid.y - v / u), t: mid.t, trail: flight.trail(0.5).length, caption: fly.caption, scene: Object.keys(fly.scene(0.5)) };
     });
     check(Math.abs(out.radius - 20) < 0.05, `the interpolated UAV should stay on the r = v/u = 20 m circle, r = ${out.radius}`);
     check(Math.abs(out.t - 3.1) < 1e-9, `halfway through 6.2 s should be t = 3.1 s, got ${out.t}`);
     check(out.trail > 2 && /eq\. \(10\) trajectory/.test(out.caption) && /0\.25 m/.test(out.caption), `caption: ${out.caption}`);
     check(out.scene.includes('uav') && out.scene.includes('trail'), 'the flight scene lacks the UAV or its trail');
+    check(out.plotsShown, 'the heading and turn-rate plots are not shown for a trajectory');
   });
 
   await test('no console errors and no page errors', async () => {
