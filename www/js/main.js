@@ -422,8 +422,9 @@ async function initialScenario(list, loc) {
     } catch { /* an unreadable save falls through to the collection */ }
   }
   if (list.length) {
+    const first = list.find((m) => m.default) || list[0];
     try {
-      return { ...(await fetchMap(wasm, list[0].file)), params: DEFAULT_PARAMS };
+      return { ...(await fetchMap(wasm, first.file)), params: DEFAULT_PARAMS };
     } catch { /* fall through */ }
   }
   return { map: emptyMap(), base: null, params: DEFAULT_PARAMS };
