@@ -1,0 +1,522 @@
+// End-to-end tests of the planner page in headless Chromium (Debian's, driven by playwright-core).
+// Starts its own static server on a free port; fails on any console error or page error.
+//   node tests/browser/run.mjs            (scripts/test-browser.sh builds the wasm first)
+// Screenshots go to $SCREENSHOT_DIR (default /tmp): bppt-desktop.png, bppt-phone.png, ...
+import { chromium } from 'playwright-core';
+import { readFile, writeFile, mkdtemp } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startServer } from './server.mjs';
+
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const SHOTS = process.env.SCREENSHOT_DIR || '/tmp';
+const DESKTOP = { width: 1280, height: 800 };
+const PHONE = { width: 390, height: 844 };
+const TIMEOUT_MS = 60000;
+
+const results = [];
+const problems = [];
+
+function check(cond, what) {
+  if (!cond) throw new Error(what);
+}
+
+async function test(name, fn) {
+  const t0 = Date.now();
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`ok   ${name} (${Date.now() - t0} ms)`);
+  } catch (e) {
+    results.push({ name, ok: false });
+    console.log(`FAIL ${name}: ${e.message.split('\n')[0]}`);
+  }
+}
+
+/** A page that records every console error and uncaught exception into `problems`. */
+async function openPage(context, url, label) {
+  const page = await context.newPage();
+  page.setDefaultTimeout(TIMEOUT_MS);
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`${label}: console error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`${label}: page error: ${e.message}`));
+  await page.goto(url);
+  await waitReady(page);
+  return page;
+}
+
+async function waitReady(page) {
+  await page.waitForFunction(() => document.body.dataset.ready);
+  check(await page.evaluate(() => document.body.dataset.ready) === 'true', 'the page did not start');
+}
+
+/** Screen position of map point (x, y) metres: y points north, the canvas's y down. */
+async function screenAt(page, x, y) {
+  const box = await page.locator('#map-canvas').boundingBox();
+  const map = await mapDims(page);
+  return [box.x + (x / map.width) * box.width, box.y + (1 - y / map.height) * box.height];
+}
+
+async function mapDims(page) {
+  return page.evaluate(() => ({ width: Number(document.getElementById('m-width').value), height: Number(document.getElementById('m-height').value) }));
+}
+
+async function drag(page, from, to) {
+  const a = await screenAt(page, ...from), b = await screenAt(page, ...to);
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  await page.mouse.move((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, { steps: 4 });
+  await page.mouse.move(b[0], b[1], { steps: 4 });
+  await page.mouse.up();
+}
+
+const buildings = async (page) => Number(/(\d+) building/.exec(await page.textContent('#map-size'))[1]);
+const inputValue = (page, id) => page.inputValue(`#${id}`);
+
+async function canvasHash(page) {
+  return page.evaluate(() => {
+    const c = document.getElementById('map-canvas');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let h = 0;
+    for (let i = 0; i < d.length; i += 7) h = (h * 31 + d[i]) | 0;
+    return h;
+  });
+}
+
+async function planAndWait(page) {
+  await page.evaluate(() => { delete document.getElementById('status').dataset.status; });
+  await page.click('#btn-plan');
+  await page.waitForFunction(() => document.getElementById('status').dataset.status);
+  return page.evaluate(() => document.getElementById('status').dataset.status);
+}
+
+/** A synthetic aerial photo (800 x 500: streets, roofs, a park along the north edge) and a map that uses it. */
+async function writePhotoFixtures(page, dir) {
+  const dataUrl = await page.evaluate(() => {
+    const c = document.createElement('canvas');
+    c.width = 800; c.height = 500;
+    const g = c.getContext('2d');
+    g.fillStyle = '#8d8f86'; g.fillRect(0, 0, 800, 500);
+    g.fillStyle = '#5f8f3e'; g.fillRect(0, 0, 800, 70);
+    const roofs = ['#b3563f', '#a7a49c', '#6d7076', '#c2b8a3'];
+    for (let x = 20; x < 800; x += 130) for (let y = 100; y < 480; y += 120) {
+      g.fillStyle = roofs[(x + y) % 4]; g.fillRect(x, y, 95, 85);
+      g.fillStyle = 'rgba(0,0,0,0.25)'; g.fillRect(x + 95, y + 6, 6, 85);
+    }
+    g.strokeStyle = '#d9d6c8'; g.setLineDash([12, 10]); g.lineWidth = 2;
+    for (let y = 95; y < 500; y += 120) { g.beginPath(); g.moveTo(0, y - 6); g.lineTo(800, y - 6); g.stroke(); }
+    return c.toDataURL('image/png');
+  });
+  await writeFile(join(dir, 'photo.png'), Buffer.from(dataUrl.split(',')[1], 'base64'));
+  const blocks = [];
+  for (let x = 20; x < 800; x += 130) for (let y = 100; y < 480; y += 120) {
+    blocks.push({ x: x / 4, y: (500 - y - 85) / 4, w: 95 / 4, h: 85 / 4, height: 8 + (blocks.length % 5) * 9 });
+  }
+  const map = {
+    version: 1, name: 'Fixture photo map', width: 200, height: 125, start: [2, 2], goal: [198, 115], altitude: 30,
+    obstacles: blocks, background: { image: 'photo.png', x: 0, y: 0, width: 200, height: 125 }, attribution: 'synthetic test image',
+  };
+  await writeFile(join(dir, 'photo-map.json'), JSON.stringify(map));
+}
+
+async function main() {
+  const tmp = await mkdtemp(join(tmpdir(), 'bppt-browser-'));
+  const server = await startServer({ mounts: { '/fixtures/': tmp }, manifestExtra: [{ file: '../fixtures/photo-map.json', name: 'Fixture: map with a photo' }] });
+  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: ARGS });
+  const context = await browser.newContext({ viewport: DESKTOP, acceptDownloads: true });
+  const page = await openPage(context, server.url, 'desktop');
+  await writePhotoFixtures(page, tmp);
+
+  await test('loads the first map of the collection with no errors', async () => {
+    check((await page.textContent('#map-name')).includes('Paper area 1'), 'the default map is not paper area 1');
+    check(await buildings(page) === 7, 'paper area 1 should have 7 buildings');
+  });
+
+  await test('draws a building by dragging on open ground', async () => {
+    const before = await buildings(page);
+    await drag(page, [150, 4], [176, 18]);
+    check(await buildings(page) === before + 1, `expected ${before + 1} buildings, got ${await buildings(page)}`);
+    check(await page.isVisible('#sel-panel'), 'the new building is not selected');
+    const w = Number(await inputValue(page, 'o-w'));
+    check(Math.abs(w - 26) < 1.5, `the new building should be about 26 m wide, is ${w}`);
+  });
+
+  await test('moves start and goal by dragging the markers', async () => {
+    await drag(page, [8, 8], [5, 70]);
+    await drag(page, [192, 142], [190, 74]);
+    const s = [Number(await inputValue(page, 'm-sx')), Number(await inputValue(page, 'm-sy'))];
+    const g = [Number(await inputValue(page, 'm-gx')), Number(await inputValue(page, 'm-gy'))];
+    check(Math.hypot(s[0] - 5, s[1] - 70) < 1.5, `start should be near (5, 70), is (${s})`);
+    check(Math.hypot(g[0] - 190, g[1] - 74) < 1.5, `goal should be near (190, 74), is (${g})`);
+  });
+
+  let before;
+  await test('plans in the worker, shows "found" and draws on the canvas', async () => {
+    before = await canvasHash(page);
+    const status = await planAndWait(page);
+    check(status === 'found', `status is ${status}: ${await page.textContent('#message')}`);
+    check((await page.textContent('[data-stat=status]')) === 'found', 'the stats table does not say found');
+    check(/Length/.test(await page.textContent('#stats')), 'no length in the stats');
+    check(await page.isVisible('#plot-curv'), 'no curvature plot');
+    await page.waitForTimeout(600);
+    check(await canvasHash(page) !== before, 'the canvas did not change after planning');
+  });
+
+  await test('steps the animation forward and back by stage', async () => {
+    await page.click('#btn-play');
+    await page.locator('#scrub').fill('0');
+    const first = await page.textContent('#caption');
+    check(/Step 3/.test(first), `the first stage should be Step 3, caption: ${first}`);
+    check((await page.getAttribute('#steps li.current', 'data-step')) === '3', 'the timeline does not mark Step 3');
+    const h3 = await canvasHash(page);
+    await page.click('#btn-next');
+    const second = await page.textContent('#caption');
+    check(/Step 4/.test(second), `the second stage should be Step 4, caption: ${second}`);
+    check(await canvasHash(page) !== h3, 'stepping did not change the canvas');
+    await page.click('#btn-next');
+    check(/Step 5/.test(await page.textContent('#caption')), 'the third stage should be Step 5');
+    await page.click('#btn-prev');
+    check(/Step 4/.test(await page.textContent('#caption')), 'stepping back did not return to Step 4');
+    await page.click('#steps li[data-step="6"] button');
+    check(/Step 6/.test(await page.textContent('#caption')), 'the Step 6 chip did not jump to Step 6');
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    await page.locator('#scrub').fill(String(max));
+    const last = await page.textContent('#caption');
+    check(/Flight/.test(last), `the last stage should be the flight, caption: ${last}`);
+    check(/curve at constant speed|eq\. \(10\) trajectory/.test(last), 'the flight stage does not say what it shows');
+    await page.locator('#scrub').fill(String(max - 1));
+    check(/Step 9/.test(await page.textContent('#caption')), 'the stage before the flight should be Step 9');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-step9.png') });
+    await page.click('#btn-play');
+    await page.waitForTimeout(2500);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop.png') });
+    await page.click('#btn-play');
+  });
+
+  let exported;
+  await test('exports the map as JSON and imports it back', async () => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#btn-export')]);
+    exported = join(tmp, dl.suggestedFilename());
+    await dl.saveAs(exported);
+    const map = JSON.parse(await readFile(exported, 'utf8'));
+    check(map.obstacles.length === 8, `the export has ${map.obstacles.length} buildings, not 8`);
+    check(Math.hypot(map.start[0] - 5, map.start[1] - 70) < 1.5, 'the export lost the moved start');
+    await page.click('#btn-new');
+    check(await buildings(page) === 0, 'New did not clear the map');
+    await page.setInputFiles('#file-import', exported);
+    await page.waitForFunction(() => /8 buildings/.test(document.getElementById('map-size').textContent));
+    check(Number(await inputValue(page, 'm-sx')) === map.start[0], 'the import lost the start');
+  });
+
+  await test('refuses a bad map file with a message and changes nothing', async () => {
+    const bad = join(tmp, 'bad.json');
+    await writeFile(bad, JSON.stringify({ version: 1, width: 100, height: 100, start: [1, 1], goal: [9, 9], obstacles: [{ x: 1, y: 1, w: -2, h: 3 }] }));
+    await page.setInputFiles('#file-import', bad);
+    await page.waitForSelector('#notice.bad:not([hidden])');
+    const text = await page.textContent('#notice');
+    check(/obstacles\[0\]\.w must be > 0/.test(text) && /not changed/.test(text), `unexpected message: ${text}`);
+    check(await buildings(page) === 8, 'a bad import changed the map');
+    await page.click('#notice button');
+  });
+
+  await test('undo and redo with Ctrl+Z / Ctrl+Y', async () => {
+    await page.locator('#map-canvas').focus();
+    await page.keyboard.press('Control+z');
+    check(await buildings(page) === 0, 'undo did not return to the empty map');
+    await page.keyboard.press('Control+y');
+    check(await buildings(page) === 8, 'redo did not bring the import back');
+  });
+
+  await test('selects and deletes a building with the Delete key, undo brings it back', async () => {
+    const [x, y] = await screenAt(page, 40, 40);
+    await page.mouse.click(x, y);
+    check(await page.isVisible('#sel-panel'), 'clicking a building did not select it');
+    check((await inputValue(page, 'o-label')) === 'block A', 'the wrong building was selected');
+    await page.keyboard.press('Delete');
+    check(await buildings(page) === 7, 'Delete did not remove the building');
+    await page.keyboard.press('Control+z');
+    check(await buildings(page) === 8, 'undo did not restore the building');
+  });
+
+  await test('refuses invalid parameters at the input and disables Plan', async () => {
+    await page.fill('#p-samples', '-5');
+    check((await page.textContent('#p-samples-err')).length > 0, 'no message for L = -5');
+    check(await page.isDisabled('#btn-plan'), 'Plan is enabled with L = -5');
+    await page.fill('#p-samples', '200');
+    await page.fill('#p-step', '1000');
+    const msg = await page.textContent('#p-step-err');
+    check(/exceed/.test(msg), `no core message for Δ = 1000: "${msg}"`);
+    check(await page.isDisabled('#btn-plan'), 'Plan is enabled with Δ = 1000');
+    await page.fill('#p-step', '5');
+    check(!(await page.isDisabled('#btn-plan')), 'Plan stays disabled after fixing Δ');
+  });
+
+  await test('keeps the map across a reload (localStorage)', async () => {
+    await page.waitForTimeout(400);
+    await page.reload();
+    await waitReady(page);
+    check(await buildings(page) === 8, `after reload: ${await buildings(page)} buildings, not 8`);
+    check(Math.abs(Number(await inputValue(page, 'm-sx')) - 5) < 1.5, 'after reload the start moved back');
+  });
+
+  await test('a start inside a building shows the error in words', async () => {
+    await drag(page, [5, 70], [99, 34]);
+    const status = await planAndWait(page);
+    check(status === 'invalid_start', `status is ${status}`);
+    const msg = await page.textContent('#message');
+    check(/The start lies inside an obstacle/.test(msg), `message: ${msg}`);
+    check(await page.isVisible('#message'), 'the message is not visible');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-invalid-start.png') });
+    await page.keyboard.press('Control+z');
+  });
+
+  await test('no path: the reason and what to try are shown in words', async () => {
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /7 buildings/.test(document.getElementById('map-size').textContent));
+    await page.fill('#p-seed', '2589957771806472');
+    const status = await planAndWait(page);
+    check(status === 'no_path', `expected no_path for this seed, got ${status}`);
+    const msg = await page.textContent('#message');
+    check(/No path found with these settings/.test(msg) && /certified mode/.test(msg), `message: ${msg}`);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-no-path.png') });
+  });
+
+  await test('a curve that cuts a corner between check points is flagged with where', async () => {
+    await page.fill('#p-seed', '3');
+    const status = await planAndWait(page);
+    check(status === 'found', `expected found for seed 3, got ${status}`);
+    const msg = await page.textContent('#message');
+    check(/the curve cuts an obstacle between check points near \(140\.5, 30\.2\)/.test(msg), `message: ${msg}`);
+    check(/no/.test(await page.textContent('#stats')), 'the stats do not say the curve is not clear');
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    await page.locator('#scrub').fill(String(max - 1));
+    check(/cuts a building between them/.test(await page.textContent('#caption')), 'the Step 9 caption does not warn');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-corner-cut.png') });
+    await page.click('#btn-undo');
+    await page.waitForFunction(() => /8 buildings/.test(document.getElementById('map-size').textContent));
+  });
+
+  let shared;
+  await test('share link carries the scenario; embed mode hides the editing chrome', async () => {
+    await page.fill('#p-seed', '42');
+    await page.click('#btn-share');
+    await page.waitForSelector('.share-url');
+    shared = await page.inputValue('.share-url');
+    check(/#s=/.test(shared), `not a share link: ${shared}`);
+    const other = await browser.newContext({ viewport: DESKTOP });
+    const p2 = await openPage(other, shared, 'shared');
+    await p2.waitForFunction(() => document.getElementById('status').dataset.status);
+    check(await buildings(p2) === 8, 'the shared link did not carry the map');
+    check((await p2.inputValue('#p-seed')) === '42', 'the shared link did not carry the seed');
+    check((await p2.getAttribute('#status', 'data-status')) === 'found', 'the shared scenario did not plan');
+    const embedUrl = shared.replace('#s=', '#embed&s=');
+    const p3 = await openPage(other, embedUrl, 'embed');
+    await p3.waitForFunction(() => document.getElementById('status').dataset.status);
+    check(!(await p3.isVisible('.topbar')) && !(await p3.isVisible('#params')), 'embed mode shows the editing chrome');
+    check(await p3.isVisible('#btn-play') && await p3.isVisible('#stats'), 'embed mode lacks the player or the stats');
+    await p3.waitForTimeout(2000);
+    await p3.screenshot({ path: join(SHOTS, 'bppt-embed.png') });
+    await other.close();
+  });
+
+  await test('L = 100000 (Δ = 0.5 m) plans in the worker while the page stays responsive', async () => {
+    await page.fill('#p-samples', '100000');
+    await page.fill('#p-step', '0.5');
+    await page.evaluate(() => { delete document.getElementById('status').dataset.status; });
+    await page.click('#btn-plan');
+    let worst = 0, polls = 0;
+    while (!(await page.evaluate(() => document.getElementById('status').dataset.status))) {
+      const t0 = Date.now();
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+      worst = Math.max(worst, Date.now() - t0);
+      polls++;
+      await page.waitForTimeout(50);
+    }
+    const status = await page.evaluate(() => document.getElementById('status').dataset.status);
+    check(status === 'found', `status ${status}`);
+    check(worst < 1000, `the page froze for ${worst} ms while planning`);
+    console.log(`     (${polls} responsiveness polls, worst frame wait ${worst} ms; ${(await page.textContent('#stats')).match(/Plan time([\d.]+ ms)/)?.[1] ?? ''})`);
+    await page.locator('#scrub').fill('1');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-100k.png') });
+    const memory = await page.evaluate(() => performance.memory?.usedJSHeapSize ?? 0);
+    console.log(`     (JS heap after the run: ${(memory / 1e6).toFixed(0)} MB)`);
+    const fps = await page.evaluate(() => new Promise((done) => {
+      document.getElementById('btn-play').click();
+      let frames = 0;
+      const t0 = performance.now();
+      const count = () => { frames++; if (performance.now() - t0 < 1500) requestAnimationFrame(count); else done(frames / 1.5); };
+      requestAnimationFrame(count);
+    }));
+    console.log(`     (animation: ${fps.toFixed(0)} frames/s while playing the 100000-position stages)`);
+    await page.click('#btn-play');
+    check(fps > 20, `the animation ran at ${fps.toFixed(0)} frames/s`);
+    await page.fill('#p-samples', '200');
+    await page.fill('#p-step', '5');
+  });
+
+  await test('L = 2000000 (the most allowed) plans without freezing the page', async () => {
+    await page.fill('#p-samples', '2000000');
+    await page.fill('#p-step', '0.1');
+    await page.evaluate(() => { delete document.getElementById('status').dataset.status; });
+    const t0 = Date.now();
+    await page.click('#btn-plan');
+    let worst = 0, polls = 0;
+    while (!(await page.evaluate(() => document.getElementById('status').dataset.status))) {
+      const t = Date.now();
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+      worst = Math.max(worst, Date.now() - t);
+      polls++;
+      await page.waitForTimeout(50);
+    }
+    const status = await page.evaluate(() => document.getElementById('status').dataset.status);
+    console.log(`     (${Date.now() - t0} ms to the result, ${polls} polls while planning, worst frame wait ${worst} ms)`);
+    check(status === 'found', `status ${status}`);
+    check(worst < 1000, `the page froze for ${worst} ms`);
+    await page.fill('#p-samples', '200');
+    await page.fill('#p-step', '5');
+  });
+
+  await test('works at phone width (390 px)', async () => {
+    const phone = await browser.newContext({ viewport: PHONE, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+    const p = await openPage(phone, server.url, 'phone');
+    const status = await planAndWait(p);
+    check(status === 'found', `status ${status}`);
+    const overflow = await p.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    check(overflow <= 0, `the page is ${overflow} px wider than the phone`);
+    await p.waitForTimeout(3000);
+    await p.evaluate(() => window.scrollTo(0, 0));
+    await p.screenshot({ path: join(SHOTS, 'bppt-phone.png') });
+    await p.screenshot({ path: join(SHOTS, 'bppt-phone-full.png'), fullPage: true });
+    await phone.close();
+  });
+
+  await test('loads a photo of ones own and scales it by the area width', async () => {
+    const h0 = await canvasHash(page);
+    await page.setInputFiles('#file-photo', join(tmp, 'photo.png'));
+    await page.waitForFunction(() => /Photo loaded/.test(document.getElementById('notice').textContent));
+    await page.waitForTimeout(300);
+    check((await mapDims(page)).height === 125, `an 800 x 500 photo over 200 m should make the area 125 m deep, got ${(await mapDims(page)).height}`);
+    check(await canvasHash(page) !== h0, 'the photo did not change the canvas');
+    await page.fill('#m-width', '320');
+    await page.press('#m-width', 'Enter');
+    await page.locator('#m-width').blur();
+    await page.waitForFunction(() => Number(document.getElementById('m-height').value) === 200);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-own-photo.png') });
+    await page.click('#btn-undo');
+    await page.click('#btn-undo');
+    check((await mapDims(page)).width === 200, 'undo did not remove the photo scaling');
+  });
+
+  await test('sets the scale with two clicks on a known distance', async () => {
+    const w0 = (await mapDims(page)).width;
+    await page.click('#btn-measure');
+    for (const x of [20, 70]) {
+      const [px, py] = await screenAt(page, x, 100);
+      await page.mouse.click(px, py);
+    }
+    await page.waitForSelector('#measure-m');
+    const shown = Number(await page.inputValue('#measure-m'));
+    check(Math.abs(shown - 50) < 1, `the two clicks should be about 50 m apart, shown ${shown}`);
+    await page.fill('#measure-m', String(shown * 2));
+    await page.click('#measure-apply');
+    const w1 = (await mapDims(page)).width;
+    check(Math.abs(w1 - 2 * w0) < 0.5, `the area should double from ${w0} m, is ${w1} m`);
+    await page.click('#btn-undo');
+    check((await mapDims(page)).width === w0, 'undo did not restore the scale');
+  });
+
+  await test('keyboard: ] selects a building, arrows move it, Escape deselects', async () => {
+    await page.locator('#map-canvas').focus();
+    await page.keyboard.press(']');
+    check(await page.isVisible('#sel-panel'), '] did not select a building');
+    const x0 = Number(await inputValue(page, 'o-x'));
+    await page.locator('#map-canvas').focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    check(Math.abs(Number(await inputValue(page, 'o-x')) - (x0 + 10)) < 1e-6, 'Shift+→ did not move the building 10 m east');
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Escape');
+    check(!(await page.isVisible('#sel-panel')), 'Escape did not deselect');
+  });
+
+  await test('a collection map with a photo beside it shows the photo (relative image URL)', async () => {
+    await page.selectOption('#map-select', '../fixtures/photo-map.json');
+    await page.waitForFunction(() => /Fixture photo map/.test(document.getElementById('map-name').textContent));
+    await page.waitForTimeout(400);
+    const [r, g] = await page.evaluate(() => {
+      const c = document.getElementById('map-canvas');
+      return Array.from(c.getContext('2d').getImageData(Math.round(c.width * 0.5), Math.round(c.height * 0.08), 1, 1).data);
+    });
+    check(g > r + 20, `the photo's green park is not drawn (pixel r=${r}, g=${g})`);
+    const status = await planAndWait(page);
+    check(status === 'found', `status ${status}`);
+    await page.waitForTimeout(4500);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-photo-map.png') });
+  });
+
+  await test('certified mode with sub-area positions plans and animates its roadmap', async () => {
+    await page.selectOption('#map-select', 'paper-area-2.json');
+    await page.waitForFunction(() => /Paper area 2/.test(document.getElementById('map-name').textContent));
+    await page.selectOption('#p-mode', 'certified');
+    await page.fill('#p-subarea', '20');
+    const status = await planAndWait(page);
+    check(status === 'found', `status ${status}: ${await page.textContent('#message')}`);
+    let sawRoadmap = false, sawSub = false;
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    for (let i = 0; i <= max; i++) {
+      await page.locator('#scrub').fill(String(i));
+      const c = await page.textContent('#caption');
+      if (/a roadmap over/.test(c)) await page.screenshot({ path: join(SHOTS, 'bppt-desktop-roadmap.png') });
+      sawRoadmap ||= /roadmap/.test(c);
+      sawSub ||= /sub-area/.test(c);
+    }
+    check(sawRoadmap && sawSub, `stages lack the roadmap (${sawRoadmap}) or the sub-areas (${sawSub})`);
+    await page.locator('#scrub').fill('2');
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-subareas.png') });
+    await page.locator('#scrub').fill(String(max - 1));
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-certified.png') });
+    await page.selectOption('#p-mode', 'paper');
+    await page.fill('#p-subarea', '0');
+  });
+
+  await test('a fly() trajectory drives the flight stage (synthetic circle, radius v/u)', async () => {
+    const out = await page.evaluate(async () => {
+      const { trajectoryFlight } = await import('./js/flight.js');
+      const { buildStages } = await import('./js/animation.js');
+      const v = 10, u = 0.5, dt = 0.1, rows = 63;
+      const tr = new Float64Array(rows * 5);
+      for (let i = 0; i < rows; i++) {
+        const t = i * dt, psi = u * t;
+        tr.set([t, (v / u) * Math.sin(psi), (v / u) * (1 - Math.cos(psi)), psi, u], i * 5);
+      }
+      const flight = trajectoryFlight({ trajectory: tr, duration_s: (rows - 1) * dt, max_cross_track: 0.25 }, v, u);
+      const mid = flight.at(0.5);
+      const curve = new Float64Array([0, 0, 10, 0]);
+      const trace = { samples: new Float64Array(4), free: new Uint8Array([1, 1]), sample_origin: new Int32Array(0), subareas: new Float64Array(0),
+        chain: curve, roadmap_edges: new Float64Array(0), shortcut: new Float64Array(0), fits: [], curve };
+      const result = { status: 'found', trace, stats: { free_samples: 2, length: 10, check_points: 3, continuous_clear: true, roadmap_edges: 0 } };
+      const stages = buildStages(result, { step: 5, mode: 'paper', degree: 3 }, flight);
+      const fly = stages[stages.length - 1];
+      const { drawPlots } = await import('./js/results.js');
+      drawPlots({ turn: flight.turnRate() }, { t: 3.1 });
+      const plotsShown = !document.getElementById('plot-turn-fig').hidden && !document.getElementById('plot-heading-fig').hidden;
+      return { plotsShown, radius: Math.hypot(mid.x, mid.y - v / u), t: mid.t, trail: flight.trail(0.5).length, caption: fly.caption, scene: Object.keys(fly.scene(0.5)) };
+    });
+    check(Math.abs(out.radius - 20) < 0.05, `the interpolated UAV should stay on the r = v/u = 20 m circle, r = ${out.radius}`);
+    check(Math.abs(out.t - 3.1) < 1e-9, `halfway through 6.2 s should be t = 3.1 s, got ${out.t}`);
+    check(out.trail > 2 && /eq\. \(10\) trajectory/.test(out.caption) && /0\.25 m/.test(out.caption), `caption: ${out.caption}`);
+    check(out.scene.includes('uav') && out.scene.includes('trail'), 'the flight scene lacks the UAV or its trail');
+    check(out.plotsShown, 'the heading and turn-rate plots are not shown for a trajectory');
+  });
+
+  await test('no console errors and no page errors', async () => {
+    check(problems.length === 0, problems.join('; '));
+  });
+
+  await browser.close();
+  await server.close();
+  const failed = results.filter((r) => !r.ok).length;
+  console.log(`\n${results.length - failed} passed, ${failed} failed; screenshots in ${SHOTS}/bppt-*.png`);
+  process.exit(failed ? 1 : 0);
+}
+
+main().catch((e) => { console.error(e); process.exit(1); });
