@@ -35,7 +35,8 @@ const esGlue = readFileSync(join(WWW, 'pkg', 'bppt.js'), 'utf8');
 const names = [...esGlue.matchAll(/^export function (\w+)/gm)].map((m) => m[1]);
 if (!names.includes('plan')) throw new Error('www/pkg/bppt.js does not export plan: run scripts/build-wasm.sh first');
 const shim = `
-const B = globalThis.wasm_bindgen;
+// The no-modules glue declares \`let wasm_bindgen\`: a global binding, not a property of globalThis.
+const B = wasm_bindgen;
 let ready = null;
 export default function init() {
   if (!ready) {
@@ -103,11 +104,14 @@ globalThis.BPPT_SINGLE = { workerSource: ${JSON.stringify(workerSource)}, files:
 let html = readFileSync(join(WWW, 'index.html'), 'utf8');
 const css = readFileSync(join(WWW, 'css', 'app.css'), 'utf8');
 const cssTag = /<link rel="stylesheet" href="css\/app\.css">/;
-const mainTag = /<script type="module" src="js\/main\.js"><\/script>/;
-if (!cssTag.test(html) || !mainTag.test(html)) throw new Error('www/index.html no longer has the stylesheet link or main script tag this build replaces');
+const mainTag = /<script type="module" src="js\/main\.js"[^>]*><\/script>/;
+const iconTag = '<link rel="icon" href="data:,">';
+if (!cssTag.test(html) || !mainTag.test(html) || !html.includes(iconTag)) throw new Error('www/index.html no longer has the stylesheet link or main script tag this build replaces');
 html = html.replace(cssTag, () => `<style>\n${css}\n</style>`);
+// The core and the embedded files come first, so the page's own start-up checks see them.
+html = html.replace(iconTag, () => `${iconTag}\n<script>\n${safe(glue)}\n</script>\n<script>\n${safe(boot)}\n</script>`);
 html = html.replace(mainTag, () => '');
-html = html.replace('</body>', () => `<script>\n${safe(glue)}\n</script>\n<script>\n${safe(boot)}\n</script>\n<script>\n${safe(mainCode)}\n</script>\n</body>`);
+html = html.replace('</body>', () => `<script>\n${safe(mainCode)}\n</script>\n</body>`);
 mkdirSync(OUT_DIR, { recursive: true });
 const out = join(OUT_DIR, 'bppt.html');
 writeFileSync(out, html);

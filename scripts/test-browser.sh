@@ -11,4 +11,7 @@ wasm=www/pkg/bppt_bg.wasm
 if [ ! -f "$wasm" ] || [ "${1:-}" = "--rebuild" ] || [ -n "$(find src Cargo.toml Cargo.lock -newer "$wasm" -print -quit)" ]; then
   bash scripts/build-wasm.sh
 fi
-exec node tests/browser/run.mjs
+node tests/browser/run.mjs
+# The single-file page, opened from file:// as course material would be.
+node scripts/build-single.mjs
+node tests/browser/single.mjs

@@ -8,10 +8,27 @@ export const PHOTO_MAX_PX = 2048;
 /** JPEG quality of a kept photo. */
 export const PHOTO_QUALITY = 0.85;
 
+/** In the single-file build the collection travels inside the page (file:// cannot fetch):
+ *  `BPPT_SINGLE.files` maps a path relative to the page to parsed JSON or a data: URL. */
+function embedded(url) {
+  const files = globalThis.BPPT_SINGLE?.files;
+  if (!files) return undefined;
+  const page = new URL('.', document.baseURI).href;
+  const href = new URL(url, document.baseURI).href;
+  return href.startsWith(page) ? files[href.slice(page.length)] : undefined;
+}
+
+/** Fetches JSON, from the embedded collection when there is one. */
+async function getJson(url) {
+  const inside = embedded(url);
+  if (inside !== undefined) return { ok: true, status: 200, json: async () => structuredClone(inside) };
+  return fetch(url, { cache: 'no-cache' });
+}
+
 /** The collection, or an empty list when the manifest is missing (the page still works). */
 export async function loadManifest() {
   try {
-    const res = await fetch(MANIFEST_URL, { cache: 'no-cache' });
+    const res = await getJson(MANIFEST_URL);
     if (!res.ok) return [];
     const list = await res.json();
     return Array.isArray(list) ? list.filter((m) => m && typeof m.file === 'string') : [];
@@ -23,7 +40,7 @@ export async function loadManifest() {
 /** Fetches and validates one map of the collection; resolves to `{map, base}` or throws in words. */
 export async function fetchMap(wasm, file) {
   const url = new URL(file, new URL(MANIFEST_URL, document.baseURI));
-  const res = await fetch(url);
+  const res = await getJson(url);
   if (!res.ok) throw new Error(`could not load ${file} (HTTP ${res.status})`);
   const raw = await res.json();
   return { map: wasm.validateMap(raw), base: new URL('.', url).href };
@@ -45,7 +62,8 @@ export function backgroundUrl(map, base) {
   const img = map.background?.image;
   if (!img) return null;
   if (/^(data:|blob:|https?:)/.test(img)) return img;
-  return new URL(img, base || document.baseURI).href;
+  const href = new URL(img, base || document.baseURI).href;
+  return embedded(href) ?? href;
 }
 
 /** Loads an image; resolves to the element, or null if it cannot be loaded. */

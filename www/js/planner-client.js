@@ -3,6 +3,16 @@
 
 export const WORKER_URL = new URL('./worker.js', import.meta.url);
 
+/** The worker: the module beside this file, or, in the single-file build (dist/bppt.html,
+ *  which works from file://), a classic worker made from the source it embeds. */
+function newWorker() {
+  const single = globalThis.BPPT_SINGLE;
+  if (single?.workerSource) {
+    return new Worker(URL.createObjectURL(new Blob([single.workerSource], { type: 'text/javascript' })));
+  }
+  return new Worker(WORKER_URL, { type: 'module' });
+}
+
 export class PlannerClient {
   constructor() {
     this.worker = null;
@@ -11,7 +21,7 @@ export class PlannerClient {
   }
 
   spawn() {
-    this.worker = new Worker(WORKER_URL, { type: 'module' });
+    this.worker = newWorker();
     this.worker.onmessage = (e) => this.receive(e.data);
     this.worker.onerror = (e) => {
       e.preventDefault();
