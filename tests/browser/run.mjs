@@ -514,6 +514,44 @@ async function main() {
     check(out.plotsShown, 'the heading and turn-rate plots are not shown for a trajectory');
   });
 
+  await test('imports GeoJSON footprints and a Moving AI grid; a broken grid changes nothing', async () => {
+    const geo = { type: 'FeatureCollection', features: [
+      { type: 'Feature', properties: { height: 12 }, geometry: { type: 'Polygon', coordinates: [[[24.9400, 60.1700], [24.9405, 60.1700], [24.9405, 60.1703], [24.9400, 60.1703], [24.9400, 60.1700]]] } },
+      { type: 'Feature', properties: { 'building:levels': 4 }, geometry: { type: 'Polygon', coordinates: [[[24.9410, 60.1705], [24.9414, 60.1705], [24.9414, 60.1708], [24.9410, 60.1708], [24.9410, 60.1705]]] } },
+    ] };
+    const geoFile = join(tmp, 'two-buildings.geojson');
+    await writeFile(geoFile, JSON.stringify(geo));
+    await page.setInputFiles('#file-import', geoFile);
+    await page.waitForFunction(() => /2 buildings/.test(document.getElementById('map-size').textContent));
+    const grid = join(tmp, 'tiny.map');
+    await writeFile(grid, 'type octile\nheight 4\nwidth 6\nmap\n......\n.@@...\n.@@.@.\n......\n');
+    await page.setInputFiles('#file-import', grid);
+    await page.waitForFunction(() => /\b[1-3] buildings?\b/.test(document.getElementById('map-size').textContent) && /6 × 4/.test(document.getElementById('map-size').textContent));
+    const before = await page.textContent('#map-size');
+    const broken = join(tmp, 'broken.map');
+    await writeFile(broken, 'type octile\nheight 4\nwidth 6\nmap\n......\n');
+    await page.setInputFiles('#file-import', broken);
+    await page.waitForFunction(() => /not changed/.test(document.getElementById('notice').textContent));
+    check((await page.textContent('#map-size')) === before, 'a broken grid file changed the map');
+  });
+
+  await test('exports a found path on the Atlanta map as a QGroundControl mission', async () => {
+    await page.selectOption('#map-select', 'atlanta.json');
+    await page.waitForFunction(() => /Atlanta/.test(document.getElementById('map-name').textContent));
+    await page.fill('#p-seed', '1');
+    const status = await planAndWait(page);
+    check(status === 'found', `Atlanta planned ${status}`);
+    await page.waitForSelector('#path-export:not([hidden])');
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#path-export button[data-format="plan"]')]);
+    const file = join(tmp, dl.suggestedFilename());
+    await dl.saveAs(file);
+    const plan = JSON.parse(await readFile(file, 'utf8'));
+    check(plan.fileType === 'Plan' && plan.mission?.items?.length > 5, 'not a QGC plan with waypoints');
+    const wp = plan.mission.items[0];
+    check(wp.command === 16 && wp.frame === 3 && Math.abs(wp.params[4] - 33.637) < 0.01 && Math.abs(wp.params[5] + 84.479) < 0.01, `first waypoint not at Atlanta: ${JSON.stringify(wp.params)}`);
+    check(plan.geoFence?.polygons?.length === 43, 'the 43 buildings are not exclusion geofences');
+  });
+
   await test('no console errors and no page errors', async () => {
     check(problems.length === 0, problems.join('; '));
   });

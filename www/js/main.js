@@ -168,7 +168,7 @@ async function plan({ autoplay = true, showFinal = false } = {}) {
   } finally {
     if (!app.client.busy) $('busy').hidden = true;
   }
-  applyResult(reply, request);
+  applyResult(reply, request, map);
   if (autoplay) app.timeline.play();
   else if (showFinal) {
     const i = app.timeline.stages.findIndex((st) => st.kind === 'final');
@@ -176,13 +176,14 @@ async function plan({ autoplay = true, showFinal = false } = {}) {
   }
 }
 
-function applyResult(reply, request) {
+function applyResult(reply, request, map) {
   const result = reply.result;
   const flight = makeFlight(reply, request);
   const series = {};
   if (result.status === 'found') series.curvature = curvatureSeries(wasm, result.spline);
   if (flight?.turnRate) series.turn = flight.turnRate();
-  app.run = { result, request, flight, series, marked: false };
+  app.run = { result, request, flight, series, marked: false, map };
+  refreshPathExport();
   app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError });
   drawPlots(series);
@@ -249,14 +250,61 @@ function refreshChrome() {
 
 // ---------------------------------------------------------------- file actions
 
+/** File types the core imports into a new map (GeoJSON footprints, Moving AI grids,
+ *  occupancy images); a `.json` file is a bppt map unless it is GeoJSON. */
+const IMPORTED_BY_CORE = /\.(geojson|map|png)$/i;
+
 async function importFile(file) {
   try {
-    const map = parseMapText(wasm, await file.text());
+    let map;
+    const text = IMPORTED_BY_CORE.test(file.name) ? null : await file.text();
+    if (text !== null && !/"type"\s*:\s*"(FeatureCollection|Feature)"/.test(text.slice(0, 4096))) {
+      map = parseMapText(wasm, text);
+    } else {
+      const name = text !== null ? file.name.replace(/\.json$/i, '.geojson') : file.name;
+      map = wasm.validateMap(wasm.importFile(name, new Uint8Array(await file.arrayBuffer()), {}));
+    }
     app.model.replace(map, null);
-    notify(`Imported ${file.name}.`);
+    notify(`Imported ${file.name}: ${map.obstacles.length} buildings.`);
   } catch (e) {
     notify(`Could not import ${file.name}: ${e.message}. The map was not changed.`, 'bad');
   }
+}
+
+/** Path exports of the last found plan, written by the core (`exportPath`). */
+const PATH_EXPORTS = {
+  plan: { ext: 'plan', type: 'application/json' },
+  wpl: { ext: 'waypoints', type: 'text/plain' },
+  geojson: { ext: 'geojson', type: 'application/geo+json' },
+  csv: { ext: 'csv', type: 'text/csv' },
+  svg: { ext: 'svg', type: 'image/svg+xml' },
+};
+
+function refreshPathExport() {
+  const box = $('path-export');
+  const found = app.run?.result?.status === 'found';
+  box.hidden = !found || app.embed;
+  if (!found) return;
+  const geo = Boolean(app.run.map?.origin);
+  for (const b of box.querySelectorAll('button')) b.disabled = !geo && (b.dataset.format === 'plan' || b.dataset.format === 'wpl');
+  $('path-export-note').textContent = geo
+    ? 'Waypoints every 10 m along the curve, at the map\'s flight altitude.'
+    : 'Missions need a geo-referenced map (an "origin"); GeoJSON is then in local metres.';
+}
+
+function wirePathExport() {
+  $('path-export').addEventListener('click', (e) => {
+    const format = e.target?.dataset?.format;
+    if (!format || !app.run?.result?.spline) return;
+    try {
+      const speed = Number(app.params.flight?.()?.speed) || undefined;
+      const text = wasm.exportPath(app.run.map, app.run.result.spline, format, { spacing: 10, ...(speed ? { speed } : {}) });
+      const { ext, type } = PATH_EXPORTS[format];
+      download(fileName(app.run.map).replace(/\.json$/, `-path.${ext}`), text, type);
+    } catch (err) {
+      notify(`Could not export the path: ${err.message}.`, 'bad');
+    }
+  });
 }
 
 async function loadPhoto(file) {
@@ -380,7 +428,7 @@ function wireDrop() {
     const f = e.dataTransfer.files[0];
     if (!f) return;
     if (f.type.startsWith('image/')) loadPhoto(f);
-    else if (f.name.endsWith('.json') || f.type === 'application/json') importFile(f);
+    else if (/\.(json|geojson|map)$/i.test(f.name) || f.type === 'application/json') importFile(f);
     else notify(`${f.name} is neither a photo nor a map file.`, 'bad');
   });
 }
@@ -457,6 +505,7 @@ async function main() {
   wireButtons();
   wireMapSelect(list);
   wireDrop();
+  wirePathExport();
   wireKeys();
   app.model.subscribe(onModelChange);
   new ResizeObserver(() => fitCanvas()).observe($('canvas-wrap'));
