@@ -81,12 +81,7 @@ pub fn plan(map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
 pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
     let s = read_spline(spline)?;
     let map = read_map(map)?;
-    let request: crate::flight::FlightRequest = if request.is_undefined() || request.is_null() {
-        crate::flight::FlightRequest::default()
-    } else {
-        let value: serde_json::Value = serde_wasm_bindgen::from_value(request).map_err(|e| JsError::new(&format!("flight: {e}")))?;
-        serde_json::from_value(value).map_err(|e| JsError::new(&format!("flight: {e}")))?
-    };
+    let request: crate::flight::FlightRequest = read_options(request, "flight")?;
     let world = crate::world::World::new(&map);
     let mut flight = crate::flight::fly(&s, &world, &request).map_err(|e| JsError::new(&e.to_string()))?;
     let rows = std::mem::take(&mut flight.trajectory);
@@ -110,12 +105,7 @@ pub fn import_file(name: &str, bytes: &[u8], options: JsValue) -> Result<JsValue
         cover: Option<String>,
         origin: Option<[f64; 2]>,
     }
-    let raw: Raw = if options.is_undefined() || options.is_null() {
-        Raw::default()
-    } else {
-        let value: serde_json::Value = serde_wasm_bindgen::from_value(options).map_err(|e| JsError::new(&format!("import options: {e}")))?;
-        serde_json::from_value(value).map_err(|e| JsError::new(&format!("import options: {e}")))?
-    };
+    let raw: Raw = read_options(options, "import options")?;
     let cover = match raw.cover.as_deref() {
         None => crate::import::Cover::default(),
         Some(c) => c.parse().map_err(|e: String| JsError::new(&e))?,
@@ -140,12 +130,7 @@ pub fn export_path(map: JsValue, spline: JsValue, format: &str, options: JsValue
     }
     let map = read_map(map)?;
     let s = read_spline(spline)?;
-    let raw: Raw = if options.is_undefined() || options.is_null() {
-        Raw::default()
-    } else {
-        let value: serde_json::Value = serde_wasm_bindgen::from_value(options).map_err(|e| JsError::new(&format!("export options: {e}")))?;
-        serde_json::from_value(value).map_err(|e| JsError::new(&format!("export options: {e}")))?
-    };
+    let raw: Raw = read_options(options, "export options")?;
     let spacing = raw.spacing.unwrap_or(crate::export::DEFAULT_WAYPOINT_SPACING);
     if !spacing.is_finite() || spacing <= 0.0 {
         return Err(JsError::new(&format!("spacing must be > 0 m, got {spacing}")));
@@ -213,12 +198,17 @@ fn read_map(map: JsValue) -> Result<Map, JsError> {
 }
 
 fn read_request(request: JsValue) -> Result<PlanRequest, JsError> {
-    if request.is_undefined() || request.is_null() {
-        return Ok(PlanRequest::default());
+    read_options(request, "request")
+}
+
+/// An options object (`undefined` or `null`: the defaults), through serde_json, which (unlike
+/// serde-wasm-bindgen) sees and refuses unknown keys; errors start with `what`.
+fn read_options<T: serde::de::DeserializeOwned + Default>(value: JsValue, what: &str) -> Result<T, JsError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(T::default());
     }
-    // Through serde_json, which (unlike serde-wasm-bindgen) sees and refuses unknown keys.
-    let value: serde_json::Value = serde_wasm_bindgen::from_value(request).map_err(|e| JsError::new(&format!("request: {e}")))?;
-    serde_json::from_value(value).map_err(|e| JsError::new(&format!("request: {e}")))
+    let json: serde_json::Value = serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("{what}: {e}")))?;
+    serde_json::from_value(json).map_err(|e| JsError::new(&format!("{what}: {e}")))
 }
 
 fn read_spline(spline: JsValue) -> Result<BSpline, JsError> {

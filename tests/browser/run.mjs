@@ -550,6 +550,15 @@ async function main() {
     const wp = plan.mission.items[0];
     check(wp.command === 16 && wp.frame === 3 && Math.abs(wp.params[4] - 33.637) < 0.01 && Math.abs(wp.params[5] + 84.479) < 0.01, `first waypoint not at Atlanta: ${JSON.stringify(wp.params)}`);
     check(plan.geoFence?.polygons?.length === 43, 'the 43 buildings are not exclusion geofences');
+    const [shot] = await Promise.all([page.waitForEvent('download'), page.click('#path-export button[data-format="png"]')]);
+    const png = join(tmp, shot.suggestedFilename());
+    await shot.saveAs(png);
+    const head = (await readFile(png)).subarray(0, 8);
+    check(head.equals(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a])), 'the view export is not a PNG');
+    const [svg] = await Promise.all([page.waitForEvent('download'), page.click('#path-export button[data-format="svg"]')]);
+    const svgFile = join(tmp, svg.suggestedFilename());
+    await svg.saveAs(svgFile);
+    check(/<svg[\s\S]*<\/svg>\s*$/.test(await readFile(svgFile, 'utf8')), 'the SVG export is not an SVG document');
   });
 
   await test('no console errors and no page errors', async () => {

@@ -296,6 +296,14 @@ function wirePathExport() {
   $('path-export').addEventListener('click', (e) => {
     const format = e.target?.dataset?.format;
     if (!format || !app.run?.result?.spline) return;
+    if (format === 'png') {
+      // The view as it is on screen (photo, buildings, the stage shown), as drawn by the page.
+      $('map-canvas').toBlob((blob) => {
+        if (blob) download(fileName(app.run.map).replace(/\.json$/, '-view.png'), blob, 'image/png');
+        else notify('Could not export the view as PNG.', 'bad');
+      }, 'image/png');
+      return;
+    }
     try {
       const speed = Number(app.params.flight?.()?.speed) || undefined;
       const text = wasm.exportPath(app.run.map, app.run.result.spline, format, { spacing: 10, ...(speed ? { speed } : {}) });
