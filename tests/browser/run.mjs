@@ -53,8 +53,10 @@ async function waitReady(page) {
 /** Screen position of map point (x, y) metres: y points north, the canvas's y down. */
 async function screenAt(page, x, y) {
   const box = await page.locator('#map-canvas').boundingBox();
+  const border = await page.evaluate(() => document.getElementById('map-canvas').clientLeft);
   const map = await mapDims(page);
-  return [box.x + (x / map.width) * box.width, box.y + (1 - y / map.height) * box.height];
+  const w = box.width - 2 * border, h = box.height - 2 * border;
+  return [box.x + border + (x / map.width) * w, box.y + border + (1 - y / map.height) * h];
 }
 
 async function mapDims(page) {

@@ -69,7 +69,8 @@ export class Editor {
 
   metres(e) {
     const r = this.canvas.getBoundingClientRect();
-    return this.getView().toMetres(e.clientX - r.left, e.clientY - r.top);
+    const c = this.canvas;
+    return this.getView().toMetres(e.clientX - r.left - c.clientLeft, e.clientY - r.top - c.clientTop);
   }
 
   /** What lies under the point `p` (metres): a marker, a handle of the selection, a building, or ground. */

@@ -21,6 +21,8 @@ export const SAVE_DELAY_MS = 250;
 const $ = (id) => document.getElementById(id);
 const PLAY_ICON = '<svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2v12l10-6z" fill="currentColor"/></svg>';
 const PAUSE_ICON = '<svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M3 2h4v12H3zM9 2h4v12H9z" fill="currentColor"/></svg>';
+/** The map canvas's CSS border width (css/app.css #map-canvas). */
+const CANVAS_BORDER_PX = 1;
 const HINT = 'Drag on open ground to draw a building';
 const FLY_AVAILABLE = typeof wasm.fly === 'function';
 
@@ -82,7 +84,7 @@ function drawFrame(stage, index, progress) {
 
 function fitCanvas() {
   const map = app.model.map;
-  const avail = $('canvas-wrap').clientWidth;
+  const avail = $('canvas-wrap').clientWidth - CANVAS_BORDER_PX * 2;
   const width = fitWidth(map.width, map.height, avail, window.innerHeight);
   const key = `${width}|${map.width}|${map.height}|${window.devicePixelRatio}`;
   if (key === app.viewKey) return;
