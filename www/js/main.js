@@ -463,6 +463,8 @@ async function main() {
   app.model.subscribe(onModelChange);
   new ResizeObserver(() => fitCanvas()).observe($('canvas-wrap'));
   window.addEventListener('resize', fitCanvas);
+  // A share link pasted into this tab changes only the hash: load it as if freshly opened.
+  window.addEventListener('hashchange', () => { if (readLocation().scenario) window.location.reload(); });
   fitCanvas();
   syncImage();
   refreshChrome();
