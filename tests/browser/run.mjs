@@ -134,6 +134,14 @@ async function main() {
     check(await buildings(page) === 7, 'paper area 1 should have 7 buildings');
   });
 
+  await test('every control has an accessible name', async () => {
+    const unnamed = await page.evaluate(() => [...document.querySelectorAll('button, input, select')]
+      .filter((el) => !el.hidden && el.type !== 'file')
+      .filter((el) => !(el.getAttribute('aria-label') || el.labels?.length || el.textContent.trim()))
+      .map((el) => el.id || el.outerHTML.slice(0, 60)));
+    check(unnamed.length === 0, `unnamed controls: ${unnamed.join(', ')}`);
+  });
+
   await test('draws a building by dragging on open ground', async () => {
     const before = await buildings(page);
     await drag(page, [150, 4], [176, 18]);
