@@ -229,6 +229,24 @@ async function main() {
     await page.click('#notice button');
   });
 
+  await test('a map file dropped on the map is imported', async () => {
+    const text = await readFile(exported, 'utf8');
+    const dt = await page.evaluateHandle((t) => {
+      const d = new DataTransfer();
+      const m = JSON.parse(t);
+      m.obstacles = m.obstacles.slice(0, 3);
+      d.items.add(new File([JSON.stringify(m)], 'dropped.json', { type: 'application/json' }));
+      return d;
+    }, text);
+    await page.dispatchEvent('#canvas-wrap', 'dragover', { dataTransfer: dt });
+    check(await page.isVisible('#drop-hint'), 'no drop hint while dragging a file over the map');
+    await page.dispatchEvent('#canvas-wrap', 'drop', { dataTransfer: dt });
+    await page.waitForFunction(() => /3 buildings/.test(document.getElementById('map-size').textContent));
+    check(!(await page.isVisible('#drop-hint')), 'the drop hint stayed');
+    await page.click('#btn-undo');
+    check(await buildings(page) === 8, 'undo did not bring back the map from before the drop');
+  });
+
   await test('undo and redo with Ctrl+Z / Ctrl+Y', async () => {
     await page.locator('#map-canvas').focus();
     await page.keyboard.press('Control+z');
