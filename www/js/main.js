@@ -9,7 +9,9 @@ import { Editor } from './editor.js';
 import { Inspector } from './inspector.js';
 import { ParamsPanel, DEFAULT_PARAMS } from './params.js';
 import { PlannerClient } from './planner-client.js';
-import { Timeline, buildStages, STEP_CHIPS } from './animation.js';
+import { Timeline, buildStages } from './animation.js';
+import { buildStepChips, updatePlayer } from './player.js';
+import { notify } from './notice.js';
 import { constantSpeedFlight, trajectoryFlight } from './flight.js';
 import { showIdle, showBusy, showError, showResult, curvatureSeries, drawPlots } from './results.js';
 import { saveLocal, loadLocal, encodeScenario, decodeScenario, readLocation, shareUrl } from './storage.js';
@@ -19,8 +21,6 @@ import { loadManifest, fetchMap, parseMapText, backgroundUrl, loadImage, readPho
 export const SAVE_DELAY_MS = 250;
 
 const $ = (id) => document.getElementById(id);
-const PLAY_ICON = '<svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2v12l10-6z" fill="currentColor"/></svg>';
-const PAUSE_ICON = '<svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M3 2h4v12H3zM9 2h4v12H9z" fill="currentColor"/></svg>';
 /** The map canvas's CSS border width (css/app.css #map-canvas). */
 const CANVAS_BORDER_PX = 1;
 const HINT = 'Drag on open ground to draw a building';
@@ -31,23 +31,6 @@ const app = {
   client: new PlannerClient(), embed: false, imageUrl: null, image: null,
   run: null, saveTimer: 0, drawQueued: false, viewKey: '',
 };
-
-function notify(text, kind = 'info', { html = false, sticky = false } = {}) {
-  const el = $('notice');
-  el.className = `notice ${kind === 'bad' ? 'bad' : ''}`;
-  el.innerHTML = '';
-  const span = document.createElement('span');
-  if (html) span.innerHTML = text; else span.textContent = text;
-  const close = document.createElement('button');
-  close.type = 'button';
-  close.textContent = 'Dismiss';
-  close.setAttribute('aria-label', 'Dismiss this message');
-  close.onclick = () => { el.hidden = true; };
-  el.append(span, close);
-  el.hidden = false;
-  clearTimeout(notify.timer);
-  if (!sticky && kind !== 'bad') notify.timer = setTimeout(() => { el.hidden = true; }, 6000);
-}
 
 // ---------------------------------------------------------------- drawing
 
@@ -92,43 +75,6 @@ function fitCanvas() {
   $('map-canvas').style.width = `${width}px`;
   app.renderer.resize(map, width);
   requestDraw();
-}
-
-// ---------------------------------------------------------------- animation chrome
-
-function buildStepChips() {
-  $('steps').innerHTML = STEP_CHIPS.map((c) => `<li data-step="${c.id}"><button type="button" aria-label="Go to ${c.label}: ${c.hint}"><b>${c.label.replace(/^Step /, '<span class="chip-word">Step </span>')}</b><span class="chip-hint">${c.hint}</span></button></li>`).join('');
-  $('steps').addEventListener('click', (e) => {
-    const li = e.target.closest('li');
-    const i = li ? app.timeline.stages.findIndex((st) => st.step === li.dataset.step) : -1;
-    if (i >= 0) app.timeline.seek(i);
-  });
-}
-
-function updatePlayer(t) {
-  const n = t.stages.length;
-  const stage = t.current();
-  $('btn-play').innerHTML = t.playing ? PAUSE_ICON : PLAY_ICON;
-  $('btn-play').setAttribute('aria-label', t.playing ? 'Pause' : 'Play');
-  for (const id of ['btn-play', 'btn-prev', 'btn-next', 'scrub']) $(id).disabled = n === 0;
-  $('btn-prev').disabled ||= t.index === 0;
-  $('btn-next').disabled ||= t.index === n - 1 && t.progress >= 1;
-  const scrub = $('scrub');
-  scrub.max = String(Math.max(0, n - 1));
-  scrub.value = String(t.index);
-  scrub.setAttribute('aria-valuetext', stage ? `Stage ${t.index + 1} of ${n}` : 'No stages');
-  if (stage) $('caption').innerHTML = `<span class="muted">${t.index + 1}/${n}</span> ${stage.caption}`;
-  const present = new Set(t.stages.map((s) => s.step));
-  const order = STEP_CHIPS.map((c) => c.id);
-  const cur = stage ? order.indexOf(stage.step) : -1;
-  for (const li of $('steps').children) {
-    const i = order.indexOf(li.dataset.step);
-    li.classList.toggle('current', i === cur);
-    li.classList.toggle('done', cur >= 0 && i < cur && present.has(li.dataset.step));
-    li.classList.toggle('absent', n > 0 && !present.has(li.dataset.step));
-    li.firstElementChild.disabled = !present.has(li.dataset.step);
-    if (i === cur) li.setAttribute('aria-current', 'step'); else li.removeAttribute('aria-current');
-  }
 }
 
 // ---------------------------------------------------------------- planning
@@ -271,7 +217,7 @@ async function loadPhoto(file) {
       m.start = [Math.min(m.start[0], m.width), Math.min(m.start[1], height)];
       m.goal = [Math.min(m.goal[0], m.width), Math.min(m.goal[1], height)];
     });
-    notify('Photo loaded. Set “Area width (m)” in the Map panel to the real width the photo shows, so its scale is right.', 'info', { sticky: true });
+    notify('Photo loaded. Set its scale: “Area width (m)” in the Map panel, or Measure and click two points a known distance apart.', 'info', { sticky: true });
   } catch (e) {
     notify(`Could not use that photo: ${e.message}.`, 'bad');
   }
@@ -455,7 +401,10 @@ async function main() {
   app.inspector = new Inspector(app.model);
   app.params = new ParamsPanel($('params'), { wasm, getMap: () => app.model.map, onChange: saveSoon, flyAvailable: FLY_AVAILABLE });
   app.params.set(start.params || DEFAULT_PARAMS);
-  buildStepChips();
+  buildStepChips((li) => {
+    const i = app.timeline.stages.findIndex((st) => st.step === li.dataset.step);
+    if (i >= 0) app.timeline.seek(i);
+  });
   wireButtons();
   wireMapSelect(list);
   wireDrop();
