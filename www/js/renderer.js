@@ -78,6 +78,7 @@ export class Renderer {
     this.samples = null;
     this.samplesState = { count: 0, classified: false };
     this.roadmap = null;
+    this.photo = null;
   }
 
   /** Sizes the canvas for `map` at `cssWidth` and redraws every layer. */
@@ -108,12 +109,28 @@ export class Renderer {
     const bg = map.background;
     const photo = image && bg && image.complete && image.naturalWidth > 0;
     if (photo) {
-      ctx.drawImage(image, v.px(bg.x), v.py(bg.y + bg.height), bg.width * v.k, bg.height * v.k);
+      ctx.drawImage(this.photoLayer(image, bg), 0, 0);
     } else {
       this.drawGrid(ctx);
     }
     for (const o of map.obstacles) this.drawObstacle(ctx, o, map.altitude, photo);
     this.drawScaleBar(ctx, photo);
+  }
+
+  /**
+   * The photo scaled to the view, drawn once per photo, placement and size: a satellite image
+   * can be thousands of pixels wide, and the base layer is redrawn on every drag.
+   */
+  photoLayer(image, bg) {
+    const v = this.view;
+    const key = `${image.src.length}:${image.src.slice(-64)}|${bg.x},${bg.y},${bg.width},${bg.height}|${v.pixelWidth}x${v.pixelHeight}`;
+    if (this.photo?.key === key) return this.photo.canvas;
+    const canvas = layer(v.pixelWidth, v.pixelHeight);
+    const ctx = canvas.getContext('2d');
+    ctx.imageSmoothingQuality = 'high';
+    ctx.drawImage(image, v.px(bg.x), v.py(bg.y + bg.height), bg.width * v.k, bg.height * v.k);
+    this.photo = { key, canvas };
+    return canvas;
   }
 
   drawGrid(ctx) {
