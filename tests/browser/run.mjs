@@ -151,6 +151,22 @@ async function main() {
     check(Math.abs(w - 26) < 1.5, `the new building should be about 26 m wide, is ${w}`);
   });
 
+  await test('moves a building by dragging it and resizes it by a corner handle', async () => {
+    const x0 = Number(await inputValue(page, 'o-x')), y0 = Number(await inputValue(page, 'o-y'));
+    await drag(page, [163, 11], [163, 16]);
+    const y1 = Number(await inputValue(page, 'o-y'));
+    check(Math.abs(y1 - (y0 + 5)) < 1, `dragging the building 5 m north moved it from y ${y0} to ${y1}`);
+    check(Math.abs(Number(await inputValue(page, 'o-x')) - x0) < 1, 'dragging north moved the building east or west');
+    const w0 = Number(await inputValue(page, 'o-w')), h0 = Number(await inputValue(page, 'o-h'));
+    const ne = [x0 + w0, y1 + h0];
+    await drag(page, ne, [ne[0] + 4, ne[1] + 3]);
+    const w1 = Number(await inputValue(page, 'o-w')), h1 = Number(await inputValue(page, 'o-h'));
+    check(Math.abs(w1 - (w0 + 4)) < 1 && Math.abs(h1 - (h0 + 3)) < 1, `the NE handle should grow it to ${w0 + 4} x ${h0 + 3} m, got ${w1} x ${h1}`);
+    await page.click('#btn-undo');
+    await page.click('#btn-undo');
+    check(Number(await inputValue(page, 'o-y')) === y0 && Number(await inputValue(page, 'o-w')) === w0, 'two undos did not restore the place and size');
+  });
+
   await test('moves start and goal by dragging the markers', async () => {
     await drag(page, [8, 8], [5, 70]);
     await drag(page, [192, 142], [190, 74]);
@@ -344,6 +360,9 @@ async function main() {
     check(await p3.isVisible('#btn-play') && await p3.isVisible('#stats'), 'embed mode lacks the player or the stats');
     await p3.waitForTimeout(2000);
     await p3.screenshot({ path: join(SHOTS, 'bppt-embed.png') });
+    const p4 = await openPage(other, `${server.url}?embed=1`, 'embed-query');
+    await p4.waitForFunction(() => document.getElementById('status').dataset.status);
+    check(!(await p4.isVisible('.topbar')) && await p4.isVisible('#btn-play'), '?embed=1 does not give the embed layout');
     await other.close();
   });
 
