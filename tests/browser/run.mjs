@@ -419,6 +419,17 @@ async function main() {
     console.log(`     (${Date.now() - t0} ms to the result, ${polls} polls while planning, worst frame wait ${worst} ms)`);
     check(status === 'found', `status ${status}`);
     check(worst < 1000, `the page froze for ${worst} ms`);
+    // Plan and cancel in one task, so that a fast machine cannot finish the plan in between.
+    const busyShown = await page.evaluate(() => {
+      document.getElementById('btn-plan').click();
+      const shown = !document.getElementById('busy').hidden;
+      document.getElementById('btn-cancel').click();
+      return shown;
+    });
+    check(busyShown, 'no busy banner while planning');
+    await page.waitForFunction(() => /cancelled/.test(document.getElementById('status').textContent));
+    check(!(await page.isVisible('#busy')), 'the busy banner stayed after Cancel');
+    check(!(await page.isDisabled('#btn-plan')), 'Plan is not available again after Cancel');
     await page.fill('#p-samples', '200');
     await page.fill('#p-step', '5');
   });

@@ -47,6 +47,19 @@ function layer(w, h) {
   return c;
 }
 
+/** `[r, g, b, a]` packed into one little-endian pixel word, for ImageData writes. */
+function pack([r, g, b, a]) {
+  return ((a << 24) | (b << 16) | (g << 8) | r) >>> 0;
+}
+
+/** Sample dot colours as pixel words (free and rejected as in COLOURS; plain is translucent). */
+const PACKED = {
+  free: pack([0x2b, 0x7d, 0xe9, 255]),
+  rejected: pack([0xe5, 0x48, 0x4d, 255]),
+  plain: pack([40, 50, 65, 190]),
+  subarea: pack([0xf5, 0xa5, 0x24, 255]),
+};
+
 /** Largest sample dot, CSS pixels. */
 export const MAX_DOT_PX = 4;
 
@@ -211,6 +224,7 @@ export class Renderer {
     this.trace = trace;
     this.step = step;
     this.samplesState = { count: 0, classified: null };
+    this.samplePixels?.fill(0);
     if (!this.view) return;
     this.samples.getContext('2d').clearRect(0, 0, this.samples.width, this.samples.height);
     this.drawRoadmapLayer();
@@ -232,39 +246,43 @@ export class Renderer {
     ctx.stroke();
   }
 
-  /** Brings the sample layer to the first `count` positions, drawing only the new ones. */
+  /**
+   * Brings the sample layer to the first `count` positions, drawing only the new ones. Dots are
+   * written straight into the layer's pixels: a path of two million rectangles takes seconds
+   * to fill, the pixels take milliseconds.
+   */
   updateSamples(count, classified) {
     const t = this.trace;
     const st = this.samplesState;
-    const ctx = this.samples.getContext('2d');
+    const { pixelWidth: w, pixelHeight: h } = this.view;
+    if (!this.sampleImage || this.sampleImage.width !== w || this.sampleImage.height !== h) {
+      this.sampleImage = new ImageData(w, h);
+      this.samplePixels = new Uint32Array(this.sampleImage.data.buffer);
+      st.count = 0;
+      st.classified = null;
+    }
     if (st.classified !== classified || count < st.count) {
-      ctx.clearRect(0, 0, this.samples.width, this.samples.height);
+      this.samplePixels.fill(0);
       st.count = 0;
       st.classified = classified;
     }
+    if (count === st.count) return;
     const v = this.view;
-    const total = t.samples.length / 2;
-    const s = dotSize(total, (this.step || 0) * v.cssScale) * v.dpr;
-    const half = s / 2;
-    const pts = t.samples;
-    // Before Step 4 classifies them, positions are told apart by where they were drawn:
-    // over the whole area (dark) or in a sub-area of §4 (amber).
-    const origin = t.sample_origin;
-    const fromSubarea = (i) => origin.length > 0 && origin[i] >= 0;
-    for (const pass of classified ? [0, 1] : [2, 3]) {
-      ctx.fillStyle = [COLOURS.rejected, COLOURS.free, COLOURS.plain, COLOURS.subarea][pass];
-      ctx.beginPath();
-      for (let i = st.count; i < count; i++) {
-        if (pass === 0 && t.free[i]) continue;
-        if (pass === 1 && !t.free[i]) continue;
-        if (pass === 2 && fromSubarea(i)) continue;
-        if (pass === 3 && !fromSubarea(i)) continue;
-        const x = v.px(pts[2 * i]) - half, y = v.py(pts[2 * i + 1]) - half;
-        ctx.rect(x, y, s, s);
-      }
-      ctx.fill();
+    const size = Math.max(1, Math.round(dotSize(t.samples.length / 2, (this.step || 0) * v.cssScale) * v.dpr));
+    const half = size / 2;
+    const px = this.samplePixels, pts = t.samples, origin = t.sample_origin;
+    for (let i = st.count; i < count; i++) {
+      // Before Step 4 classifies them, positions are told apart by where they were drawn:
+      // over the whole area (dark) or in a sub-area of §4 (amber).
+      const colour = classified
+        ? (t.free[i] ? PACKED.free : PACKED.rejected)
+        : (origin.length > 0 && origin[i] >= 0 ? PACKED.subarea : PACKED.plain);
+      const x0 = Math.round(v.px(pts[2 * i]) - half), y0 = Math.round(v.py(pts[2 * i + 1]) - half);
+      const xa = Math.max(0, x0), xb = Math.min(w, x0 + size), ya = Math.max(0, y0), yb = Math.min(h, y0 + size);
+      for (let y = ya; y < yb; y++) px.fill(colour, y * w + xa, y * w + xb);
     }
     st.count = count;
+    this.samples.getContext('2d').putImageData(this.sampleImage, 0, 0);
   }
 
   /** Draws one frame: the cached layers, the `scene` of the current stage, then the editor's marks. */
