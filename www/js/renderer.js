@@ -19,7 +19,7 @@ export const COLOURS = {
   goal: '#d63384',
   free: '#2b7de9',
   rejected: '#e5484d',
-  plain: 'rgba(40, 50, 65, 0.7)',
+  plain: '#283241',
   subarea: '#f5a524',
   roadmap: 'rgba(124, 58, 237, 0.16)',
   chain: '#7c3aed',
@@ -47,17 +47,18 @@ function layer(w, h) {
   return c;
 }
 
-/** `[r, g, b, a]` packed into one little-endian pixel word, for ImageData writes. */
-function pack([r, g, b, a]) {
-  return ((a << 24) | (b << 16) | (g << 8) | r) >>> 0;
+/** A `#rrggbb` colour with alpha `a` (0..255) as one little-endian RGBA pixel word, for ImageData. */
+function pixel(hex, a = 255) {
+  const n = parseInt(hex.slice(1), 16);
+  return ((a << 24) | ((n & 0xff) << 16) | (n & 0xff00) | (n >>> 16)) >>> 0;
 }
 
-/** Sample dot colours as pixel words (free and rejected as in COLOURS; plain is translucent). */
+/** Sample dot colours as pixel words. */
 const PACKED = {
-  free: pack([0x2b, 0x7d, 0xe9, 255]),
-  rejected: pack([0xe5, 0x48, 0x4d, 255]),
-  plain: pack([40, 50, 65, 190]),
-  subarea: pack([0xf5, 0xa5, 0x24, 255]),
+  free: pixel(COLOURS.free),
+  rejected: pixel(COLOURS.rejected),
+  plain: pixel(COLOURS.plain, 190),
+  subarea: pixel(COLOURS.subarea),
 };
 
 /** Largest sample dot, CSS pixels. */
