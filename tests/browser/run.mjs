@@ -53,8 +53,10 @@ async function waitReady(page) {
 /** Screen position of map point (x, y) metres: y points north, the canvas's y down. */
 async function screenAt(page, x, y) {
   const box = await page.locator('#map-canvas').boundingBox();
+  const border = await page.evaluate(() => document.getElementById('map-canvas').clientLeft);
   const map = await mapDims(page);
-  return [box.x + (x / map.width) * box.width, box.y + (1 - y / map.height) * box.height];
+  const w = box.width - 2 * border, h = box.height - 2 * border;
+  return [box.x + border + (x / map.width) * w, box.y + border + (1 - y / map.height) * h];
 }
 
 async function mapDims(page) {
@@ -135,6 +137,14 @@ async function main() {
     check(await buildings(page) === 7, 'paper area 1 should have 7 buildings');
   });
 
+  await test('every control has an accessible name', async () => {
+    const unnamed = await page.evaluate(() => [...document.querySelectorAll('button, input, select')]
+      .filter((el) => !el.hidden && el.type !== 'file')
+      .filter((el) => !(el.getAttribute('aria-label') || el.labels?.length || el.textContent.trim()))
+      .map((el) => el.id || el.outerHTML.slice(0, 60)));
+    check(unnamed.length === 0, `unnamed controls: ${unnamed.join(', ')}`);
+  });
+
   await test('draws a building by dragging on open ground', async () => {
     const before = await buildings(page);
     await drag(page, [150, 4], [176, 18]);
@@ -142,6 +152,22 @@ async function main() {
     check(await page.isVisible('#sel-panel'), 'the new building is not selected');
     const w = Number(await inputValue(page, 'o-w'));
     check(Math.abs(w - 26) < 1.5, `the new building should be about 26 m wide, is ${w}`);
+  });
+
+  await test('moves a building by dragging it and resizes it by a corner handle', async () => {
+    const x0 = Number(await inputValue(page, 'o-x')), y0 = Number(await inputValue(page, 'o-y'));
+    await drag(page, [163, 11], [163, 16]);
+    const y1 = Number(await inputValue(page, 'o-y'));
+    check(Math.abs(y1 - (y0 + 5)) < 1, `dragging the building 5 m north moved it from y ${y0} to ${y1}`);
+    check(Math.abs(Number(await inputValue(page, 'o-x')) - x0) < 1, 'dragging north moved the building east or west');
+    const w0 = Number(await inputValue(page, 'o-w')), h0 = Number(await inputValue(page, 'o-h'));
+    const ne = [x0 + w0, y1 + h0];
+    await drag(page, ne, [ne[0] + 4, ne[1] + 3]);
+    const w1 = Number(await inputValue(page, 'o-w')), h1 = Number(await inputValue(page, 'o-h'));
+    check(Math.abs(w1 - (w0 + 4)) < 1 && Math.abs(h1 - (h0 + 3)) < 1, `the NE handle should grow it to ${w0 + 4} x ${h0 + 3} m, got ${w1} x ${h1}`);
+    await page.click('#btn-undo');
+    await page.click('#btn-undo');
+    check(Number(await inputValue(page, 'o-y')) === y0 && Number(await inputValue(page, 'o-w')) === w0, 'two undos did not restore the place and size');
   });
 
   await test('moves start and goal by dragging the markers', async () => {
@@ -220,6 +246,24 @@ async function main() {
     check(/obstacles\[0\]\.w must be > 0/.test(text) && /not changed/.test(text), `unexpected message: ${text}`);
     check(await buildings(page) === 8, 'a bad import changed the map');
     await page.click('#notice button');
+  });
+
+  await test('a map file dropped on the map is imported', async () => {
+    const text = await readFile(exported, 'utf8');
+    const dt = await page.evaluateHandle((t) => {
+      const d = new DataTransfer();
+      const m = JSON.parse(t);
+      m.obstacles = m.obstacles.slice(0, 3);
+      d.items.add(new File([JSON.stringify(m)], 'dropped.json', { type: 'application/json' }));
+      return d;
+    }, text);
+    await page.dispatchEvent('#canvas-wrap', 'dragover', { dataTransfer: dt });
+    check(await page.isVisible('#drop-hint'), 'no drop hint while dragging a file over the map');
+    await page.dispatchEvent('#canvas-wrap', 'drop', { dataTransfer: dt });
+    await page.waitForFunction(() => /3 buildings/.test(document.getElementById('map-size').textContent));
+    check(!(await page.isVisible('#drop-hint')), 'the drop hint stayed');
+    await page.click('#btn-undo');
+    check(await buildings(page) === 8, 'undo did not bring back the map from before the drop');
   });
 
   await test('undo and redo with Ctrl+Z / Ctrl+Y', async () => {
@@ -322,6 +366,9 @@ async function main() {
     check(await p3.isVisible('#btn-play') && await p3.isVisible('#stats'), 'embed mode lacks the player or the stats');
     await p3.waitForTimeout(2000);
     await p3.screenshot({ path: join(SHOTS, 'bppt-embed.png') });
+    const p4 = await openPage(other, `${server.url}?embed=1`, 'embed-query');
+    await p4.waitForFunction(() => document.getElementById('status').dataset.status);
+    check(!(await p4.isVisible('.topbar')) && await p4.isVisible('#btn-play'), '?embed=1 does not give the embed layout');
     await other.close();
   });
 
@@ -378,6 +425,17 @@ async function main() {
     console.log(`     (${Date.now() - t0} ms to the result, ${polls} polls while planning, worst frame wait ${worst} ms)`);
     check(status === 'found', `status ${status}`);
     check(worst < 1000, `the page froze for ${worst} ms`);
+    // Plan and cancel in one task, so that a fast machine cannot finish the plan in between.
+    const busyShown = await page.evaluate(() => {
+      document.getElementById('btn-plan').click();
+      const shown = !document.getElementById('busy').hidden;
+      document.getElementById('btn-cancel').click();
+      return shown;
+    });
+    check(busyShown, 'no busy banner while planning');
+    await page.waitForFunction(() => /cancelled/.test(document.getElementById('status').textContent));
+    check(!(await page.isVisible('#busy')), 'the busy banner stayed after Cancel');
+    check(!(await page.isDisabled('#btn-plan')), 'Plan is not available again after Cancel');
     await page.fill('#p-samples', '200');
     await page.fill('#p-step', '5');
   });

@@ -19,7 +19,7 @@ export const COLOURS = {
   goal: '#d63384',
   free: '#2b7de9',
   rejected: '#e5484d',
-  plain: 'rgba(40, 50, 65, 0.7)',
+  plain: '#283241',
   subarea: '#f5a524',
   roadmap: 'rgba(124, 58, 237, 0.16)',
   chain: '#7c3aed',
@@ -46,6 +46,20 @@ function layer(w, h) {
   c.height = h;
   return c;
 }
+
+/** A `#rrggbb` colour with alpha `a` (0..255) as one little-endian RGBA pixel word, for ImageData. */
+function pixel(hex, a = 255) {
+  const n = parseInt(hex.slice(1), 16);
+  return ((a << 24) | ((n & 0xff) << 16) | (n & 0xff00) | (n >>> 16)) >>> 0;
+}
+
+/** Sample dot colours as pixel words. */
+const PACKED = {
+  free: pixel(COLOURS.free),
+  rejected: pixel(COLOURS.rejected),
+  plain: pixel(COLOURS.plain, 190),
+  subarea: pixel(COLOURS.subarea),
+};
 
 /** Largest sample dot, CSS pixels. */
 export const MAX_DOT_PX = 4;
@@ -78,6 +92,7 @@ export class Renderer {
     this.samples = null;
     this.samplesState = { count: 0, classified: false };
     this.roadmap = null;
+    this.photo = null;
   }
 
   /** Sizes the canvas for `map` at `cssWidth` and redraws every layer. */
@@ -108,12 +123,28 @@ export class Renderer {
     const bg = map.background;
     const photo = image && bg && image.complete && image.naturalWidth > 0;
     if (photo) {
-      ctx.drawImage(image, v.px(bg.x), v.py(bg.y + bg.height), bg.width * v.k, bg.height * v.k);
+      ctx.drawImage(this.photoLayer(image, bg), 0, 0);
     } else {
       this.drawGrid(ctx);
     }
     for (const o of map.obstacles) this.drawObstacle(ctx, o, map.altitude, photo);
     this.drawScaleBar(ctx, photo);
+  }
+
+  /**
+   * The photo scaled to the view, drawn once per photo, placement and size: a satellite image
+   * can be thousands of pixels wide, and the base layer is redrawn on every drag.
+   */
+  photoLayer(image, bg) {
+    const v = this.view;
+    const key = `${image.src.length}:${image.src.slice(-64)}|${bg.x},${bg.y},${bg.width},${bg.height}|${v.pixelWidth}x${v.pixelHeight}`;
+    if (this.photo?.key === key) return this.photo.canvas;
+    const canvas = layer(v.pixelWidth, v.pixelHeight);
+    const ctx = canvas.getContext('2d');
+    ctx.imageSmoothingQuality = 'high';
+    ctx.drawImage(image, v.px(bg.x), v.py(bg.y + bg.height), bg.width * v.k, bg.height * v.k);
+    this.photo = { key, canvas };
+    return canvas;
   }
 
   drawGrid(ctx) {
@@ -194,6 +225,7 @@ export class Renderer {
     this.trace = trace;
     this.step = step;
     this.samplesState = { count: 0, classified: null };
+    this.samplePixels?.fill(0);
     if (!this.view) return;
     this.samples.getContext('2d').clearRect(0, 0, this.samples.width, this.samples.height);
     this.drawRoadmapLayer();
@@ -215,39 +247,43 @@ export class Renderer {
     ctx.stroke();
   }
 
-  /** Brings the sample layer to the first `count` positions, drawing only the new ones. */
+  /**
+   * Brings the sample layer to the first `count` positions, drawing only the new ones. Dots are
+   * written straight into the layer's pixels: a path of two million rectangles takes seconds
+   * to fill, the pixels take milliseconds.
+   */
   updateSamples(count, classified) {
     const t = this.trace;
     const st = this.samplesState;
-    const ctx = this.samples.getContext('2d');
+    const { pixelWidth: w, pixelHeight: h } = this.view;
+    if (!this.sampleImage || this.sampleImage.width !== w || this.sampleImage.height !== h) {
+      this.sampleImage = new ImageData(w, h);
+      this.samplePixels = new Uint32Array(this.sampleImage.data.buffer);
+      st.count = 0;
+      st.classified = null;
+    }
     if (st.classified !== classified || count < st.count) {
-      ctx.clearRect(0, 0, this.samples.width, this.samples.height);
+      this.samplePixels.fill(0);
       st.count = 0;
       st.classified = classified;
     }
+    if (count === st.count) return;
     const v = this.view;
-    const total = t.samples.length / 2;
-    const s = dotSize(total, (this.step || 0) * v.cssScale) * v.dpr;
-    const half = s / 2;
-    const pts = t.samples;
-    // Before Step 4 classifies them, positions are told apart by where they were drawn:
-    // over the whole area (dark) or in a sub-area of §4 (amber).
-    const origin = t.sample_origin;
-    const fromSubarea = (i) => origin.length > 0 && origin[i] >= 0;
-    for (const pass of classified ? [0, 1] : [2, 3]) {
-      ctx.fillStyle = [COLOURS.rejected, COLOURS.free, COLOURS.plain, COLOURS.subarea][pass];
-      ctx.beginPath();
-      for (let i = st.count; i < count; i++) {
-        if (pass === 0 && t.free[i]) continue;
-        if (pass === 1 && !t.free[i]) continue;
-        if (pass === 2 && fromSubarea(i)) continue;
-        if (pass === 3 && !fromSubarea(i)) continue;
-        const x = v.px(pts[2 * i]) - half, y = v.py(pts[2 * i + 1]) - half;
-        ctx.rect(x, y, s, s);
-      }
-      ctx.fill();
+    const size = Math.max(1, Math.round(dotSize(t.samples.length / 2, (this.step || 0) * v.cssScale) * v.dpr));
+    const half = size / 2;
+    const px = this.samplePixels, pts = t.samples, origin = t.sample_origin;
+    for (let i = st.count; i < count; i++) {
+      // Before Step 4 classifies them, positions are told apart by where they were drawn:
+      // over the whole area (dark) or in a sub-area of §4 (amber).
+      const colour = classified
+        ? (t.free[i] ? PACKED.free : PACKED.rejected)
+        : (origin.length > 0 && origin[i] >= 0 ? PACKED.subarea : PACKED.plain);
+      const x0 = Math.round(v.px(pts[2 * i]) - half), y0 = Math.round(v.py(pts[2 * i + 1]) - half);
+      const xa = Math.max(0, x0), xb = Math.min(w, x0 + size), ya = Math.max(0, y0), yb = Math.min(h, y0 + size);
+      for (let y = ya; y < yb; y++) px.fill(colour, y * w + xa, y * w + xb);
     }
     st.count = count;
+    this.samples.getContext('2d').putImageData(this.sampleImage, 0, 0);
   }
 
   /** Draws one frame: the cached layers, the `scene` of the current stage, then the editor's marks. */
