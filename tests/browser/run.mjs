@@ -619,6 +619,32 @@ async function main() {
     check(/<svg[\s\S]*<\/svg>\s*$/.test(await readFile(svgFile, 'utf8')), 'the SVG export is not an SVG document');
   });
 
+  await test('the real eq. (10) flight: too fast is explained with a speed to try; slow enough flies clear', async () => {
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
+    await page.selectOption('#p-mode', 'certified');
+    await page.fill('#p-samples', '400');
+    await page.fill('#p-step', '5');
+    await page.fill('#p-seed', '3');
+    await page.fill('#p-speed', '10');
+    check(await planAndWait(page) === 'found', 'certified plan on paper area 1 not found');
+    let msg = await page.textContent('#message');
+    check(/too tight for the UAV at 10\.0 m\/s/.test(msg), `no too-tight explanation at 10 m/s: ${msg}`);
+    const speed = Number(/at most ([0-9.]+) m\/s/.exec(msg)?.[1]);
+    check(speed > 0 && speed < 10, `no speed to try in: ${msg}`);
+    await page.fill('#p-speed', String(Math.max(0.1, Math.floor(speed * 10) / 10)));
+    check(await planAndWait(page) === 'found', 'replanning at the suggested speed failed');
+    const stats = await page.textContent('#stats');
+    check(/Curve flyable at this speed\s*yes/.test(stats), `not flyable at the suggested speed: ${stats}`);
+    check(/Flown clear of buildings\s*yes/.test(stats), `the flight at the suggested speed hits a building: ${stats}`);
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    await page.locator('#scrub').fill(String(max));
+    await page.waitForTimeout(300);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-flight.png') });
+    await page.selectOption('#p-mode', 'paper');
+    await page.fill('#p-speed', '10');
+  });
+
   await test('no console errors and no page errors', async () => {
     check(problems.length === 0, problems.join('; '));
   });

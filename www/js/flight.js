@@ -52,6 +52,15 @@ export function trajectoryFlight(out, speed, maxTurnRate) {
     maxTurnRate,
     duration,
     maxCrossTrack: out.max_cross_track ?? NaN,
+    rmsCrossTrack: out.rms_cross_track ?? NaN,
+    maxTurnRateUsed: out.max_turn_rate ?? NaN,
+    turnRateLimit: out.turn_rate_limit ?? maxTurnRate,
+    collisionFree: out.collision_free !== false,
+    collisionAt: out.collision_at ?? null,
+    reachedGoal: out.reached_goal !== false,
+    feasible: out.timing?.feasible !== false,
+    tightSections: out.timing?.tight_sections?.length ?? 0,
+    curveMaxCurvature: out.timing?.max_curvature ?? NaN,
     at(p) {
       const time = Math.min(1, Math.max(0, p)) * duration;
       const i = rowAt(time), j = Math.min(rows - 1, i + 1);

@@ -2,9 +2,9 @@
 //! limits; invalid values are refused at the input (message beside the field, Plan disabled).
 
 /** Defaults of a new scenario (the core's own defaults, plus the UAV's). */
-export const DEFAULT_PARAMS = { mode: 'paper', samples: 200, step: 5, degree: 3, subarea_samples: 0, criterion: 'nearest', seed: 1, speed: 10, max_turn_rate: 0.5 };
+export const DEFAULT_PARAMS = { mode: 'paper', samples: 200, step: 5, degree: 3, subarea_samples: 0, criterion: 'nearest', margin: 2, seed: 1, speed: 10, max_turn_rate: 0.5 };
 /** The request keys that go to the planner (the rest are for the flight). */
-export const REQUEST_KEYS = ['mode', 'samples', 'step', 'degree', 'subarea_samples', 'criterion', 'seed'];
+export const REQUEST_KEYS = ['mode', 'samples', 'step', 'degree', 'subarea_samples', 'criterion', 'margin', 'seed'];
 /** Largest seed JavaScript holds exactly. */
 export const MAX_SEED = Number.MAX_SAFE_INTEGER;
 
@@ -20,6 +20,7 @@ const FIELDS = {
   degree: { id: 'p-degree', kind: 'int', label: 'degree' },
   subarea_samples: { id: 'p-subarea', kind: 'int', label: 'M' },
   criterion: { id: 'p-criterion', kind: 'choice' },
+  margin: { id: 'p-margin', kind: 'number', label: 'margin' },
   seed: { id: 'p-seed', kind: 'int', label: 'seed', max: MAX_SEED },
   speed: { id: 'p-speed', kind: 'positive', label: 'speed' },
   max_turn_rate: { id: 'p-turn', kind: 'positive', label: 'turn rate' },
@@ -112,6 +113,7 @@ export class ParamsPanel {
     const formErr = document.getElementById('params-err');
     formErr.textContent = '';
     document.getElementById('p-mode-help').textContent = MODE_HELP[this.el('mode').value] || '';
+    document.getElementById('margin-field').hidden = this.el('mode').value !== 'certified';
     let ok = true;
     for (const [key, spec] of Object.entries(FIELDS)) {
       if (key === 'max_turn_rate' && !this.flyAvailable) continue;

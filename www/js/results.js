@@ -89,6 +89,7 @@ export function showResult(result, { request, flight, flyError }) {
     const at = s.corner_cut_at ? ` near ${xy(s.corner_cut_at)}` : '';
     setMessage(`<p><strong>Warning:</strong> the curve cuts an obstacle between check points${at} (circled on the map).</p><p>Try a smaller Δ, or the certified mode, which checks the whole curve.</p>`, 'warn');
   } else if (flyError) setMessage(`<p>The flight could not be simulated: ${esc(flyError)}. The animation shows the curve at constant speed instead.</p>`, 'warn');
+  else if (flight?.kind === 'trajectory' && (!flight.feasible || !flight.collisionFree)) setMessage(flightMessage(flight, s.max_curvature), 'warn');
   else setMessage('');
   const rows = [
     ['Status', `<span data-stat="status">${esc(result.status)}</span>`],
@@ -105,10 +106,36 @@ export function showResult(result, { request, flight, flyError }) {
       ['Check points', s.check_points.toLocaleString('en')],
       ['Clear between checks', s.continuous_clear ? 'yes' : '<span class="bad-text">no</span>']);
     if (flight) rows.push(['Flight time', `${fmt(flight.duration, 1)} s at ${fmt(flight.speed, 1)} m/s`]);
+    if (flight?.kind === 'trajectory') {
+      rows.push(['Flown clear of buildings', flight.collisionFree ? 'yes' : `<span class="bad-text">no, at t = ${fmt(flight.collisionAt, 1)} s</span>`],
+        ['Max cross-track error', `${fmt(flight.maxCrossTrack, 2)} m`],
+        ['Turn rate used / limit', `${fmt(flight.maxTurnRateUsed, 2)} / ${fmt(flight.turnRateLimit, 2)} rad/s`],
+        ['Curve flyable at this speed', flight.feasible ? 'yes' : `<span class="bad-text">no, ${flight.tightSections} tight section${flight.tightSections === 1 ? '' : 's'}</span>`]);
+    }
   }
   rows.push(['Plan time', `${fmt(s.plan_ms, 1)} ms`]);
   setStats(rows);
   hidePlots();
+}
+
+/** The fastest speed at which a curve of curvature `kappa` is flyable with turn-rate limit `u`
+ *  (`κ v <= u`), for the advice when the flight is too fast. */
+function flyableSpeed(kappa, u) {
+  return kappa > 0 && u > 0 ? u / kappa : Infinity;
+}
+
+/** Why the eq. (10) flight is not the curve, and what to try. */
+function flightMessage(f, planKappa) {
+  // The larger of the planner's and the timing law's sampled peaks, and a 5 % allowance.
+  const kappa = Math.max(planKappa || 0, f.curveMaxCurvature || 0);
+  const v = 0.95 * flyableSpeed(kappa, f.turnRateLimit);
+  const parts = [];
+  if (!f.feasible) {
+    parts.push(`<p><strong>The curve is too tight for the UAV at ${fmt(f.speed, 1)} m/s:</strong> it needs up to ${fmt(f.curveMaxCurvature * f.speed, 2)} rad/s of turn rate in ${f.tightSections} place${f.tightSections === 1 ? '' : 's'}, the limit is ${fmt(f.turnRateLimit, 2)} rad/s, so it flies wide (up to ${fmt(f.maxCrossTrack, 1)} m off the curve).</p>`);
+  }
+  if (!f.collisionFree) parts.push(`<p><strong>The flown trajectory hits a building</strong> at t = ${fmt(f.collisionAt, 1)} s, although the curve itself is clear.</p>`);
+  parts.push(`<p>Try a speed of at most ${fmt(v, 1)} m/s, a higher turn-rate limit, or a degree-5 curve or the certified mode with a larger margin for gentler turns.</p>`);
+  return parts.join('');
 }
 
 /** Curvature along the path (by arc length) from the core's `evalCurve`; returns the plot's data. */
