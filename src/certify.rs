@@ -6,8 +6,8 @@
 //! control points either lies on one polygon edge (a segment already tested clear) or inside
 //! the corner triangle `(V - (k-1) r u_in, V, V + (k-1) r u_out)`. By the convex-hull property
 //! the curve lies in the union of those sets, so the curve is clear once every corner
-//! triangle is: a corner whose triangle is not clear has its `r` halved (Step 8, refine) until
-//! it is, or until `r` falls below [`MIN_CORNER_RADIUS`], when the corner becomes sharp
+//! triangle is: a corner whose triangle is not clear has its `r` shrunk (Step 8, refine) until
+//! it is (by bisection, to the largest clear radius), or until `r` falls below [`MIN_CORNER_RADIUS`], when the corner becomes sharp
 //! (`r = 0`: the curve passes through `V`).
 
 use crate::bspline::BSpline;
@@ -17,8 +17,8 @@ use crate::world::World;
 /// Below this corner radius (metres) a corner is made sharp.
 pub const MIN_CORNER_RADIUS: f64 = 1e-3;
 
-/// Most halving rounds.
-const MAX_ROUNDS: usize = 64;
+/// Bisection steps for a blocked corner's radius (to 1/4096 of its first radius).
+const BISECTION_STEPS: usize = 12;
 
 /// A certified fit and how it was reached.
 #[derive(Clone, Debug)]
@@ -41,24 +41,21 @@ pub fn fit_certified(polygon: &[Point], degree: usize, world: &World) -> Result<
     let mut radius: Vec<f64> = (1..m.saturating_sub(1))
         .map(|i| if reach == 0.0 { 0.0 } else { edge_len(polygon, i - 1).min(edge_len(polygon, i)) / (2.0 * reach) })
         .collect();
-    let mut shrunk = Vec::new();
-    let mut rounds = 0;
-    loop {
-        rounds += 1;
-        let blocked: Vec<usize> = (0..corners)
-            .filter(|&c| radius[c] > 0.0 && !world.convex_polygon_free(&corner_triangle(polygon, c + 1, reach * radius[c])))
-            .collect();
-        if blocked.is_empty() || rounds >= MAX_ROUNDS {
-            for &c in &blocked {
-                radius[c] = 0.0;
-            }
-            break;
+    // Step 8, refine: a blocked corner gets the largest clear radius below its first one. The
+    // corner triangle grows with the radius (the smaller is inside the larger), so whether it
+    // is clear is monotone in the radius and bisection finds the boundary.
+    let free = |c: usize, r: f64| world.convex_polygon_free(&corner_triangle(polygon, c + 1, reach * r));
+    let blocked: Vec<usize> = (0..corners).filter(|&c| radius[c] > 0.0 && !free(c, radius[c])).collect();
+    for &c in &blocked {
+        let (mut lo, mut hi) = (0.0, radius[c]);
+        for _ in 0..BISECTION_STEPS {
+            let mid = 0.5 * (lo + hi);
+            if free(c, mid) { lo = mid } else { hi = mid }
         }
-        for &c in &blocked {
-            radius[c] = if radius[c] / 2.0 < MIN_CORNER_RADIUS { 0.0 } else { radius[c] / 2.0 };
-        }
-        shrunk.push(blocked.iter().map(|&c| polygon[c + 1]).collect());
+        radius[c] = if lo < MIN_CORNER_RADIUS { 0.0 } else { lo };
     }
+    let rounds = if blocked.is_empty() { 1 } else { 2 };
+    let shrunk = if blocked.is_empty() { Vec::new() } else { vec![blocked.iter().map(|&c| polygon[c + 1]).collect()] };
     let sharp_corners = radius.iter().filter(|&&r| r == 0.0).count();
     let control = control_points(polygon, &radius, degree);
     Ok(CertifiedFit { spline: BSpline::clamped_uniform(control, degree)?, rounds, shrunk, sharp_corners })
