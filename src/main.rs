@@ -213,7 +213,7 @@ fn print_summary(path: &str, result: &Plan, request: &PlanRequest, plan_ms: f64)
 fn cmd_bench(mut args: Args) -> Result<(), String> {
     let samples: Vec<usize> = args.list("--samples", "a comma-separated list of counts")?.unwrap_or(vec![100, 1000, 10_000, 100_000]);
     let steps: Vec<f64> = args.list("--steps", "a comma-separated list of steps in metres")?.unwrap_or(vec![0.5, 5.0]);
-    let mode = args.value("--mode", "a mode name")?.unwrap_or_default();
+    let mode: bppt::Mode = args.value("--mode", "a mode name")?.unwrap_or_default();
     let budget_ms: f64 = args.value("--budget-ms", "milliseconds per case")?.unwrap_or(300.0);
     let mut maps = Vec::new();
     while let Some(p) = args.next_positional() {
@@ -223,7 +223,7 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
     if maps.is_empty() {
         maps = vec!["maps/paper-area-1.json".into(), "maps/paper-area-2.json".into()];
     }
-    out!("# bppt bench: median plan time over repeated runs (seeds 1, 2, ...), {} mode", mode_name(mode));
+    out!("# bppt bench: median plan time over repeated runs (seeds 1, 2, ...), {} mode", mode.name());
     out!("# ratio: median / median of the smallest L on the same map and step; L log L ratio for reference");
     out!("{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7}", "map", "step", "L", "runs", "median_ms", "ratio", "LlogL", "found");
     for path in &maps {
@@ -245,10 +245,6 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
         }
     }
     Ok(())
-}
-
-fn mode_name(m: bppt::Mode) -> &'static str {
-    m.name()
 }
 
 /// Runs one case with seeds 1, 2, ... until the time budget is spent (3 to 200 runs).
