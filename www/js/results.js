@@ -5,6 +5,8 @@ import { linePlot } from './plots.js';
 
 /** Parameters at which the curvature is evaluated for the plot. */
 export const CURVATURE_PLOT_SAMPLES = 400;
+/** Curvatures below this (1/m) are rounding noise. */
+const CURVATURE_NOISE = 1e-9;
 
 const fmt = (v, d) => (Number.isFinite(v) ? Number(v).toFixed(d) : '–');
 const xy = (p) => `(${fmt(p[0], 1)}, ${fmt(p[1], 1)})`;
@@ -149,7 +151,8 @@ export function curvatureSeries(wasm, spline) {
   for (let i = 1; i < ts.length; i++) {
     s[i] = s[i - 1] + Math.hypot(out.points[2 * i] - out.points[2 * i - 2], out.points[2 * i + 1] - out.points[2 * i - 1]);
   }
-  return { s, kappa: out.curvature.map(Math.abs) };
+  // Rounding noise on straight pieces (|κ| ~ 1e-19) is zero, not a scale for the plot.
+  return { s, kappa: out.curvature.map((k) => (Math.abs(k) < CURVATURE_NOISE ? 0 : Math.abs(k))) };
 }
 
 /** Draws the plots; `marker` (metres along the path, seconds of flight) follows the UAV. */
