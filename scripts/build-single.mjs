@@ -98,9 +98,9 @@ for (const entry of manifest) {
 
 // 4. One HTML file: classic scripts only (file:// refuses module scripts and fetches).
 const safe = (js) => js.replace(/<\/script/gi, '<\\/script');
-const workerSource = `${glue}\nglobalThis.BPPT_WASM_BASE64 = ${JSON.stringify(wasmBase64)};\n${workerCode}`;
+// The wasm travels once: the page hands its base64 to the worker it builds from these parts.
 const boot = `globalThis.BPPT_WASM_BASE64 = ${JSON.stringify(wasmBase64)};
-globalThis.BPPT_SINGLE = { workerSource: ${JSON.stringify(workerSource)}, files: ${JSON.stringify(files)} };`;
+globalThis.BPPT_SINGLE = { workerParts: [${JSON.stringify(glue)}, ${JSON.stringify(workerCode)}], files: ${JSON.stringify(files)} };`;
 let html = readFileSync(join(WWW, 'index.html'), 'utf8');
 const css = readFileSync(join(WWW, 'css', 'app.css'), 'utf8');
 const cssTag = /<link rel="stylesheet" href="css\/app\.css">/;

@@ -4,11 +4,14 @@
 export const WORKER_URL = new URL('./worker.js', import.meta.url);
 
 /** The worker: the module beside this file, or, in the single-file build (dist/bppt.html,
- *  which works from file://), a classic worker made from the source it embeds. */
+ *  which works from file://), a classic worker made from the wasm glue, the page's copy of the
+ *  wasm (base64) and the bundled worker code it embeds. */
 function newWorker() {
   const single = globalThis.BPPT_SINGLE;
-  if (single?.workerSource) {
-    return new Worker(URL.createObjectURL(new Blob([single.workerSource], { type: 'text/javascript' })));
+  if (single?.workerParts) {
+    const [glue, code] = single.workerParts;
+    const wasm = `\nself.BPPT_WASM_BASE64 = ${JSON.stringify(globalThis.BPPT_WASM_BASE64)};\n`;
+    return new Worker(URL.createObjectURL(new Blob([glue, wasm, code], { type: 'text/javascript' })));
   }
   return new Worker(WORKER_URL, { type: 'module' });
 }
