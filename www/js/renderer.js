@@ -445,14 +445,7 @@ export class Renderer {
     const r = (active ? MARKER_RADIUS + 2 : MARKER_RADIUS) * v.dpr;
     ctx.beginPath();
     ctx.arc(v.px(x), v.py(y), r, 0, Math.PI * 2);
-    ctx.fillStyle = colour;
-    ctx.shadowColor = 'rgba(0,0,0,0.35)';
-    ctx.shadowBlur = 4 * v.dpr;
-    ctx.fill();
-    ctx.shadowBlur = 0;
-    ctx.strokeStyle = '#fff';
-    ctx.lineWidth = 2 * v.dpr;
-    ctx.stroke();
+    fillLifted(ctx, colour, 0.35, 4 * v.dpr, 2 * v.dpr);
     ctx.fillStyle = '#fff';
     ctx.font = `bold ${11 * v.dpr}px system-ui, sans-serif`;
     ctx.textAlign = 'center';
@@ -523,14 +516,7 @@ export class Renderer {
     ctx.lineTo(-s * 0.35, 0);
     ctx.lineTo(-s * 0.8, -s * 0.8);
     ctx.closePath();
-    ctx.fillStyle = COLOURS.uav;
-    ctx.shadowColor = 'rgba(0,0,0,0.4)';
-    ctx.shadowBlur = 5 * v.dpr;
-    ctx.fill();
-    ctx.shadowBlur = 0;
-    ctx.strokeStyle = '#fff';
-    ctx.lineWidth = 1.5 * v.dpr;
-    ctx.stroke();
+    fillLifted(ctx, COLOURS.uav, 0.4, 5 * v.dpr, 1.5 * v.dpr);
     ctx.restore();
   }
 }
@@ -542,4 +528,17 @@ export function handlePoints(o) {
     [o.x, o.y, 'sw'], [xm, o.y, 's'], [x1, o.y, 'se'], [x1, ym, 'e'],
     [x1, y1, 'ne'], [xm, y1, 'n'], [o.x, y1, 'nw'], [o.x, ym, 'w'],
   ];
+}
+
+/** Fills the current path with a soft shadow under it and a white outline: markers that stand
+ *  out on any photo. */
+function fillLifted(ctx, colour, shadowAlpha, blur, outline) {
+  ctx.fillStyle = colour;
+  ctx.shadowColor = `rgba(0,0,0,${shadowAlpha})`;
+  ctx.shadowBlur = blur;
+  ctx.fill();
+  ctx.shadowBlur = 0;
+  ctx.strokeStyle = '#fff';
+  ctx.lineWidth = outline;
+  ctx.stroke();
 }
