@@ -134,22 +134,9 @@ impl Default for FlightRequest {
     }
 }
 
-/// A flight parameter out of range, naming the parameter and the value.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FlightRequestError {
-    /// The parameter, as named in requests.
-    pub field: &'static str,
-    /// What is wrong, in words.
-    pub message: String,
-}
-
-impl fmt::Display for FlightRequestError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} {}", self.field, self.message)
-    }
-}
-
-impl std::error::Error for FlightRequestError {}
+/// A flight parameter out of range, naming the parameter and the value: the planner's
+/// request error, so both read the same.
+pub type FlightRequestError = crate::planner::RequestError;
 
 /// Why [`fly`] could not run.
 #[derive(Clone, Debug, PartialEq)]

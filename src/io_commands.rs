@@ -237,15 +237,7 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
     };
     let mission = MissionOptions { cruise_speed: speed.unwrap_or(MissionOptions::default().cruise_speed), ..MissionOptions::default() };
     let bytes: Vec<u8> = match format.as_str() {
-        "geojson" => export::path_geojson(&map, &export::waypoints(need()?, waypoints)).into_bytes(),
-        "plan" => export::qgc_plan(&map, &export::waypoints(need()?, waypoints), &mission).map_err(|e| e.to_string())?.into_bytes(),
-        "wpl" => export::qgc_wpl(&map, &export::waypoints(need()?, waypoints), &mission).map_err(|e| e.to_string())?.into_bytes(),
-        "csv" => {
-            // The flown trajectory: the eq. (10) vehicle following the curve (paper §3).
-            let flight_request = bppt::FlightRequest { speed: mission.cruise_speed, ..bppt::FlightRequest::default() };
-            let flight = bppt::fly(need()?, &bppt::World::new(&map), &flight_request).map_err(|e| e.to_string())?;
-            export::trajectory_csv(&flight.trajectory, map.origin).into_bytes()
-        }
+        "geojson" | "plan" | "wpl" | "csv" => export::path_text(&map, need()?, &format, waypoints, &mission).map_err(|e| e.to_string())?.into_bytes(),
         "svg" => export::map_svg(&map, spline.map(|s| s.polyline(export::DRAW_SAMPLES)).as_deref()).into_bytes(),
         "png" => render_png(&map, &path, spline.map(|s| s.polyline(export::DRAW_SAMPLES)).as_deref(), scale)?,
         other => return Err(format!("--format must be geojson, plan, wpl, csv, svg or png, got '{other}'")),
@@ -254,7 +246,11 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
         Some(o) => std::fs::write(&o, bytes).map_err(|e| format!("cannot write {o}: {e}")),
         None => {
             use std::io::Write;
-            std::io::stdout().write_all(&bytes).map_err(|e| e.to_string())
+            match std::io::stdout().write_all(&bytes) {
+                // A closed reader (`bppt export ... | head`) is not an error.
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(format!("cannot write the output: {e}")),
+                _ => Ok(()),
+            }
         }
     }
 }

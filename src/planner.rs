@@ -464,33 +464,37 @@ impl Run<'_> {
 
     /// The certified mode: roadmap, shortcut, certified fit.
     fn certified(mut self, free: Vec<Point>) -> Result<Plan, PlanError> {
-        // First with the margin (when start and goal allow it), then without.
-        let mut margin_map = self.map.clone();
-        margin_map.clearance += self.request.margin;
-        let wide = World::new(&margin_map);
-        let mut attempts = Vec::new();
-        if self.request.margin > 0.0 && wide.point_free(self.map.start) && wide.point_free(self.map.goal) {
-            attempts.push((&wide, self.request.margin));
-        }
-        attempts.push((self.world, 0.0));
-        let mut found = None;
-        for (i, &(world, margin)) in attempts.iter().enumerate() {
-            let last = i + 1 == attempts.len();
-            let (path, grid, search) = self.roadmap_path(world, &free);
-            if path.is_empty() && !last {
-                continue;
+        // First keeping the margin (when start and goal allow it), then without.
+        let wide = (self.request.margin > 0.0)
+            .then(|| {
+                let mut m = self.map.clone();
+                m.clearance += self.request.margin;
+                World::new(&m)
+            })
+            .filter(|w| w.point_free(self.map.start) && w.point_free(self.map.goal));
+        let mut attempt = None;
+        if let Some(w) = &wide {
+            let kept: Vec<Point> = free.iter().copied().filter(|&p| w.point_free(p)).collect();
+            let (path, grid, search) = self.roadmap_path(w, kept);
+            self.stats.roadmap_edges += search.tested;
+            if !path.is_empty() {
+                attempt = Some((path, grid, search, w, self.request.margin));
             }
-            self.stats.roadmap_edges += search.edges_tested.len().max(search.edges_clear);
-            self.stats.selected = path.len().saturating_sub(2);
-            self.stats.margin_used = margin;
-            if let Some(t) = &mut self.trace {
-                t.roadmap_edges = search.edges_tested.iter().map(|&(a, b)| [grid.points()[a as usize], grid.points()[b as usize]]).collect();
-                t.chain = path.clone();
-            }
-            found = Some((path, world));
-            break;
         }
-        let (path, path_world) = found.expect("the last attempt always returns");
+        let (path, grid, search, path_world, margin) = match attempt {
+            Some(a) => a,
+            None => {
+                let (path, grid, search) = self.roadmap_path(self.world, free);
+                self.stats.roadmap_edges += search.tested;
+                (path, grid, search, self.world, 0.0)
+            }
+        };
+        self.stats.selected = path.len().saturating_sub(2);
+        self.stats.margin_used = margin;
+        if let Some(t) = &mut self.trace {
+            t.roadmap_edges = search.edges_tested.iter().map(|&(a, b)| [grid.points()[a as usize], grid.points()[b as usize]]).collect();
+            t.chain = path.clone();
+        }
         if path.is_empty() {
             return Ok(self.no_path(
                 "no chain of clear straight moves joins start and goal through the free positions: \
@@ -516,12 +520,12 @@ impl Run<'_> {
         Ok(self.finish(Status::Found, Some(spline), None))
     }
 
-    /// Lazy A* over the roadmap of start, goal and the positions free in `world`.
-    fn roadmap_path(&self, world: &World, free: &[Point]) -> (Vec<Point>, PointGrid, crate::roadmap::RoadmapSearch) {
+    /// Lazy A* over the roadmap of start, goal and `free` (positions free in `world`).
+    fn roadmap_path(&self, world: &World, free: Vec<Point>) -> (Vec<Point>, PointGrid, crate::roadmap::RoadmapSearch) {
         let mut nodes = Vec::with_capacity(free.len() + 2);
         nodes.push(self.map.start);
         nodes.push(self.map.goal);
-        nodes.extend(free.iter().copied().filter(|&p| std::ptr::eq(world, self.world) || world.point_free(p)));
+        nodes.extend(free);
         let grid = PointGrid::new(nodes, world.area());
         let search = shortest_path(&grid, world, self.request.neighbours, self.trace.is_some());
         let path = search.path.iter().map(|&v| grid.points()[v as usize]).collect();
@@ -721,6 +725,17 @@ mod tests {
         assert_eq!(t.free.iter().filter(|f| **f).count(), b.stats.free_samples);
         assert_eq!(t.fits.len(), b.stats.iterations);
         assert_eq!(t.chain.len(), b.stats.selected + 2);
+    }
+
+    #[test]
+    fn certified_stats_do_not_depend_on_the_trace() {
+        let m = map_with_block();
+        let req = PlanRequest { samples: 300, seed: 5, mode: Mode::Certified, ..PlanRequest::default() };
+        let a = plan(&m, &req).unwrap();
+        let b = plan(&m, &PlanRequest { trace: true, ..req }).unwrap();
+        assert_eq!(a.stats, b.stats);
+        assert_eq!(a.spline, b.spline);
+        assert!(a.stats.roadmap_edges >= b.trace.unwrap().roadmap_edges.len());
     }
 
     #[test]

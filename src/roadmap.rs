@@ -21,7 +21,9 @@ const SHORTCUT_MISSES: usize = 6;
 /// What the roadmap search did, for the trace and the report.
 #[derive(Clone, Debug, Default)]
 pub struct RoadmapSearch {
-    /// Roadmap edges whose segment test ran, as node index pairs (0 start, 1 goal, 2.. samples).
+    /// How many roadmap edges had their segment test run.
+    pub tested: usize,
+    /// Those edges as node index pairs (0 start, 1 goal, 2.. samples), when recorded.
     pub edges_tested: Vec<(u32, u32)>,
     /// Of those, the ones found clear.
     pub edges_clear: usize,
@@ -84,6 +86,7 @@ pub fn shortest_path(grid: &PointGrid, world: &World, k: usize, record_edges: bo
                 continue;
             }
             let clear = world.segment_free(pts[u], pts[v]);
+            search.tested += 1;
             if record_edges {
                 search.edges_tested.push((u as u32, v as u32));
             }

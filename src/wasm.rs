@@ -136,20 +136,7 @@ pub fn export_path(map: JsValue, spline: JsValue, format: &str, options: JsValue
         return Err(JsError::new(&format!("spacing must be > 0 m, got {spacing}")));
     }
     let mission = crate::export::MissionOptions { cruise_speed: raw.speed.unwrap_or(crate::export::MissionOptions::default().cruise_speed), ..Default::default() };
-    let points = || crate::export::waypoints(&s, crate::export::Waypoints::Spacing(spacing));
-    let err = |e: crate::export::ExportError| JsError::new(&e.to_string());
-    match format {
-        "geojson" => Ok(crate::export::path_geojson(&map, &points())),
-        "plan" => crate::export::qgc_plan(&map, &points(), &mission).map_err(err),
-        "wpl" => crate::export::qgc_wpl(&map, &points(), &mission).map_err(err),
-        "svg" => Ok(crate::export::map_svg(&map, Some(&s.polyline(crate::export::DRAW_SAMPLES)))),
-        "csv" => {
-            let request = crate::flight::FlightRequest { speed: mission.cruise_speed, ..Default::default() };
-            let flight = crate::flight::fly(&s, &crate::world::World::new(&map), &request).map_err(|e| JsError::new(&e.to_string()))?;
-            Ok(crate::export::trajectory_csv(&flight.trajectory, map.origin))
-        }
-        other => Err(JsError::new(&format!("format must be one of geojson, plan, wpl, svg, csv, got '{other}'"))),
-    }
+    crate::export::path_text(&map, &s, format, crate::export::Waypoints::Spacing(spacing), &mission).map_err(|e| JsError::new(&e.to_string()))
 }
 
 /// Evaluates a spline `{degree, knots, control_points}` at the parameters `ts`.

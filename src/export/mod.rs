@@ -10,17 +10,41 @@ pub mod raster;
 pub mod svg;
 pub mod waypoints;
 
-pub use csv::{DEFAULT_TRAJECTORY_DT, spline_trajectory, trajectory_csv};
+pub use csv::trajectory_csv;
 pub use geojson::path_geojson;
 pub use qgc::{DEFAULT_MISSION_ALTITUDE, MissionOptions, qgc_plan, qgc_wpl};
 pub use raster::{DEFAULT_PNG_SCALE, map_png};
 pub use svg::map_svg;
 pub use waypoints::{DEFAULT_WAYPOINT_SPACING, Waypoints, waypoints};
 
+use crate::bspline::BSpline;
+use crate::map::Map;
 use std::fmt;
 
 /// Points per drawn curve in the SVG and PNG views.
 pub const DRAW_SAMPLES: usize = 400;
+
+/// The text formats of [`path_text`].
+pub const TEXT_FORMATS: [&str; 5] = ["geojson", "plan", "wpl", "svg", "csv"];
+
+/// A planned curve on `map` as text in one of [`TEXT_FORMATS`]: the waypoints by `rule` as
+/// GeoJSON, a QGroundControl mission or WPL file, the map and curve as SVG, or the eq. (10)
+/// flight at the mission's cruise speed as CSV. The CLI and the wasm bindings both write
+/// through here.
+pub fn path_text(map: &Map, spline: &BSpline, format: &str, rule: Waypoints, mission: &MissionOptions) -> Result<String, ExportError> {
+    match format {
+        "geojson" => Ok(path_geojson(map, &waypoints(spline, rule))),
+        "plan" => qgc_plan(map, &waypoints(spline, rule), mission),
+        "wpl" => qgc_wpl(map, &waypoints(spline, rule), mission),
+        "svg" => Ok(map_svg(map, Some(&spline.polyline(DRAW_SAMPLES)))),
+        "csv" => {
+            let request = crate::flight::FlightRequest { speed: mission.cruise_speed, ..Default::default() };
+            let flight = crate::flight::fly(spline, &crate::world::World::new(map), &request).map_err(|e| ExportError::Flight(e.to_string()))?;
+            Ok(trajectory_csv(&flight.trajectory, map.origin))
+        }
+        other => Err(ExportError::BadOption { option: "format", message: format!("must be one of {}, got '{other}'", TEXT_FORMATS.join(", ")) }),
+    }
+}
 
 /// Why an export could not be made.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,6 +62,8 @@ pub enum ExportError {
     },
     /// An image could not be made or read.
     Image(String),
+    /// The trajectory for the CSV could not be flown.
+    Flight(String),
 }
 
 impl fmt::Display for ExportError {
@@ -49,6 +75,7 @@ impl fmt::Display for ExportError {
             ExportError::NoWaypoints => write!(f, "there are no waypoints to export"),
             ExportError::BadOption { option, message } => write!(f, "{option} {message}"),
             ExportError::Image(m) => write!(f, "image: {m}"),
+            ExportError::Flight(m) => write!(f, "flight: {m}"),
         }
     }
 }
