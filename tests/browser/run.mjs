@@ -13,6 +13,9 @@ const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run
 const SHOTS = process.env.SCREENSHOT_DIR || '/tmp';
 const DESKTOP = { width: 1280, height: 800 };
 const PHONE = { width: 390, height: 844 };
+const EMBED = { width: 900, height: 640 };
+const PROJECTOR = { width: 1920, height: 1080 };
+const AXE = new URL('../../node_modules/axe-core/axe.min.js', import.meta.url).pathname;
 const TIMEOUT_MS = 60000;
 
 const results = [];
@@ -90,6 +93,34 @@ async function planAndWait(page) {
   await page.click('#btn-plan');
   await page.waitForFunction(() => document.getElementById('status').dataset.status);
   return page.evaluate(() => document.getElementById('status').dataset.status);
+}
+
+/** Waits until the page shows a settled plan (no replan pending) and returns its status. */
+async function settled(page) {
+  await page.waitForFunction(() => document.getElementById('status').dataset.status && !/Replanning/.test(document.getElementById('status').textContent));
+  return page.evaluate(() => document.getElementById('status').dataset.status);
+}
+
+/** Violations of axe-core's WCAG rules that are serious or critical, as "rule (n)" strings. */
+async function axeProblems(page) {
+  await page.addScriptTag({ path: AXE });
+  const r = await page.evaluate(() => window.axe.run(document, { resultTypes: ['violations'] }));
+  return r.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id} (${v.nodes.length}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')})`);
+}
+
+/** A one-finger touch drag from a to b (screen pixels), as real touches: the browser itself
+ *  decides whether it scrolls the page or goes to the map. */
+async function touchDrag(page, a, b) {
+  const cdp = await page.context().newCDPSession(page);
+  const at = (p) => [{ x: p[0], y: p[1], id: 1 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(a) });
+  for (let i = 1; i <= 10; i++) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at([a[0] + ((b[0] - a[0]) * i) / 10, a[1] + ((b[1] - a[1]) * i) / 10]) });
+    await page.waitForTimeout(16);
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
 }
 
 /** A synthetic aerial photo (800 x 500: streets, roofs, a park along the north edge) and a map that uses it. */
@@ -243,7 +274,7 @@ async function main() {
     await page.setInputFiles('#file-import', bad);
     await page.waitForSelector('#notice.bad:not([hidden])');
     const text = await page.textContent('#notice');
-    check(/obstacles\[0\]\.w must be > 0/.test(text) && /not changed/.test(text), `unexpected message: ${text}`);
+    check(/the width of building 1 must be > 0/.test(text) && /not changed/.test(text) && !/obstacles\[/.test(text), `unexpected message: ${text}`);
     check(await buildings(page) === 8, 'a bad import changed the map');
     await page.click('#notice button');
   });
@@ -312,6 +343,7 @@ async function main() {
     check(status === 'invalid_start', `status is ${status}`);
     const msg = await page.textContent('#message');
     check(/The start lies inside an obstacle/.test(msg), `message: ${msg}`);
+    check(!/obstacles\[/.test(msg), `the message names an internal: ${msg}`);
     check(await page.isVisible('#message'), 'the message is not visible');
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-invalid-start.png') });
     await page.keyboard.press('Control+z');
@@ -370,6 +402,224 @@ async function main() {
     await p4.waitForFunction(() => document.getElementById('status').dataset.status);
     check(!(await p4.isVisible('.topbar')) && await p4.isVisible('#btn-play'), '?embed=1 does not give the embed layout');
     await other.close();
+  });
+
+  await test('the plan follows a parameter change by itself, and the share link shows exactly the same', async () => {
+    await page.fill('#p-seed', '1');
+    await settled(page);
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
+    check(await settled(page) === 'found', 'picking a map from the collection did not plan it');
+    const first = await page.textContent('#status');
+    await page.fill('#p-seed', '7');
+    await page.waitForFunction(() => document.getElementById('status').dataset.seed === '7');
+    const shown = await page.textContent('#status');
+    await page.selectOption('#p-mode', 'certified');
+    await page.waitForFunction(() => /Roadmap edges/.test(document.getElementById('stats').textContent));
+    const certified = await page.textContent('#status');
+    check(await page.evaluate(() => document.getElementById('status').dataset.seed) === '7', 'the seed of the result changed');
+    await page.evaluate(() => { document.getElementById('notice').hidden = true; document.getElementById('notice').innerHTML = ''; });
+    await page.click('#btn-share');
+    await page.waitForSelector('.share-url');
+    const url = await page.inputValue('.share-url');
+    check(url.length < 400, `an unedited collection map should travel by name, the link is ${url.length} characters`);
+    const other = await browser.newContext({ viewport: DESKTOP });
+    const p2 = await openPage(other, url, 'shared-params');
+    check(await settled(p2) === (await page.getAttribute('#status', 'data-status')), 'the link planned a different status');
+    check((await p2.textContent('#status')) === certified, `the link shows "${await p2.textContent('#status')}", the teacher "${certified}"`);
+    check((await p2.inputValue('#p-mode')) === 'certified', 'the link lost the mode');
+    await other.close();
+    console.log(`     (seed 1: ${first}; seed 7: ${shown}; certified: ${certified})`);
+    await page.click('#notice button');
+    await page.selectOption('#p-mode', 'paper');
+    await page.fill('#p-seed', '1');
+    await settled(page);
+  });
+
+  await test('an edit of the map replans, and of rapid changes the last one wins', async () => {
+    const [x, y] = await screenAt(page, 60, 10);
+    await page.mouse.click(x, y);
+    await drag(page, [20, 100], [40, 120]);
+    check(await settled(page) !== undefined, 'drawing a building did not replan');
+    check(!/Not planned/.test(await page.textContent('#status')), 'the edit cleared the plan');
+    await page.evaluate(() => {
+      const el = document.getElementById('p-seed');
+      for (let s = 11; s <= 25; s++) { el.value = String(s); el.dispatchEvent(new Event('input', { bubbles: true })); }
+    });
+    await page.waitForFunction(() => document.getElementById('status').dataset.seed === '25' && !/Replanning/.test(document.getElementById('status').textContent));
+    await page.waitForTimeout(400);
+    check(await page.evaluate(() => document.getElementById('status').dataset.seed) === '25', 'an older seed\'s result replaced the newest');
+    await page.click('#btn-undo');
+    await page.fill('#p-seed', '1');
+    await settled(page);
+  });
+
+  await test('invalid parameters clear the plan and its exports; New seed is short; the map box walks with the arrows', async () => {
+    await page.fill('#p-samples', '-5');
+    await page.waitForFunction(() => /Fix the parameter/.test(document.getElementById('status').textContent));
+    check(!(await page.isVisible('#path-export')), 'the export buttons stay with no plan');
+    await page.fill('#p-samples', '200');
+    check(await settled(page) === 'found', 'fixing L did not plan again');
+    await page.click('#btn-seed');
+    const seed = Number(await page.inputValue('#p-seed'));
+    check(Number.isInteger(seed) && seed >= 1 && seed <= 99999, `New seed gave ${seed}`);
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent) && /7 buildings/.test(document.getElementById('map-size').textContent));
+    await page.focus('#map-select');
+    const before = await page.inputValue('#map-select');
+    await page.keyboard.press('ArrowDown');
+    await page.waitForFunction((b) => document.getElementById('map-select').value !== b, before);
+    await page.waitForFunction(() => /Paper area 2/.test(document.getElementById('map-name').textContent));
+    check((await page.inputValue('#map-select')) === 'paper-area-2.json', 'ArrowDown did not move to the next map');
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.fill('#p-seed', '1');
+    await settled(page);
+  });
+
+  await test('the flight step plays on its own, and Play replays it', async () => {
+    await page.locator('#speed').fill('2');
+    await page.click('#steps li[data-step="fly"] button');
+    check(/Flight/.test(await page.textContent('#caption')), 'the Flight chip did not show the flight');
+    check((await page.getAttribute('#btn-play', 'aria-label')) === 'Pause', 'the Flight chip did not play it');
+    await page.waitForFunction(() => document.getElementById('btn-play').getAttribute('aria-label') === 'Play', null, { timeout: 15000 });
+    await page.click('#btn-play');
+    await page.waitForTimeout(300);
+    check(/Flight/.test(await page.textContent('#caption')), `Play after the flight went to: ${await page.textContent('#caption')}`);
+    await page.click('#btn-play');
+    await page.locator('#speed').fill('0');
+  });
+
+  await test('explanations: each step is explained one click from the caption', async () => {
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    await page.locator('#scrub').fill('0');
+    await page.click('#btn-explain');
+    check(await page.isVisible('#explain'), 'no explanation');
+    check(/Step 3: random positions/.test(await page.textContent('#explain')), 'the explanation is not about Step 3');
+    const seen = new Set();
+    for (let i = 0; i <= max; i++) {
+      await page.locator('#scrub').fill(String(i));
+      const h = await page.textContent('#explain h3');
+      seen.add(h.split(':')[0]);
+      if (/Step 5/.test(h)) check(/eq\. \(3\)/.test(await page.textContent('#explain')), 'Step 5 lacks eq. (3)');
+      if (/Step 6/.test(h)) check(/Clamped B-spline/.test(await page.textContent('#explain')), 'Step 6 lacks the clamped B-spline');
+    }
+    check(['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'].every((x) => seen.has(x)), `explained: ${[...seen].join(', ')}`);
+    await page.locator('#scrub').fill(String(max - 1));
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-explain.png') });
+    await page.click('#btn-explain');
+  });
+
+  await test('compare two runs on one map: paper against certified, stats in one table', async () => {
+    await page.locator('#compare-panel').scrollIntoViewIfNeeded();
+    await page.focus('#cmp-mode');
+    check((await page.inputValue('#cmp-mode')) === 'certified', 'B does not start as the other method');
+    await page.click('#btn-compare');
+    await page.waitForSelector('#compare-out:not([hidden])');
+    await page.waitForFunction(() => document.getElementById('compare-out').dataset.done);
+    const table = await page.textContent('#compare-table');
+    check(/Paper/.test(table) && /Certified/.test(table) && /Length/.test(table), `table: ${table}`);
+    await page.locator('#compare-out').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-compare.png') });
+  });
+
+  await test('run many seeds in a worker: progress, success rate and distributions', async () => {
+    await page.fill('#seeds-n', '40');
+    await page.click('#btn-seeds');
+    await page.waitForFunction(() => document.getElementById('seeds-out').dataset.done === 'true', null, { timeout: 60000 });
+    const sum = await page.textContent('#seeds-summary');
+    check(/of 40 found a path/.test(sum) && /Corner cuts/.test(sum) && /median/.test(sum), `summary: ${sum}`);
+    check(Number(await page.getAttribute('#seeds-progress', 'value')) === 40, 'the progress bar did not reach 40');
+    console.log(`     (${sum.slice(0, 120)}…)`);
+    await page.locator('#seeds-panel').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-seeds.png') });
+    await page.evaluate(() => window.scrollTo(0, 0));
+  });
+
+  await test('keyboard-only lesson: skip link, Plan within a few Tabs, keys to step, play, replan, explain, present', async () => {
+    const kb = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(kb, server.url, 'keyboard');
+    await p.keyboard.press('Tab');
+    check(await p.evaluate(() => document.activeElement.className) === 'skip-link', 'the first Tab stop is not the skip link');
+    let stops = 1;
+    while (stops < 60 && await p.evaluate(() => document.activeElement.id) !== 'btn-plan') { await p.keyboard.press('Tab'); stops++; }
+    check(stops <= 20, `Plan is Tab stop ${stops}`);
+    await p.keyboard.press('Shift+Tab');
+    await p.evaluate(() => document.activeElement.blur());
+    await p.keyboard.press('e');
+    check(await p.isVisible('#explain'), 'E did not open the explanation');
+    const cap = await p.textContent('#caption');
+    await p.keyboard.press(',');
+    check((await p.textContent('#caption')) !== cap, ', did not step back');
+    await p.keyboard.press('r');
+    await p.waitForFunction(() => document.getElementById('btn-play').getAttribute('aria-label') === 'Pause');
+    await p.keyboard.press(' ');
+    check((await p.getAttribute('#btn-play', 'aria-label')) === 'Play', 'Space did not pause');
+    await p.keyboard.press('n');
+    await p.waitForFunction(() => document.getElementById('status').dataset.seed !== '1' && document.getElementById('status').dataset.status);
+    await p.keyboard.press('p');
+    check(await p.evaluate(() => document.body.classList.contains('presenter')), 'P did not start presenter mode');
+    await p.keyboard.press('Escape');
+    check(!(await p.evaluate(() => document.body.classList.contains('presenter'))), 'Escape did not leave presenter mode');
+    const focusRing = await p.evaluate(() => { document.getElementById('btn-share').focus({ focusVisible: true }); return getComputedStyle(document.getElementById('btn-share')).outlineColor; });
+    check(/156, 195, 255/.test(focusRing), `the top bar's focus ring is ${focusRing}`);
+    await kb.close();
+  });
+
+  await test('presenter mode at 1920 x 1080: the map and the animation fill the screen', async () => {
+    const pc = await browser.newContext({ viewport: PROJECTOR });
+    const p = await openPage(pc, server.url, 'presenter');
+    await p.click('#btn-present');
+    check(!(await p.isVisible('.topbar')) && !(await p.isVisible('#params')), 'presenter mode shows the editing chrome');
+    await p.waitForTimeout(300);
+    const box = await p.locator('#map-canvas').boundingBox();
+    check(box.height > 650, `the map is only ${box.height} px tall on a 1080 px screen`);
+    const over = await p.evaluate(() => document.documentElement.scrollHeight - window.innerHeight);
+    check(over <= 0, `presenter mode scrolls by ${over} px`);
+    const big = await p.evaluate(() => document.getElementById('btn-play').getBoundingClientRect().height);
+    check(big >= 48, `the play button is ${big} px tall`);
+    await p.click('#btn-explain');
+    await p.click('#btn-play');
+    await p.waitForTimeout(2500);
+    await p.screenshot({ path: join(SHOTS, 'bppt-presenter.png') });
+    await pc.close();
+  });
+
+  await test('embed at its documented 900 x 640: map beside the result, nothing scrolls', async () => {
+    const em = await browser.newContext({ viewport: EMBED });
+    const p = await openPage(em, `${server.url}#embed`, 'embed-900');
+    await settled(p);
+    await p.waitForTimeout(1500);
+    const over = await p.evaluate(() => document.documentElement.scrollHeight - window.innerHeight);
+    check(over <= 0, `the embed scrolls by ${over} px inside its frame`);
+    const map = await p.locator('#map-canvas').boundingBox(), res = await p.locator('#status').boundingBox();
+    check(res.x > map.x + map.width - 1, 'the result is not beside the map');
+    check(res.y + res.height <= 640, 'the result is below the fold');
+    await p.screenshot({ path: join(SHOTS, 'bppt-embed-900x640.png') });
+    await em.close();
+  });
+
+  await test('a broken share link says so and keeps the map', async () => {
+    const bl = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(bl, `${server.url}#s=not-a-scenario`, 'broken-link');
+    check(await p.isVisible('#notice.bad'), 'no message for a broken link');
+    check(/could not be read/.test(await p.textContent('#notice')), `message: ${await p.textContent('#notice')}`);
+    check(await buildings(p) > 0, 'a broken link lost the map');
+    await bl.close();
+  });
+
+  await test('axe-core: no serious or critical accessibility violations (desktop, phone, embed)', async () => {
+    const found = [];
+    const ax = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(ax, server.url, 'axe-desktop');
+    found.push(...(await axeProblems(p)).map((v) => `desktop: ${v}`));
+    const ph = await browser.newContext({ viewport: PHONE, isMobile: true, hasTouch: true });
+    const q = await openPage(ph, server.url, 'axe-phone');
+    found.push(...(await axeProblems(q)).map((v) => `phone: ${v}`));
+    const r = await openPage(ax, `${server.url}#embed`, 'axe-embed');
+    found.push(...(await axeProblems(r)).map((v) => `embed: ${v}`));
+    await ax.close();
+    await ph.close();
+    check(found.length === 0, found.join('; '));
   });
 
   await test('L = 100000 (Δ = 0.5 m) plans in the worker while the page stays responsive', async () => {
@@ -451,6 +701,32 @@ async function main() {
     await p.evaluate(() => window.scrollTo(0, 0));
     await p.screenshot({ path: join(SHOTS, 'bppt-phone.png') });
     await p.screenshot({ path: join(SHOTS, 'bppt-phone-full.png'), fullPage: true });
+    const canvas = await p.locator('#map-canvas').boundingBox(), planBtn = await p.locator('#btn-plan').boundingBox();
+    check(planBtn.y - (canvas.y + canvas.height) < 260, `Plan is ${Math.round(planBtn.y - canvas.y - canvas.height)} px below the map`);
+    await phone.close();
+  });
+
+  await test('phone with touch: a swipe on the map scrolls the page and draws nothing; Edit map on, a drag draws', async () => {
+    const phone = await browser.newContext({ viewport: PHONE, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+    const p = await openPage(phone, server.url, 'phone-touch');
+    const n0 = await buildings(p);
+    check((await p.getAttribute('#btn-draw', 'aria-pressed')) === 'false', 'Edit map is on by default on a touch screen');
+    const box = await p.locator('#map-canvas').boundingBox();
+    // A swipe that drifts sideways, as a thumb does.
+    const from = [box.x + box.width * 0.5, box.y + box.height * 0.8];
+    await touchDrag(p, from, [from[0] + 60, from[1] - 300]);
+    await p.waitForTimeout(400);
+    const y = await p.evaluate(() => window.scrollY);
+    check(y > 100, `a swipe on the map scrolled the page by ${y} px`);
+    check(await buildings(p) === n0, 'the swipe drew a building');
+    check(/found/.test(await p.getAttribute('#status', 'data-status') || ''), 'the swipe wiped the plan');
+    await p.evaluate(() => window.scrollTo(0, 0));
+    await p.click('#btn-draw');
+    check((await p.getAttribute('#btn-draw', 'aria-pressed')) === 'true', 'Edit map did not switch on');
+    const b = await p.locator('#map-canvas').boundingBox();
+    await touchDrag(p, [b.x + b.width * 0.05, b.y + b.height * 0.9], [b.x + b.width * 0.2, b.y + b.height * 0.97]);
+    await p.waitForFunction((n) => Number(/(\d+) building/.exec(document.getElementById('map-size').textContent)[1]) === n + 1, n0);
+    await p.screenshot({ path: join(SHOTS, 'bppt-phone-edit.png') });
     await phone.close();
   });
 

@@ -89,7 +89,7 @@ function addFitStages(add, t, result, request, background, certified) {
       return;
     }
     const checkText = nh
-      ? `${plural(nh, 'check point')} at spacing Δ lie inside a building (red diamonds).`
+      ? `${plural(nh, 'check point')} at spacing Δ ${nh === 1 ? 'lies' : 'lie'} inside a building (red diamonds).`
       : 'every check point at spacing Δ is clear.';
     add('7', 'check', `<strong>Step 7</strong> · ${label}: ${checkText}`, fitScene({ showHits: true }));
     if (f.removed.length) {
@@ -104,19 +104,28 @@ function addFinalStages(add, t, result, request, background, flight) {
   const clear = s.continuous_clear
     ? 'clear everywhere, not only at the check points'
     : `<span class="warn-text">clear at the check points but it cuts a building between them</span>`;
+  const crash = crashPoint(flight);
   add('9', 'final', `<strong>Step 9</strong> · the curve: ${fmt(s.length)} m long, ${plural(s.check_points, 'check point')} clear; ${clear}.`,
-    (p) => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, cornerCut: s.corner_cut_at && p > 0.3 ? s.corner_cut_at : null }));
+    (p) => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, cornerCut: s.corner_cut_at && p > 0.3 ? s.corner_cut_at : null, crash }));
   if (flight) {
     const what = flight.kind === 'trajectory'
       ? `the eq. (10) trajectory at ${fmt(flight.speed)} m/s, turn rate limited to ${fmt(flight.maxTurnRate, 2)} rad/s; largest cross-track error ${fmt(flight.maxCrossTrack, 2)} m`
       : `curve at constant speed ${fmt(flight.speed)} m/s, heading along the tangent (UAV dynamics not simulated)`;
-    add('fly', 'flight', `<strong>Flight</strong> · ${what}.`,
+    const hit = crash ? `; <span class="bad-text">the flown track (blue, dashed) hits a building at t = ${fmt(crash.t)} s (red cross)</span>` : '';
+    add('fly', 'flight', `<strong>Flight</strong> · ${what}${hit}.`,
       (p) => {
         const st = flight.at(p);
         const label = `t = ${fmt(st.t)} s of ${fmt(flight.duration)} s · ${fmt(flight.speed)} m/s`;
-        return { samples: { ...background.samples, alpha: 0.12 }, curve: { points: t.curve, width: 3 }, trail: flight.trail(p), uav: st, clock: st.t, clockLabel: label };
+        return { samples: { ...background.samples, alpha: 0.12 }, curve: { points: t.curve, width: 3 }, trail: flight.trail(p), uav: st, clock: st.t, clockLabel: label, crash };
       });
   }
+}
+
+/** Where and when a simulated flight hits a building, or null. */
+function crashPoint(flight) {
+  if (!flight || flight.collisionFree !== false || !Number.isFinite(flight.collisionAt)) return null;
+  const at = flight.at(flight.collisionAt / flight.duration);
+  return { x: at.x, y: at.y, t: flight.collisionAt };
 }
 
 /**
@@ -160,7 +169,11 @@ export class Timeline {
 
   play() {
     if (!this.stages.length) return;
-    if (this.index === this.stages.length - 1 && this.progress >= 1) { this.index = 0; this.progress = 0; }
+    // At the end, Play plays the last stage again when it is a film (the flight), else all of it.
+    if (this.index === this.stages.length - 1 && this.progress >= 1) {
+      if (this.current().kind !== 'flight') this.index = 0;
+      this.progress = 0;
+    }
     this.playing = true;
     this.last = performance.now();
     this.onState(this);

@@ -4,21 +4,36 @@
 import init, * as wasm from '../pkg/bppt.js';
 import { MapModel, emptyMap, scaleMap } from './model.js';
 import { Renderer } from './renderer.js';
-import { fitWidth } from './view.js';
+import { fitWidth, MAX_VIEW_HEIGHT_FRACTION } from './view.js';
 import { Editor } from './editor.js';
 import { Inspector } from './inspector.js';
 import { ParamsPanel, DEFAULT_PARAMS } from './params.js';
 import { PlannerClient } from './planner-client.js';
+import { Replanner } from './replan.js';
+import { shortSeed } from './methods.js';
+import { FIRST_STEPS } from './lessons.js';
+import { Explainer } from './explain.js';
+import { ComparePanel } from './compare.js';
+import { SeedsPanel } from './seeds.js';
+import { Presenter } from './presenter.js';
+import { humanize } from './words.js';
 import { Timeline, buildStages } from './animation.js';
 import { buildStepChips, updatePlayer } from './player.js';
 import { notify } from './notice.js';
 import { constantSpeedFlight, trajectoryFlight } from './flight.js';
 import { showIdle, showBusy, showError, showResult, curvatureSeries, drawPlots } from './results.js';
 import { saveLocal, loadLocal, encodeScenario, decodeScenario, readLocation, shareUrl } from './storage.js';
+import { scenarioForLink, mapFromLink } from './share.js';
 import { loadManifest, fetchMap, parseMapText, backgroundUrl, loadImage, readPhoto, download, fileName } from './maps.js';
 
 /** Delay before an edit is written to localStorage, ms. */
 export const SAVE_DELAY_MS = 250;
+/** Typing in a parameter replans once the typing pauses this long, ms. */
+export const PARAM_DEBOUNCE_MS = 200;
+/** The busy banner (with Cancel) appears only for plans that take longer than this, ms. */
+export const BUSY_BANNER_MS = 300;
+/** A result shown while its replacement is being planned is drawn at this opacity. */
+export const STALE_ALPHA = 0.35;
 
 const $ = (id) => document.getElementById(id);
 /** The map canvas's CSS border width (css/app.css #map-canvas). */
@@ -28,8 +43,9 @@ const FLY_AVAILABLE = typeof wasm.fly === 'function';
 
 const app = {
   model: null, renderer: null, editor: null, inspector: null, params: null, timeline: null,
-  client: new PlannerClient(), embed: false, imageUrl: null, image: null,
-  run: null, saveTimer: 0, drawQueued: false, viewKey: '',
+  client: new PlannerClient(), replanner: null, embed: false, imageUrl: null, image: null,
+  run: null, saveTimer: 0, drawQueued: false, viewKey: '', busyTimer: 0, list: [],
+  source: null, explainer: null, presenter: null, compare: null, seeds: null,
 };
 
 // ---------------------------------------------------------------- drawing
@@ -54,7 +70,7 @@ function blockedScene() {
 
 function drawFrame(stage, index, progress) {
   const scene = stage ? stage.scene(progress) : blockedScene();
-  app.renderer.draw(scene, app.embed ? null : app.editor.marks());
+  app.renderer.draw(scene, app.embed ? null : app.editor.marks(), app.run?.stale ? STALE_ALPHA : 1);
   if (app.run?.series) {
     const flying = stage?.kind === 'flight';
     if (flying || app.run.marked) {
@@ -65,10 +81,22 @@ function drawFrame(stage, index, progress) {
   }
 }
 
+/** The tallest the map may be: a share of the window, or in embed and presenter mode what the
+ *  window leaves beside the player and the map's caption line (so nothing scrolls). */
+function maxCanvasHeight() {
+  const whole = document.body.classList.contains('embed') || document.body.classList.contains('presenter');
+  if (!whole) return window.innerHeight * MAX_VIEW_HEIGHT_FRACTION;
+  const col = document.querySelector('.stage-col');
+  const top = col.getBoundingClientRect().top + window.scrollY;
+  const rest = col.offsetHeight - $('canvas-wrap').offsetHeight;
+  const padBottom = parseFloat(getComputedStyle(document.querySelector('.layout')).paddingBottom) || 0;
+  return Math.max(160, window.innerHeight - top - rest - padBottom - CANVAS_BORDER_PX * 2);
+}
+
 function fitCanvas() {
   const map = app.model.map;
   const avail = $('canvas-wrap').clientWidth - CANVAS_BORDER_PX * 2;
-  const width = fitWidth(map.width, map.height, avail, window.innerHeight);
+  const width = fitWidth(map.width, map.height, avail, maxCanvasHeight());
   const key = `${width}|${map.width}|${map.height}|${window.devicePixelRatio}`;
   if (key === app.viewKey) return;
   app.viewKey = key;
@@ -79,61 +107,108 @@ function fitCanvas() {
 
 // ---------------------------------------------------------------- planning
 
-function clearRun(text) {
-  if (!app.run && !app.client.busy) return;
-  app.client.cancel();
+function makeFlight(reply, flightParams) {
+  const r = reply.result;
+  if (r.status !== 'found' || !r.spline) return null;
+  if (reply.trajectory) return trajectoryFlight(reply.trajectory, flightParams.speed, flightParams.max_turn_rate);
+  return constantSpeedFlight(wasm, r.spline, r.stats.length, flightParams.speed);
+}
+
+/** The state to plan: the map, the request and the flight, or null when a parameter is wrong. */
+function snapshot() {
+  if (!app.params.validate()) return null;
+  return {
+    map: JSON.parse(JSON.stringify(app.model.map)),
+    request: app.params.request(),
+    flight: FLY_AVAILABLE ? app.params.flight() : null,
+    params: app.params.values(),
+  };
+}
+
+/** Asks for a plan of what is on screen now. `opts.autoplay` plays from Step 3, `opts.show`
+ *  'final' shows the finished curve, otherwise the new plan stays at the step being shown. */
+function replan(opts = {}, timing = {}) {
+  if (!opts.autoplay && !opts.show) {
+    const st = app.timeline.current();
+    opts = { ...opts, keep: st ? { step: st.step, kind: st.kind, progress: app.timeline.progress } : null };
+  }
+  app.replanner.request(opts, timing);
+}
+
+function markStale() {
+  if (app.run) app.run.stale = true;
+  const el = $('status');
+  el.textContent = 'Replanning…';
+  el.className = 'status status-busy';
+  delete el.dataset.status;
+  $('stats').classList.add('stale');
+  refreshPathExport();
+  requestDraw();
+}
+
+function onPlanStart(snap, opts) {
+  clearTimeout(app.busyTimer);
+  const show = () => {
+    $('busy').hidden = false;
+    $('busy-text').textContent = `Planning with L = ${Number(snap.request.samples).toLocaleString('en')}…`;
+    showBusy(snap.request);
+  };
+  if (opts.explicit) show(); else app.busyTimer = setTimeout(show, BUSY_BANNER_MS);
+}
+
+function planEnded() {
+  clearTimeout(app.busyTimer);
   $('busy').hidden = true;
+  $('stats').classList.remove('stale');
+}
+
+function onPlanResult(reply, snap, opts) {
+  planEnded();
+  applyResult(reply, snap);
+  const t = app.timeline;
+  if (opts.autoplay) { t.play(); return; }
+  const stages = t.stages;
+  const final = stages.findIndex((st) => st.kind === 'final');
+  if (opts.keep && opts.keep.kind !== 'final') {
+    const i = stages.findIndex((st) => st.step === opts.keep.step && st.kind === opts.keep.kind);
+    if (i >= 0) { t.seek(i, opts.keep.kind === 'flight' ? opts.keep.progress : 1); return; }
+  }
+  if (final >= 0) t.seek(final);
+}
+
+function dropRun(text, caption) {
+  planEnded();
   app.run = null;
   app.renderer.setTrace(null);
   app.timeline.clear();
-  $('caption').innerHTML = text;
-  showIdle('Not planned for this map yet');
+  refreshPathExport();
+  $('caption').innerHTML = caption;
+  showIdle(text);
+  app.explainer?.refresh();
+  requestDraw();
 }
 
-function makeFlight(reply, request) {
-  const r = reply.result;
-  if (r.status !== 'found' || !r.spline) return null;
-  const v = app.params.values();
-  if (reply.trajectory) return trajectoryFlight(reply.trajectory, v.speed, v.max_turn_rate);
-  return constantSpeedFlight(wasm, r.spline, r.stats.length, v.speed);
+function onPlanError(err) {
+  dropRun('Could not plan', 'The planner could not run on this map.');
+  showError(humanize(err.message, app.model.map));
 }
 
-/** Plans the current map; `showFinal` leaves the animation on the finished curve instead of at Step 3. */
-async function plan({ autoplay = true, showFinal = false } = {}) {
-  if (!app.params.validate()) return;
-  const map = JSON.parse(JSON.stringify(app.model.map));
-  const request = app.params.request();
-  showBusy(request);
-  $('busy').hidden = false;
-  $('busy-text').textContent = `Planning with L = ${Number(request.samples).toLocaleString('en')}…`;
-  let reply;
-  try {
-    reply = await app.client.plan(map, request, FLY_AVAILABLE ? app.params.flight() : null);
-  } catch (e) {
-    if (!e.cancelled) showError(e.message);
-    else if (!app.client.busy) showIdle('Planning cancelled');
-    return;
-  } finally {
-    if (!app.client.busy) $('busy').hidden = true;
-  }
-  applyResult(reply, request, map);
-  if (autoplay) app.timeline.play();
-  else if (showFinal) {
-    const i = app.timeline.stages.findIndex((st) => st.kind === 'final');
-    if (i >= 0) app.timeline.seek(i);
-  }
+function onPlanInvalid() {
+  dropRun('Fix the parameter marked in red to plan', 'The parameters need fixing (see the message beside the field); the map is planned again as soon as they are valid.');
 }
 
-function applyResult(reply, request, map) {
+function applyResult(reply, snap) {
+  const { request, map, params } = snap;
   const result = reply.result;
-  const flight = makeFlight(reply, request);
+  const flight = makeFlight(reply, params);
   const series = {};
   if (result.status === 'found') series.curvature = curvatureSeries(wasm, result.spline);
   if (flight?.turnRate) series.turn = flight.turnRate();
-  app.run = { result, request, flight, series, marked: false, map };
+  app.run = { result, request, flight, series, marked: false, map, params, stale: false };
   refreshPathExport();
   app.renderer.setTrace(result.trace || null, request.step);
-  showResult(result, { request, flight, flyError: reply.flyError });
+  showResult(result, { request, flight, flyError: reply.flyError, map });
+  document.getElementById('status').dataset.seed = String(request.seed);
   drawPlots(series);
   const stages = result.status.startsWith('invalid') ? [] : buildStages(result, request, flight);
   app.timeline.load(stages, false);
@@ -142,6 +217,7 @@ function applyResult(reply, request, map) {
       ? '<strong>Step 2</strong> · the start lies inside an obstacle, so the planner stops before drawing positions.'
       : '<strong>Step 2</strong> · the goal lies inside an obstacle, so the planner stops before drawing positions.';
   }
+  app.explainer?.refresh();
   requestDraw();
 }
 
@@ -154,7 +230,7 @@ function saveSoon() {
 }
 
 function saveNow() {
-  const scenario = { map: app.model.map, base: app.model.base, params: app.params.values() };
+  const scenario = { map: app.model.map, base: app.model.base, params: app.params.values(), source: app.source };
   if (saveLocal(scenario)) return;
   const { background, ...rest } = app.model.map;
   saveLocal({ ...scenario, map: rest });
@@ -175,13 +251,16 @@ async function syncImage() {
 
 function onModelChange(kind) {
   const map = app.model.map;
-  clearRun('The map changed. Press <strong>Plan</strong> to plan again.');
   if (app.editor.selected != null && !map.obstacles[app.editor.selected]) app.editor.select(null);
   fitCanvas();
   app.renderer.setMap(map, app.image);
   syncImage();
   refreshChrome();
-  if (kind !== 'preview') { app.params.validate(); saveSoon(); }
+  if (kind !== 'preview') saveSoon();
+  // An edited map is no longer the collection's: the box offers the collection again.
+  if (kind !== 'replace') $('map-select').value = '';
+  if (kind === 'replace') { app.compare?.forget(); replan({ show: 'final' }); }
+  else replan();
   requestDraw();
 }
 
@@ -212,10 +291,11 @@ async function importFile(file) {
       const name = text !== null ? file.name.replace(/\.json$/i, '.geojson') : file.name;
       map = wasm.validateMap(wasm.importFile(name, new Uint8Array(await file.arrayBuffer()), {}));
     }
+    forgetSource();
     app.model.replace(map, null);
     notify(`Imported ${file.name}: ${map.obstacles.length} buildings.`);
   } catch (e) {
-    notify(`Could not import ${file.name}: ${e.message}. The map was not changed.`, 'bad');
+    notify(`Could not import ${file.name}: ${humanize(e.message)}. The map was not changed.`, 'bad');
   }
 }
 
@@ -234,7 +314,8 @@ function refreshPathExport() {
   box.hidden = !found || app.embed;
   if (!found) return;
   const geo = Boolean(app.run.map?.origin);
-  for (const b of box.querySelectorAll('button')) b.disabled = !geo && (b.dataset.format === 'plan' || b.dataset.format === 'wpl');
+  // A stale path is not exported: its replacement is milliseconds away.
+  for (const b of box.querySelectorAll('button')) b.disabled = app.run.stale || (!geo && (b.dataset.format === 'plan' || b.dataset.format === 'wpl'));
   $('path-export-note').textContent = geo
     ? 'Waypoints every 10 m along the curve, at the map\'s flight altitude.'
     : 'Missions need a geo-referenced map (an "origin"); GeoJSON is then in local metres.';
@@ -243,7 +324,7 @@ function refreshPathExport() {
 function wirePathExport() {
   $('path-export').addEventListener('click', (e) => {
     const format = e.target?.dataset?.format;
-    if (!format || !app.run?.result?.spline) return;
+    if (!format || !app.run?.result?.spline || app.run.stale) return;
     if (format === 'png') {
       // The view as it is on screen (photo, buildings, the stage shown), as drawn by the page.
       $('map-canvas').toBlob((blob) => {
@@ -303,22 +384,25 @@ function measure() {
   });
 }
 
-function scenarioForLink() {
-  const map = JSON.parse(JSON.stringify(app.model.map));
-  let dropped = false;
-  if (map.background?.image?.startsWith('data:')) { delete map.background; dropped = true; }
-  return { scenario: { map, base: app.model.base, params: app.params.values() }, dropped };
-}
-
+/** A link to exactly what is on screen: the plan's own map and parameters, once any replan
+ *  in flight has landed. A collection map that was not edited travels by name. */
 async function share() {
-  const { scenario, dropped } = scenarioForLink();
+  await app.replanner.settled();
+  const run = app.run;
+  const params = run?.params ?? app.params.values();
+  const map = run?.map ?? app.model.map;
+  const { scenario, dropped } = scenarioForLink(map, app.model.base, params, app.source);
   const code = await encodeScenario(scenario);
   const url = shareUrl(code, false);
   const embedUrl = shareUrl(code, true);
   let copied = false;
   try { await navigator.clipboard.writeText(url); copied = true; } catch { /* shown below instead */ }
-  const note = dropped ? ' Your own photo is not included (it lives only in this browser).' : '';
-  notify(`${copied ? 'Link copied.' : 'Share link:'} <input class="share-url" readonly aria-label="Share link" value="${url}"> <a href="${embedUrl}" target="_blank" rel="noopener">embed version</a>.${note}`, 'info', { html: true, sticky: true });
+  const notes = [];
+  if (dropped) notes.push('Your own photo is not included (it lives only in this browser).');
+  if (!run) notes.push('The parameters have an error, so the link shows no plan until it is fixed.');
+  if (location.protocol === 'file:') notes.push('This page is a file on this computer, so the link opens only here: put bppt.html on a web server (or a course page) to share it.');
+  const note = notes.length ? ` ${notes.join(' ')}` : '';
+  notify(`${copied ? 'Link copied' : 'Share link'} (${url.length.toLocaleString('en')} characters): <input class="share-url" readonly aria-label="Share link" value="${url}"> <a href="${embedUrl}" target="_blank" rel="noopener">embed version</a>.${note}`, 'info', { html: true, sticky: true });
 }
 
 // ---------------------------------------------------------------- wiring
@@ -334,7 +418,7 @@ function wireButtons() {
     app.editor.select(app.model.map.obstacles.length - 1);
     $('map-canvas').focus();
   };
-  $('btn-new').onclick = () => app.model.replace(emptyMap(), null);
+  $('btn-new').onclick = () => { forgetSource(); app.model.replace(emptyMap(), null); };
   $('btn-export').onclick = () => download(fileName(app.model.map), `${JSON.stringify(app.model.map, null, 1)}\n`);
   $('btn-import').onclick = () => $('file-import').click();
   $('file-import').onchange = (e) => { const f = e.target.files[0]; e.target.value = ''; if (f) importFile(f); };
@@ -343,9 +427,15 @@ function wireButtons() {
   $('btn-measure').onclick = measure;
   $('btn-photo-clear').onclick = () => app.model.commit((m) => { delete m.background; });
   $('btn-share').onclick = () => share().catch((e) => notify(`Could not make the link: ${e.message}`, 'bad'));
-  $('btn-seed').onclick = () => app.params.setSeed(wasm.randomSeed());
-  $('btn-cancel').onclick = () => app.client.cancel();
-  $('params').addEventListener('submit', (e) => { e.preventDefault(); plan(); });
+  $('btn-seed').onclick = () => app.params.setSeed(shortSeed(wasm));
+  $('btn-cancel').onclick = () => {
+    app.replanner.cancel();
+    planEnded();
+    showIdle('Planning cancelled');
+    if (app.run) { app.run = null; app.timeline.clear(); app.renderer.setTrace(null); refreshPathExport(); requestDraw(); }
+  };
+  $('params').addEventListener('submit', (e) => { e.preventDefault(); planAndShow(); });
+  $('btn-draw').onclick = () => setDrawMode(!app.editor.enabled);
   $('btn-play').onclick = () => app.timeline.toggle();
   $('btn-next').onclick = () => app.timeline.next();
   $('btn-prev').onclick = () => app.timeline.prev();
@@ -359,15 +449,18 @@ function wireButtons() {
 function wireMapSelect(list) {
   const sel = $('map-select');
   for (const m of list) sel.add(new Option(m.name || m.file, m.file));
+  // The box shows the map that is loaded (so arrow keys walk through the collection, one map
+  // per press, instead of snapping back to the placeholder).
   sel.onchange = async () => {
     const file = sel.value;
-    sel.value = '';
     if (!file) return;
     try {
       const { map, base } = await fetchMap(wasm, file);
-      app.model.replace(map, base);
+      if (sel.value !== file) return;
+      loadCollectionMap(file, map, base);
     } catch (e) {
-      notify(`Could not load that map: ${e.message}.`, 'bad');
+      notify(`Could not load that map: ${humanize(e.message)}.`, 'bad');
+      sel.value = app.source?.file ?? '';
     }
   };
 }
@@ -389,6 +482,14 @@ function wireDrop() {
   });
 }
 
+/** Single-key shortcuts outside text fields (the lesson runs from the keyboard). */
+const SHORTCUTS = {
+  r: () => planAndShow(),
+  n: () => { if (!app.embed) app.params.setSeed(shortSeed(wasm)); },
+  e: () => app.explainer.toggle(),
+  p: () => app.presenter.toggle(),
+};
+
 function isTyping(el) {
   return el && (el.tagName === 'INPUT' || el.tagName === 'SELECT' || el.tagName === 'TEXTAREA' || el.isContentEditable);
 }
@@ -400,11 +501,17 @@ function wireKeys() {
     const k = e.key.toLowerCase();
     if (mod && !app.embed && k === 'z' && !e.shiftKey) { e.preventDefault(); app.model.undo(); return; }
     if (mod && !app.embed && (k === 'y' || (k === 'z' && e.shiftKey))) { e.preventDefault(); app.model.redo(); return; }
-    if (mod || e.target.tagName === 'BUTTON') return;
+    if (mod) return;
+    const shortcut = SHORTCUTS[k];
+    if (shortcut && !e.altKey && !e.repeat) { e.preventDefault(); shortcut(); return; }
+    if (e.key === 'Escape' && app.presenter.on) { app.presenter.toggle(false); return; }
+    // On a button, Space and the arrows keep their own meaning.
+    if (e.target.tagName === 'BUTTON') return;
     const onCanvasWithSelection = e.target.id === 'map-canvas' && app.editor.selected != null;
     if (e.key === ' ' ) { e.preventDefault(); app.timeline.toggle(); }
     else if (e.key === '.' || (e.key === 'ArrowRight' && !onCanvasWithSelection)) { e.preventDefault(); app.timeline.next(); }
     else if (e.key === ',' || (e.key === 'ArrowLeft' && !onCanvasWithSelection)) { e.preventDefault(); app.timeline.prev(); }
+
   });
 }
 
@@ -414,9 +521,10 @@ async function initialScenario(list, loc) {
   if (loc.scenario) {
     try {
       const s = await decodeScenario(loc.scenario);
-      return { ...s, map: wasm.validateMap(s.map), shared: true };
+      const { map, base, source } = await mapFromLink(wasm, s, list, fetchMap);
+      return { params: s.params, map, base, source, shared: true };
     } catch (e) {
-      notify(`The link's scenario could not be read (${e.message}); showing your last map instead.`, 'bad');
+      notify(`The link's scenario could not be read (${humanize(e.message)}); showing your last map instead.`, 'bad');
     }
   }
   const saved = loc.embed ? null : loadLocal();
@@ -428,10 +536,68 @@ async function initialScenario(list, loc) {
   if (list.length) {
     const first = list.find((m) => m.default) || list[0];
     try {
-      return { ...(await fetchMap(wasm, first.file)), params: DEFAULT_PARAMS };
+      const { map, base } = await fetchMap(wasm, first.file);
+      return { map, base, params: DEFAULT_PARAMS, source: sourceOf(first.file, map), firstVisit: true };
     } catch { /* fall through */ }
   }
-  return { map: emptyMap(), base: null, params: DEFAULT_PARAMS };
+  return { map: emptyMap(), base: null, params: DEFAULT_PARAMS, firstVisit: true };
+}
+
+function forgetSource() {
+  app.source = null;
+  $('map-select').value = '';
+}
+
+/** Which collection file a map came from, and its text then (a link names it while unchanged). */
+function sourceOf(file, map) {
+  return { file, json: JSON.stringify(map) };
+}
+
+function loadCollectionMap(file, map, base) {
+  app.source = sourceOf(file, map);
+  app.model.replace(map, base);
+  app.source = sourceOf(file, app.model.map);
+  $('map-select').value = file;
+}
+
+/** The Plan button and R: plan now and play from Step 3, with the map in view. */
+function planAndShow() {
+  if (app.embed) return;
+  replan({ autoplay: true, explicit: true }, { now: true });
+  const r = $('map-canvas').getBoundingClientRect();
+  if (r.top < 0 || r.bottom > window.innerHeight) {
+    const calm = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+    $('canvas-wrap').scrollIntoView({ block: 'start', behavior: calm ? 'auto' : 'smooth' });
+  }
+}
+
+/** Edit mode on: drags on the map edit it. Off: the map only shows, and a swipe scrolls the
+ *  page (on a phone the map would otherwise trap the thumb). */
+function setDrawMode(on) {
+  app.editor.enabled = on && !app.embed;
+  const b = $('btn-draw');
+  b.setAttribute('aria-pressed', String(app.editor.enabled));
+  b.textContent = app.editor.enabled ? 'Edit map: on' : 'Edit map: off';
+  $('map-canvas').classList.toggle('editing', app.editor.enabled);
+  $('edit-hint').textContent = app.editor.enabled ? HINT : 'Swipe to scroll; switch on Edit map to draw or move buildings';
+}
+
+function wirePanels() {
+  $('first-steps-body').innerHTML = FIRST_STEPS;
+  app.explainer = new Explainer(app.timeline);
+  app.presenter = new Presenter({
+    onChange: (on) => {
+      // The result column may scroll on its own on a projector: it takes focus, so keys scroll it.
+      const side = document.querySelector('.side-col');
+      if (!app.embed) { if (on) { side.tabIndex = 0; side.setAttribute('aria-label', 'Result'); } else { side.removeAttribute('tabindex'); side.removeAttribute('aria-label'); } }
+      app.viewKey = '';
+      fitCanvas();
+    },
+  });
+  $('btn-present').onclick = () => app.presenter.toggle();
+  const getParams = () => (app.params.validate() ? app.params.values() : null);
+  app.compare = new ComparePanel({ wasm, getMap: () => app.model.map, getImage: () => app.image, getParams, buildStages, flyAvailable: FLY_AVAILABLE });
+  app.seeds = new SeedsPanel({ getMap: () => app.model.map, getParams });
 }
 
 async function main() {
@@ -439,35 +605,54 @@ async function main() {
   const loc = readLocation();
   app.embed = loc.embed;
   document.body.classList.toggle('embed', app.embed);
+  // In a frame the result column may scroll on its own: it takes focus, so keys scroll it too.
+  if (app.embed) Object.assign(document.querySelector('.side-col'), { tabIndex: 0 }).setAttribute('aria-label', 'Result');
   if (app.embed) $('open-full').href = window.location.href.replace(/[?&]embed=1/, '').replace(/#embed&?/, '#').replace(/#$/, '');
   $('version').textContent = `bppt ${wasm.version()}${FLY_AVAILABLE ? '' : ' · UAV dynamics not yet available: the flight is shown along the curve'}`;
   const list = await loadManifest();
+  app.list = list;
   const start = await initialScenario(list, loc);
   const previous = !app.embed && start.shared ? loadLocal() : null;
   app.model = new MapModel(previous?.map ?? start.map, previous?.map ? previous.base : start.base);
+  app.source = previous?.map ? previous.source ?? null : start.source ?? null;
   app.renderer = new Renderer($('map-canvas'));
-  app.timeline = new Timeline(drawFrame, updatePlayer);
+  app.timeline = new Timeline(drawFrame, (t) => { updatePlayer(t); app.explainer?.follow(); });
   app.editor = new Editor($('map-canvas'), app.model, {
     getView: () => app.renderer.view,
     onChange: requestDraw,
     onSelect: () => refreshChrome(),
     onCursor: (p) => { $('cursor-pos').textContent = p ? `x ${p[0].toFixed(1)} m, y ${p[1].toFixed(1)} m` : ''; },
   });
-  app.editor.enabled = !app.embed;
   app.inspector = new Inspector(app.model);
-  app.params = new ParamsPanel($('params'), { wasm, getMap: () => app.model.map, onChange: saveSoon, flyAvailable: FLY_AVAILABLE });
+  app.params = new ParamsPanel($('params'), {
+    wasm, getMap: () => app.model.map, flyAvailable: FLY_AVAILABLE,
+    onChange: () => { saveSoon(); replan({}, { delay: PARAM_DEBOUNCE_MS }); },
+  });
   app.params.set(start.params || DEFAULT_PARAMS);
+  app.replanner = new Replanner(app.client, {
+    snapshot, onStale: markStale, onStart: onPlanStart, onResult: onPlanResult, onError: onPlanError, onInvalid: onPlanInvalid,
+  });
   buildStepChips((li) => {
     const i = app.timeline.stages.findIndex((st) => st.step === li.dataset.step);
-    if (i >= 0) app.timeline.seek(i);
+    if (i < 0) return;
+    // The flight is a film, not a still: its chip plays it from take-off.
+    if (app.timeline.stages[i].kind === 'flight') { app.timeline.seek(i, 0); app.timeline.play(); } else app.timeline.seek(i);
   });
+  setDrawMode(!window.matchMedia('(pointer: coarse)').matches);
   wireButtons();
+  wirePanels();
   wireMapSelect(list);
+  $('map-select').value = app.source?.file ?? '';
+  if (start.firstVisit && !app.embed && window.matchMedia('(min-width: 901px)').matches) $('first-steps').open = true;
   wireDrop();
   wirePathExport();
   wireKeys();
   app.model.subscribe(onModelChange);
-  new ResizeObserver(() => fitCanvas()).observe($('canvas-wrap'));
+  const refit = new ResizeObserver(() => fitCanvas());
+  refit.observe($('canvas-wrap'));
+  // In embed and presenter mode the map takes what the player leaves; the player grows when
+  // the explanation opens.
+  refit.observe($('player'));
   window.addEventListener('resize', fitCanvas);
   // A share link pasted into this tab changes only the hash: load it as if freshly opened.
   window.addEventListener('hashchange', () => { if (readLocation().scenario) window.location.reload(); });
@@ -477,6 +662,8 @@ async function main() {
   updatePlayer(app.timeline);
   if (previous?.map) {
     app.model.replace(start.map, start.base);
+    app.source = start.source ?? null;
+    $('map-select').value = app.source?.file ?? '';
     notify('Loaded the shared scenario. Undo (Ctrl+Z) brings back the map you had before.', 'info', { sticky: true });
   }
   if (start.shared && !app.embed) {
@@ -484,8 +671,9 @@ async function main() {
     history.replaceState(null, '', window.location.pathname + window.location.search);
   }
   const calm = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
-  if (start.shared || app.embed) await plan({ autoplay: !calm, showFinal: calm });
-  else await plan({ autoplay: false, showFinal: true });
+  replan(start.shared || app.embed ? (calm ? { show: 'final' } : { autoplay: true }) : { show: 'final' }, { now: true });
+  await app.replanner.settled();
+  fitCanvas();
   document.body.dataset.ready = 'true';
 }
 

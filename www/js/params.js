@@ -1,30 +1,13 @@
 //! The parameters panel: reads and checks L, Δ, degree, criterion, seed, M, mode and the UAV's
 //! limits; invalid values are refused at the input (message beside the field, Plan disabled).
 
-/** Defaults of a new scenario (the core's own defaults, plus the UAV's). */
-export const DEFAULT_PARAMS = { mode: 'paper', samples: 200, step: 5, degree: 3, subarea_samples: 0, criterion: 'nearest', margin: 2, seed: 1, speed: 10, max_turn_rate: 0.5 };
-/** The request keys that go to the planner (the rest are for the flight). */
-export const REQUEST_KEYS = ['mode', 'samples', 'step', 'degree', 'subarea_samples', 'criterion', 'margin', 'seed'];
+import { METHODS, PARAMS, DEFAULT_PARAMS, REQUEST_KEYS, method, requestFrom } from './methods.js';
+
+export { DEFAULT_PARAMS, REQUEST_KEYS };
 /** Largest seed JavaScript holds exactly. */
 export const MAX_SEED = Number.MAX_SAFE_INTEGER;
 
-const MODE_HELP = {
-  paper: 'The method as published: greedy chain, then fit, check at Δ and remove control points. Fast; can fail or cut a corner between check points.',
-  certified: 'Shortest path over a roadmap of the same positions, then a fit proven clear everywhere, not only at the check points. Slower, more reliable.',
-};
-
-const FIELDS = {
-  mode: { id: 'p-mode', kind: 'choice' },
-  samples: { id: 'p-samples', kind: 'int', label: 'L' },
-  step: { id: 'p-step', kind: 'number', label: 'Δ' },
-  degree: { id: 'p-degree', kind: 'int', label: 'degree' },
-  subarea_samples: { id: 'p-subarea', kind: 'int', label: 'M' },
-  criterion: { id: 'p-criterion', kind: 'choice' },
-  margin: { id: 'p-margin', kind: 'number', label: 'margin' },
-  seed: { id: 'p-seed', kind: 'int', label: 'seed', max: MAX_SEED },
-  speed: { id: 'p-speed', kind: 'positive', label: 'speed' },
-  max_turn_rate: { id: 'p-turn', kind: 'positive', label: 'turn rate' },
-};
+const FIELDS = Object.fromEntries(PARAMS.map((p) => [p.key, p.key === 'seed' ? { ...p, max: MAX_SEED } : p]));
 
 function parseField(spec, raw) {
   if (spec.kind === 'choice') return { value: raw };
@@ -55,6 +38,9 @@ export class ParamsPanel {
     this.flyAvailable = flyAvailable;
     this.valid = true;
     this.el = (key) => document.getElementById(FIELDS[key].id);
+    const mode = this.el('mode');
+    mode.innerHTML = '';
+    for (const m of METHODS) mode.add(new Option(m.label, m.id));
     document.getElementById('turn-field').hidden = !flyAvailable;
     form.addEventListener('input', () => this.changed());
     form.addEventListener('change', () => this.changed());
@@ -77,6 +63,12 @@ export class ParamsPanel {
     this.changed();
   }
 
+  /** Sets one value as if typed (a keyboard shortcut, the compare panel). */
+  setValue(key, value) {
+    this.el(key).value = String(value);
+    this.changed();
+  }
+
   /** The values as typed, parsed where they parse. */
   values() {
     const out = {};
@@ -89,10 +81,7 @@ export class ParamsPanel {
 
   /** The planner request for the current values (valid or not). */
   request() {
-    const v = this.values();
-    const req = { trace: true };
-    for (const key of REQUEST_KEYS) req[key] = v[key];
-    return req;
+    return requestFrom(this.values());
   }
 
   /** The flight options for `fly`, when the core has it. */
@@ -112,8 +101,14 @@ export class ParamsPanel {
   validate() {
     const formErr = document.getElementById('params-err');
     formErr.textContent = '';
-    document.getElementById('p-mode-help').textContent = MODE_HELP[this.el('mode').value] || '';
-    document.getElementById('margin-field').hidden = this.el('mode').value !== 'certified';
+    const m = method(this.el('mode').value);
+    document.getElementById('p-mode-help').textContent = m.help;
+    // Parameters the chosen method does not read are hidden, so nobody tunes a dead knob.
+    for (const p of PARAMS) {
+      if (p.flight || p.key === 'mode') continue;
+      const box = this.el(p.key).closest('.field');
+      if (box) box.hidden = !m.uses.includes(p.key);
+    }
     let ok = true;
     for (const [key, spec] of Object.entries(FIELDS)) {
       if (key === 'max_turn_rate' && !this.flyAvailable) continue;

@@ -37,6 +37,7 @@ export class PlannerClient {
   receive(msg) {
     const p = this.pending;
     if (!p || p.id !== msg.id) return;
+    if (msg.progress) { p.onProgress?.(msg.progress); return; }
     this.pending = null;
     if (msg.ok) p.resolve(msg);
     else p.reject(new Error(msg.error));
@@ -50,12 +51,24 @@ export class PlannerClient {
 
   /** Plans `request` on `map`; resolves to `{result, trajectory?, flyError?}`. */
   plan(map, request, flight) {
+    return this.send({ kind: 'plan', map, request, flight });
+  }
+
+  /**
+   * Plans `request` on `map` once per seed `first, first + 1, ...` (`count` runs, no trace);
+   * `onProgress({done, runs})` gets each slice of run summaries; resolves when all are done.
+   */
+  batch(map, request, first, count, onProgress) {
+    return this.send({ kind: 'batch', map, request, first, count }, onProgress);
+  }
+
+  send(message, onProgress = null) {
     this.cancel();
     if (!this.worker) this.spawn();
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
-      this.pending = { id, resolve, reject };
-      this.worker.postMessage({ id, map, request, flight });
+      this.pending = { id, resolve, reject, onProgress };
+      this.worker.postMessage({ id, ...message });
     });
   }
 

@@ -9,7 +9,7 @@ const PAUSE_ICON = '<svg viewBox="0 0 16 16" width="16" height="16" aria-hidden=
 
 /** Fills the timeline's step chips; `onPick(li)` is called when one is clicked. */
 export function buildStepChips(onPick) {
-  $('steps').innerHTML = STEP_CHIPS.map((c) => `<li data-step="${c.id}"><button type="button" aria-label="Go to ${c.label}: ${c.hint}"><b>${c.label.replace(/^Step /, '<span class="chip-word">Step </span>')}</b><span class="chip-hint">${c.hint}</span></button></li>`).join('');
+  $('steps').innerHTML = STEP_CHIPS.map((c) => `<li data-step="${c.id}"><button type="button" title="Go to ${c.label}: ${c.hint}"><b>${c.label.replace(/^Step /, '<span class="chip-word">Step </span>')}</b><span class="chip-hint">${c.hint}</span></button></li>`).join('');
   $('steps').addEventListener('click', (e) => {
     const li = e.target.closest('li');
     if (li) onPick(li);

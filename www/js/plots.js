@@ -80,3 +80,43 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
     ctx.setLineDash([]);
   }
 }
+
+/** Bars in a histogram. */
+export const HISTOGRAM_BINS = 20;
+
+/** A histogram of `values` (sorted or not) into `canvas`, with the range on the x axis. */
+export function histogram(canvas, values, { colour = '#ff7a00', bins = HISTOGRAM_BINS } = {}) {
+  const dpr = Math.min(window.devicePixelRatio || 1, 2);
+  const cssW = canvas.clientWidth || 300, cssH = canvas.clientHeight || 110;
+  canvas.width = Math.round(cssW * dpr);
+  canvas.height = Math.round(cssH * dpr);
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, cssW, cssH);
+  const [pl, pr, pt, pb] = PLOT_PAD;
+  const w = cssW - pl - pr, h = cssH - pt - pb;
+  ctx.font = '10px system-ui, sans-serif';
+  ctx.fillStyle = '#5d6778';
+  if (!values.length) { ctx.fillText('no runs yet', pl, pt + h / 2); return; }
+  let lo = Infinity, hi = -Infinity;
+  for (const v of values) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+  const span = hi - lo || 1;
+  const counts = new Array(bins).fill(0);
+  for (const v of values) counts[Math.min(bins - 1, Math.floor(((v - lo) / span) * bins))] += 1;
+  const most = Math.max(...counts);
+  ctx.fillStyle = colour;
+  const bw = w / bins;
+  counts.forEach((c, i) => {
+    const bh = (c / most) * h;
+    ctx.fillRect(pl + i * bw + 1, pt + h - bh, bw - 2, bh);
+  });
+  ctx.fillStyle = '#5d6778';
+  ctx.textBaseline = 'top';
+  ctx.textAlign = 'left';
+  ctx.fillText(label(lo), pl, pt + h + 4);
+  ctx.textAlign = 'right';
+  ctx.fillText(label(hi), pl + w, pt + h + 4);
+  ctx.textBaseline = 'middle';
+  ctx.fillText(String(most), pl - 4, pt + 4);
+  ctx.fillText('0', pl - 4, pt + h);
+}

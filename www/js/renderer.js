@@ -19,7 +19,9 @@ export const COLOURS = {
   goal: '#d63384',
   free: '#2b7de9',
   rejected: '#e5484d',
-  plain: '#283241',
+  // Step 3's positions before they are sorted: bright on buildings and on photos alike.
+  plain: '#22d3ee',
+  dotOutline: '#0b1220',
   subarea: '#f5a524',
   roadmap: 'rgba(124, 58, 237, 0.16)',
   chain: '#7c3aed',
@@ -30,6 +32,8 @@ export const COLOURS = {
   curve: '#ff7a00',
   curveHalo: 'rgba(255, 255, 255, 0.85)',
   uav: '#111827',
+  track: '#2563eb',
+  crash: '#d00000',
   selection: '#1f5fbf',
   draft: 'rgba(31, 95, 191, 0.25)',
   cornerCut: '#b3261e',
@@ -57,12 +61,15 @@ function pixel(hex, a = 255) {
 const PACKED = {
   free: pixel(COLOURS.free),
   rejected: pixel(COLOURS.rejected),
-  plain: pixel(COLOURS.plain, 190),
+  plain: pixel(COLOURS.plain),
   subarea: pixel(COLOURS.subarea),
+  outline: pixel(COLOURS.dotOutline, 200),
 };
 
 /** Largest sample dot, CSS pixels. */
 export const MAX_DOT_PX = 4;
+/** Smallest sample dot that still shows on a projector, CSS pixels (before its outline). */
+export const MIN_DOT_PX = 2;
 
 /**
  * Sample dot size in CSS pixels: smaller as the positions get denser, but positions lie on the
@@ -70,7 +77,7 @@ export const MAX_DOT_PX = 4;
  */
 function dotSize(count, gridPx) {
   const byCount = count > 50000 ? 1.3 : count > 10000 ? 1.8 : count > 2000 ? 2.6 : MAX_DOT_PX;
-  return Math.min(MAX_DOT_PX, Math.max(byCount, 0.45 * gridPx));
+  return Math.max(MIN_DOT_PX, Math.min(MAX_DOT_PX, Math.max(byCount, 0.45 * gridPx)));
 }
 
 /** A "nice" grid / scale-bar length near `target` metres: 1, 2 or 5 times a power of ten. */
@@ -271,6 +278,9 @@ export class Renderer {
     const v = this.view;
     const size = Math.max(1, Math.round(dotSize(t.samples.length / 2, (this.step || 0) * v.cssScale) * v.dpr));
     const half = size / 2;
+    // Each dot gets a dark rim one device pixel wide (when there is room between dots), so a
+    // light dot shows on a light photo and a dark dot on a building.
+    const rim = size >= 2 ? Math.max(1, Math.round(v.dpr * 0.75)) : 0;
     const px = this.samplePixels, pts = t.samples, origin = t.sample_origin;
     for (let i = st.count; i < count; i++) {
       // Before Step 4 classifies them, positions are told apart by where they were drawn:
@@ -279,27 +289,42 @@ export class Renderer {
         ? (t.free[i] ? PACKED.free : PACKED.rejected)
         : (origin.length > 0 && origin[i] >= 0 ? PACKED.subarea : PACKED.plain);
       const x0 = Math.round(v.px(pts[2 * i]) - half), y0 = Math.round(v.py(pts[2 * i + 1]) - half);
-      const xa = Math.max(0, x0), xb = Math.min(w, x0 + size), ya = Math.max(0, y0), yb = Math.min(h, y0 + size);
-      for (let y = ya; y < yb; y++) px.fill(colour, y * w + xa, y * w + xb);
+      if (rim) fillBox(px, w, h, x0 - rim, y0 - rim, size + 2 * rim, PACKED.outline);
+      fillBox(px, w, h, x0, y0, size, colour);
     }
     st.count = count;
     this.samples.getContext('2d').putImageData(this.sampleImage, 0, 0);
   }
 
   /** Draws one frame: the cached layers, the `scene` of the current stage, then the editor's marks. */
-  draw(scene, edit) {
+  draw(scene, edit, sceneAlpha = 1) {
     if (!this.view) return;
     const ctx = this.ctx;
     const v = this.view;
     ctx.clearRect(0, 0, v.pixelWidth, v.pixelHeight);
     ctx.drawImage(this.base, 0, 0);
-    if (scene) this.drawScene(ctx, scene);
+    if (scene && sceneAlpha < 1) {
+      // A plan being replaced: drawn faint into a layer, so it reads as "old" at a glance.
+      const layerCtx = this.faded(v);
+      this.drawScene(layerCtx, scene);
+      ctx.globalAlpha = sceneAlpha;
+      ctx.drawImage(layerCtx.canvas, 0, 0);
+      ctx.globalAlpha = 1;
+    } else if (scene) this.drawScene(ctx, scene);
     if (edit?.draft) this.drawDraft(ctx, edit.draft);
     if (edit?.measure?.length) this.drawMeasure(ctx, edit.measure);
     if (edit && edit.selected != null && this.map.obstacles[edit.selected]) this.drawSelection(ctx, this.map.obstacles[edit.selected]);
     this.drawMarker(ctx, this.map.start, COLOURS.start, 'S', edit?.active === 'start');
     this.drawMarker(ctx, this.map.goal, COLOURS.goal, 'G', edit?.active === 'goal');
     if (scene?.uav) this.drawUav(ctx, scene.uav);
+  }
+
+  /** A cleared offscreen layer the size of the view, for a faded scene. */
+  faded(v) {
+    if (!this.fadeLayer || this.fadeLayer.width !== v.pixelWidth || this.fadeLayer.height !== v.pixelHeight) this.fadeLayer = layer(v.pixelWidth, v.pixelHeight);
+    const c = this.fadeLayer.getContext('2d');
+    c.clearRect(0, 0, v.pixelWidth, v.pixelHeight);
+    return c;
   }
 
   drawScene(ctx, sc) {
@@ -320,7 +345,8 @@ export class Renderer {
     if (sc.fit) this.drawFit(ctx, sc.fit);
     if (sc.curve) this.drawPolyline(ctx, sc.curve.points, { colour: COLOURS.curve, width: sc.curve.width ?? 3.5, progress: sc.curve.progress, halo: true });
     if (sc.cornerCut) this.drawCornerCut(ctx, sc.cornerCut);
-    if (sc.trail) this.drawPolyline(ctx, sc.trail, { colour: COLOURS.uav, width: 1.5, alpha: 0.55 });
+    if (sc.trail) this.drawPolyline(ctx, sc.trail, { colour: COLOURS.track, width: 2.5, dash: [7, 4], halo: true });
+    if (sc.crash) this.drawCrash(ctx, sc.crash);
     if (sc.clockLabel) this.drawClock(ctx, sc.clockLabel);
   }
 
@@ -431,6 +457,31 @@ export class Renderer {
     }
   }
 
+  /** Where the flown track hits a building: a red ring and cross, with the time beside it. */
+  drawCrash(ctx, { x, y, t }) {
+    const v = this.view;
+    const cx = v.px(x), cy = v.py(y), r = 11 * v.dpr;
+    ctx.lineWidth = 3 * v.dpr;
+    ctx.strokeStyle = '#fff';
+    ctx.beginPath(); ctx.arc(cx, cy, r + 1.5 * v.dpr, 0, Math.PI * 2); ctx.stroke();
+    ctx.strokeStyle = COLOURS.crash;
+    ctx.lineWidth = 2.5 * v.dpr;
+    ctx.beginPath();
+    ctx.arc(cx, cy, r, 0, Math.PI * 2);
+    ctx.moveTo(cx - r * 0.6, cy - r * 0.6); ctx.lineTo(cx + r * 0.6, cy + r * 0.6);
+    ctx.moveTo(cx + r * 0.6, cy - r * 0.6); ctx.lineTo(cx - r * 0.6, cy + r * 0.6);
+    ctx.stroke();
+    const text = `collision, t = ${t.toFixed(1)} s`;
+    ctx.font = `600 ${11 * v.dpr}px system-ui, sans-serif`;
+    const tw = ctx.measureText(text).width;
+    const tx = Math.min(cx + r + 4 * v.dpr, v.pixelWidth - tw - 6 * v.dpr), ty = Math.max(cy - r, 14 * v.dpr);
+    ctx.fillStyle = 'rgba(255,255,255,0.9)';
+    ctx.fillRect(tx - 3 * v.dpr, ty - 12 * v.dpr, tw + 6 * v.dpr, 16 * v.dpr);
+    ctx.fillStyle = COLOURS.crash;
+    ctx.textBaseline = 'alphabetic';
+    ctx.fillText(text, tx, ty);
+  }
+
   drawCornerCut(ctx, [x, y]) {
     const v = this.view;
     ctx.strokeStyle = COLOURS.cornerCut;
@@ -519,6 +570,12 @@ export class Renderer {
     fillLifted(ctx, COLOURS.uav, 0.4, 5 * v.dpr, 1.5 * v.dpr);
     ctx.restore();
   }
+}
+
+/** Fills a `size` x `size` box at (x0, y0) of a `w` x `h` pixel buffer, clipped to it. */
+function fillBox(px, w, h, x0, y0, size, colour) {
+  const xa = Math.max(0, x0), xb = Math.min(w, x0 + size), ya = Math.max(0, y0), yb = Math.min(h, y0 + size);
+  for (let y = ya; y < yb; y++) px.fill(colour, y * w + xa, y * w + xb);
 }
 
 /** The eight resize handles of an obstacle: `[x, y, id]` with id naming the edges it moves. */

@@ -2,6 +2,7 @@
 //! act on, and the plots.
 
 import { linePlot } from './plots.js';
+import { humanize } from './words.js';
 
 /** Parameters at which the curvature is evaluated for the plot. */
 export const CURVATURE_PLOT_SAMPLES = 400;
@@ -48,6 +49,7 @@ export function showBusy(request) {
 /** A failure to run at all (bad map, worker crash): the core's message in a sentence. */
 export function showError(message) {
   setStatus('Could not plan', 'bad');
+  delete document.getElementById('status').dataset.status;
   setMessage(`<p>${esc(message)}</p>`);
   setStats([]);
   hidePlots();
@@ -66,8 +68,8 @@ function sentence(text) {
   return t ? `${t.charAt(0).toUpperCase()}${t.slice(1)}${/[.!?]$/.test(t) ? '' : '.'}` : '';
 }
 
-function failureMessage(result) {
-  const reason = result.reason ? `<p>${esc(sentence(result.reason))}</p>` : '';
+function failureMessage(result, map) {
+  const reason = result.reason ? `<p>${esc(sentence(humanize(result.reason, map)))}</p>` : '';
   if (result.status === 'invalid_start') {
     return `<p><strong>The start lies inside an obstacle.</strong> Drag the green S marker onto open ground, or move or delete the building under it.</p>${reason}`;
   }
@@ -80,13 +82,13 @@ function failureMessage(result) {
 const STATUS_TEXT = { found: 'Path found', no_path: 'No path found', invalid_start: 'Start inside an obstacle', invalid_goal: 'Goal inside an obstacle' };
 
 /** Shows a plan's result; `extra` carries the flight, the fly error and the request. */
-export function showResult(result, { request, flight, flyError }) {
+export function showResult(result, { request, flight, flyError, map }) {
   const s = result.stats;
   const found = result.status === 'found';
   const warn = found && !s.continuous_clear;
   setStatus(`${STATUS_TEXT[result.status] || result.status}${found ? ` · ${fmt(s.length, 1)} m` : ''}`, found ? (warn ? 'warn' : 'found') : 'bad');
   document.getElementById('status').dataset.status = result.status;
-  if (!found) setMessage(failureMessage(result));
+  if (!found) setMessage(failureMessage(result, map));
   else if (warn) {
     const at = s.corner_cut_at ? ` near ${xy(s.corner_cut_at)}` : '';
     setMessage(`<p><strong>Warning:</strong> the curve cuts an obstacle between check points${at} (circled on the map).</p><p>Try a smaller Δ, or the certified mode, which checks the whole curve.</p>`, 'warn');

@@ -22,8 +22,8 @@ export function makeView(width, height, cssWidth, dpr) {
   };
 }
 
-/** The CSS width that fits a map of this aspect into `availWidth` without passing the height cap. */
-export function fitWidth(width, height, availWidth, viewportHeight) {
-  const maxHeight = viewportHeight * MAX_VIEW_HEIGHT_FRACTION;
+/** The CSS width that fits a map of this aspect into `availWidth` and `maxHeight` CSS pixels
+ *  (the page passes `MAX_VIEW_HEIGHT_FRACTION` of the window, or more in presenter mode). */
+export function fitWidth(width, height, availWidth, maxHeight) {
   return Math.max(120, Math.min(availWidth, maxHeight * width / height));
 }

@@ -1,6 +1,8 @@
 //! The planning worker: runs the wasm core off the main thread so the page never freezes.
-//! Messages in: `{id, map, request, flight: {speed, max_turn_rate} | null}`.
-//! Messages out: `{id, ok: true, result, trajectory?, flyError?}` or `{id, ok: false, error}`.
+//! Messages in: `{id, kind: 'plan', map, request, flight: {speed, max_turn_rate} | null}` or
+//! `{id, kind: 'batch', map, request, first, count}` (one plan per seed, no trace).
+//! Messages out: `{id, ok: true, result, trajectory?, flyError?}`, for a batch
+//! `{id, progress: {done, runs}}` slices then `{id, ok: true, done}`; or `{id, ok: false, error}`.
 
 import init, * as wasm from '../pkg/bppt.js';
 
@@ -27,10 +29,33 @@ function runFly(result, map, flight) {
   }
 }
 
+/** Runs of a batch reported per progress message (fewer messages, a smooth bar). */
+const BATCH_SLICE = 5;
+
+/** What the many-seeds panel needs of one run. */
+function summary(seed, r) {
+  const s = r.stats;
+  return { seed, status: r.status, length: s.length ?? null, plan_ms: s.plan_ms, clear: r.status === 'found' ? s.continuous_clear : null };
+}
+
+function runBatch({ id, map, request, first, count }) {
+  let runs = [];
+  for (let i = 0; i < count; i++) {
+    const seed = first + i;
+    runs.push(summary(seed, wasm.plan(map, { ...request, seed, trace: false })));
+    if (runs.length === BATCH_SLICE || i === count - 1) {
+      self.postMessage({ id, progress: { done: i + 1, runs } });
+      runs = [];
+    }
+  }
+  self.postMessage({ id, ok: true, done: count });
+}
+
 self.onmessage = async (event) => {
-  const { id, map, request, flight } = event.data;
+  const { id, kind, map, request, flight } = event.data;
   try {
     await ready;
+    if (kind === 'batch') { runBatch(event.data); return; }
     const result = wasm.plan(map, request);
     const extra = runFly(result, map, flight);
     const reply = { id, ok: true, result, ...extra };

@@ -1,0 +1,75 @@
+//! The planning methods and parameters the page offers, as data: the parameters panel, the
+//! compare panel, the many-seeds panel and the share link all read these lists, so a new
+//! method (PRM, RRT) or a new parameter (the vehicle's limits) is added here, once.
+
+/**
+ * The methods of the core's `mode` parameter. `label` is the menu text, `short` the column
+ * heading in comparisons, `help` one sentence under the menu, `uses` the parameters that mean
+ * something for it (the others are hidden while it is chosen).
+ */
+export const METHODS = [
+  {
+    id: 'paper', label: 'Paper (Steps 1–9 as published)', short: 'Paper',
+    help: 'The method as published: greedy chain, then fit, check at Δ and remove control points. Fast; can fail or cut a corner between check points.',
+    uses: ['samples', 'step', 'degree', 'subarea_samples', 'criterion', 'seed'],
+  },
+  {
+    id: 'certified', label: 'Certified (roadmap, clear everywhere)', short: 'Certified',
+    help: 'Shortest path over a roadmap of the same positions, then a fit proven clear everywhere, not only at the check points. Slower, more reliable.',
+    uses: ['samples', 'step', 'degree', 'subarea_samples', 'margin', 'seed'],
+  },
+];
+
+/** The method with id `id`, or the first. */
+export function method(id) {
+  return METHODS.find((m) => m.id === id) || METHODS[0];
+}
+
+/**
+ * Every parameter: `key` is the request or flight key, `id` the input of the parameters panel,
+ * `kind` how it parses (`choice`, `int`, `number`, `positive`), `label` its name in messages
+ * and tables, `flight` true for the UAV's (they go to `fly`, not `plan`).
+ */
+export const PARAMS = [
+  { key: 'mode', id: 'p-mode', kind: 'choice', label: 'Method', default: 'paper' },
+  { key: 'samples', id: 'p-samples', kind: 'int', label: 'L', default: 200 },
+  { key: 'step', id: 'p-step', kind: 'number', label: 'Δ', unit: 'm', default: 5 },
+  { key: 'degree', id: 'p-degree', kind: 'int', label: 'degree', default: 3 },
+  { key: 'subarea_samples', id: 'p-subarea', kind: 'int', label: 'M', default: 0 },
+  { key: 'criterion', id: 'p-criterion', kind: 'choice', label: 'Selection', default: 'nearest' },
+  { key: 'margin', id: 'p-margin', kind: 'number', label: 'margin', unit: 'm', default: 2 },
+  { key: 'seed', id: 'p-seed', kind: 'int', label: 'seed', default: 1 },
+  { key: 'speed', id: 'p-speed', kind: 'positive', label: 'speed', unit: 'm/s', default: 10, flight: true },
+  { key: 'max_turn_rate', id: 'p-turn', kind: 'positive', label: 'turn rate', unit: 'rad/s', default: 0.5, flight: true },
+];
+
+/** Defaults of a new scenario. */
+export const DEFAULT_PARAMS = Object.fromEntries(PARAMS.map((p) => [p.key, p.default]));
+/** The keys that go to the planner (the rest are for the flight). */
+export const REQUEST_KEYS = PARAMS.filter((p) => !p.flight).map((p) => p.key);
+
+/** Seeds the "New seed" button draws lie in 1..NEW_SEED_MAX: short enough to read out in class. */
+export const NEW_SEED_MAX = 99999;
+
+/** A short seed from the core's entropy (`randomSeed` gives up to 2^53). */
+export function shortSeed(wasm) {
+  return 1 + (wasm.randomSeed() % NEW_SEED_MAX);
+}
+
+/** The planner request for parameter values `v`; `trace` asks for what the animation draws. */
+export function requestFrom(v, trace = true) {
+  const req = { trace };
+  for (const key of REQUEST_KEYS) req[key] = v[key];
+  return req;
+}
+
+/** A short description of the values in `v` that differ from `base` ("seed 7, L = 400"). */
+export function describeChange(v, base) {
+  const parts = [];
+  for (const p of PARAMS) {
+    if (p.flight || v[p.key] === base[p.key]) continue;
+    if (p.key === 'mode') parts.push(method(v.mode).short);
+    else parts.push(`${p.label} = ${v[p.key]}${p.unit ? ` ${p.unit}` : ''}`);
+  }
+  return parts.join(', ') || 'same parameters';
+}
