@@ -19,43 +19,36 @@
 //! assert_eq!(result.status, Status::Found);
 //! assert!(result.stats.continuous_clear);
 //! ```
+//!
+//! The folders, each standing on the ones listed before it (see `docs/architecture.md`):
+//! * [`geometry`]: points, vectors, rectangles.
+//! * [`curve`]: clamped B-splines and their polynomial pieces.
+//! * [`world`]: the map, the collision world built from it, collision checks of a curve.
+//! * [`planner`]: the request, the paper's planner and the certified one, and what they report.
+//! * [`uav`]: the UAV models, timing law, guidance and the simulated flight of a curve.
+//! * [`io`]: geographic frames, importers into a map, exporters of a plan.
+//! * `wasm` (only on `wasm32`): the bindings for the page.
 #![forbid(unsafe_code)]
 
-pub mod bspline;
-pub mod certify;
-pub mod check;
-pub mod flight;
-pub mod guidance;
-pub mod export;
-pub mod geo;
-pub mod import;
-pub mod map;
-pub mod neighbors;
-pub mod pieces;
+pub mod curve;
+pub mod geometry;
+pub mod io;
 pub mod planner;
-pub mod point;
-pub mod rect;
-pub mod rk4;
-pub mod roadmap;
-pub mod sampling;
-pub mod selection;
-pub mod timing;
-pub mod trace;
 pub mod uav;
 pub mod world;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use bspline::BSpline;
-pub use flight::{Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError, fly, fly_from};
-pub use import::{Cover, ImportError};
-pub use map::{Map, MapError, Obstacle};
+pub use curve::BSpline;
+pub use geometry::{Point, Rect, Vec2};
+pub use io::{Cover, ImportError};
+pub use planner::selection::Criterion;
+pub use planner::trace::{FitTrace, Trace};
 pub use planner::{Mode, Plan, PlanError, PlanRequest, RequestError, Stats, Status, plan};
-pub use point::{Point, Vec2};
-pub use rect::Rect;
-pub use selection::Criterion;
-pub use timing::{PathTiming, TightSection, TimingSample, timing_law};
-pub use trace::{FitTrace, Trace};
-pub use uav::{AutopilotGains, CourseModel, PathGenerator, Pose, SixStateModel};
-pub use world::World;
+pub use uav::{
+    AutopilotGains, CourseModel, Flight, FlightEnd, FlightError, FlightModel, FlightRequest,
+    FlightRequestError, PathGenerator, PathTiming, Pose, SixStateModel, TightSection, TimingSample,
+    fly, fly_from, timing_law,
+};
+pub use world::{Map, MapError, Obstacle, World};

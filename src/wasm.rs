@@ -11,11 +11,11 @@
 //! console.log(result.status, result.stats.length, result.stats.plan_ms);
 //! ```
 
-use crate::bspline::BSpline;
-use crate::map::Map;
+use crate::curve::bspline::BSpline;
+use crate::geometry::point::Point;
+use crate::planner::trace::Trace;
 use crate::planner::{Plan, PlanRequest};
-use crate::point::Point;
-use crate::trace::Trace;
+use crate::world::map::Map;
 use js_sys::{Array, Float64Array, Int32Array, Object, Reflect, Uint8Array, Uint32Array};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -53,7 +53,9 @@ pub fn validate_map(map: JsValue) -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_name = validateRequest)]
 pub fn validate_request(map: JsValue, request: JsValue) -> Result<(), JsError> {
     let map = read_map(map)?;
-    read_request(request)?.validate(&map).map_err(|e| JsError::new(&e.to_string()))
+    read_request(request)?
+        .validate(&map)
+        .map_err(|e| JsError::new(&e.to_string()))
 }
 
 /// Plans on `map` with `request` (any subset of `samples, step, seed, degree, criterion,
@@ -81,13 +83,18 @@ pub fn plan(map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
 pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
     let s = read_spline(spline)?;
     let map = read_map(map)?;
-    let request: crate::flight::FlightRequest = read_options(request, "flight")?;
-    let world = crate::world::World::new(&map);
-    let mut flight = crate::flight::fly(&s, &world, &request).map_err(|e| JsError::new(&e.to_string()))?;
+    let request: crate::uav::flight::FlightRequest = read_options(request, "flight")?;
+    let world = crate::world::collision::World::new(&map);
+    let mut flight =
+        crate::uav::flight::fly(&s, &world, &request).map_err(|e| JsError::new(&e.to_string()))?;
     let rows = std::mem::take(&mut flight.trajectory);
     let out = to_js(&flight)?;
     let flat: Vec<f64> = rows.iter().flatten().copied().collect();
-    set(&out.clone().into(), "trajectory", &Float64Array::from(flat.as_slice()))?;
+    set(
+        &out.clone().into(),
+        "trajectory",
+        &Float64Array::from(flat.as_slice()),
+    )?;
     Ok(out)
 }
 
@@ -107,11 +114,18 @@ pub fn import_file(name: &str, bytes: &[u8], options: JsValue) -> Result<JsValue
     }
     let raw: Raw = read_options(options, "import options")?;
     let cover = match raw.cover.as_deref() {
-        None => crate::import::Cover::default(),
+        None => crate::io::import::Cover::default(),
         Some(c) => c.parse().map_err(|e: String| JsError::new(&e))?,
     };
-    let opts = crate::import::DroppedFileOptions { cell: raw.cell, cover, origin: raw.origin.map(|[lat, lon]| crate::map::GeoOrigin::new(lat, lon)) };
-    let map = crate::import::import_by_name(name, bytes, &opts).map_err(|e| JsError::new(&format!("{name}: {e}")))?;
+    let opts = crate::io::import::DroppedFileOptions {
+        cell: raw.cell,
+        cover,
+        origin: raw
+            .origin
+            .map(|[lat, lon]| crate::world::map::GeoOrigin::new(lat, lon)),
+    };
+    let map = crate::io::import::import_by_name(name, bytes, &opts)
+        .map_err(|e| JsError::new(&format!("{name}: {e}")))?;
     to_js(&map)
 }
 
@@ -121,7 +135,12 @@ pub fn import_file(name: &str, bytes: &[u8], options: JsValue) -> Result<JsValue
 ///
 /// `options`: `{spacing?: metres between waypoints, speed?: m/s}`.
 #[wasm_bindgen(js_name = exportPath)]
-pub fn export_path(map: JsValue, spline: JsValue, format: &str, options: JsValue) -> Result<String, JsError> {
+pub fn export_path(
+    map: JsValue,
+    spline: JsValue,
+    format: &str,
+    options: JsValue,
+) -> Result<String, JsError> {
     #[derive(serde::Deserialize, Default)]
     #[serde(deny_unknown_fields, default)]
     struct Raw {
@@ -131,12 +150,28 @@ pub fn export_path(map: JsValue, spline: JsValue, format: &str, options: JsValue
     let map = read_map(map)?;
     let s = read_spline(spline)?;
     let raw: Raw = read_options(options, "export options")?;
-    let spacing = raw.spacing.unwrap_or(crate::export::DEFAULT_WAYPOINT_SPACING);
+    let spacing = raw
+        .spacing
+        .unwrap_or(crate::io::export::DEFAULT_WAYPOINT_SPACING);
     if !spacing.is_finite() || spacing <= 0.0 {
-        return Err(JsError::new(&format!("spacing must be > 0 m, got {spacing}")));
+        return Err(JsError::new(&format!(
+            "spacing must be > 0 m, got {spacing}"
+        )));
     }
-    let mission = crate::export::MissionOptions { cruise_speed: raw.speed.unwrap_or(crate::export::MissionOptions::default().cruise_speed), ..Default::default() };
-    crate::export::path_text(&map, &s, format, crate::export::Waypoints::Spacing(spacing), &mission).map_err(|e| JsError::new(&e.to_string()))
+    let mission = crate::io::export::MissionOptions {
+        cruise_speed: raw
+            .speed
+            .unwrap_or(crate::io::export::MissionOptions::default().cruise_speed),
+        ..Default::default()
+    };
+    crate::io::export::path_text(
+        &map,
+        &s,
+        format,
+        crate::io::export::Waypoints::Spacing(spacing),
+        &mission,
+    )
+    .map_err(|e| JsError::new(&e.to_string()))
 }
 
 /// Evaluates a spline `{degree, knots, control_points}` at the parameters `ts`.
@@ -153,7 +188,9 @@ pub fn eval_curve(spline: JsValue, ts: &[f64]) -> Result<JsValue, JsError> {
     let mut curvature = Vec::with_capacity(ts.len());
     for (i, &t) in ts.iter().enumerate() {
         if !t.is_finite() || t < lo || t > hi {
-            return Err(JsError::new(&format!("ts[{i}] must be a parameter in [{lo}, {hi}], got {t}")));
+            return Err(JsError::new(&format!(
+                "ts[{i}] must be a parameter in [{lo}, {hi}], got {t}"
+            )));
         }
         points.push(s.eval(t));
         d1.push(d.d1.eval(t));
@@ -173,14 +210,22 @@ pub fn eval_curve(spline: JsValue, ts: &[f64]) -> Result<JsValue, JsError> {
 pub fn points_at_spacing(spline: JsValue, step: f64) -> Result<Float64Array, JsError> {
     let s = read_spline(spline)?;
     if !step.is_finite() || step < crate::planner::MIN_STEP {
-        return Err(JsError::new(&format!("step must be a number >= {} m, got {step}", crate::planner::MIN_STEP)));
+        return Err(JsError::new(&format!(
+            "step must be a number >= {} m, got {step}",
+            crate::planner::MIN_STEP
+        )));
     }
-    let pts: Vec<Point> = s.points_at_spacing(step).into_iter().map(|c| c.point).collect();
+    let pts: Vec<Point> = s
+        .points_at_spacing(step)
+        .into_iter()
+        .map(|c| c.point)
+        .collect();
     Ok(flat(&pts))
 }
 
 fn read_map(map: JsValue) -> Result<Map, JsError> {
-    let value: serde_json::Value = serde_wasm_bindgen::from_value(map).map_err(|e| JsError::new(&format!("map: {e}")))?;
+    let value: serde_json::Value =
+        serde_wasm_bindgen::from_value(map).map_err(|e| JsError::new(&format!("map: {e}")))?;
     Map::from_value(&value).map_err(|e| JsError::new(&e.to_string()))
 }
 
@@ -190,11 +235,15 @@ fn read_request(request: JsValue) -> Result<PlanRequest, JsError> {
 
 /// An options object (`undefined` or `null`: the defaults), through serde_json, which (unlike
 /// serde-wasm-bindgen) sees and refuses unknown keys; errors start with `what`.
-fn read_options<T: serde::de::DeserializeOwned + Default>(value: JsValue, what: &str) -> Result<T, JsError> {
+fn read_options<T: serde::de::DeserializeOwned + Default>(
+    value: JsValue,
+    what: &str,
+) -> Result<T, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(T::default());
     }
-    let json: serde_json::Value = serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("{what}: {e}")))?;
+    let json: serde_json::Value =
+        serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("{what}: {e}")))?;
     serde_json::from_value(json).map_err(|e| JsError::new(&format!("{what}: {e}")))
 }
 
@@ -205,16 +254,22 @@ fn read_spline(spline: JsValue) -> Result<BSpline, JsError> {
         knots: Vec<f64>,
         control_points: Vec<Point>,
     }
-    let raw: Raw = serde_wasm_bindgen::from_value(spline).map_err(|e| JsError::new(&format!("spline: {e}")))?;
-    BSpline::new(raw.degree, raw.knots, raw.control_points).map_err(|e| JsError::new(&format!("spline: {e}")))
+    let raw: Raw = serde_wasm_bindgen::from_value(spline)
+        .map_err(|e| JsError::new(&format!("spline: {e}")))?;
+    BSpline::new(raw.degree, raw.knots, raw.control_points)
+        .map_err(|e| JsError::new(&format!("spline: {e}")))
 }
 
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
-    value.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(|e| JsError::new(&e.to_string()))
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&e.to_string()))
 }
 
 fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
-    Reflect::set(obj, &JsValue::from_str(key), value).map(|_| ()).map_err(|_| JsError::new("cannot build the result object"))
+    Reflect::set(obj, &JsValue::from_str(key), value)
+        .map(|_| ())
+        .map_err(|_| JsError::new("cannot build the result object"))
 }
 
 fn flat(points: &[Point]) -> Float64Array {
@@ -230,7 +285,11 @@ fn plan_to_js(result: &Plan, plan_ms: f64) -> Result<JsValue, JsError> {
     }
     set(&out, "spline", &to_js(&result.spline)?)?;
     let stats = to_js(&result.stats)?;
-    set(&stats.clone().into(), "plan_ms", &JsValue::from_f64(plan_ms))?;
+    set(
+        &stats.clone().into(),
+        "plan_ms",
+        &JsValue::from_f64(plan_ms),
+    )?;
     set(&out, "stats", &stats)?;
     if let Some(trace) = &result.trace {
         set(&out, "trace", &trace_to_js(trace)?)?;
@@ -243,8 +302,16 @@ fn trace_to_js(t: &Trace) -> Result<JsValue, JsError> {
     set(&out, "samples", &flat(&t.samples))?;
     let free: Vec<u8> = t.free.iter().map(|&f| u8::from(f)).collect();
     set(&out, "free", &Uint8Array::from(free.as_slice()))?;
-    set(&out, "sample_origin", &Int32Array::from(t.sample_origin.as_slice()))?;
-    let subareas: Vec<f64> = t.subareas.iter().flat_map(|r| [r.x0, r.y0, r.x1, r.y1]).collect();
+    set(
+        &out,
+        "sample_origin",
+        &Int32Array::from(t.sample_origin.as_slice()),
+    )?;
+    let subareas: Vec<f64> = t
+        .subareas
+        .iter()
+        .flat_map(|r| [r.x0, r.y0, r.x1, r.y1])
+        .collect();
     set(&out, "subareas", &Float64Array::from(subareas.as_slice()))?;
     set(&out, "chain", &flat(&t.chain))?;
     let edges: Vec<Point> = t.roadmap_edges.iter().flat_map(|e| [e[0], e[1]]).collect();

@@ -4,20 +4,53 @@ use serde_json::Value;
 use std::process::Command;
 
 fn bppt(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bppt")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_bppt"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 #[test]
 fn plan_json_with_fly_has_the_flight_block() {
-    let out = bppt(&["plan", "maps/paper-area-1.json", "--mode", "certified", "--samples", "400", "--fly", "--speed", "2", "--model", "eq9", "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = bppt(&[
+        "plan",
+        "maps/paper-area-1.json",
+        "--mode",
+        "certified",
+        "--samples",
+        "400",
+        "--fly",
+        "--speed",
+        "2",
+        "--model",
+        "eq9",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     let f = &v["flight"];
-    for key in ["duration_s", "max_cross_track", "rms_cross_track", "max_turn_rate", "turn_rate_limit", "final_distance_to_goal"] {
+    for key in [
+        "duration_s",
+        "max_cross_track",
+        "rms_cross_track",
+        "max_turn_rate",
+        "turn_rate_limit",
+        "final_distance_to_goal",
+    ] {
         assert!(f[key].is_number(), "{key}: {}", f[key]);
     }
-    assert_eq!((f["collision_free"].as_bool(), f["reached_goal"].as_bool()), (Some(true), Some(true)));
-    assert_eq!((f["model"].as_str(), f["end"].as_str()), (Some("eq9"), Some("reached_goal")));
+    assert_eq!(
+        (f["collision_free"].as_bool(), f["reached_goal"].as_bool()),
+        (Some(true), Some(true))
+    );
+    assert_eq!(
+        (f["model"].as_str(), f["end"].as_str()),
+        (Some("eq9"), Some("reached_goal"))
+    );
     let traj = f["trajectory"].as_array().unwrap();
     assert!(traj.len() > 100 && traj.iter().all(|s| s.as_array().unwrap().len() == 5));
     assert_eq!(traj[1][0].as_f64(), Some(0.05));
@@ -29,9 +62,20 @@ fn plan_without_fly_has_no_flight_block_and_summary_has_a_flight_line() {
     let out = bppt(&["plan", "maps/paper-area-1.json", "--json"]);
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(v.get("flight").is_none());
-    let out = bppt(&["plan", "maps/paper-area-1.json", "--mode", "certified", "--samples", "400", "--fly"]);
+    let out = bppt(&[
+        "plan",
+        "maps/paper-area-1.json",
+        "--mode",
+        "certified",
+        "--samples",
+        "400",
+        "--fly",
+    ]);
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("  flight (eq10, 10 m/s, u_max 0.566 rad/s): reached the goal"), "{text}");
+    assert!(
+        text.contains("  flight (eq10, 10 m/s, u_max 0.566 rad/s): reached the goal"),
+        "{text}"
+    );
     assert!(text.contains("curve too tight"), "{text}");
 }
 
@@ -39,7 +83,10 @@ fn plan_without_fly_has_no_flight_block_and_summary_has_a_flight_line() {
 fn bad_flight_options_exit_2_naming_the_field() {
     let out = bppt(&["plan", "maps/paper-area-1.json", "--fly", "--speed", "-1"]);
     assert_eq!(out.status.code(), Some(2));
-    assert_eq!(String::from_utf8_lossy(&out.stderr).trim(), "bppt: speed must be > 0 m/s, got -1");
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr).trim(),
+        "bppt: speed must be > 0 m/s, got -1"
+    );
     let out = bppt(&["plan", "maps/paper-area-1.json", "--dt", "0.1"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("need --fly"));

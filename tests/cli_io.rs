@@ -13,26 +13,69 @@ fn temp_dir(name: &str) -> PathBuf {
 }
 
 fn bppt(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_bppt")).args(args).output().unwrap();
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+    let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 #[test]
 fn import_a_grid_then_export_every_format() {
     let dir = temp_dir("all");
-    let (grid, scen, map) = (dir.join("g.map"), dir.join("g.map.scen"), dir.join("g.json"));
+    let (grid, scen, map) = (
+        dir.join("g.map"),
+        dir.join("g.map.scen"),
+        dir.join("g.json"),
+    );
     std::fs::write(&grid, GRID).unwrap();
     std::fs::write(&scen, SCEN).unwrap();
     let s = |p: &PathBuf| p.to_str().unwrap().to_string();
-    let (ok, _, err) = bppt(&["import", &s(&grid), "--scen", &s(&scen), "--line", "2", "--cell", "5", "--origin", "60.17,24.94", "-o", &s(&map)]);
+    let (ok, _, err) = bppt(&[
+        "import",
+        &s(&grid),
+        "--scen",
+        &s(&scen),
+        "--line",
+        "2",
+        "--cell",
+        "5",
+        "--origin",
+        "60.17,24.94",
+        "-o",
+        &s(&map),
+    ]);
     assert!(ok, "{err}");
     let m = bppt::Map::from_json_str(&std::fs::read_to_string(&map).unwrap()).unwrap();
     assert_eq!((m.width, m.height, m.obstacles.len()), (60.0, 40.0, 1));
-    assert_eq!((m.start, m.goal), (bppt::Point::new(2.5, 2.5), bppt::Point::new(57.5, 37.5)));
-    let plan_opts = ["--mode", "certified", "--samples", "400", "--step", "0.5", "--spacing", "5"];
+    assert_eq!(
+        (m.start, m.goal),
+        (bppt::Point::new(2.5, 2.5), bppt::Point::new(57.5, 37.5))
+    );
+    let plan_opts = [
+        "--mode",
+        "certified",
+        "--samples",
+        "400",
+        "--step",
+        "0.5",
+        "--spacing",
+        "5",
+    ];
     for format in ["geojson", "plan", "wpl", "csv", "svg", "png"] {
         let out = dir.join(format!("out.{format}"));
-        let mut args = vec!["export", map.to_str().unwrap(), "--format", format, "-o", out.to_str().unwrap()];
+        let mut args = vec![
+            "export",
+            map.to_str().unwrap(),
+            "--format",
+            format,
+            "-o",
+            out.to_str().unwrap(),
+        ];
         args.extend(plan_opts);
         let (ok, _, err) = bppt(&args);
         assert!(ok, "{format}: {err}");
@@ -40,11 +83,26 @@ fn import_a_grid_then_export_every_format() {
         match format {
             "geojson" | "plan" => {
                 let v: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
-                assert!(v["features"][0]["geometry"]["type"] == "LineString" || v["fileType"] == "Plan", "{format}");
+                assert!(
+                    v["features"][0]["geometry"]["type"] == "LineString" || v["fileType"] == "Plan",
+                    "{format}"
+                );
             }
-            "wpl" => assert!(String::from_utf8(bytes).unwrap().lines().skip(1).all(|l| l.split('\t').count() == 12)),
-            "csv" => assert!(String::from_utf8(bytes).unwrap().starts_with("t,x,y,psi,u,lat,lon\n")),
-            "svg" => assert!(roxmltree::Document::parse(std::str::from_utf8(&bytes).unwrap()).is_ok()),
+            "wpl" => assert!(
+                String::from_utf8(bytes)
+                    .unwrap()
+                    .lines()
+                    .skip(1)
+                    .all(|l| l.split('\t').count() == 12)
+            ),
+            "csv" => assert!(
+                String::from_utf8(bytes)
+                    .unwrap()
+                    .starts_with("t,x,y,psi,u,lat,lon\n")
+            ),
+            "svg" => {
+                assert!(roxmltree::Document::parse(std::str::from_utf8(&bytes).unwrap()).is_ok())
+            }
             _ => assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n"),
         }
     }
@@ -57,13 +115,24 @@ fn bad_files_fail_with_one_clear_line_and_write_nothing() {
     let short = dir.join("short.map");
     std::fs::write(&short, "type octile\nheight 8\nwidth 12\nmap\n....\n").unwrap();
     let out = dir.join("never.json");
-    let (ok, _, err) = bppt(&["import", short.to_str().unwrap(), "-o", out.to_str().unwrap()]);
-    assert!(!ok && err.contains("short.map: grid size mismatch: 1 rows, but the header says 8"), "{err}");
+    let (ok, _, err) = bppt(&[
+        "import",
+        short.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        !ok && err.contains("short.map: grid size mismatch: 1 rows, but the header says 8"),
+        "{err}"
+    );
     assert!(!out.exists());
     let gj = dir.join("x.geojson");
     std::fs::write(&gj, "{\"type\": \"FeatureCollection\"}").unwrap();
     let (ok, _, err) = bppt(&["import", gj.to_str().unwrap()]);
-    assert!(!ok && err.contains("not GeoJSON: a FeatureCollection needs a \"features\" array"), "{err}");
+    assert!(
+        !ok && err.contains("not GeoJSON: a FeatureCollection needs a \"features\" array"),
+        "{err}"
+    );
     let (ok, _, err) = bppt(&["import", "whatever.kml"]);
     assert!(!ok && err.contains("cannot tell the format"), "{err}");
     std::fs::remove_dir_all(&dir).ok();

@@ -7,24 +7,63 @@ use serde_json::Value;
 use std::process::Command;
 
 fn bppt(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bppt")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_bppt"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap()
 }
 
 #[test]
 fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
-    let out = bppt(&["plan", "maps/paper-area-1.json", "--samples", "200", "--step", "5", "--seed", "7", "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = bppt(&[
+        "plan",
+        "maps/paper-area-1.json",
+        "--samples",
+        "200",
+        "--step",
+        "5",
+        "--seed",
+        "7",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["status"], "found");
-    for key in ["samples", "free_samples", "positions_used", "iterations", "length", "max_curvature", "plan_ms"] {
+    for key in [
+        "samples",
+        "free_samples",
+        "positions_used",
+        "iterations",
+        "length",
+        "max_curvature",
+        "plan_ms",
+    ] {
         assert!(v["stats"][key].is_number(), "stats.{key} missing");
     }
-    assert_eq!(v["stats"]["length"].as_f64(), Some(common::FixedRun::LENGTH));
+    assert_eq!(
+        v["stats"]["length"].as_f64(),
+        Some(common::FixedRun::LENGTH)
+    );
     // The spline alone, evaluated by a textbook Cox–de Boor sum, runs from start to goal.
     let k = v["spline"]["degree"].as_u64().unwrap() as usize;
-    let knots: Vec<f64> = v["spline"]["knots"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-    let cps: Vec<bppt::Point> = serde_json::from_value(v["spline"]["control_points"].clone()).unwrap();
-    assert_eq!(knots.len(), cps.len() + k + 1, "the full clamped knot vector");
+    let knots: Vec<f64> = v["spline"]["knots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let cps: Vec<bppt::Point> =
+        serde_json::from_value(v["spline"]["control_points"].clone()).unwrap();
+    assert_eq!(
+        knots.len(),
+        cps.len() + k + 1,
+        "the full clamped knot vector"
+    );
     let s = bppt::BSpline::new(k, knots, cps).unwrap();
     let poly = independent::dense(&s, 2000);
     let map = bppt::Map::from_json_str(common::PAPER_AREA_1).unwrap();
@@ -40,17 +79,33 @@ fn bad_input_exits_2_with_one_line_naming_the_problem() {
     let bad = dir.join("bad.json");
     std::fs::write(&bad, r#"{"version": 1, "width": 200, "height": 150, "start": [1, 1], "goal": [9, 9], "obstacles": [{"x": 5, "y": 5, "w": -2, "h": 3}]}"#).unwrap();
     let cases: [(&[&str], &str); 4] = [
-        (&["plan", bad.to_str().unwrap()], "obstacles[0].w must be > 0, got -2"),
-        (&["plan", "maps/paper-area-1.json", "--samples", "many"], "--samples expects a whole number of positions, got 'many'"),
-        (&["plan", "maps/paper-area-1.json", "--degree", "9"], "degree must be in 1..=7, got 9"),
-        (&["plan", "no/such/map.json"], "cannot read no/such/map.json"),
+        (
+            &["plan", bad.to_str().unwrap()],
+            "obstacles[0].w must be > 0, got -2",
+        ),
+        (
+            &["plan", "maps/paper-area-1.json", "--samples", "many"],
+            "--samples expects a whole number of positions, got 'many'",
+        ),
+        (
+            &["plan", "maps/paper-area-1.json", "--degree", "9"],
+            "degree must be in 1..=7, got 9",
+        ),
+        (
+            &["plan", "no/such/map.json"],
+            "cannot read no/such/map.json",
+        ),
     ];
     for (args, needle) in cases {
         let out = bppt(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains(needle), "{args:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: one line, got {err}");
+        assert_eq!(
+            err.trim_end().lines().count(),
+            1,
+            "{args:?}: one line, got {err}"
+        );
         assert!(out.stdout.is_empty());
     }
 }

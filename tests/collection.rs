@@ -12,7 +12,9 @@ const SEEDS: u64 = 20;
 
 fn collection() -> Vec<(String, Map, bool)> {
     let root = env!("CARGO_MANIFEST_DIR");
-    let index: Value = serde_json::from_str(&std::fs::read_to_string(format!("{root}/maps/index.json")).unwrap()).unwrap();
+    let index: Value =
+        serde_json::from_str(&std::fs::read_to_string(format!("{root}/maps/index.json")).unwrap())
+            .unwrap();
     index
         .as_array()
         .unwrap()
@@ -20,7 +22,11 @@ fn collection() -> Vec<(String, Map, bool)> {
         .map(|e| {
             let file = e["file"].as_str().unwrap();
             let text = std::fs::read_to_string(format!("{root}/maps/{file}")).unwrap();
-            (file.to_string(), Map::from_json_str(&text).unwrap_or_else(|err| panic!("{file}: {err}")), e["default"].as_bool() == Some(true))
+            (
+                file.to_string(),
+                Map::from_json_str(&text).unwrap_or_else(|err| panic!("{file}: {err}")),
+                e["default"].as_bool() == Some(true),
+            )
         })
         .collect()
 }
@@ -29,9 +35,20 @@ fn collection() -> Vec<(String, Map, bool)> {
 fn certified_mode_plans_every_collection_map_clear_everywhere() {
     for (file, map, _) in collection() {
         for seed in 0..SEEDS {
-            let req = PlanRequest { samples: 1000, step: 2.0, seed, mode: Mode::Certified, ..PlanRequest::default() };
+            let req = PlanRequest {
+                samples: 1000,
+                step: 2.0,
+                seed,
+                mode: Mode::Certified,
+                ..PlanRequest::default()
+            };
             let p = plan(&map, &req).unwrap();
-            assert_eq!(p.status, Status::Found, "{file} seed {seed}: {:?}", p.reason);
+            assert_eq!(
+                p.status,
+                Status::Found,
+                "{file} seed {seed}: {:?}",
+                p.reason
+            );
             assert!(p.stats.continuous_clear, "{file} seed {seed}");
             let poly = dense(p.spline.as_ref().unwrap(), 3000);
             for q in at_spacing(&poly, req.step) {
@@ -43,9 +60,25 @@ fn certified_mode_plans_every_collection_map_clear_everywhere() {
 
 #[test]
 fn the_default_map_plans_with_the_default_settings_in_paper_mode() {
-    let (file, map, _) = collection().into_iter().find(|m| m.2).expect("a default map in maps/index.json");
+    let (file, map, _) = collection()
+        .into_iter()
+        .find(|m| m.2)
+        .expect("a default map in maps/index.json");
     // The page's defaults: L = 200, Δ = 5, eq. (3), cubic.
-    let found = (0..100).filter(|&seed| plan(&map, &PlanRequest { seed, ..PlanRequest::default() }).unwrap().status == Status::Found).count();
+    let found = (0..100)
+        .filter(|&seed| {
+            plan(
+                &map,
+                &PlanRequest {
+                    seed,
+                    ..PlanRequest::default()
+                },
+            )
+            .unwrap()
+            .status
+                == Status::Found
+        })
+        .count();
     eprintln!("{file}: paper mode, page defaults: {found} of 100 seeds found");
     assert!(found >= 80, "{file}: {found} of 100");
 }

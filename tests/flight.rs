@@ -6,7 +6,10 @@
 //! stays closer to the curve than the curve's clearance. Paper area 1 has room everywhere, so
 //! every flyable curve must fly clear; on area 2 the test also measures the clearance.
 
-use bppt::{BSpline, Flight, FlightModel, FlightRequest, Map, Mode, PlanRequest, Point, Status, World, fly, plan};
+use bppt::{
+    BSpline, Flight, FlightModel, FlightRequest, Map, Mode, PlanRequest, Point, Status, World, fly,
+    plan,
+};
 
 const SEEDS: u64 = 8;
 
@@ -26,9 +29,17 @@ fn clearance(spline: &BSpline, world: &World) -> f64 {
     let a = world.area();
     let dist = |p: Point| {
         let edge = (p.x - a.x0).min(a.x1 - p.x).min(p.y - a.y0).min(a.y1 - p.y);
-        world.obstacles().iter().map(|r| r.distance_to_point(p) - world.clearance()).fold(edge, f64::min)
+        world
+            .obstacles()
+            .iter()
+            .map(|r| r.distance_to_point(p) - world.clearance())
+            .fold(edge, f64::min)
     };
-    spline.polyline(CLEARANCE_SAMPLES).into_iter().map(dist).fold(f64::INFINITY, f64::min)
+    spline
+        .polyline(CLEARANCE_SAMPLES)
+        .into_iter()
+        .map(dist)
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The sag of a chord of the trajectory: `κ h² / 8` for a step of `h` metres.
@@ -44,15 +55,41 @@ fn flights(path: &str) -> Vec<(u64, f64, Flight, f64)> {
     let world = World::new(&map);
     let mut out = Vec::new();
     for seed in 1..=SEEDS {
-        let p = plan(&map, &PlanRequest { mode: Mode::Certified, samples: 400, seed, ..PlanRequest::default() }).unwrap();
+        let p = plan(
+            &map,
+            &PlanRequest {
+                mode: Mode::Certified,
+                samples: 400,
+                seed,
+                ..PlanRequest::default()
+            },
+        )
+        .unwrap();
         assert_eq!(p.status, Status::Found, "{path} seed {seed}");
         let spline = p.spline.unwrap();
         let room = clearance(&spline, &world);
         for speed in SPEEDS {
             for model in [FlightModel::Eq10, FlightModel::Eq9] {
-                let f = fly(&spline, &world, &FlightRequest { speed, model, ..FlightRequest::default() }).unwrap();
-                assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12, "{path} seed {seed} v {speed}");
-                assert!(f.trajectory.windows(2).all(|w| (w[1][0] - w[0][0] - f.dt).abs() < 1e-9), "fixed step");
+                let f = fly(
+                    &spline,
+                    &world,
+                    &FlightRequest {
+                        speed,
+                        model,
+                        ..FlightRequest::default()
+                    },
+                )
+                .unwrap();
+                assert!(
+                    f.max_turn_rate <= f.turn_rate_limit + 1e-12,
+                    "{path} seed {seed} v {speed}"
+                );
+                assert!(
+                    f.trajectory
+                        .windows(2)
+                        .all(|w| (w[1][0] - w[0][0] - f.dt).abs() < 1e-9),
+                    "fixed step"
+                );
                 out.push((seed, speed, f, room));
             }
         }
@@ -64,12 +101,29 @@ fn flights(path: &str) -> Vec<(u64, f64, Flight, f64)> {
 fn certified_plans_on_paper_area_1_fly_collision_free_when_feasible() {
     let all = flights("maps/paper-area-1.json");
     let feasible: Vec<_> = all.iter().filter(|(.., f, _)| f.timing.feasible).collect();
-    assert!(feasible.len() >= all.len() / 4, "only {} of {} flights had a flyable curve", feasible.len(), all.len());
+    assert!(
+        feasible.len() >= all.len() / 4,
+        "only {} of {} flights had a flyable curve",
+        feasible.len(),
+        all.len()
+    );
     for (seed, speed, f, _) in feasible {
         let model = f.model;
-        assert!(f.collision_free, "seed {seed} v {speed} {model:?}: collision at t = {:?}", f.collision_at);
-        assert!(f.reached_goal, "seed {seed} v {speed} {model:?}: {:?}", f.end);
-        assert!(f.max_cross_track < 0.01, "seed {seed} v {speed} {model:?}: max e {}", f.max_cross_track);
+        assert!(
+            f.collision_free,
+            "seed {seed} v {speed} {model:?}: collision at t = {:?}",
+            f.collision_at
+        );
+        assert!(
+            f.reached_goal,
+            "seed {seed} v {speed} {model:?}: {:?}",
+            f.end
+        );
+        assert!(
+            f.max_cross_track < 0.01,
+            "seed {seed} v {speed} {model:?}: max e {}",
+            f.max_cross_track
+        );
     }
 }
 
@@ -79,22 +133,44 @@ fn certified_plans_on_paper_area_2_fly_collision_free_when_feasible_with_room() 
     let mut with_room = 0;
     for (seed, speed, f, room) in all.iter().filter(|(.., f, _)| f.timing.feasible) {
         let model = f.model;
-        assert!(f.reached_goal, "seed {seed} v {speed} {model:?}: {:?}", f.end);
+        assert!(
+            f.reached_goal,
+            "seed {seed} v {speed} {model:?}: {:?}",
+            f.end
+        );
         if *room > f.max_cross_track + chord_sag(f) {
             with_room += 1;
-            assert!(f.collision_free, "seed {seed} v {speed} {model:?}: collision at t = {:?}, clearance {room}", f.collision_at);
+            assert!(
+                f.collision_free,
+                "seed {seed} v {speed} {model:?}: collision at t = {:?}, clearance {room}",
+                f.collision_at
+            );
         }
     }
-    assert!(with_room >= all.len() / 8, "only {with_room} of {} flights were on flyable curves with room", all.len());
+    assert!(
+        with_room >= all.len() / 8,
+        "only {with_room} of {} flights were on flyable curves with room",
+        all.len()
+    );
 }
 
 #[test]
 fn infeasible_curves_are_reported_with_their_tight_sections() {
     // At 10 m/s no certified curve of area 1 is flyable: each names where it is too tight.
-    for (seed, _, f, _) in flights("maps/paper-area-1.json").iter().filter(|(_, v, ..)| *v == 10.0) {
-        assert!(!f.timing.feasible && !f.timing.tight_sections.is_empty(), "seed {seed}");
+    for (seed, _, f, _) in flights("maps/paper-area-1.json")
+        .iter()
+        .filter(|(_, v, ..)| *v == 10.0)
+    {
+        assert!(
+            !f.timing.feasible && !f.timing.tight_sections.is_empty(),
+            "seed {seed}"
+        );
         for sec in &f.timing.tight_sections {
-            assert!(sec.s_start <= sec.s_end && sec.s_end <= f.timing.length && sec.max_curvature > f.timing.curvature_limit);
+            assert!(
+                sec.s_start <= sec.s_end
+                    && sec.s_end <= f.timing.length
+                    && sec.max_curvature > f.timing.curvature_limit
+            );
         }
     }
 }

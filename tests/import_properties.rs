@@ -1,16 +1,27 @@
 //! Property tests: importers never panic on arbitrary input, and what they build is valid.
 
-use bppt::import::{self, Cover, GeoJsonOptions, OccupancyOptions};
+use bppt::io::import::{self, Cover, GeoJsonOptions, OccupancyOptions};
 use proptest::prelude::*;
 
 fn config() -> ProptestConfig {
-    ProptestConfig { cases: 64, ..ProptestConfig::default() }
+    ProptestConfig {
+        cases: 64,
+        ..ProptestConfig::default()
+    }
 }
 
 /// A random polygon near Helsinki as a GeoJSON ring of `[lon, lat]` positions.
 fn ring() -> impl Strategy<Value = Vec<(f64, f64)>> {
-    (24.9f64..25.0, 60.1f64..60.2, prop::collection::vec((0.0f64..3e-4, 0.0f64..2e-4), 3..9))
-        .prop_map(|(lon, lat, offs)| offs.into_iter().map(|(dx, dy)| (lon + dx, lat + dy)).collect())
+    (
+        24.9f64..25.0,
+        60.1f64..60.2,
+        prop::collection::vec((0.0f64..3e-4, 0.0f64..2e-4), 3..9),
+    )
+        .prop_map(|(lon, lat, offs)| {
+            offs.into_iter()
+                .map(|(dx, dy)| (lon + dx, lat + dy))
+                .collect()
+        })
 }
 
 proptest! {

@@ -9,29 +9,53 @@ use proptest::prelude::*;
 
 fn arb_map() -> impl Strategy<Value = Map> {
     let rect = (0.0..90.0f64, 0.0..70.0f64, 2.0..25.0f64, 2.0..25.0f64);
-    (prop::collection::vec(rect, 0..8), (0.0..100.0f64, 0.0..80.0f64), (0.0..100.0f64, 0.0..80.0f64), 0.0..2.0f64).prop_map(
-        |(rects, s, g, clearance)| {
+    (
+        prop::collection::vec(rect, 0..8),
+        (0.0..100.0f64, 0.0..80.0f64),
+        (0.0..100.0f64, 0.0..80.0f64),
+        0.0..2.0f64,
+    )
+        .prop_map(|(rects, s, g, clearance)| {
             let mut m = Map::new(100.0, 80.0, Point::new(s.0, s.1), Point::new(g.0, g.1));
             m.clearance = if clearance < 1.0 { 0.0 } else { clearance };
-            m.obstacles = rects.into_iter().map(|(x, y, w, h)| Obstacle::new(x, y, w, h)).collect();
+            m.obstacles = rects
+                .into_iter()
+                .map(|(x, y, w, h)| Obstacle::new(x, y, w, h))
+                .collect();
             m
-        },
-    )
+        })
 }
 
 fn arb_request() -> impl Strategy<Value = PlanRequest> {
-    (0usize..400, prop::sample::select(vec![0.5, 1.0, 2.0, 5.0]), any::<u64>(), 1usize..=5, any::<bool>(), any::<bool>(), 0usize..30).prop_map(
-        |(samples, step, seed, degree, eq4, certified, m)| PlanRequest {
-            samples,
-            step,
-            seed,
-            degree,
-            criterion: if eq4 { bppt::Criterion::CloserOfTwo } else { bppt::Criterion::Nearest },
-            mode: if certified { Mode::Certified } else { Mode::Paper },
-            subarea_samples: m,
-            ..PlanRequest::default()
-        },
+    (
+        0usize..400,
+        prop::sample::select(vec![0.5, 1.0, 2.0, 5.0]),
+        any::<u64>(),
+        1usize..=5,
+        any::<bool>(),
+        any::<bool>(),
+        0usize..30,
     )
+        .prop_map(
+            |(samples, step, seed, degree, eq4, certified, m)| PlanRequest {
+                samples,
+                step,
+                seed,
+                degree,
+                criterion: if eq4 {
+                    bppt::Criterion::CloserOfTwo
+                } else {
+                    bppt::Criterion::Nearest
+                },
+                mode: if certified {
+                    Mode::Certified
+                } else {
+                    Mode::Paper
+                },
+                subarea_samples: m,
+                ..PlanRequest::default()
+            },
+        )
 }
 
 proptest! {
@@ -126,18 +150,42 @@ fn corner_cuts_paper_against_certified() {
     for case in 0..300u64 {
         let mut m = Map::new(100.0, 80.0, Point::new(2.0, 2.0), Point::new(98.0, 78.0));
         for _ in 0..rng.random_range(1..7) {
-            m.obstacles.push(Obstacle::new(rng.random_range(10.0..80.0), rng.random_range(5.0..60.0), rng.random_range(3.0..20.0), rng.random_range(3.0..20.0)));
+            m.obstacles.push(Obstacle::new(
+                rng.random_range(10.0..80.0),
+                rng.random_range(5.0..60.0),
+                rng.random_range(3.0..20.0),
+                rng.random_range(3.0..20.0),
+            ));
         }
         for (i, mode) in [Mode::Paper, Mode::Certified].into_iter().enumerate() {
-            let p = plan(&m, &PlanRequest { samples: 150, step: 5.0, seed: case, mode, ..PlanRequest::default() }).unwrap();
+            let p = plan(
+                &m,
+                &PlanRequest {
+                    samples: 150,
+                    step: 5.0,
+                    seed: case,
+                    mode,
+                    ..PlanRequest::default()
+                },
+            )
+            .unwrap();
             if let Some(s) = &p.spline {
                 counts[i].0 += 1;
                 counts[i].1 += usize::from(dense_hits(&m, s, p.stats.length, 0.01) > 0);
             }
         }
     }
-    eprintln!("paper mode: {} found, {} cut a corner at 1 cm; certified: {} found, {} cut", counts[0].0, counts[0].1, counts[1].0, counts[1].1);
-    assert!(counts[0].1 > 0, "the paper's point check at 5 m should miss some corner cuts");
+    eprintln!(
+        "paper mode: {} found, {} cut a corner at 1 cm; certified: {} found, {} cut",
+        counts[0].0, counts[0].1, counts[1].0, counts[1].1
+    );
+    assert!(
+        counts[0].1 > 0,
+        "the paper's point check at 5 m should miss some corner cuts"
+    );
     assert_eq!(counts[1].1, 0);
-    assert!(counts[1].0 >= counts[0].0, "the certified mode finds at least as many paths");
+    assert!(
+        counts[1].0 >= counts[0].0,
+        "the certified mode finds at least as many paths"
+    );
 }

@@ -13,7 +13,9 @@ fn get(v: &JsValue, key: &str) -> JsValue {
 }
 
 fn num(v: &JsValue, key: &str) -> f64 {
-    get(v, key).as_f64().unwrap_or_else(|| panic!("{key} is not a number"))
+    get(v, key)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number"))
 }
 
 fn map() -> JsValue {
@@ -21,7 +23,13 @@ fn map() -> JsValue {
 }
 
 fn request(extra: &str) -> JsValue {
-    JSON::parse(&format!(r#"{{"samples": {}, "step": {}, "seed": {}{extra}}}"#, FixedRun::SAMPLES, FixedRun::STEP, FixedRun::SEED)).unwrap()
+    JSON::parse(&format!(
+        r#"{{"samples": {}, "step": {}, "seed": {}{extra}}}"#,
+        FixedRun::SAMPLES,
+        FixedRun::STEP,
+        FixedRun::SEED
+    ))
+    .unwrap()
 }
 
 fn error_message(e: JsValue) -> String {
@@ -31,12 +39,17 @@ fn error_message(e: JsValue) -> String {
 
 #[wasm_bindgen_test]
 fn fixed_seed_plan_matches_the_native_numbers() {
-    let result = bppt::wasm::plan(map(), request("")).map_err(JsValue::from).unwrap();
+    let result = bppt::wasm::plan(map(), request(""))
+        .map_err(JsValue::from)
+        .unwrap();
     assert_eq!(get(&result, "status").as_string().unwrap(), "found");
     let stats = get(&result, "stats");
     assert_eq!(num(&stats, "free_samples") as usize, FixedRun::FREE_SAMPLES);
     assert_eq!(num(&stats, "selected") as usize, FixedRun::SELECTED);
-    assert_eq!(num(&stats, "positions_used") as usize, FixedRun::POSITIONS_USED);
+    assert_eq!(
+        num(&stats, "positions_used") as usize,
+        FixedRun::POSITIONS_USED
+    );
     assert_eq!(num(&stats, "iterations") as usize, FixedRun::ITERATIONS);
     assert_eq!(num(&stats, "length"), FixedRun::LENGTH);
     assert!(num(&stats, "plan_ms") >= 0.0);
@@ -48,20 +61,28 @@ fn fixed_seed_plan_matches_the_native_numbers() {
 
 #[wasm_bindgen_test]
 fn trace_has_the_expected_shape() {
-    let result = bppt::wasm::plan(map(), request(r#", "trace": true"#)).map_err(JsValue::from).unwrap();
+    let result = bppt::wasm::plan(map(), request(r#", "trace": true"#))
+        .map_err(JsValue::from)
+        .unwrap();
     let trace = get(&result, "trace");
     let samples: Float64Array = get(&trace, "samples").dyn_into().unwrap();
     let free: Uint8Array = get(&trace, "free").dyn_into().unwrap();
     assert_eq!(samples.length() as usize, 2 * FixedRun::SAMPLES);
     assert_eq!(free.length() as usize, FixedRun::SAMPLES);
-    assert_eq!(free.to_vec().iter().filter(|&&f| f == 1).count(), FixedRun::FREE_SAMPLES);
+    assert_eq!(
+        free.to_vec().iter().filter(|&&f| f == 1).count(),
+        FixedRun::FREE_SAMPLES
+    );
     let chain: Float64Array = get(&trace, "chain").dyn_into().unwrap();
     assert_eq!(chain.length() as usize, 2 * (FixedRun::SELECTED + 2));
     let fits: js_sys::Array = get(&trace, "fits").dyn_into().unwrap();
     assert_eq!(fits.length() as usize, FixedRun::ITERATIONS);
     let first = fits.get(0);
     let removed: js_sys::Uint32Array = get(&first, "removed").dyn_into().unwrap();
-    assert!(removed.length() > 0, "the first fit of this run hits a building");
+    assert!(
+        removed.length() > 0,
+        "the first fit of this run hits a building"
+    );
     let last = fits.get(fits.length() - 1);
     let cp: Float64Array = get(&last, "control_points").dyn_into().unwrap();
     assert_eq!(cp.length() as usize, 2 * FixedRun::POSITIONS_USED);
@@ -72,40 +93,76 @@ fn trace_has_the_expected_shape() {
 #[wasm_bindgen_test]
 fn bad_maps_throw_naming_the_field() {
     let mut bad = map();
-    Reflect::set(&Reflect::get(&get(&bad, "obstacles"), &JsValue::from(3)).unwrap(), &"w".into(), &JsValue::from(-2)).unwrap();
-    let e = bppt::wasm::plan(bad.clone(), request("")).map_err(JsValue::from).unwrap_err();
+    Reflect::set(
+        &Reflect::get(&get(&bad, "obstacles"), &JsValue::from(3)).unwrap(),
+        &"w".into(),
+        &JsValue::from(-2),
+    )
+    .unwrap();
+    let e = bppt::wasm::plan(bad.clone(), request(""))
+        .map_err(JsValue::from)
+        .unwrap_err();
     assert_eq!(error_message(e), "obstacles[3].w must be > 0, got -2");
     bad = map();
     Reflect::set(&bad, &"start".into(), &JSON::parse("[250, 10]").unwrap()).unwrap();
-    let e = bppt::wasm::validate_map(bad).map_err(JsValue::from).unwrap_err();
-    assert_eq!(error_message(e), "start [250, 10] lies outside the 200 x 150 m area");
-    let e = bppt::wasm::validate_map(JsValue::from_str("not a map")).map_err(JsValue::from).unwrap_err();
+    let e = bppt::wasm::validate_map(bad)
+        .map_err(JsValue::from)
+        .unwrap_err();
+    assert_eq!(
+        error_message(e),
+        "start [250, 10] lies outside the 200 x 150 m area"
+    );
+    let e = bppt::wasm::validate_map(JsValue::from_str("not a map"))
+        .map_err(JsValue::from)
+        .unwrap_err();
     assert!(error_message(e).starts_with("map"), "names the map");
 }
 
 #[wasm_bindgen_test]
 fn bad_parameters_throw_naming_the_parameter() {
-    let e = bppt::wasm::plan(map(), request(r#", "degree": 9"#)).map_err(JsValue::from).unwrap_err();
+    let e = bppt::wasm::plan(map(), request(r#", "degree": 9"#))
+        .map_err(JsValue::from)
+        .unwrap_err();
     assert_eq!(error_message(e), "degree must be in 1..=7, got 9");
-    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"step": 0}"#).unwrap()).map_err(JsValue::from).unwrap_err();
+    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"step": 0}"#).unwrap())
+        .map_err(JsValue::from)
+        .unwrap_err();
     assert_eq!(error_message(e), "step must be a number >= 0.001 m, got 0");
-    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"samplez": 10}"#).unwrap()).map_err(JsValue::from).unwrap_err();
-    assert!(error_message(e).contains("samplez"), "names the unknown field");
-    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"criterion": "best"}"#).unwrap()).map_err(JsValue::from).unwrap_err();
+    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"samplez": 10}"#).unwrap())
+        .map_err(JsValue::from)
+        .unwrap_err();
+    assert!(
+        error_message(e).contains("samplez"),
+        "names the unknown field"
+    );
+    let e = bppt::wasm::plan(map(), JSON::parse(r#"{"criterion": "best"}"#).unwrap())
+        .map_err(JsValue::from)
+        .unwrap_err();
     assert!(error_message(e).contains("best"));
 }
 
 #[wasm_bindgen_test]
 fn curve_evaluation_matches_the_planned_spline() {
-    let result = bppt::wasm::plan(map(), request("")).map_err(JsValue::from).unwrap();
+    let result = bppt::wasm::plan(map(), request(""))
+        .map_err(JsValue::from)
+        .unwrap();
     let spline = get(&result, "spline");
-    let out = bppt::wasm::eval_curve(spline.clone(), &[0.0, 1.0]).map_err(JsValue::from).unwrap();
+    let out = bppt::wasm::eval_curve(spline.clone(), &[0.0, 1.0])
+        .map_err(JsValue::from)
+        .unwrap();
     let pts: Float64Array = get(&out, "points").dyn_into().unwrap();
     let m: bppt::Map = bppt::Map::from_json_str(PAPER_AREA_1).unwrap();
     assert_eq!(pts.to_vec(), vec![m.start.x, m.start.y, m.goal.x, m.goal.y]);
-    let e = bppt::wasm::eval_curve(spline.clone(), &[2.0]).map_err(JsValue::from).unwrap_err();
-    assert_eq!(error_message(e), "ts[0] must be a parameter in [0, 1], got 2");
-    let check = bppt::wasm::points_at_spacing(spline, 5.0).map_err(JsValue::from).unwrap();
+    let e = bppt::wasm::eval_curve(spline.clone(), &[2.0])
+        .map_err(JsValue::from)
+        .unwrap_err();
+    assert_eq!(
+        error_message(e),
+        "ts[0] must be a parameter in [0, 1], got 2"
+    );
+    let check = bppt::wasm::points_at_spacing(spline, 5.0)
+        .map_err(JsValue::from)
+        .unwrap();
     assert!(check.length() > 2 * 60);
 }
 
@@ -119,48 +176,100 @@ fn random_seeds_are_safe_integers() {
 
 #[wasm_bindgen_test]
 fn flying_the_fixed_plan_gives_a_flat_trajectory() {
-    let result = bppt::wasm::plan(map(), request("")).map_err(JsValue::from).unwrap();
+    let result = bppt::wasm::plan(map(), request(""))
+        .map_err(JsValue::from)
+        .unwrap();
     let spline = get(&result, "spline");
     let req = JSON::parse(r#"{"speed": 2, "model": "eq10"}"#).unwrap();
-    let flight = bppt::wasm::fly(spline.clone(), map(), req).map_err(JsValue::from).unwrap();
+    let flight = bppt::wasm::fly(spline.clone(), map(), req)
+        .map_err(JsValue::from)
+        .unwrap();
     let traj: Float64Array = get(&flight, "trajectory").dyn_into().unwrap();
     assert!(traj.length() > 50 && traj.length() % 5 == 0);
     let rows = traj.to_vec();
     let m = bppt::Map::from_json_str(PAPER_AREA_1).unwrap();
     assert_eq!((rows[0], rows[1], rows[2]), (0.0, m.start.x, m.start.y));
     // Constant speed: the duration is about the length over the speed.
-    assert!((num(&flight, "duration_s") - FixedRun::LENGTH / 2.0).abs() < 0.05 * FixedRun::LENGTH / 2.0);
+    assert!(
+        (num(&flight, "duration_s") - FixedRun::LENGTH / 2.0).abs() < 0.05 * FixedRun::LENGTH / 2.0
+    );
     let bad = JSON::parse(r#"{"speed": -1}"#).unwrap();
-    let e = bppt::wasm::fly(spline, map(), bad).map_err(JsValue::from).unwrap_err();
+    let e = bppt::wasm::fly(spline, map(), bad)
+        .map_err(JsValue::from)
+        .unwrap_err();
     assert_eq!(error_message(e), "speed must be > 0 m/s, got -1");
 }
 
 #[wasm_bindgen_test]
 fn a_dropped_grid_file_imports_and_a_bad_one_throws() {
     let grid = "type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n";
-    let map = bppt::wasm::import_file("tiny.map", grid.as_bytes(), JSON::parse(r#"{"cell": 2}"#).unwrap()).map_err(JsValue::from).unwrap();
+    let map = bppt::wasm::import_file(
+        "tiny.map",
+        grid.as_bytes(),
+        JSON::parse(r#"{"cell": 2}"#).unwrap(),
+    )
+    .map_err(JsValue::from)
+    .unwrap();
     assert_eq!(num(&map, "width"), 8.0);
     assert_eq!(num(&map, "height"), 6.0);
     let obstacles: js_sys::Array = get(&map, "obstacles").dyn_into().unwrap();
-    assert_eq!(obstacles.length(), 1, "the two blocked cells merge into one rectangle");
-    let e = bppt::wasm::import_file("tiny.map", b"type octile\nheight 3\nwidth 4\nmap\n....\n", JsValue::UNDEFINED).map_err(JsValue::from).unwrap_err();
+    assert_eq!(
+        obstacles.length(),
+        1,
+        "the two blocked cells merge into one rectangle"
+    );
+    let e = bppt::wasm::import_file(
+        "tiny.map",
+        b"type octile\nheight 3\nwidth 4\nmap\n....\n",
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)
+    .unwrap_err();
     assert!(error_message(e).starts_with("tiny.map: "), "names the file");
-    let e = bppt::wasm::import_file("city.geojson", b"{\"type\": \"Point\"}", JsValue::UNDEFINED).map_err(JsValue::from).unwrap_err();
+    let e = bppt::wasm::import_file("city.geojson", b"{\"type\": \"Point\"}", JsValue::UNDEFINED)
+        .map_err(JsValue::from)
+        .unwrap_err();
     assert!(error_message(e).starts_with("city.geojson: "));
 }
 
 #[wasm_bindgen_test]
 fn exports_parse_back() {
-    let result = bppt::wasm::plan(map(), request("")).map_err(JsValue::from).unwrap();
+    let result = bppt::wasm::plan(map(), request(""))
+        .map_err(JsValue::from)
+        .unwrap();
     let spline = get(&result, "spline");
-    let text = bppt::wasm::export_path(map(), spline.clone(), "geojson", JsValue::UNDEFINED).map_err(JsValue::from).unwrap();
+    let text = bppt::wasm::export_path(map(), spline.clone(), "geojson", JsValue::UNDEFINED)
+        .map_err(JsValue::from)
+        .unwrap();
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    assert_eq!(v["geometry"]["type"].as_str().or(v["features"][0]["geometry"]["type"].as_str()), Some("LineString"));
+    assert_eq!(
+        v["geometry"]["type"]
+            .as_str()
+            .or(v["features"][0]["geometry"]["type"].as_str()),
+        Some("LineString")
+    );
     // The paper map has no geographic origin: a QGroundControl mission cannot be placed.
-    let e = bppt::wasm::export_path(map(), spline.clone(), "plan", JsValue::UNDEFINED).map_err(JsValue::from).unwrap_err();
-    assert_eq!(error_message(e), "a QGroundControl plan needs latitude and longitude, but the map has no \"origin\"");
-    let csv = bppt::wasm::export_path(map(), spline.clone(), "csv", JSON::parse(r#"{"speed": 3}"#).unwrap()).map_err(JsValue::from).unwrap();
+    let e = bppt::wasm::export_path(map(), spline.clone(), "plan", JsValue::UNDEFINED)
+        .map_err(JsValue::from)
+        .unwrap_err();
+    assert_eq!(
+        error_message(e),
+        "a QGroundControl plan needs latitude and longitude, but the map has no \"origin\""
+    );
+    let csv = bppt::wasm::export_path(
+        map(),
+        spline.clone(),
+        "csv",
+        JSON::parse(r#"{"speed": 3}"#).unwrap(),
+    )
+    .map_err(JsValue::from)
+    .unwrap();
     assert!(csv.starts_with("t,x,y,psi,u\n") && csv.lines().count() > 10);
-    let e = bppt::wasm::export_path(map(), spline, "kml", JsValue::UNDEFINED).map_err(JsValue::from).unwrap_err();
-    assert_eq!(error_message(e), "format must be one of geojson, plan, wpl, svg, csv, got 'kml'");
+    let e = bppt::wasm::export_path(map(), spline, "kml", JsValue::UNDEFINED)
+        .map_err(JsValue::from)
+        .unwrap_err();
+    assert_eq!(
+        error_message(e),
+        "format must be one of geojson, plan, wpl, svg, csv, got 'kml'"
+    );
 }

@@ -7,7 +7,11 @@ use bppt::{BSpline, Map, Point};
 fn basis(knots: &[f64], i: usize, k: usize, t: f64, t_end: f64) -> f64 {
     if k == 0 {
         let (a, b) = (knots[i], knots[i + 1]);
-        return if (a <= t && t < b) || (t == t_end && a < b && b == t_end) { 1.0 } else { 0.0 };
+        return if (a <= t && t < b) || (t == t_end && a < b && b == t_end) {
+            1.0
+        } else {
+            0.0
+        };
     }
     let mut v = 0.0;
     let d1 = knots[i + k] - knots[i];
@@ -36,7 +40,9 @@ pub fn eval(s: &BSpline, t: f64) -> Point {
 /// A dense polyline of the curve: `n + 1` points evenly spaced in the parameter.
 pub fn dense(s: &BSpline, n: usize) -> Vec<Point> {
     let (t0, t1) = (s.knots[s.degree], s.knots[s.control_points.len()]);
-    (0..=n).map(|i| eval(s, t0 + (t1 - t0) * i as f64 / n as f64)).collect()
+    (0..=n)
+        .map(|i| eval(s, t0 + (t1 - t0) * i as f64 / n as f64))
+        .collect()
 }
 
 /// Points at arc-length spacing `step` along a dense polyline, both ends included.
@@ -64,26 +70,36 @@ pub const TOUCH: f64 = 1e-6;
 /// The point is inside the area and outside every obstacle that blocks the flight altitude,
 /// inflated by the clearance (to [`TOUCH`]).
 pub fn free(map: &Map, p: Point) -> bool {
-    if !(-TOUCH..=map.width + TOUCH).contains(&p.x) || !(-TOUCH..=map.height + TOUCH).contains(&p.y) {
+    if !(-TOUCH..=map.width + TOUCH).contains(&p.x) || !(-TOUCH..=map.height + TOUCH).contains(&p.y)
+    {
         return false;
     }
     let alt = map.altitude.unwrap_or(0.0);
-    map.obstacles.iter().filter(|o| o.height.is_none_or(|h| h >= alt)).all(|o| {
-        let dx = (o.x - p.x).max(p.x - (o.x + o.w)).max(0.0);
-        let dy = (o.y - p.y).max(p.y - (o.y + o.h)).max(0.0);
-        if map.clearance == 0.0 {
-            // Depth inside the rectangle, when inside.
-            let depth = (p.x - o.x).min(o.x + o.w - p.x).min(p.y - o.y).min(o.y + o.h - p.y);
-            dx > 0.0 || dy > 0.0 || depth < TOUCH
-        } else {
-            (dx * dx + dy * dy).sqrt() > map.clearance - TOUCH
-        }
-    })
+    map.obstacles
+        .iter()
+        .filter(|o| o.height.is_none_or(|h| h >= alt))
+        .all(|o| {
+            let dx = (o.x - p.x).max(p.x - (o.x + o.w)).max(0.0);
+            let dy = (o.y - p.y).max(p.y - (o.y + o.h)).max(0.0);
+            if map.clearance == 0.0 {
+                // Depth inside the rectangle, when inside.
+                let depth = (p.x - o.x)
+                    .min(o.x + o.w - p.x)
+                    .min(p.y - o.y)
+                    .min(o.y + o.h - p.y);
+                dx > 0.0 || dy > 0.0 || depth < TOUCH
+            } else {
+                (dx * dx + dy * dy).sqrt() > map.clearance - TOUCH
+            }
+        })
 }
 
 /// How many curve points at about `spacing` are not free (evaluated by the core's de Boor,
 /// which the Cox–de Boor tests pin, for speed; the obstacle test is this file's own).
 pub fn dense_hits(map: &Map, s: &BSpline, length: f64, spacing: f64) -> usize {
     let n = ((length / spacing) as usize).clamp(100, 200_000);
-    s.polyline(n + 1).into_iter().filter(|&p| !free(map, p)).count()
+    s.polyline(n + 1)
+        .into_iter()
+        .filter(|&p| !free(map, p))
+        .count()
 }

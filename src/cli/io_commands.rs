@@ -1,0 +1,423 @@
+//! `bppt import` and `bppt export`: the file side of the importers and exporters.
+//!
+//! Kept apart from `main.rs` so the command table there only gains two lines.
+//!
+//! The format is told by the extension. `--line N` is a line number of the `.scen` file as an
+//! editor shows it (from 1; line 1 is `version 1`). A `.tif` is a GeoTIFF tile: it becomes
+//! `MAP.png` next to `-o MAP.json` as the background, and `--labels` gives its footprints in
+//! the tile's projected CRS. Without `-o`, the map goes to stdout.
+
+use super::{Args, load_map, request_from};
+use bppt::io::export::{self, MissionOptions, Waypoints};
+use bppt::io::import::imagery::{
+    STRETCH_HIGH_PERCENTILE, STRETCH_LOW_PERCENTILE, encode_gray_png, stretch_to_u8,
+};
+use bppt::io::import::{self, Cover, GeoJsonOptions, OccupancyOptions, ProjectedExtent};
+use bppt::world::map::{Background, GeoOrigin};
+use bppt::{Map, Point, plan};
+use std::path::{Path, PathBuf};
+
+/// TIFF tags of GeoTIFF georeferencing.
+const TAG_MODEL_PIXEL_SCALE: u16 = 33550;
+const TAG_MODEL_TIEPOINT: u16 = 33922;
+const TAG_GEO_KEY_DIRECTORY: u16 = 34735;
+/// GeoKey `ProjectedCSTypeGeoKey`: the EPSG code of a projected CRS.
+const GEOKEY_PROJECTED_CS: u16 = 3072;
+
+pub const IMPORT_USAGE: &str = "  bppt import FILE.geojson|FILE.map|FILE.png|FILE.tif [--origin LAT,LON] [--cell M] [--cover bbox|cells]
+                     [--scen FILE.scen --line N] [--start X,Y --goal X,Y] [--labels FOOTPRINTS.geojson]
+                     [--extent WEST,SOUTH,WIDTH,HEIGHT] [--threshold 0..255] [--name TEXT] [--attribution TEXT] [--altitude M] [--clearance M]
+                     [-o MAP.json]
+  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options] [--spacing M | --tolerance M]
+                     [--speed M/S] [--scale PX/M] [-o FILE]";
+
+/// `bppt import`: any supported file into a map in the project's format.
+pub fn cmd_import(mut args: Args) -> Result<(), String> {
+    let out: Option<String> = args.value("-o", "an output MAP.json")?;
+    let path = args.next_positional().ok_or("import needs a FILE")?;
+    let opts = ImportArgs::read(&mut args)?;
+    let ext = extension(&path);
+    let mut map = match ext.as_str() {
+        "geojson" | "json" => import::import_geojson(&read_text(&path)?, &opts.geojson())
+            .map_err(|e| format!("{path}: {e}"))?,
+        "map" => import_movingai_file(&path, &mut args, opts.cell.unwrap_or(import::DEFAULT_CELL))?,
+        "png" => {
+            let threshold = args.value(
+                "--threshold",
+                "a luminance 0..255 below which pixels are obstacles",
+            )?;
+            let o = OccupancyOptions {
+                cell: opts.cell.unwrap_or(import::DEFAULT_CELL),
+                threshold: threshold.unwrap_or(import::occupancy::DEFAULT_DARK_THRESHOLD),
+            };
+            import::import_occupancy_png(&read_bytes(&path)?, &o)
+                .map_err(|e| format!("{path}: {e}"))?
+        }
+        "tif" | "tiff" => import_geotiff(&path, &opts, out.as_deref())?,
+        _ => {
+            return Err(format!(
+                "{path}: cannot tell the format from the extension '.{ext}' (use .geojson, .map, .png or .tif)"
+            ));
+        }
+    };
+    args.finish()?;
+    opts.apply(&mut map, &path)?;
+    eprintln!(
+        "bppt: {path}: {} obstacles over {} x {} m",
+        map.obstacles.len(),
+        map.width,
+        map.height
+    );
+    let text = map.to_json_string();
+    match out {
+        Some(o) => std::fs::write(&o, text + "\n").map_err(|e| format!("cannot write {o}: {e}")),
+        None => {
+            println!("{text}");
+            Ok(())
+        }
+    }
+}
+
+/// The options every importer shares.
+struct ImportArgs {
+    origin: Option<GeoOrigin>,
+    cell: Option<f64>,
+    cover: Cover,
+    start: Option<Point>,
+    goal: Option<Point>,
+    labels: Option<String>,
+    extent: Option<ProjectedExtent>,
+    name: Option<String>,
+    attribution: Option<String>,
+    altitude: Option<f64>,
+    clearance: Option<f64>,
+}
+
+impl ImportArgs {
+    fn read(args: &mut Args) -> Result<Self, String> {
+        let origin = args
+            .list::<f64>("--origin", "LAT,LON in degrees")?
+            .map(|v| pair(&v, "--origin"))
+            .transpose()?;
+        Ok(ImportArgs {
+            origin: origin.map(|(lat, lon)| GeoOrigin::new(lat, lon)),
+            cell: args.value("--cell", "a cell size in metres")?,
+            cover: args.value("--cover", "bbox or cells")?.unwrap_or_default(),
+            start: args
+                .list::<f64>("--start", "X,Y in metres")?
+                .map(|v| pair(&v, "--start").map(|(x, y)| Point::new(x, y)))
+                .transpose()?,
+            goal: args
+                .list::<f64>("--goal", "X,Y in metres")?
+                .map(|v| pair(&v, "--goal").map(|(x, y)| Point::new(x, y)))
+                .transpose()?,
+            labels: args.value("--labels", "a GeoJSON file of footprints")?,
+            extent: args
+                .list::<f64>(
+                    "--extent",
+                    "WEST,SOUTH,WIDTH,HEIGHT in the data's projected units",
+                )?
+                .map(|v| extent(&v))
+                .transpose()?,
+            name: args.value("--name", "a map name")?,
+            attribution: args.value("--attribution", "a credit line")?,
+            altitude: args.value("--altitude", "a flight altitude in metres")?,
+            clearance: args.value("--clearance", "a clearance in metres")?,
+        })
+    }
+
+    fn geojson(&self) -> GeoJsonOptions {
+        GeoJsonOptions {
+            origin: self.origin,
+            cover: self.cover,
+            cell: self.cell.unwrap_or(import::DEFAULT_CELL),
+            extent: self.extent,
+        }
+    }
+
+    /// Name, endpoints and flight settings given on the command line, then a final check.
+    fn apply(&self, map: &mut Map, path: &str) -> Result<(), String> {
+        map.name = self.name.clone().unwrap_or_else(|| file_stem(path));
+        if self.attribution.is_some() {
+            map.attribution.clone_from(&self.attribution);
+        }
+        if map.origin.is_none() {
+            map.origin = self.origin; // grids and images: geo-referenced only when told
+        }
+        map.altitude = self.altitude.or(map.altitude);
+        map.clearance = self.clearance.unwrap_or(map.clearance);
+        match (self.start, self.goal) {
+            (Some(s), Some(g)) => (map.start, map.goal) = (s, g),
+            (None, None) => {}
+            _ => return Err("give both --start and --goal, or neither".into()),
+        }
+        map.validate().map_err(|e| e.to_string())
+    }
+}
+
+fn pair(v: &[f64], name: &str) -> Result<(f64, f64), String> {
+    match v {
+        [a, b] => Ok((*a, *b)),
+        _ => Err(format!(
+            "{name} expects two numbers separated by a comma, got {}",
+            v.len()
+        )),
+    }
+}
+
+fn extent(v: &[f64]) -> Result<ProjectedExtent, String> {
+    match *v {
+        [west, south, width, height] => Ok(ProjectedExtent {
+            west,
+            south,
+            width,
+            height,
+        }),
+        _ => Err(format!(
+            "--extent expects WEST,SOUTH,WIDTH,HEIGHT, got {} numbers",
+            v.len()
+        )),
+    }
+}
+
+fn import_movingai_file(path: &str, args: &mut Args, cell: f64) -> Result<Map, String> {
+    let text = read_text(path)?;
+    let scen_path: Option<String> = args.value("--scen", "a .scen file")?;
+    let line: Option<usize> = args.value("--line", "a line number of the .scen file (from 1)")?;
+    let scenario = match (&scen_path, line) {
+        (Some(sp), Some(n)) => {
+            let all = import::parse_scenarios(&read_text(sp)?).map_err(|e| format!("{sp}: {e}"))?;
+            let s = all.into_iter().find(|s| s.line == n);
+            Some(s.ok_or_else(|| format!("{sp}: line {n} is not a scenario line"))?)
+        }
+        (None, None) => None,
+        _ => return Err("give both --scen FILE and --line N, or neither".into()),
+    };
+    import::import_movingai(&text, scenario.as_ref(), cell).map_err(|e| format!("{path}: {e}"))
+}
+
+/// A 16-bit GeoTIFF tile as a stretched 8-bit PNG background, with `--labels` footprints
+/// (in the tile's projected CRS) as obstacles. The PNG is written next to the map.
+fn import_geotiff(path: &str, opts: &ImportArgs, out: Option<&str>) -> Result<Map, String> {
+    let labels = opts
+        .labels
+        .as_deref()
+        .ok_or("a .tif import needs --labels FOOTPRINTS.geojson for the obstacles")?;
+    let tile = read_geotiff(path)?;
+    let image_path = match out {
+        Some(o) => Path::new(o).with_extension("png"),
+        None => PathBuf::from(format!("{}.png", file_stem(path))),
+    };
+    let pixels = stretch_to_u8(
+        &tile.samples,
+        STRETCH_LOW_PERCENTILE,
+        STRETCH_HIGH_PERCENTILE,
+    );
+    let png = encode_gray_png(tile.width, tile.height, &pixels).map_err(|e| e.to_string())?;
+    std::fs::write(&image_path, &png)
+        .map_err(|e| format!("cannot write {}: {e}", image_path.display()))?;
+    eprintln!("bppt: wrote {} ({} bytes)", image_path.display(), png.len());
+    let (w, h) = (
+        f64::from(tile.width) * tile.pixel.0,
+        f64::from(tile.height) * tile.pixel.1,
+    );
+    let extent = ProjectedExtent {
+        west: tile.corner.0,
+        south: tile.corner.1 - h,
+        width: w,
+        height: h,
+    };
+    let options = GeoJsonOptions {
+        extent: Some(opts.extent.unwrap_or(extent)),
+        ..opts.geojson()
+    };
+    let mut map = import::import_geojson(&read_text(labels)?, &options)
+        .map_err(|e| format!("{labels}: {e}"))?;
+    let image = image_path
+        .file_name()
+        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    map.background = Some(Background {
+        image,
+        x: 0.0,
+        y: 0.0,
+        width: w,
+        height: h,
+    });
+    Ok(map)
+}
+
+/// A single-band 16-bit GeoTIFF: samples and its north-west corner and pixel size.
+struct GeoTiff {
+    width: u32,
+    height: u32,
+    samples: Vec<u16>,
+    /// Projected coordinates of the top-left corner of the top-left pixel.
+    corner: (f64, f64),
+    /// Pixel size east and south, in CRS units.
+    pixel: (f64, f64),
+}
+
+/// The CLI is native; `wasm-pack test` still compiles it for wasm32, where the `tiff` crate
+/// (a native-only dependency) is absent.
+#[cfg(target_arch = "wasm32")]
+fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
+    Err(format!("{path}: GeoTIFF import needs the native bppt"))
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
+    use tiff::decoder::{Decoder, DecodingResult};
+    use tiff::tags::Tag;
+    let err = |e: tiff::TiffError| format!("{path}: {e}");
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+    let mut d = Decoder::new(std::io::BufReader::new(file)).map_err(err)?;
+    let (width, height) = d.dimensions().map_err(err)?;
+    let samples = match d.read_image().map_err(err)? {
+        DecodingResult::U16(v) if v.len() == (width * height) as usize => v,
+        DecodingResult::U8(v) if v.len() == (width * height) as usize => {
+            v.into_iter().map(|b| u16::from(b) << 8).collect()
+        }
+        _ => return Err(format!("{path}: expected one band of 8- or 16-bit samples")),
+    };
+    let scale = d
+        .get_tag_f64_vec(Tag::Unknown(TAG_MODEL_PIXEL_SCALE))
+        .map_err(|_| format!("{path}: no GeoTIFF ModelPixelScale tag"))?;
+    let tie = d
+        .get_tag_f64_vec(Tag::Unknown(TAG_MODEL_TIEPOINT))
+        .map_err(|_| format!("{path}: no GeoTIFF ModelTiepoint tag"))?;
+    if scale.len() < 2 || tie.len() < 6 {
+        return Err(format!("{path}: malformed GeoTIFF georeferencing tags"));
+    }
+    let keys = d
+        .get_tag_u16_vec(Tag::Unknown(TAG_GEO_KEY_DIRECTORY))
+        .unwrap_or_default();
+    if let Some(code) = keys
+        .chunks_exact(4)
+        .skip(1)
+        .find(|k| k[0] == GEOKEY_PROJECTED_CS)
+        .map(|k| k[3])
+    {
+        eprintln!(
+            "bppt: {path}: EPSG:{code}, {width} x {height} px at {} x {} units",
+            scale[0], scale[1]
+        );
+    }
+    // The tie point maps raster (i, j) to (X, Y); the corner is raster (0, 0).
+    let corner = (tie[3] - tie[0] * scale[0], tie[4] + tie[1] * scale[1]);
+    Ok(GeoTiff {
+        width,
+        height,
+        samples,
+        corner,
+        pixel: (scale[0], scale[1]),
+    })
+}
+
+/// `bppt export`: plan on a map, then write the path (or the view) in another format.
+pub fn cmd_export(mut args: Args) -> Result<(), String> {
+    let out: Option<String> = args.value("-o", "an output file")?;
+    let path = args.next_positional().ok_or("export needs a MAP.json")?;
+    let format: String = args
+        .value("--format", "geojson, plan, wpl, csv, svg or png")?
+        .ok_or("export needs --format")?;
+    let spacing: Option<f64> = args.value("--spacing", "a waypoint spacing in metres")?;
+    let tolerance: Option<f64> = args.value("--tolerance", "a deviation tolerance in metres")?;
+    let speed: Option<f64> = args.value("--speed", "a cruise speed in m/s")?;
+    let scale: f64 = args
+        .value("--scale", "pixels per metre")?
+        .unwrap_or(export::DEFAULT_PNG_SCALE);
+    let request = request_from(&mut args)?;
+    args.finish()?;
+    let map = load_map(&path)?;
+    let result = plan(&map, &request).map_err(|e| e.to_string())?;
+    let spline = result.spline.as_ref();
+    let need = || {
+        spline.ok_or_else(|| {
+            format!(
+                "{path}: no path found ({}); nothing to export",
+                result.status.name()
+            )
+        })
+    };
+    let waypoints = match (spacing, tolerance) {
+        (_, Some(t)) => Waypoints::Tolerance(t),
+        (s, None) => Waypoints::Spacing(s.unwrap_or(export::DEFAULT_WAYPOINT_SPACING)),
+    };
+    let mission = MissionOptions {
+        cruise_speed: speed.unwrap_or(MissionOptions::default().cruise_speed),
+        ..MissionOptions::default()
+    };
+    let bytes: Vec<u8> = match format.as_str() {
+        "geojson" | "plan" | "wpl" | "csv" => {
+            export::path_text(&map, need()?, &format, waypoints, &mission)
+                .map_err(|e| e.to_string())?
+                .into_bytes()
+        }
+        "svg" => export::map_svg(
+            &map,
+            spline.map(|s| s.polyline(export::DRAW_SAMPLES)).as_deref(),
+        )
+        .into_bytes(),
+        "png" => render_png(
+            &map,
+            &path,
+            spline.map(|s| s.polyline(export::DRAW_SAMPLES)).as_deref(),
+            scale,
+        )?,
+        other => {
+            return Err(format!(
+                "--format must be geojson, plan, wpl, csv, svg or png, got '{other}'"
+            ));
+        }
+    };
+    match out {
+        Some(o) => std::fs::write(&o, bytes).map_err(|e| format!("cannot write {o}: {e}")),
+        None => {
+            use std::io::Write;
+            match std::io::stdout().write_all(&bytes) {
+                // A closed reader (`bppt export ... | head`) is not an error.
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    Err(format!("cannot write the output: {e}"))
+                }
+                _ => Ok(()),
+            }
+        }
+    }
+}
+
+/// The view as PNG, with the map's background image when it can be read (a PNG next to the map).
+fn render_png(
+    map: &Map,
+    map_path: &str,
+    path: Option<&[Point]>,
+    scale: f64,
+) -> Result<Vec<u8>, String> {
+    let background = map.background.as_ref().and_then(|b| {
+        let file = Path::new(map_path)
+            .parent()
+            .unwrap_or(Path::new("."))
+            .join(&b.image);
+        std::fs::read(file).ok()
+    });
+    export::map_png(map, path, background.as_deref(), scale).map_err(|e| e.to_string())
+}
+
+fn extension(path: &str) -> String {
+    Path::new(path)
+        .extension()
+        .map_or(String::new(), |e| e.to_string_lossy().to_ascii_lowercase())
+}
+
+fn file_stem(path: &str) -> String {
+    Path::new(path)
+        .file_stem()
+        .map_or(String::new(), |s| s.to_string_lossy().into_owned())
+}
+
+fn read_text(path: &str) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))
+}
+
+fn read_bytes(path: &str) -> Result<Vec<u8>, String> {
+    std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))
+}

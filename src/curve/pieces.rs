@@ -1,0 +1,197 @@
+//! A B-spline as polynomial pieces, one per knot span, in the power basis of a local
+//! parameter `u` in `[0, 1]`: the fast form for the many evaluations of Steps 7 and 8
+//! (check points, arc length), where de Boor's recursion and the span search dominate.
+
+use crate::curve::bspline::{BSpline, MAX_DEGREE};
+use crate::geometry::point::{Point, Vec2};
+
+/// One knot span `[a, b]` of a curve as `p(u) = c_0 + c_1 u + ... + c_k u^k`, `u = (t - a) / (b - a)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Piece {
+    /// The span's knot index `j` in the curve (`[knots[j], knots[j + 1]]`).
+    pub span: usize,
+    /// Start of the span in the curve parameter.
+    pub a: f64,
+    /// End of the span in the curve parameter.
+    pub b: f64,
+    degree: usize,
+    coeffs: [Vec2; MAX_DEGREE + 1],
+    speed_bound: f64,
+}
+
+impl Piece {
+    /// Span `j` of `curve` (which must be a non-empty span).
+    pub fn new(curve: &BSpline, j: usize) -> Piece {
+        let k = curve.degree;
+        let bez = curve.bezier_span(j);
+        let mut coeffs = [Vec2::default(); MAX_DEGREE + 1];
+        // Bézier to power basis: c_m = C(k, m) * sum_i (-1)^(m - i) C(m, i) b_i.
+        for (m, c) in coeffs.iter_mut().enumerate().take(k + 1) {
+            let mut acc = Vec2::default();
+            for (i, b) in bez.iter().enumerate().take(m + 1) {
+                let sign = if (m - i) % 2 == 0 { 1.0 } else { -1.0 };
+                acc = acc + b.to_vec2() * (sign * binomial(m, i));
+            }
+            *c = acc * binomial(k, m);
+        }
+        let speed_bound = bez
+            .windows(2)
+            .map(|w| (w[1] - w[0]).length() * k as f64)
+            .fold(0.0, f64::max);
+        Piece {
+            span: j,
+            a: curve.knots[j],
+            b: curve.knots[j + 1],
+            degree: k,
+            coeffs,
+            speed_bound,
+        }
+    }
+
+    /// The point at local parameter `u` (Horner).
+    pub fn point(&self, u: f64) -> Point {
+        let mut acc = self.coeffs[self.degree];
+        for m in (0..self.degree).rev() {
+            acc = acc * u + self.coeffs[m];
+        }
+        acc.to_point()
+    }
+
+    /// `dp/du` at `u`; divide by `b - a` for the curve's `ds/dt`.
+    pub fn velocity_u(&self, u: f64) -> Vec2 {
+        let k = self.degree;
+        if k == 0 {
+            return Vec2::default();
+        }
+        let mut acc = self.coeffs[k] * k as f64;
+        for m in (1..k).rev() {
+            acc = acc * u + self.coeffs[m] * m as f64;
+        }
+        acc
+    }
+
+    /// `d²p/du²` at `u`; divide by `(b - a)²` for the curve's `d²s/dt²`.
+    pub fn acceleration_u(&self, u: f64) -> Vec2 {
+        let k = self.degree;
+        if k < 2 {
+            return Vec2::default();
+        }
+        let mut acc = self.coeffs[k] * (k * (k - 1)) as f64;
+        for m in (2..k).rev() {
+            acc = acc * u + self.coeffs[m] * (m * (m - 1)) as f64;
+        }
+        acc
+    }
+
+    /// An upper bound of `|dp/du|` on `[0, 1]`: the longest control point of the derivative's
+    /// Bézier form, `k |b_(i+1) - b_i|` (convex-hull property), close to the true maximum.
+    pub fn speed_bound(&self) -> f64 {
+        self.speed_bound
+    }
+
+    /// The curve parameter of local `u`.
+    pub fn t(&self, u: f64) -> f64 {
+        self.a + (self.b - self.a) * u
+    }
+
+    /// Arc length over `[u0, u1]`, by one 5-point Gauss–Legendre rule.
+    pub fn arc(&self, u0: f64, u1: f64) -> f64 {
+        let (mid, half) = (0.5 * (u0 + u1), 0.5 * (u1 - u0));
+        GAUSS_5
+            .iter()
+            .map(|&(x, w)| w * self.velocity_u(mid + half * x).length())
+            .sum::<f64>()
+            * half
+    }
+
+    /// Arc length of the whole span, by [`ARC_PIECES`] Gauss–Legendre pieces.
+    pub fn length(&self) -> f64 {
+        (0..ARC_PIECES)
+            .map(|p| {
+                self.arc(
+                    p as f64 / ARC_PIECES as f64,
+                    (p + 1) as f64 / ARC_PIECES as f64,
+                )
+            })
+            .sum()
+    }
+}
+
+/// Gauss–Legendre pieces per span for [`Piece::length`].
+pub const ARC_PIECES: usize = 4;
+
+/// Gauss–Legendre nodes and weights on `[-1, 1]`, 5 points (exact to degree 9).
+pub const GAUSS_5: [(f64, f64); 5] = [
+    (0.0, 0.568_888_888_888_888_9),
+    (-0.538_469_310_105_683, 0.478_628_670_499_366_5),
+    (0.538_469_310_105_683, 0.478_628_670_499_366_5),
+    (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+    (0.906_179_845_938_664, 0.236_926_885_056_189_1),
+];
+
+fn binomial(n: usize, r: usize) -> f64 {
+    (0..r).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
+}
+
+/// Every non-empty span of `curve` as a [`Piece`], in curve order.
+pub fn pieces(curve: &BSpline) -> Vec<Piece> {
+    curve.spans().map(|j| Piece::new(curve, j)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn curve(k: usize) -> BSpline {
+        let pts = (0..9)
+            .map(|i| Point::new(i as f64 * 2.0, ((i * 7) % 5) as f64))
+            .collect();
+        BSpline::clamped_uniform(pts, k).unwrap()
+    }
+
+    #[test]
+    fn pieces_agree_with_de_boor_and_the_derivative_curve() {
+        for k in 1..=MAX_DEGREE.min(7) {
+            let c = curve(k.min(8));
+            let d1 = c.derivative();
+            for p in pieces(&c) {
+                for i in 0..=10 {
+                    let u = i as f64 / 10.0;
+                    let t = p.t(u);
+                    assert!(p.point(u).distance(c.eval(t)) < 1e-9, "k={k}");
+                    if k >= 2 && i > 0 && i < 10 {
+                        let a = p.acceleration_u(u) * (1.0 / ((p.b - p.a) * (p.b - p.a)));
+                        assert!(
+                            (a - c.derivative().derivative().eval(t).to_vec2()).length()
+                                < 1e-5 * (1.0 + a.length()),
+                            "k={k}"
+                        );
+                    }
+                    // At a knot the derivative curve of degree 0 takes the next span's value.
+                    if i > 0 && i < 10 {
+                        let v = p.velocity_u(u) * (1.0 / (p.b - p.a));
+                        assert!((v - d1.eval(t).to_vec2()).length() < 1e-7, "k={k}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn speed_bound_holds() {
+        for p in pieces(&curve(3)) {
+            let max = (0..=100)
+                .map(|i| p.velocity_u(i as f64 / 100.0).length())
+                .fold(0.0, f64::max);
+            assert!(max <= p.speed_bound() + 1e-12 && p.speed_bound() < 3.0 * max);
+        }
+    }
+
+    #[test]
+    fn length_of_a_straight_piece_is_exact() {
+        let c =
+            BSpline::clamped_uniform(vec![Point::new(0.0, 0.0), Point::new(3.0, 4.0)], 3).unwrap();
+        let total: f64 = pieces(&c).iter().map(Piece::length).sum();
+        assert!((total - 5.0).abs() < 1e-12);
+    }
+}

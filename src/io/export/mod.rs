@@ -1,0 +1,103 @@
+//! Exporters: a planned path (and the map under it) in the formats other tools read:
+//! GeoJSON, QGroundControl `.plan` and `QGC WPL 110`, a trajectory CSV, SVG and PNG.
+//!
+//! Exporters return text or bytes; writing files is the caller's business.
+
+pub mod csv;
+pub mod geojson;
+pub mod qgc;
+pub mod raster;
+pub mod svg;
+pub mod waypoints;
+
+pub use csv::trajectory_csv;
+pub use geojson::path_geojson;
+pub use qgc::{DEFAULT_MISSION_ALTITUDE, MissionOptions, qgc_plan, qgc_wpl};
+pub use raster::{DEFAULT_PNG_SCALE, map_png};
+pub use svg::map_svg;
+pub use waypoints::{DEFAULT_WAYPOINT_SPACING, Waypoints, waypoints};
+
+use crate::curve::bspline::BSpline;
+use crate::world::map::Map;
+use std::fmt;
+
+/// Points per drawn curve in the SVG and PNG views.
+pub const DRAW_SAMPLES: usize = 400;
+
+/// The text formats of [`path_text`].
+pub const TEXT_FORMATS: [&str; 5] = ["geojson", "plan", "wpl", "svg", "csv"];
+
+/// A planned curve on `map` as text in one of [`TEXT_FORMATS`]: the waypoints by `rule` as
+/// GeoJSON, a QGroundControl mission or WPL file, the map and curve as SVG, or the eq. (10)
+/// flight at the mission's cruise speed as CSV. The CLI and the wasm bindings both write
+/// through here.
+pub fn path_text(
+    map: &Map,
+    spline: &BSpline,
+    format: &str,
+    rule: Waypoints,
+    mission: &MissionOptions,
+) -> Result<String, ExportError> {
+    match format {
+        "geojson" => Ok(path_geojson(map, &waypoints(spline, rule))),
+        "plan" => qgc_plan(map, &waypoints(spline, rule), mission),
+        "wpl" => qgc_wpl(map, &waypoints(spline, rule), mission),
+        "svg" => Ok(map_svg(map, Some(&spline.polyline(DRAW_SAMPLES)))),
+        "csv" => {
+            let request = crate::uav::flight::FlightRequest {
+                speed: mission.cruise_speed,
+                ..Default::default()
+            };
+            let flight = crate::uav::flight::fly(
+                spline,
+                &crate::world::collision::World::new(map),
+                &request,
+            )
+            .map_err(|e| ExportError::Flight(e.to_string()))?;
+            Ok(trajectory_csv(&flight.trajectory, map.origin))
+        }
+        other => Err(ExportError::BadOption {
+            option: "format",
+            message: format!("must be one of {}, got '{other}'", TEXT_FORMATS.join(", ")),
+        }),
+    }
+}
+
+/// Why an export could not be made.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExportError {
+    /// The format needs latitude and longitude, and the map has no `origin`.
+    NotGeoReferenced(&'static str),
+    /// No waypoints to write.
+    NoWaypoints,
+    /// An option is out of range.
+    BadOption {
+        /// The option.
+        option: &'static str,
+        /// What is wrong.
+        message: String,
+    },
+    /// An image could not be made or read.
+    Image(String),
+    /// The trajectory for the CSV could not be flown.
+    Flight(String),
+}
+
+impl fmt::Display for ExportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ExportError::NotGeoReferenced(format) => {
+                write!(
+                    f,
+                    "a {format} needs latitude and longitude, but the map has no \"origin\""
+                )
+            }
+            ExportError::NoWaypoints => write!(f, "there are no waypoints to export"),
+            ExportError::BadOption { option, message } => write!(f, "{option} {message}"),
+            ExportError::Image(m) => write!(f, "image: {m}"),
+            ExportError::Flight(m) => write!(f, "flight: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for ExportError {}

@@ -1,0 +1,739 @@
+//! Building footprints from GeoJSON (RFC 7946 lon/lat, or projected metres such as UTM)
+//! into a map of rectangle obstacles.
+//!
+//! Geographic data is projected onto a local tangent plane around an origin (by default the
+//! data's south-west corner) with [`LocalFrame`]. Projected data (a `crs` member naming an
+//! EPSG code, as GDAL writes it) is used as it is, shifted so the extent's south-west corner
+//! is `(0, 0)`; for UTM (EPSG 326xx/327xx) the origin's latitude and longitude follow from
+//! [`utm_to_geo`].
+
+use super::cover::rasterize_polygon;
+use super::{Cover, DEFAULT_CELL, ImportError, check_cell, place_start_goal};
+use crate::geometry::point::Point;
+use crate::geometry::rect::Rect;
+use crate::io::geo::{LocalFrame, UtmZone, utm_grid_convergence, utm_to_geo};
+use crate::world::map::{GeoOrigin, Map, Obstacle};
+use serde_json::Value;
+
+/// Obstacle edges are rounded outward to this many metres (keeps map files short).
+pub const EDGE_RESOLUTION: f64 = 0.01;
+
+/// Most cells one footprint may rasterize into with [`Cover::Cells`] (a guard against a
+/// huge polygon or a tiny cell exhausting memory).
+pub const MAX_CELLS_PER_FOOTPRINT: f64 = 4.0e6;
+
+/// Storey height used when a building gives `levels` but no `height`, metres.
+pub const LEVEL_HEIGHT: f64 = 3.0;
+
+/// How to read a GeoJSON file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GeoJsonOptions {
+    /// The map's `(0, 0)` corner for lon/lat data (default: the data's south-west corner);
+    /// for projected data without a known zone, the geographic position of the extent's corner.
+    pub origin: Option<GeoOrigin>,
+    /// How each footprint becomes rectangles.
+    pub cover: Cover,
+    /// Cell size of [`Cover::Cells`], metres.
+    pub cell: f64,
+    /// For projected data: the map area in the data's units (default: the data's bounds).
+    pub extent: Option<ProjectedExtent>,
+}
+
+impl Default for GeoJsonOptions {
+    fn default() -> Self {
+        GeoJsonOptions {
+            origin: None,
+            cover: Cover::BoundingBox,
+            cell: DEFAULT_CELL,
+            extent: None,
+        }
+    }
+}
+
+/// A rectangle in projected coordinates (e.g. UTM metres) that becomes the map area.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProjectedExtent {
+    /// Smallest easting.
+    pub west: f64,
+    /// Smallest northing.
+    pub south: f64,
+    /// Extent east, metres.
+    pub width: f64,
+    /// Extent north, metres.
+    pub height: f64,
+}
+
+/// The coordinate reference system named by a GeoJSON `crs` member.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Crs {
+    /// WGS84 lon/lat (RFC 7946, the default).
+    Geographic,
+    /// EPSG:3857, the web map tiles' spherical Mercator.
+    WebMercator,
+    /// Projected metres, with the UTM zone when the EPSG code names one.
+    Projected(Option<UtmZone>),
+}
+
+/// One polygon of a feature, rings as written (outer ring first).
+struct Footprint {
+    feature: usize,
+    rings: Vec<Vec<[f64; 2]>>,
+    height: Option<f64>,
+    label: Option<String>,
+}
+
+/// Builds a map from GeoJSON building footprints.
+///
+/// Start and goal are placed in free space near the south-west and north-east corners;
+/// the caller may move them. Name and attribution are left empty for the caller.
+pub fn import_geojson(text: &str, options: &GeoJsonOptions) -> Result<Map, ImportError> {
+    let cell = check_cell(options.cell)?;
+    let value: Value =
+        serde_json::from_str(text).map_err(|e| ImportError::NotGeoJson(e.to_string()))?;
+    let mut footprints = read_footprints(&value)?;
+    if footprints.is_empty() {
+        return Err(ImportError::NoPolygons);
+    }
+    let (area, origin, project) = match read_crs(&value)? {
+        Crs::Geographic => geographic_frame(&footprints, options)?,
+        Crs::WebMercator => {
+            // Its metres stretch by 1 / cos(latitude): back to lon/lat, then a true local frame.
+            footprints
+                .iter_mut()
+                .flat_map(|f| f.rings.iter_mut().flatten())
+                .for_each(|p| *p = web_mercator_to_lon_lat(*p));
+            geographic_frame(&footprints, options)?
+        }
+        Crs::Projected(zone) => projected_frame(&footprints, options, zone)?,
+    };
+    // On the edge lattice, so that obstacles clipped to it keep short sizes.
+    let area = round_outward(area);
+    let mut map = Map::new(area.width(), area.height(), Point::ORIGIN, Point::ORIGIN);
+    map.origin = origin;
+    for f in &footprints {
+        let rings: Vec<Vec<Point>> = f
+            .rings
+            .iter()
+            .map(|r| r.iter().map(|&p| project(p)).collect())
+            .collect();
+        map.obstacles
+            .extend(cover_footprint(&rings, map.area(), options.cover, cell, f)?);
+    }
+    if map.obstacles.is_empty() {
+        return Err(ImportError::NothingInArea);
+    }
+    place_start_goal(&mut map)?;
+    map.validate()?;
+    Ok(map)
+}
+
+type Projection = Box<dyn Fn([f64; 2]) -> Point>;
+
+/// Lon/lat data: a local frame at the origin, the area from it to the data's north-east corner.
+fn geographic_frame(
+    footprints: &[Footprint],
+    options: &GeoJsonOptions,
+) -> Result<(Rect, Option<GeoOrigin>, Projection), ImportError> {
+    for f in footprints {
+        for &[lon, lat] in f.rings.iter().flatten() {
+            if !((-180.0..=180.0).contains(&lon) && (-90.0..=90.0).contains(&lat)) {
+                let expected = "WGS84 longitude in [-180, 180], latitude in [-90, 90]; projected data needs a \"crs\" member".into();
+                return Err(ImportError::OutOfRange {
+                    feature: f.feature,
+                    position: [lon, lat],
+                    expected,
+                });
+            }
+        }
+    }
+    let bounds = data_bounds(footprints);
+    let origin = options
+        .origin
+        .unwrap_or(GeoOrigin::new(bounds.y0, bounds.x0));
+    let frame = LocalFrame::new(origin);
+    let ne = frame.to_local(bounds.y1, bounds.x1);
+    if ne.x <= 0.0 || ne.y <= 0.0 {
+        return Err(ImportError::NothingInArea);
+    }
+    Ok((
+        Rect::from_origin_size(0.0, 0.0, ne.x, ne.y),
+        Some(origin),
+        Box::new(move |[lon, lat]| frame.to_local(lat, lon)),
+    ))
+}
+
+/// Projected data: the extent (given, or the data's bounds) shifted to start at `(0, 0)`.
+fn projected_frame(
+    footprints: &[Footprint],
+    options: &GeoJsonOptions,
+    zone: Option<UtmZone>,
+) -> Result<(Rect, Option<GeoOrigin>, Projection), ImportError> {
+    if zone.is_some() {
+        check_utm_range(footprints)?;
+    }
+    let e = options.extent.unwrap_or_else(|| {
+        let b = data_bounds(footprints);
+        ProjectedExtent {
+            west: b.x0,
+            south: b.y0,
+            width: b.width(),
+            height: b.height(),
+        }
+    });
+    if !(e.width > 0.0 && e.height > 0.0 && e.west.is_finite() && e.south.is_finite()) {
+        return Err(ImportError::BadOption {
+            option: "extent",
+            message: format!("must have a size > 0, got {} x {}", e.width, e.height),
+        });
+    }
+    // A UTM map's +y is grid north, which the origin's rotation records.
+    let origin = zone
+        .map(|z| GeoOrigin {
+            rotation: utm_grid_convergence(z, e.west, e.south),
+            ..utm_to_geo(z, e.west, e.south)
+        })
+        .or(options.origin);
+    let (west, south) = (e.west, e.south);
+    Ok((
+        Rect::from_origin_size(0.0, 0.0, e.width, e.height),
+        origin,
+        Box::new(move |[x, y]| Point::new(x - west, y - south)),
+    ))
+}
+
+/// Radius of the EPSG:3857 sphere, metres.
+const WEB_MERCATOR_RADIUS: f64 = 6_378_137.0;
+
+fn web_mercator_to_lon_lat([x, y]: [f64; 2]) -> [f64; 2] {
+    [
+        (x / WEB_MERCATOR_RADIUS).to_degrees(),
+        (y / WEB_MERCATOR_RADIUS).sinh().atan().to_degrees(),
+    ]
+}
+
+/// UTM eastings and northings a zone can hold, metres.
+const UTM_EASTING_RANGE: std::ops::RangeInclusive<f64> = 0.0..=1_000_000.0;
+const UTM_NORTHING_RANGE: std::ops::RangeInclusive<f64> = 0.0..=10_000_000.0;
+
+fn check_utm_range(footprints: &[Footprint]) -> Result<(), ImportError> {
+    for f in footprints {
+        for &[e, n] in f.rings.iter().flatten() {
+            if !(UTM_EASTING_RANGE.contains(&e) && UTM_NORTHING_RANGE.contains(&n)) {
+                let expected = "UTM easting in [0, 1000000] m, northing in [0, 10000000] m".into();
+                return Err(ImportError::OutOfRange {
+                    feature: f.feature,
+                    position: [e, n],
+                    expected,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+fn data_bounds(footprints: &[Footprint]) -> Rect {
+    let points: Vec<Point> = footprints
+        .iter()
+        .flat_map(|f| f.rings.iter().flatten())
+        .map(|&[x, y]| Point::new(x, y))
+        .collect();
+    Rect::bounding(&points).expect("footprints have positions")
+}
+
+/// The rectangles of one footprint, clipped to the area.
+fn cover_footprint(
+    rings: &[Vec<Point>],
+    area: Rect,
+    cover: Cover,
+    cell: f64,
+    f: &Footprint,
+) -> Result<Vec<Obstacle>, ImportError> {
+    let Some(bounds) = Rect::bounding(&rings[0]).and_then(|b| b.intersection(area)) else {
+        return Ok(Vec::new());
+    };
+    let cells = (bounds.width() / cell + 2.0) * (bounds.height() / cell + 2.0);
+    if cover == Cover::Cells && cells > MAX_CELLS_PER_FOOTPRINT {
+        let message = format!(
+            "a footprint of {:.0} x {:.0} m needs {cells:.0} cells of {cell} m, more than {MAX_CELLS_PER_FOOTPRINT}: use a larger cell",
+            bounds.width(),
+            bounds.height()
+        );
+        return Err(ImportError::BadGeometry {
+            feature: f.feature,
+            message,
+        });
+    }
+    let rects = match cover {
+        Cover::BoundingBox => vec![bounds],
+        Cover::Cells => {
+            // Cells on the map-wide lattice, so neighbouring buildings' covers line up.
+            let (c0, r0) = ((bounds.x0 / cell).floor(), (bounds.y0 / cell).floor());
+            let corner = Point::new(c0 * cell, r0 * cell);
+            let w = ((bounds.x1 / cell).ceil() - c0).max(1.0) as usize;
+            let h = ((bounds.y1 / cell).ceil() - r0).max(1.0) as usize;
+            let grid = rasterize_polygon(rings, corner, cell, w, h);
+            grid.merge_rectangles()
+                .iter()
+                .filter_map(|r| {
+                    let x = corner.x + r.x as f64 * cell;
+                    let y = corner.y + r.y as f64 * cell;
+                    Rect::from_origin_size(x, y, r.w as f64 * cell, r.h as f64 * cell)
+                        .intersection(bounds)
+                })
+                .collect()
+        }
+    };
+    Ok(rects
+        .into_iter()
+        .filter_map(|r| round_outward(r).intersection(area))
+        .filter(|r| r.width() > 0.0 && r.height() > 0.0)
+        .map(|r| Obstacle {
+            height: f.height,
+            label: f.label.clone(),
+            ..Obstacle::new(r.x0, r.y0, snap(r.width()), snap(r.height()))
+        })
+        .collect())
+}
+
+/// The smallest rectangle on the [`EDGE_RESOLUTION`] lattice holding `r`.
+fn round_outward(r: Rect) -> Rect {
+    let q = EDGE_RESOLUTION;
+    // Snap values within rounding noise of a lattice line to it before taking floor/ceil.
+    let down = |v: f64| ((v / q) + 1e-6).floor() * q;
+    let up = |v: f64| ((v / q) - 1e-6).ceil() * q;
+    Rect {
+        x0: snap(down(r.x0)),
+        y0: snap(down(r.y0)),
+        x1: snap(up(r.x1)),
+        y1: snap(up(r.y1)),
+    }
+}
+
+/// The nearest double to a multiple of [`EDGE_RESOLUTION`], so it prints short.
+fn snap(v: f64) -> f64 {
+    (v / EDGE_RESOLUTION).round() / (1.0 / EDGE_RESOLUTION)
+}
+
+fn read_crs(root: &Value) -> Result<Crs, ImportError> {
+    let Some(name) = root.pointer("/crs/properties/name").and_then(Value::as_str) else {
+        return Ok(Crs::Geographic);
+    };
+    if name.ends_with("CRS84") {
+        return Ok(Crs::Geographic);
+    }
+    let code = name.rsplit(':').next().and_then(|c| c.parse::<u32>().ok());
+    match code {
+        Some(4326) => Ok(Crs::Geographic),
+        Some(3857 | 900_913) => Ok(Crs::WebMercator),
+        Some(c) => Ok(Crs::Projected(UtmZone::from_epsg(c))),
+        None => Err(ImportError::NotGeoJson(format!(
+            "crs name '{name}' is not an EPSG code"
+        ))),
+    }
+}
+
+/// Every polygon of the file, with its feature's height and label.
+fn read_footprints(root: &Value) -> Result<Vec<Footprint>, ImportError> {
+    let kind = root
+        .get("type")
+        .and_then(Value::as_str)
+        .ok_or_else(|| ImportError::NotGeoJson("no \"type\" member".into()))?;
+    let mut out = Vec::new();
+    match kind {
+        "FeatureCollection" => {
+            let features = root.get("features").and_then(Value::as_array);
+            let features = features.ok_or_else(|| {
+                ImportError::NotGeoJson("a FeatureCollection needs a \"features\" array".into())
+            })?;
+            for (i, f) in features.iter().enumerate() {
+                read_feature(f, i, &mut out)?;
+            }
+        }
+        "Feature" => read_feature(root, 0, &mut out)?,
+        _ if GEOMETRY_TYPES.contains(&kind) => read_geometry(root, 0, None, None, &mut out)?,
+        _ => {
+            return Err(ImportError::NotGeoJson(format!(
+                "type \"{kind}\" is not a GeoJSON object type"
+            )));
+        }
+    }
+    Ok(out)
+}
+
+const GEOMETRY_TYPES: [&str; 7] = [
+    "Point",
+    "MultiPoint",
+    "LineString",
+    "MultiLineString",
+    "Polygon",
+    "MultiPolygon",
+    "GeometryCollection",
+];
+
+fn read_feature(f: &Value, i: usize, out: &mut Vec<Footprint>) -> Result<(), ImportError> {
+    if f.get("type").and_then(Value::as_str) != Some("Feature") {
+        return Err(ImportError::BadGeometry {
+            feature: i,
+            message: "is not a Feature".into(),
+        });
+    }
+    let props = f.get("properties");
+    let height = props.and_then(building_height);
+    let label = props.and_then(label_of);
+    match f.get("geometry") {
+        None | Some(Value::Null) => Ok(()),
+        Some(g) => read_geometry(g, i, height, label, out),
+    }
+}
+
+fn read_geometry(
+    g: &Value,
+    i: usize,
+    height: Option<f64>,
+    label: Option<String>,
+    out: &mut Vec<Footprint>,
+) -> Result<(), ImportError> {
+    let bad = |message: String| ImportError::BadGeometry {
+        feature: i,
+        message,
+    };
+    let kind = g
+        .get("type")
+        .and_then(Value::as_str)
+        .ok_or_else(|| bad("geometry has no \"type\"".into()))?;
+    let coords = g.get("coordinates");
+    match kind {
+        "Polygon" => out.push(Footprint {
+            feature: i,
+            rings: read_polygon(coords, i)?,
+            height,
+            label,
+        }),
+        "MultiPolygon" => {
+            let polys = coords.and_then(Value::as_array).ok_or_else(|| {
+                bad("MultiPolygon coordinates must be an array of polygons".into())
+            })?;
+            for p in polys {
+                out.push(Footprint {
+                    feature: i,
+                    rings: read_polygon(Some(p), i)?,
+                    height,
+                    label: label.clone(),
+                });
+            }
+        }
+        "GeometryCollection" => {
+            let parts = g
+                .get("geometries")
+                .and_then(Value::as_array)
+                .ok_or_else(|| bad("GeometryCollection needs \"geometries\"".into()))?;
+            for part in parts {
+                read_geometry(part, i, height, label.clone(), out)?;
+            }
+        }
+        _ if GEOMETRY_TYPES.contains(&kind) => {} // points and lines are not footprints
+        _ => {
+            return Err(bad(format!(
+                "geometry type \"{kind}\" is not a GeoJSON geometry"
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn read_polygon(coords: Option<&Value>, i: usize) -> Result<Vec<Vec<[f64; 2]>>, ImportError> {
+    let bad = |message: String| ImportError::BadGeometry {
+        feature: i,
+        message,
+    };
+    let rings = coords
+        .and_then(Value::as_array)
+        .ok_or_else(|| bad("Polygon coordinates must be an array of rings".into()))?;
+    if rings.is_empty() {
+        return Err(bad("Polygon has no rings".into()));
+    }
+    rings
+        .iter()
+        .map(|ring| {
+            let positions = ring
+                .as_array()
+                .ok_or_else(|| bad("a ring must be an array of positions".into()))?;
+            if positions.len() < 4 {
+                return Err(bad(format!(
+                    "a ring needs at least 4 positions, got {}",
+                    positions.len()
+                )));
+            }
+            positions
+                .iter()
+                .map(|p| {
+                    read_position(p)
+                        .ok_or_else(|| bad(format!("position {p} must be [x, y] numbers")))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+fn read_position(p: &Value) -> Option<[f64; 2]> {
+    match p.as_array()?.as_slice() {
+        [x, y, ..] => Some([x.as_f64()?, y.as_f64()?]),
+        _ => None,
+    }
+}
+
+/// `height` in metres (a number, or text starting with one, like "12.13 m"), else
+/// `levels` (or `building:levels`) times [`LEVEL_HEIGHT`].
+fn building_height(props: &Value) -> Option<f64> {
+    let number = |key: &str| {
+        props
+            .get(key)
+            .and_then(leading_number)
+            .filter(|v| v.is_finite() && *v >= 0.0)
+    };
+    number("height").or_else(|| {
+        number("levels")
+            .or_else(|| number("building:levels"))
+            .map(|l| l * LEVEL_HEIGHT)
+    })
+}
+
+fn leading_number(v: &Value) -> Option<f64> {
+    match v {
+        Value::Number(n) => n.as_f64(),
+        Value::String(s) => {
+            let s = s.trim();
+            let end = s
+                .find(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+                .unwrap_or(s.len());
+            s[..end].parse().ok()
+        }
+        _ => None,
+    }
+}
+
+/// `name (osm ID)`, or whichever of the two the feature has.
+fn label_of(props: &Value) -> Option<String> {
+    let name = props
+        .get("name")
+        .and_then(Value::as_str)
+        .filter(|n| !n.is_empty());
+    let id = props
+        .get("osm_id")
+        .and_then(Value::as_i64)
+        .map(|id| format!("osm {id}"));
+    match (name, id) {
+        (Some(n), Some(id)) => Some(format!("{n} ({id})")),
+        (Some(n), None) => Some(n.to_string()),
+        (None, id) => id,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::collision::World;
+
+    /// An L-shaped building of 20 x 20 m with a 10 x 10 m notch, near Helsinki.
+    fn l_building() -> String {
+        let frame = LocalFrame::new(GeoOrigin::new(60.0, 25.0));
+        let ring: Vec<[f64; 2]> = [
+            (0.0, 0.0),
+            (20.0, 0.0),
+            (20.0, 10.0),
+            (10.0, 10.0),
+            (10.0, 20.0),
+            (0.0, 20.0),
+            (0.0, 0.0),
+        ]
+        .iter()
+        .map(|&(x, y)| {
+            let g = frame.to_geo(Point::new(x + 30.0, y + 30.0));
+            [g.lon, g.lat]
+        })
+        .collect();
+        let corner = frame.to_geo(Point::new(100.0, 80.0));
+        let tiny = [
+            [corner.lon, corner.lat],
+            [corner.lon + 1e-5, corner.lat],
+            [corner.lon, corner.lat + 1e-5],
+            [corner.lon, corner.lat],
+        ];
+        let origin_tiny = [
+            [25.0, 60.0],
+            [25.00001, 60.0],
+            [25.0, 60.00001],
+            [25.0, 60.0],
+        ];
+        serde_json::json!({"type": "FeatureCollection", "features": [
+            {"type": "Feature", "properties": {"levels": "4", "name": "L"}, "geometry": {"type": "Polygon", "coordinates": [ring]}},
+            {"type": "Feature", "properties": {"height": "12.5 m"}, "geometry": {"type": "MultiPolygon", "coordinates": [[tiny], [origin_tiny]]}},
+            {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [25.0, 60.0]}},
+        ]})
+        .to_string()
+    }
+
+    #[test]
+    fn bbox_cover_takes_one_rectangle_per_polygon_with_heights() {
+        let map = import_geojson(&l_building(), &GeoJsonOptions::default()).unwrap();
+        assert_eq!(map.obstacles.len(), 3);
+        let l = &map.obstacles[0];
+        assert!(
+            (l.x - 30.0).abs() < 0.01 && (l.w - 20.0).abs() < 0.01 && (l.h - 20.0).abs() < 0.01,
+            "{l:?}"
+        );
+        assert_eq!(l.height, Some(12.0));
+        assert_eq!(l.label.as_deref(), Some("L"));
+        assert_eq!(map.obstacles[1].height, Some(12.5));
+        let o = map.origin.unwrap();
+        assert!((o.lat - 60.0).abs() < 1e-12 && (o.lon - 25.0).abs() < 1e-12);
+        assert!(
+            (map.width - 100.55).abs() < 0.1 && (map.height - 81.1).abs() < 0.1,
+            "{} {}",
+            map.width,
+            map.height
+        );
+    }
+
+    #[test]
+    fn cell_cover_leaves_the_notch_free() {
+        let options = GeoJsonOptions {
+            cover: Cover::Cells,
+            cell: 1.0,
+            ..GeoJsonOptions::default()
+        };
+        let map = import_geojson(&l_building(), &options).unwrap();
+        let l: Vec<&Obstacle> = map
+            .obstacles
+            .iter()
+            .filter(|o| o.label.as_deref() == Some("L"))
+            .collect();
+        assert!(l.len() >= 2 && l.len() <= 4, "{}", l.len());
+        let area: f64 = l.iter().map(|o| o.w * o.h).sum();
+        // 300 m² of building; the cover may add up to a cell along each edge.
+        assert!((299.0..390.0).contains(&area), "{area}");
+        let world = World::new(&map);
+        assert!(
+            world.point_free(Point::new(45.0, 45.0)),
+            "the notch is open"
+        );
+        assert!(
+            !world.point_free(Point::new(35.0, 45.0)) && !world.point_free(Point::new(45.0, 35.0))
+        );
+    }
+
+    #[test]
+    fn projected_utm_data_uses_the_extent_and_finds_the_origin() {
+        let text = r#"{"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32616"}},
+            "features": [{"type": "Feature", "properties": {"osm_id": 7}, "geometry": {"type": "Polygon",
+            "coordinates": [[[733700, 3724800], [733720, 3724800], [733720, 3724830], [733700, 3724800]]]}}]}"#;
+        let extent = ProjectedExtent {
+            west: 733_601.0,
+            south: 3_724_689.0,
+            width: 450.0,
+            height: 450.0,
+        };
+        let map = import_geojson(
+            text,
+            &GeoJsonOptions {
+                extent: Some(extent),
+                ..GeoJsonOptions::default()
+            },
+        )
+        .unwrap();
+        assert_eq!((map.width, map.height), (450.0, 450.0));
+        let o = &map.obstacles[0];
+        assert_eq!((o.x, o.y, o.w, o.h), (99.0, 111.0, 20.0, 30.0));
+        assert_eq!(o.label.as_deref(), Some("osm 7"));
+        let g = map.origin.unwrap();
+        // The Atlanta tile's corner, west of Atlanta: about 33.6 N, 84.5 W.
+        assert!(
+            (g.lat - 33.64).abs() < 0.05 && (g.lon + 84.49).abs() < 0.05,
+            "{g:?}"
+        );
+    }
+
+    #[test]
+    fn web_mercator_is_taken_back_to_true_metres() {
+        // A 20 m square near 60°N is about 40 x 40 EPSG:3857 "metres" (scale 1 / cos φ, about 2).
+        let (x, y) = (2_775_000.0, 8_430_000.0);
+        let square = serde_json::json!({"type": "Feature", "crs": {"type": "name", "properties": {"name": "EPSG:3857"}}, "properties": {},
+            "geometry": {"type": "Polygon", "coordinates": [[[x, y], [x + 40.0, y], [x + 40.0, y + 40.0], [x, y + 40.0], [x, y]]]}});
+        let map = import_geojson(&square.to_string(), &GeoJsonOptions::default());
+        // One building filling the whole area leaves no room for a start: the message says so.
+        assert_eq!(map, Err(ImportError::NoFreeSpace("start")));
+        let fc = serde_json::json!({"type": "FeatureCollection", "crs": square["crs"], "features": [square,
+            {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [x, y]}},
+            {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [[[x + 400.0, y + 400.0], [x + 401.0, y + 400.0], [x + 401.0, y + 401.0], [x + 400.0, y + 400.0]]]}}]});
+        let map = import_geojson(&fc.to_string(), &GeoJsonOptions::default()).unwrap();
+        let o = &map.obstacles[0];
+        let lat = (y / WEB_MERCATOR_RADIUS).sinh().atan();
+        // 40 cos φ on the sphere; the ellipsoid's radii at 60°N are 0.1 to 0.3 % longer.
+        let expect = 40.0 * lat.cos();
+        assert!(
+            (o.w / expect - 1.0).abs() < 0.004 && (o.h / expect - 1.0).abs() < 0.004,
+            "{o:?} vs {expect}"
+        );
+        assert!((map.origin.unwrap().lat - lat.to_degrees()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bad_files_say_what_is_wrong() {
+        let err = |t: &str| {
+            import_geojson(t, &GeoJsonOptions::default())
+                .unwrap_err()
+                .to_string()
+        };
+        assert!(err("{oops").starts_with("not GeoJSON: "));
+        assert_eq!(
+            err(r#"{"type": "Topology"}"#),
+            r#"not GeoJSON: type "Topology" is not a GeoJSON object type"#
+        );
+        assert_eq!(
+            err(r#"{"type": "FeatureCollection", "features": []}"#),
+            "the GeoJSON holds no Polygon or MultiPolygon footprints"
+        );
+        assert_eq!(
+            err(
+                r#"{"type": "Polygon", "coordinates": [[[733700, 3724800], [733720, 3724800], [733720, 3724830], [733700, 3724800]]]}"#
+            ),
+            "features[0]: coordinates [733700, 3724800] out of range (WGS84 longitude in [-180, 180], latitude in [-90, 90]; projected data needs a \"crs\" member)"
+        );
+        assert_eq!(
+            err(r#"{"type": "Polygon", "coordinates": [[[1, 2], [3, 4]]]}"#),
+            "features[0]: a ring needs at least 4 positions, got 2"
+        );
+        assert_eq!(
+            err(r#"{"type": "Polygon", "coordinates": [[[1, 2], [3, "x"], [1, 1], [1, 2]]]}"#),
+            r#"features[0]: position [3,"x"] must be [x, y] numbers"#
+        );
+        let huge = r#"{"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 0]]]}"#;
+        let fine = GeoJsonOptions {
+            cover: Cover::Cells,
+            cell: 0.5,
+            ..GeoJsonOptions::default()
+        };
+        assert!(
+            import_geojson(huge, &fine)
+                .unwrap_err()
+                .to_string()
+                .contains("use a larger cell")
+        );
+        let utm = r#"{"type": "Polygon", "crs": {"type": "name", "properties": {"name": "EPSG:32616"}}, "coordinates": [[[-5, 0], [10, 0], [10, 10], [-5, 0]]]}"#;
+        assert_eq!(
+            err(utm),
+            "features[0]: coordinates [-5, 0] out of range (UTM easting in [0, 1000000] m, northing in [0, 10000000] m)"
+        );
+        let cell = GeoJsonOptions {
+            cover: Cover::Cells,
+            cell: -1.0,
+            ..GeoJsonOptions::default()
+        };
+        assert!(
+            import_geojson(&l_building(), &cell)
+                .unwrap_err()
+                .to_string()
+                .starts_with("cell must be")
+        );
+    }
+}

@@ -1,0 +1,201 @@
+//! Nearest-neighbour queries over the sampled positions, through a bucket grid, so that the
+//! selection of Step 5 costs about `L log L`, not `L^2`.
+
+use crate::geometry::point::Point;
+use crate::geometry::rect::Rect;
+
+/// Average number of points per bucket the grid aims for.
+const POINTS_PER_BUCKET: f64 = 2.0;
+
+/// Most buckets along one side, so that a huge sparse area stays small in memory.
+const MAX_BUCKETS_PER_SIDE: usize = 2048;
+
+/// A fixed set of points in buckets of a uniform grid.
+#[derive(Clone, Debug)]
+pub struct PointGrid {
+    points: Vec<Point>,
+    x0: f64,
+    y0: f64,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl PointGrid {
+    /// Buckets `points` (which should lie in `bounds`).
+    pub fn new(points: Vec<Point>, bounds: Rect) -> Self {
+        let n = points.len().max(1) as f64;
+        let extent = bounds.width().max(bounds.height()).max(1e-9);
+        let cell = ((bounds.area().max(1e-18) * POINTS_PER_BUCKET / n).sqrt())
+            .max(extent / MAX_BUCKETS_PER_SIDE as f64)
+            .max(1e-9);
+        let nx = ((bounds.width() / cell).ceil() as usize).clamp(1, MAX_BUCKETS_PER_SIDE);
+        let ny = ((bounds.height() / cell).ceil() as usize).clamp(1, MAX_BUCKETS_PER_SIDE);
+        let mut grid = PointGrid {
+            points,
+            x0: bounds.x0,
+            y0: bounds.y0,
+            cell,
+            nx,
+            ny,
+            start: vec![0; nx * ny + 1],
+            items: Vec::new(),
+        };
+        let cells: Vec<usize> = grid.points.iter().map(|&p| grid.cell_index(p)).collect();
+        for &c in &cells {
+            grid.start[c + 1] += 1;
+        }
+        for c in 0..nx * ny {
+            grid.start[c + 1] += grid.start[c];
+        }
+        let mut fill = grid.start.clone();
+        grid.items = vec![0; cells.len()];
+        for (i, &c) in cells.iter().enumerate() {
+            grid.items[fill[c] as usize] = i as u32;
+            fill[c] += 1;
+        }
+        grid
+    }
+
+    /// The points, in the order given.
+    pub fn points(&self) -> &[Point] {
+        &self.points
+    }
+
+    fn cell_xy(&self, p: Point) -> (isize, isize) {
+        let cx = ((p.x - self.x0) / self.cell)
+            .floor()
+            .clamp(0.0, (self.nx - 1) as f64) as isize;
+        let cy = ((p.y - self.y0) / self.cell)
+            .floor()
+            .clamp(0.0, (self.ny - 1) as f64) as isize;
+        (cx, cy)
+    }
+
+    fn cell_index(&self, p: Point) -> usize {
+        let (cx, cy) = self.cell_xy(p);
+        cy as usize * self.nx + cx as usize
+    }
+
+    /// The `k` nearest points to `q` among those `accept` lets through, nearest first, as
+    /// `(squared distance, index)`. Ties are broken by index, so results are deterministic.
+    pub fn k_nearest(
+        &self,
+        q: Point,
+        k: usize,
+        mut accept: impl FnMut(usize) -> bool,
+        out: &mut Vec<(f64, usize)>,
+    ) {
+        out.clear();
+        if k == 0 {
+            return;
+        }
+        let (qx, qy) = self.cell_xy(q);
+        let max_ring = self.nx.max(self.ny) as isize;
+        for ring in 0..=max_ring {
+            self.visit_ring(qx, qy, ring, |i| {
+                if accept(i) {
+                    insert_bounded(out, k, (q.distance_squared(self.points[i]), i));
+                }
+            });
+            // Points in later rings are at least `ring * cell` away.
+            let reach = ring as f64 * self.cell;
+            if out.len() == k && out[k - 1].0 <= reach * reach {
+                break;
+            }
+        }
+    }
+
+    /// The nearest accepted point to `q`.
+    pub fn nearest(&self, q: Point, accept: impl FnMut(usize) -> bool) -> Option<(f64, usize)> {
+        let mut out = Vec::with_capacity(1);
+        self.k_nearest(q, 1, accept, &mut out);
+        out.first().copied()
+    }
+
+    fn visit_ring(&self, qx: isize, qy: isize, ring: isize, mut f: impl FnMut(usize)) {
+        let mut cell = |cx: isize, cy: isize| {
+            if cx >= 0 && cy >= 0 && (cx as usize) < self.nx && (cy as usize) < self.ny {
+                let c = cy as usize * self.nx + cx as usize;
+                for &i in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
+                    f(i as usize);
+                }
+            }
+        };
+        if ring == 0 {
+            cell(qx, qy);
+            return;
+        }
+        for cx in qx - ring..=qx + ring {
+            cell(cx, qy - ring);
+            cell(cx, qy + ring);
+        }
+        for cy in qy - ring + 1..qy + ring {
+            cell(qx - ring, cy);
+            cell(qx + ring, cy);
+        }
+    }
+}
+
+fn insert_bounded(out: &mut Vec<(f64, usize)>, k: usize, item: (f64, usize)) {
+    let less = |a: &(f64, usize), b: &(f64, usize)| a.0 < b.0 || (a.0 == b.0 && a.1 < b.1);
+    if out.len() == k && !less(&item, &out[k - 1]) {
+        return;
+    }
+    let pos = out.iter().position(|e| less(&item, e)).unwrap_or(out.len());
+    out.insert(pos, item);
+    out.truncate(k);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cloud(n: usize) -> Vec<Point> {
+        let mut s = 99u64;
+        (0..n)
+            .map(|_| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let x = (s >> 33) as f64 / (1u64 << 31) as f64 * 200.0;
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let y = (s >> 33) as f64 / (1u64 << 31) as f64 * 150.0;
+                Point::new(x, y)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn k_nearest_matches_brute_force() {
+        let pts = cloud(3000);
+        let grid = PointGrid::new(pts.clone(), Rect::from_origin_size(0.0, 0.0, 200.0, 150.0));
+        let mut out = Vec::new();
+        for q in cloud(50) {
+            grid.k_nearest(q, 7, |i| i % 3 != 0, &mut out);
+            let mut brute: Vec<(f64, usize)> = pts
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| i % 3 != 0)
+                .map(|(i, p)| (q.distance_squared(*p), i))
+                .collect();
+            brute.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            assert_eq!(out, brute[..7].to_vec());
+        }
+    }
+
+    #[test]
+    fn nearest_from_outside_the_bounds_and_with_nothing_accepted() {
+        let pts = vec![Point::new(1.0, 1.0), Point::new(9.0, 9.0)];
+        let grid = PointGrid::new(pts, Rect::from_origin_size(0.0, 0.0, 10.0, 10.0));
+        assert_eq!(
+            grid.nearest(Point::new(50.0, 50.0), |_| true).map(|e| e.1),
+            Some(1)
+        );
+        assert_eq!(grid.nearest(Point::new(5.0, 5.0), |_| false), None);
+    }
+}

@@ -1,0 +1,129 @@
+//! Step 3 (paper §2): random positions on the grid of the discretization step `Δ`, over the
+//! whole area and, in the §4 variant (Fig. 13), in a sub-area around each obstacle.
+
+use crate::geometry::point::Point;
+use crate::geometry::rect::Rect;
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+
+/// A sub-area reaches this fraction of the obstacle's shorter side beyond it.
+pub const SUBAREA_MARGIN_FRACTION: f64 = 0.5;
+
+/// ... but at least this many discretization steps.
+pub const SUBAREA_MIN_MARGIN_STEPS: f64 = 2.0;
+
+/// Where a sampled position came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SampleOrigin {
+    /// Drawn over the whole area.
+    Area,
+    /// Drawn in the sub-area of the obstacle with this world index.
+    SubArea(usize),
+}
+
+/// `count` positions drawn uniformly from the grid points `(i Δ, j Δ)` inside `region`.
+///
+/// Draws are integer grid indices (`u64`), so every target gets the same positions.
+/// Returns nothing when `region` holds no grid point.
+pub fn grid_positions(
+    rng: &mut ChaCha8Rng,
+    region: Rect,
+    step: f64,
+    count: usize,
+    out: &mut Vec<Point>,
+) {
+    let (i0, i1) = ((region.x0 / step).ceil(), (region.x1 / step).floor());
+    let (j0, j1) = ((region.y0 / step).ceil(), (region.y1 / step).floor());
+    if i1 < i0 || j1 < j0 {
+        return;
+    }
+    let (i0, i1, j0, j1) = (i0 as u64, i1 as u64, j0 as u64, j1 as u64);
+    out.reserve(count);
+    for _ in 0..count {
+        let i = rng.random_range(i0..=i1);
+        let j = rng.random_range(j0..=j1);
+        out.push(Point::new(i as f64 * step, j as f64 * step));
+    }
+}
+
+/// The sub-area around an obstacle footprint (paper §4), clipped to the flight area.
+pub fn subarea(obstacle: Rect, clearance: f64, step: f64, area: Rect) -> Option<Rect> {
+    let side = obstacle.width().min(obstacle.height());
+    let margin = clearance + (SUBAREA_MARGIN_FRACTION * side).max(SUBAREA_MIN_MARGIN_STEPS * step);
+    obstacle.inflate(margin).intersection(area)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn positions_lie_on_the_grid_inside_the_region() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let mut out = Vec::new();
+        let region = Rect::from_origin_size(3.2, 1.0, 10.0, 7.7);
+        grid_positions(&mut rng, region, 0.5, 2000, &mut out);
+        assert_eq!(out.len(), 2000);
+        for p in &out {
+            assert!(region.contains(*p));
+            assert_eq!((p.x / 0.5).fract(), 0.0);
+            assert_eq!((p.y / 0.5).fract(), 0.0);
+        }
+        // Both extreme grid columns are reached.
+        assert!(out.iter().any(|p| p.x == 3.5) && out.iter().any(|p| p.x == 13.0));
+    }
+
+    #[test]
+    fn same_seed_same_positions() {
+        let draw = |seed| {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut out = Vec::new();
+            grid_positions(
+                &mut rng,
+                Rect::from_origin_size(0.0, 0.0, 200.0, 150.0),
+                5.0,
+                100,
+                &mut out,
+            );
+            out
+        };
+        assert_eq!(draw(3), draw(3));
+        assert_ne!(draw(3), draw(4));
+    }
+
+    #[test]
+    fn region_without_grid_points_gives_nothing() {
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut out = Vec::new();
+        grid_positions(
+            &mut rng,
+            Rect::from_origin_size(0.1, 0.1, 0.2, 0.2),
+            1.0,
+            10,
+            &mut out,
+        );
+        assert!(out.is_empty());
+    }
+
+    #[test]
+    fn subarea_surrounds_the_obstacle_and_stays_in_the_area() {
+        let area = Rect::from_origin_size(0.0, 0.0, 100.0, 100.0);
+        let s = subarea(
+            Rect::from_origin_size(90.0, 10.0, 20.0, 10.0),
+            0.0,
+            1.0,
+            area,
+        )
+        .unwrap();
+        assert_eq!(
+            s,
+            Rect {
+                x0: 85.0,
+                y0: 5.0,
+                x1: 100.0,
+                y1: 25.0
+            }
+        );
+    }
+}

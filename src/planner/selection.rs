@@ -1,0 +1,177 @@
+//! Step 5 (paper §2.1): the selection criterion that picks, among the free positions, the
+//! chain of positions that become the curve's control points.
+//!
+//! The paper states the criterion in two forms and leaves the rest implicit. We read them so:
+//!
+//! * Eq. (3), [`Criterion::Nearest`]: from the current position `c` (first the start), the
+//!   next one is the nearest free position `c~` (`D(c, c~) = mindist`).
+//! * Eq. (4), [`Criterion::CloserOfTwo`]: from `c`, take the two nearest free positions
+//!   `{c~1, c~2}` and keep the one closer to the goal `c_k` (`D(c_k, c~1) < D(c_k, c~2)`).
+//!
+//! Two rules the paper does not write, without which neither chain reaches the goal:
+//! a position is a candidate only if it is unused and strictly closer to the goal than `c`
+//! (so the chain always progresses and ends), and the chain ends with the goal once the goal
+//! is at least as near to `c` as the nearest candidate, or no candidate is left.
+//! `docs/paper-reading.md` discusses these choices.
+
+use crate::geometry::point::Point;
+use crate::planner::neighbours::PointGrid;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// The selection criterion of Step 5.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Criterion {
+    /// Eq. (3): the nearest forward position.
+    #[default]
+    Nearest,
+    /// Eq. (4): of the two nearest forward positions, the one closer to the goal.
+    CloserOfTwo,
+}
+
+impl Criterion {
+    /// The names accepted on the command line and in requests.
+    pub const NAMES: [&'static str; 2] = ["nearest", "closer_of_two"];
+
+    /// The name used in requests.
+    pub fn name(self) -> &'static str {
+        match self {
+            Criterion::Nearest => "nearest",
+            Criterion::CloserOfTwo => "closer_of_two",
+        }
+    }
+}
+
+impl fmt::Display for Criterion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Criterion {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "nearest" | "eq3" => Ok(Criterion::Nearest),
+            "closer_of_two" | "eq4" => Ok(Criterion::CloserOfTwo),
+            _ => Err(format!(
+                "criterion must be one of {}, got '{s}'",
+                Criterion::NAMES.join(", ")
+            )),
+        }
+    }
+}
+
+/// The chain of Step 5: indices into `grid.points()` in flight order, start and goal excluded.
+pub fn select_chain(
+    grid: &PointGrid,
+    start: Point,
+    goal: Point,
+    criterion: Criterion,
+) -> Vec<usize> {
+    let points = grid.points();
+    let mut used = vec![false; points.len()];
+    let mut chain = Vec::new();
+    let mut current = start;
+    let mut near = Vec::with_capacity(2);
+    let wanted = match criterion {
+        Criterion::Nearest => 1,
+        Criterion::CloserOfTwo => 2,
+    };
+    loop {
+        let to_goal = current.distance_squared(goal);
+        let forward = |i: usize| !used[i] && points[i].distance_squared(goal) < to_goal;
+        grid.k_nearest(current, wanted, forward, &mut near);
+        let Some(&(nearest_d2, _)) = near.first() else {
+            break;
+        };
+        if to_goal <= nearest_d2 {
+            break;
+        }
+        let pick = near
+            .iter()
+            .min_by(|a, b| {
+                points[a.1]
+                    .distance_squared(goal)
+                    .total_cmp(&points[b.1].distance_squared(goal))
+                    .then(a.1.cmp(&b.1))
+            })
+            .map(|e| e.1)
+            .expect("near is not empty");
+        used[pick] = true;
+        chain.push(pick);
+        current = points[pick];
+    }
+    chain
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::rect::Rect;
+
+    fn grid(points: &[(f64, f64)]) -> PointGrid {
+        PointGrid::new(
+            points.iter().map(|&(x, y)| Point::new(x, y)).collect(),
+            Rect::from_origin_size(0.0, 0.0, 10.0, 10.0),
+        )
+    }
+
+    #[test]
+    fn nearest_walks_to_the_nearest_forward_position_each_time() {
+        let g = grid(&[(2.0, 0.0), (1.0, 0.5), (5.0, 0.0), (0.5, 3.0), (8.0, 1.0)]);
+        let chain = select_chain(
+            &g,
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            Criterion::Nearest,
+        );
+        // (0.5, 3) is forward from the start (9.96 m from the goal against 10 m) but not the
+        // nearest; after (1, 0.5) it is behind and never taken.
+        assert_eq!(chain, vec![1, 0, 2, 4]);
+    }
+
+    #[test]
+    fn closer_of_two_prefers_progress() {
+        // From the start the two nearest are (1, 1) and (1.2, 0): the second is closer to the goal.
+        let g = grid(&[(1.0, 1.0), (1.2, 0.0), (6.0, 0.0)]);
+        let chain = select_chain(
+            &g,
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            Criterion::CloserOfTwo,
+        );
+        assert_eq!(chain[0], 1);
+        assert_eq!(*chain.last().unwrap(), 2);
+    }
+
+    #[test]
+    fn chain_ends_when_the_goal_is_nearest_and_never_moves_backwards() {
+        let g = grid(&[(9.0, 9.0), (1.0, 1.0), (0.5, 0.5)]);
+        let chain = select_chain(
+            &g,
+            Point::new(0.0, 0.0),
+            Point::new(2.0, 2.0),
+            Criterion::Nearest,
+        );
+        assert_eq!(chain, vec![2, 1]);
+        let empty = select_chain(
+            &grid(&[]),
+            Point::new(0.0, 0.0),
+            Point::new(2.0, 2.0),
+            Criterion::Nearest,
+        );
+        assert!(empty.is_empty());
+    }
+
+    #[test]
+    fn names_parse_and_bad_names_are_refused() {
+        assert_eq!("eq4".parse::<Criterion>().unwrap(), Criterion::CloserOfTwo);
+        assert_eq!(
+            "best".parse::<Criterion>().unwrap_err(),
+            "criterion must be one of nearest, closer_of_two, got 'best'"
+        );
+    }
+}

@@ -1,0 +1,781 @@
+//! A simulated flight of the planned curve: the eq. (9) or eq. (10) UAV under the guidance of
+//! [`crate::uav::guidance`], integrated by RK4 at a fixed `dt`, and what it shows (cross-track
+//! error, turn rate used, collisions of the flown trajectory, reaching the goal).
+//!
+//! The flight stops when the UAV is within `goal_tolerance` of the goal, when it has passed
+//! the end of the curve, or when the step budget `max_steps` is spent: never on the clock.
+//!
+//! ```
+//! use bppt::{BSpline, FlightRequest, Map, Point, World, fly};
+//! let map = Map::new(100.0, 60.0, Point::new(5.0, 30.0), Point::new(95.0, 30.0));
+//! let line = BSpline::clamped_uniform(vec![map.start, map.goal], 3).unwrap();
+//! let flight = fly(&line, &World::new(&map), &FlightRequest::default()).unwrap();
+//! assert!(flight.reached_goal && flight.collision_free && flight.timing.feasible);
+//! // 90 m at 10 m/s, ending within `goal_tolerance` (1 m) of the goal.
+//! assert!(flight.duration_s > 8.85 && flight.duration_s < 9.0);
+//! ```
+
+use crate::curve::bspline::{BSpline, MAX_DEGREE};
+use crate::geometry::point::Point;
+use crate::uav::guidance::{
+    DEFAULT_HEADING_GAIN, DEFAULT_LOOKAHEAD_TIME, FollowGains, Tracker, turn_rate_command,
+};
+use crate::uav::models::{
+    AutopilotGains, CourseModel, DEFAULT_BANK_ANGLE_DEG, PathGenerator, Pose,
+    bank_limited_turn_rate,
+};
+use crate::uav::timing::{ArcLengthTable, DEFAULT_TIMING_SPACING, PathTiming, timing_from_table};
+use crate::world::collision::World;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// Default speed `v^c`, m/s.
+pub const DEFAULT_SPEED: f64 = 10.0;
+
+/// Default integration and guidance step, seconds.
+pub const DEFAULT_DT: f64 = 0.05;
+
+/// Default distance to the goal that counts as arrival, metres.
+pub const DEFAULT_GOAL_TOLERANCE: f64 = 1.0;
+
+/// Default step budget.
+pub const DEFAULT_MAX_STEPS: usize = 100_000;
+
+/// The largest step budget accepted (the trajectory keeps every step).
+pub const MAX_STEPS: usize = 2_000_000;
+
+/// The largest `dt` accepted, seconds.
+pub const MAX_DT: f64 = 1.0;
+
+/// Most arc-length table points a flight may need (`length / timing_spacing`).
+pub const MAX_TABLE_POINTS: f64 = 2_000_000.0;
+
+/// Fraction of the domain probed for the start heading where `s'(t0) = 0`.
+const START_PROBE: f64 = 1e-6;
+
+/// The closest-point search reaches this many steps of travel (`v dt`) along the curve.
+const TRACKER_REACH_STEPS: f64 = 3.0;
+
+/// Which model flies.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FlightModel {
+    /// Eq. (9): the guidance sends a course command `ψ^c`.
+    Eq9,
+    /// Eq. (10): the guidance sets the turn rate `u`.
+    #[default]
+    Eq10,
+}
+
+impl FlightModel {
+    /// The names accepted on the command line and in requests.
+    pub const NAMES: [&'static str; 2] = ["eq9", "eq10"];
+
+    /// The name used in requests.
+    pub fn name(self) -> &'static str {
+        match self {
+            FlightModel::Eq9 => "eq9",
+            FlightModel::Eq10 => "eq10",
+        }
+    }
+}
+
+impl FromStr for FlightModel {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "eq9" => Ok(FlightModel::Eq9),
+            "eq10" => Ok(FlightModel::Eq10),
+            _ => Err(format!(
+                "model must be one of {}, got '{s}'",
+                FlightModel::NAMES.join(", ")
+            )),
+        }
+    }
+}
+
+/// The parameters of one flight.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlightRequest {
+    /// The constant speed `v^c`, m/s.
+    pub speed: f64,
+    /// The turn-rate limit `u_max`, rad/s; `None` for a 30° bank at `speed`.
+    pub max_turn_rate: Option<f64>,
+    /// The integration and guidance step, seconds.
+    pub dt: f64,
+    /// Which model flies.
+    pub model: FlightModel,
+    /// The constants `α_*` (eq. 9 uses `α_ψ`).
+    pub gains: AutopilotGains,
+    /// The lookahead time `T` of the line-of-sight correction (`L = v T`), seconds.
+    pub lookahead_time: f64,
+    /// The heading-error gain `k`, 1/s.
+    pub heading_gain: f64,
+    /// Distance to the goal that counts as arrival, metres.
+    pub goal_tolerance: f64,
+    /// The step budget.
+    pub max_steps: usize,
+    /// Arc-length spacing of the closest-point table and the feasibility check, metres.
+    pub timing_spacing: f64,
+    /// Feed forward the curvature half a step ahead of the closest point.
+    pub feed_forward_ahead: bool,
+}
+
+impl Default for FlightRequest {
+    fn default() -> Self {
+        FlightRequest {
+            speed: DEFAULT_SPEED,
+            max_turn_rate: None,
+            dt: DEFAULT_DT,
+            model: FlightModel::default(),
+            gains: AutopilotGains::DEFAULT,
+            lookahead_time: DEFAULT_LOOKAHEAD_TIME,
+            heading_gain: DEFAULT_HEADING_GAIN,
+            goal_tolerance: DEFAULT_GOAL_TOLERANCE,
+            max_steps: DEFAULT_MAX_STEPS,
+            timing_spacing: DEFAULT_TIMING_SPACING,
+            feed_forward_ahead: true,
+        }
+    }
+}
+
+/// A flight parameter out of range, naming the parameter and the value: the planner's
+/// request error, so both read the same.
+pub type FlightRequestError = crate::planner::RequestError;
+
+/// Why [`fly`] could not run.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FlightError {
+    /// A parameter is out of range.
+    Request(FlightRequestError),
+    /// The curve cannot be flown (malformed, or of zero length), in words.
+    Curve(String),
+}
+
+impl fmt::Display for FlightError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FlightError::Request(e) => e.fmt(f),
+            FlightError::Curve(m) => write!(f, "curve {m}"),
+        }
+    }
+}
+
+impl std::error::Error for FlightError {}
+
+impl From<FlightRequestError> for FlightError {
+    fn from(e: FlightRequestError) -> Self {
+        FlightError::Request(e)
+    }
+}
+
+impl FlightRequest {
+    /// The turn-rate limit in force: `max_turn_rate`, or `g tan(30°) / v`.
+    pub fn turn_rate_limit(&self) -> f64 {
+        self.max_turn_rate.unwrap_or_else(|| {
+            bank_limited_turn_rate(self.speed, DEFAULT_BANK_ANGLE_DEG.to_radians())
+        })
+    }
+
+    /// Checks every parameter.
+    pub fn validate(&self) -> Result<(), FlightRequestError> {
+        positive("speed", self.speed, "m/s")?;
+        if let Some(u) = self.max_turn_rate {
+            positive("max_turn_rate", u, "rad/s")?;
+        }
+        positive("dt", self.dt, "s")?;
+        if self.dt > MAX_DT {
+            return Err(FlightRequestError {
+                field: "dt",
+                message: format!("must be at most {MAX_DT} s, got {}", self.dt),
+            });
+        }
+        let g = &self.gains;
+        positive("gains.alpha_psi", g.alpha_psi, "1/s")?;
+        positive("gains.alpha_v", g.alpha_v, "1/s")?;
+        positive("gains.alpha_h", g.alpha_h, "1/s²")?;
+        positive("gains.alpha_h_dot", g.alpha_h_dot, "1/s")?;
+        positive("lookahead_time", self.lookahead_time, "s")?;
+        positive("heading_gain", self.heading_gain, "1/s")?;
+        positive("goal_tolerance", self.goal_tolerance, "m")?;
+        positive("timing_spacing", self.timing_spacing, "m")?;
+        if !(1..=MAX_STEPS).contains(&self.max_steps) {
+            return Err(FlightRequestError {
+                field: "max_steps",
+                message: format!("must be in 1..={MAX_STEPS}, got {}", self.max_steps),
+            });
+        }
+        Ok(())
+    }
+}
+
+fn positive(field: &'static str, value: f64, unit: &str) -> Result<(), FlightRequestError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(FlightRequestError {
+            field,
+            message: format!("must be > 0 {unit}, got {value}"),
+        })
+    }
+}
+
+/// How a flight ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FlightEnd {
+    /// Within `goal_tolerance` of the goal.
+    ReachedGoal,
+    /// Past the end of the curve without coming within `goal_tolerance` of the goal.
+    PassedGoal,
+    /// The step budget ran out.
+    StepBudget,
+}
+
+/// A flown trajectory and what it shows.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Flight {
+    /// The model that flew.
+    pub model: FlightModel,
+    /// The speed, m/s.
+    pub speed: f64,
+    /// The turn-rate limit `u_max` in force, rad/s.
+    pub turn_rate_limit: f64,
+    /// The step, seconds.
+    pub dt: f64,
+    /// `[t, x, y, ψ, u]` every step: time (s), position (m), heading (rad, unwrapped) and the
+    /// turn rate commanded from there (rad/s; for eq. 9, `α_ψ (ψ^c - ψ)`).
+    pub trajectory: Vec<[f64; 5]>,
+    /// Flight time, seconds.
+    pub duration_s: f64,
+    /// Largest `|e|`, the distance to the tracked closest point, metres.
+    pub max_cross_track: f64,
+    /// Root mean square of `e` over the trajectory samples, metres.
+    pub rms_cross_track: f64,
+    /// Largest `|u|` used, rad/s.
+    pub max_turn_rate: f64,
+    /// Every segment between consecutive trajectory points is clear of obstacles.
+    pub collision_free: bool,
+    /// The time of the first segment that is not, seconds.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub collision_at: Option<f64>,
+    /// The flight ended within `goal_tolerance` of the goal.
+    pub reached_goal: bool,
+    /// How it ended.
+    pub end: FlightEnd,
+    /// Distance from the last position to the goal, metres.
+    pub final_distance_to_goal: f64,
+    /// The curve's constant-speed timing law and the feasibility check `|κ| <= u_max / v`.
+    pub timing: PathTiming,
+}
+
+/// Flies `spline` from its start, heading along its tangent, through `world`.
+pub fn fly(
+    spline: &BSpline,
+    world: &World,
+    request: &FlightRequest,
+) -> Result<Flight, FlightError> {
+    request.validate()?;
+    validate_curve(spline, request.timing_spacing)?;
+    let (t0, t1) = spline.domain();
+    let start = spline.eval(t0);
+    let tangent = spline.derivative().eval(t0).to_vec2();
+    // A curve that starts at rest (repeated first control points) heads towards its next point.
+    let dir = if tangent.length() > 0.0 {
+        tangent
+    } else {
+        spline.eval(t0 + START_PROBE * (t1 - t0)) - start
+    };
+    Ok(fly_checked(
+        spline,
+        world,
+        request,
+        Pose::new(start.x, start.y, dir.y.atan2(dir.x)),
+    ))
+}
+
+/// Flies `spline` from the pose `start` (which need not be on the curve).
+pub fn fly_from(
+    spline: &BSpline,
+    world: &World,
+    request: &FlightRequest,
+    start: Pose,
+) -> Result<Flight, FlightError> {
+    request.validate()?;
+    validate_curve(spline, request.timing_spacing)?;
+    if !(start.x.is_finite() && start.y.is_finite() && start.psi.is_finite()) {
+        return Err(FlightError::Curve(format!(
+            "start pose must be finite, got {start:?}"
+        )));
+    }
+    Ok(fly_checked(spline, world, request, start))
+}
+
+/// The flight, request and curve already validated.
+fn fly_checked(spline: &BSpline, world: &World, request: &FlightRequest, start: Pose) -> Flight {
+    let d = spline.derivatives();
+    let table = ArcLengthTable::new(spline, &d.d1, request.timing_spacing);
+    let timing = timing_from_table(spline, &d, &table, request.speed, request.turn_rate_limit());
+    let mut tracker = Tracker::new(spline, &d, &table);
+    let mut sim = Simulation::new(request, start);
+    let goal = spline.eval(spline.domain().1);
+    let end = sim.run(&mut tracker, goal, table.length);
+    sim.finish(world, goal, end, timing)
+}
+
+/// Rejects splines whose evaluation would be meaningless or panic.
+fn validate_curve(spline: &BSpline, spacing: f64) -> Result<(), FlightError> {
+    let bad = |m: String| Err(FlightError::Curve(m));
+    let (k, n) = (spline.degree, spline.control_points.len());
+    if !(1..=MAX_DEGREE).contains(&k) {
+        return bad(format!("degree must be in 1..={MAX_DEGREE}, got {k}"));
+    }
+    if n < k + 1 || spline.knots.len() != n + k + 1 {
+        return bad(format!(
+            "needs at least {} control points and {} knots, got {n} and {}",
+            k + 1,
+            n + k + 1,
+            spline.knots.len()
+        ));
+    }
+    if let Some(i) = spline.control_points.iter().position(|p| !p.is_finite()) {
+        return bad(format!("control_points[{i}] must be finite"));
+    }
+    if spline.knots.iter().any(|u| !u.is_finite()) || spline.knots.windows(2).any(|w| w[1] < w[0]) {
+        return bad("knots must be finite and non-decreasing".into());
+    }
+    let (t0, t1) = spline.domain();
+    let length = if t1 > t0 { spline.length() } else { 0.0 };
+    if length.is_nan() || length <= 0.0 {
+        return bad(format!("must have a positive length, got {length} m"));
+    }
+    if length / spacing > MAX_TABLE_POINTS {
+        return bad(format!(
+            "of {length} m needs more than {MAX_TABLE_POINTS} table points at timing_spacing {spacing} m"
+        ));
+    }
+    Ok(())
+}
+
+/// The state of a flight in progress.
+struct Simulation<'r> {
+    request: &'r FlightRequest,
+    gains: FollowGains,
+    pose: Pose,
+    time: f64,
+    trajectory: Vec<[f64; 5]>,
+    cross_track: Vec<f64>,
+}
+
+impl<'r> Simulation<'r> {
+    fn new(request: &'r FlightRequest, start: Pose) -> Self {
+        let gains = FollowGains {
+            lookahead: request.lookahead_time * request.speed,
+            heading_gain: request.heading_gain,
+            max_turn_rate: request.turn_rate_limit(),
+        };
+        Simulation {
+            request,
+            gains,
+            pose: start,
+            time: 0.0,
+            trajectory: Vec::new(),
+            cross_track: Vec::new(),
+        }
+    }
+
+    /// Steps until the goal, the end of the curve, or the budget.
+    fn run(&mut self, tracker: &mut Tracker, goal: Point, length: f64) -> FlightEnd {
+        let req = self.request;
+        let travel = req.speed * req.dt;
+        let reach = travel * TRACKER_REACH_STEPS;
+        let mut steps = 0;
+        loop {
+            let mut cp = tracker.project(self.pose.position(), reach);
+            if req.feed_forward_ahead {
+                // The held command acts over the whole step: feed forward the curvature at its
+                // middle, not at its start.
+                cp.curvature = tracker.curvature_at(cp.s + 0.5 * travel);
+            }
+            let u = turn_rate_command(&cp, self.pose.psi, req.speed, &self.gains);
+            let (rate, next) = self.advance(u);
+            self.trajectory
+                .push([self.time, self.pose.x, self.pose.y, self.pose.psi, rate]);
+            self.cross_track.push(cp.cross_track);
+            let to_goal = self.pose.position().distance(goal);
+            let near_end = length - cp.s <= req.goal_tolerance + travel;
+            if near_end && to_goal <= req.goal_tolerance {
+                return FlightEnd::ReachedGoal;
+            }
+            if cp.s >= length
+                && to_goal > req.goal_tolerance
+                && past_end(self.pose, goal, cp.heading)
+            {
+                return FlightEnd::PassedGoal;
+            }
+            if steps == req.max_steps {
+                return FlightEnd::StepBudget;
+            }
+            self.pose = next;
+            steps += 1;
+            // From the step count, not summed: no drift over long flights.
+            self.time = steps as f64 * req.dt;
+        }
+    }
+
+    /// The turn rate applied now and the pose one step later, for the chosen model.
+    fn advance(&self, u: f64) -> (f64, Pose) {
+        let req = self.request;
+        match req.model {
+            FlightModel::Eq10 => (
+                u,
+                PathGenerator { speed: req.speed }.step(self.pose, u, req.dt),
+            ),
+            FlightModel::Eq9 => {
+                // Eq. (9): the course command that turns the heading by u dt over the step,
+                // ψ^c = ψ + u dt / (1 - e^(-α_ψ dt)). The rate α_ψ (ψ^c - ψ) is largest at the
+                // start of the step and decays, so clipping it there to u_max bounds |ψ'|.
+                let m = CourseModel {
+                    speed: req.speed,
+                    alpha_psi: req.gains.alpha_psi,
+                };
+                let lead = u * req.dt / -(-m.alpha_psi * req.dt).exp_m1();
+                let limit = self.gains.max_turn_rate / m.alpha_psi;
+                let course = self.pose.psi + lead.clamp(-limit, limit);
+                (
+                    m.turn_rate(self.pose.psi, course),
+                    m.step(self.pose, course, req.dt),
+                )
+            }
+        }
+    }
+
+    fn finish(self, world: &World, goal: Point, end: FlightEnd, timing: PathTiming) -> Flight {
+        let n = self.cross_track.len() as f64;
+        let collision_at = self
+            .trajectory
+            .windows(2)
+            .find(|w| !world.segment_free(xy(&w[0]), xy(&w[1])))
+            .map(|w| w[0][0]);
+        let collision_at = collision_at.or_else(|| {
+            (self.trajectory.len() == 1 && !world.point_free(xy(&self.trajectory[0])))
+                .then_some(0.0)
+        });
+        Flight {
+            model: self.request.model,
+            speed: self.request.speed,
+            turn_rate_limit: self.gains.max_turn_rate,
+            dt: self.request.dt,
+            duration_s: self.time,
+            max_cross_track: self.cross_track.iter().map(|e| e.abs()).fold(0.0, f64::max),
+            rms_cross_track: (self.cross_track.iter().map(|e| e * e).sum::<f64>() / n).sqrt(),
+            max_turn_rate: self
+                .trajectory
+                .iter()
+                .map(|s| s[4].abs())
+                .fold(0.0, f64::max),
+            collision_free: collision_at.is_none(),
+            collision_at,
+            reached_goal: end == FlightEnd::ReachedGoal,
+            end,
+            final_distance_to_goal: self.pose.position().distance(goal),
+            trajectory: self.trajectory,
+            timing,
+        }
+    }
+}
+
+fn xy(sample: &[f64; 5]) -> Point {
+    Point::new(sample[1], sample[2])
+}
+
+/// The vehicle is beyond the goal along the curve's final heading.
+fn past_end(pose: Pose, goal: Point, heading: f64) -> bool {
+    let d = pose.position() - goal;
+    d.x * heading.cos() + d.y * heading.sin() > 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::map::Map;
+    use std::f64::consts::PI;
+
+    fn open_world() -> World {
+        World::new(&Map::new(
+            400.0,
+            400.0,
+            Point::new(1.0, 1.0),
+            Point::new(2.0, 2.0),
+        ))
+    }
+
+    fn straight() -> BSpline {
+        BSpline::clamped_uniform(vec![Point::new(20.0, 50.0), Point::new(320.0, 50.0)], 3).unwrap()
+    }
+
+    /// A left-turning half circle of radius `r` around (200, 200), from its bottom point.
+    fn half_circle(r: f64) -> BSpline {
+        let pts = (0..=32).map(|i| {
+            let a = -PI / 2.0 + PI * i as f64 / 32.0;
+            Point::new(200.0 + r * a.cos(), 200.0 + r * a.sin())
+        });
+        BSpline::clamped_uniform(pts.collect(), 3).unwrap()
+    }
+
+    fn tail_cross_track(f: &Flight, spline: &BSpline, seconds: f64) -> f64 {
+        // Cross-track error over the last `seconds` by a global search over a fine polyline
+        // (chords of 1 cm sag < 1e-6 m here): independent of the tracker under test.
+        let curve = spline.polyline(20_000);
+        let to_curve = |p: Point| {
+            curve
+                .windows(2)
+                .map(|w| p.distance(w[0].lerp(w[1], chord_fraction(w[0], w[1], p))))
+                .fold(f64::INFINITY, f64::min)
+        };
+        f.trajectory
+            .iter()
+            .filter(|s| s[0] >= f.duration_s - seconds)
+            .map(|s| to_curve(xy(s)))
+            .fold(0.0, f64::max)
+    }
+
+    fn chord_fraction(a: Point, b: Point, p: Point) -> f64 {
+        ((p - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0)
+    }
+
+    #[test]
+    fn straight_flight_on_a_straight_curve_has_no_error_and_takes_length_over_v() {
+        let f = fly(&straight(), &open_world(), &FlightRequest::default()).unwrap();
+        assert!(f.reached_goal && f.collision_free, "{:?}", f.end);
+        assert!(f.max_cross_track < 1e-9 && f.max_turn_rate < 1e-9);
+        assert!(
+            (f.duration_s - 30.0).abs() <= 0.1 + 1e-9,
+            "{}",
+            f.duration_s
+        );
+        let last = f.trajectory.last().unwrap();
+        assert!((last[1] - 20.0 - 10.0 * last[0]).abs() < 1e-9, "covers v t");
+    }
+
+    #[test]
+    fn follower_converges_onto_a_straight_curve_from_an_offset() {
+        for model in [FlightModel::Eq10, FlightModel::Eq9] {
+            let req = FlightRequest {
+                model,
+                ..FlightRequest::default()
+            };
+            let f = fly_from(&straight(), &open_world(), &req, Pose::new(20.0, 62.0, 0.4)).unwrap();
+            assert!(f.reached_goal, "{model:?}: {:?}", f.end);
+            assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12);
+            assert!(tail_cross_track(&f, &straight(), 10.0) < 1e-3, "{model:?}");
+        }
+    }
+
+    #[test]
+    fn follower_converges_onto_a_circular_arc() {
+        // Radius 60 m at 10 m/s needs 1/6 rad/s, inside the 30° bank limit of 0.566 rad/s.
+        let spline = half_circle(60.0);
+        for model in [FlightModel::Eq10, FlightModel::Eq9] {
+            let req = FlightRequest {
+                model,
+                ..FlightRequest::default()
+            };
+            let f = fly_from(&spline, &open_world(), &req, Pose::new(200.0, 135.0, 0.2)).unwrap();
+            assert!(
+                f.reached_goal && f.timing.feasible,
+                "{model:?}: {:?}",
+                f.end
+            );
+            assert!(
+                tail_cross_track(&f, &spline, 5.0) < 1e-2,
+                "{model:?}: {}",
+                tail_cross_track(&f, &spline, 5.0)
+            );
+            // On the arc the turn rate is v / R.
+            let mid = &f.trajectory[f.trajectory.len() / 2];
+            assert!((mid[4] - 10.0 / 60.0).abs() < 0.01, "{model:?}: {}", mid[4]);
+        }
+    }
+
+    #[test]
+    fn turn_rate_never_exceeds_u_max_even_on_a_curve_too_tight() {
+        let spline = half_circle(8.0);
+        for model in [FlightModel::Eq10, FlightModel::Eq9] {
+            let req = FlightRequest {
+                model,
+                max_turn_rate: Some(0.4),
+                ..FlightRequest::default()
+            };
+            let f = fly(&spline, &open_world(), &req).unwrap();
+            assert!(!f.timing.feasible);
+            assert!(f.trajectory.iter().all(|s| s[4].abs() <= 0.4 + 1e-12));
+            assert!((f.max_turn_rate - 0.4).abs() < 1e-12, "saturates");
+            // Consecutive headings differ by at most u_max dt.
+            assert!(
+                f.trajectory
+                    .windows(2)
+                    .all(|w| (w[1][3] - w[0][3]).abs() <= 0.4 * req.dt + 1e-12)
+            );
+        }
+    }
+
+    #[test]
+    fn flight_through_an_obstacle_is_not_collision_free() {
+        let mut map = Map::new(400.0, 400.0, Point::new(1.0, 1.0), Point::new(2.0, 2.0));
+        map.obstacles
+            .push(crate::world::map::Obstacle::new(150.0, 40.0, 10.0, 20.0));
+        let f = fly(&straight(), &World::new(&map), &FlightRequest::default()).unwrap();
+        let at = f.collision_at.unwrap();
+        assert!(!f.collision_free && (at - 13.0).abs() < 0.1, "{at}");
+    }
+
+    #[test]
+    fn step_budget_ends_the_flight() {
+        let req = FlightRequest {
+            max_steps: 10,
+            ..FlightRequest::default()
+        };
+        let f = fly(&straight(), &open_world(), &req).unwrap();
+        assert_eq!(
+            (f.end, f.trajectory.len(), f.reached_goal),
+            (FlightEnd::StepBudget, 11, false)
+        );
+    }
+
+    #[test]
+    fn bad_requests_name_the_field() {
+        let w = open_world();
+        let err = |req: FlightRequest| fly(&straight(), &w, &req).unwrap_err().to_string();
+        assert_eq!(
+            err(FlightRequest {
+                speed: -1.0,
+                ..FlightRequest::default()
+            }),
+            "speed must be > 0 m/s, got -1"
+        );
+        assert_eq!(
+            err(FlightRequest {
+                dt: f64::NAN,
+                ..FlightRequest::default()
+            }),
+            "dt must be > 0 s, got NaN"
+        );
+        assert_eq!(
+            err(FlightRequest {
+                dt: 2.0,
+                ..FlightRequest::default()
+            }),
+            "dt must be at most 1 s, got 2"
+        );
+        assert_eq!(
+            err(FlightRequest {
+                max_turn_rate: Some(0.0),
+                ..FlightRequest::default()
+            }),
+            "max_turn_rate must be > 0 rad/s, got 0"
+        );
+        assert_eq!(
+            err(FlightRequest {
+                max_steps: 0,
+                ..FlightRequest::default()
+            }),
+            "max_steps must be in 1..=2000000, got 0"
+        );
+        let mut g = FlightRequest::default();
+        g.gains.alpha_psi = -2.0;
+        assert_eq!(err(g), "gains.alpha_psi must be > 0 1/s, got -2");
+    }
+
+    #[test]
+    fn malformed_curves_are_errors_not_panics() {
+        let w = open_world();
+        let req = FlightRequest::default();
+        let mut s = straight();
+        s.degree = 9;
+        assert!(matches!(fly(&s, &w, &req), Err(FlightError::Curve(_))));
+        let mut s = straight();
+        s.knots.pop();
+        assert!(matches!(fly(&s, &w, &req), Err(FlightError::Curve(_))));
+        let point =
+            BSpline::clamped_uniform(vec![Point::new(5.0, 5.0), Point::new(5.0, 5.0)], 3).unwrap();
+        assert_eq!(
+            fly(&point, &w, &req).unwrap_err().to_string(),
+            "curve must have a positive length, got 0 m"
+        );
+    }
+
+    #[test]
+    fn request_round_trips_through_json_with_defaults() {
+        let r: FlightRequest = serde_json::from_str(r#"{"speed": 4, "model": "eq9"}"#).unwrap();
+        assert_eq!(
+            (r.speed, r.model, r.dt),
+            (4.0, FlightModel::Eq9, DEFAULT_DT)
+        );
+        assert!(serde_json::from_str::<FlightRequest>(r#"{"sped": 4}"#).is_err());
+        assert!((r.turn_rate_limit() - GRAVITY_TAN_30 / 4.0).abs() < 1e-12);
+    }
+
+    const GRAVITY_TAN_30: f64 = crate::uav::models::GRAVITY * 0.577_350_269_189_625_8;
+
+    mod properties {
+        use super::*;
+        use proptest::prelude::*;
+
+        fn any_number() -> impl Strategy<Value = f64> {
+            prop_oneof![
+                -100.0..100.0f64,
+                Just(0.0),
+                Just(f64::NAN),
+                Just(f64::INFINITY),
+                Just(-f64::INFINITY),
+                1e-9..1e-3f64
+            ]
+        }
+
+        proptest! {
+            // A fixed seed: the same cases on every run (house style), nothing written to disk.
+            #![proptest_config(ProptestConfig {
+                cases: 64,
+                rng_seed: proptest::test_runner::RngSeed::Fixed(5),
+                failure_persistence: None,
+                ..ProptestConfig::default()
+            })]
+
+            /// Any request is either an error naming a field or a flight within the limits.
+            #[test]
+            fn any_request_is_an_error_or_a_bounded_flight(
+                speed in any_number(), dt in any_number(), u in any_number(), alpha in any_number(), eq9 in any::<bool>()
+            ) {
+                let req = FlightRequest {
+                    speed, dt, max_turn_rate: Some(u), model: if eq9 { FlightModel::Eq9 } else { FlightModel::Eq10 },
+                    gains: AutopilotGains { alpha_psi: alpha, ..AutopilotGains::DEFAULT }, max_steps: 2_000,
+                    ..FlightRequest::default()
+                };
+                match fly(&half_circle(30.0), &open_world(), &req) {
+                    Err(FlightError::Request(e)) => prop_assert!(e.to_string().starts_with(e.field)),
+                    Err(e) => prop_assert!(false, "unexpected {e}"),
+                    Ok(f) => {
+                        prop_assert!(f.trajectory.len() <= 2_001);
+                        prop_assert!(f.trajectory.iter().all(|s| s.iter().all(|v| v.is_finite()) && s[4].abs() <= u + 1e-12));
+                    }
+                }
+            }
+
+            /// Random curves fly without panicking and keep |u| <= u_max.
+            #[test]
+            fn random_curves_fly(pts in proptest::collection::vec((0.0..400.0f64, 0.0..400.0f64), 2..12), degree in 1usize..=5) {
+                let pts: Vec<Point> = pts.into_iter().map(|(x, y)| Point::new(x, y)).collect();
+                let spline = BSpline::clamped_uniform(pts, degree).unwrap();
+                let req = FlightRequest { max_steps: 5_000, ..FlightRequest::default() };
+                match fly(&spline, &open_world(), &req) {
+                    Ok(f) => prop_assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12),
+                    Err(e) => prop_assert!(matches!(e, FlightError::Curve(_)), "{e}"),
+                }
+            }
+        }
+    }
+}

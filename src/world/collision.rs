@@ -1,0 +1,415 @@
+//! The collision world: the obstacles that matter at the flight altitude, inflated by the
+//! clearance, behind a uniform grid so point, segment and polygon queries touch only the
+//! few obstacles near them (paper Steps 2, 4 and 7).
+
+use crate::geometry::point::Point;
+use crate::geometry::rect::Rect;
+use crate::world::map::Map;
+
+/// Grid cells along the longer side of the area.
+const GRID_CELLS_LONG_SIDE: f64 = 128.0;
+
+/// A query-ready view of a map's obstacles.
+///
+/// A point collides when it lies outside the flight area or within `clearance` of an
+/// obstacle footprint (the footprint itself included: obstacles are closed sets).
+#[derive(Clone, Debug)]
+pub struct World {
+    area: Rect,
+    clearance: f64,
+    /// Footprints of the obstacles that block the flight altitude.
+    rects: Vec<Rect>,
+    /// For each entry of `rects`, its index in `map.obstacles`.
+    source: Vec<usize>,
+    grid: ObstacleGrid,
+}
+
+/// Obstacle indices per grid cell, in compressed rows.
+#[derive(Clone, Debug)]
+struct ObstacleGrid {
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    /// `items[start[c]..start[c + 1]]` are the obstacles whose inflated box meets cell `c`.
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl World {
+    /// Builds the world of a validated map.
+    pub fn new(map: &Map) -> World {
+        let altitude = map.altitude.unwrap_or(0.0);
+        let (source, rects): (Vec<usize>, Vec<Rect>) = map
+            .obstacles
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| o.height.is_none_or(|h| h >= altitude))
+            .map(|(i, o)| (i, o.rect()))
+            .unzip();
+        let area = map.area();
+        let grid = ObstacleGrid::new(area, &rects, map.clearance);
+        World {
+            area,
+            clearance: map.clearance,
+            rects,
+            source,
+            grid,
+        }
+    }
+
+    /// The flight area.
+    pub fn area(&self) -> Rect {
+        self.area
+    }
+
+    /// The clearance every obstacle is inflated by.
+    pub fn clearance(&self) -> f64 {
+        self.clearance
+    }
+
+    /// Footprints of the obstacles that block the flight altitude.
+    pub fn obstacles(&self) -> &[Rect] {
+        &self.rects
+    }
+
+    /// The index in the map's `obstacles` of the world obstacle `i`.
+    pub fn source_index(&self, i: usize) -> usize {
+        self.source[i]
+    }
+
+    /// The point is inside the area and clear of every obstacle.
+    pub fn point_free(&self, p: Point) -> bool {
+        self.point_hit(p).is_none()
+    }
+
+    /// What a point hits: `Some(None)` outside the area, `Some(Some(i))` obstacle `i`.
+    pub fn point_hit(&self, p: Point) -> Option<Option<usize>> {
+        if !self.area.contains(p) {
+            return Some(None);
+        }
+        let c = self.grid.cell_of(p);
+        self.grid
+            .cell_items(c)
+            .iter()
+            .map(|&i| i as usize)
+            .find(|&i| self.rect_hits_point(i, p))
+            .map(Some)
+    }
+
+    fn rect_hits_point(&self, i: usize, p: Point) -> bool {
+        let r = self.rects[i];
+        if self.clearance == 0.0 {
+            r.contains(p)
+        } else {
+            r.distance_to_point(p) <= self.clearance
+        }
+    }
+
+    /// The closed segment stays inside the area and clear of every obstacle.
+    pub fn segment_free(&self, a: Point, b: Point) -> bool {
+        if !(self.area.contains(a) && self.area.contains(b)) {
+            return false;
+        }
+        let mut free = true;
+        self.grid.walk_segment(a, b, |items| {
+            free = items
+                .iter()
+                .all(|&i| !self.rect_hits_segment(i as usize, a, b));
+            free
+        });
+        free
+    }
+
+    fn rect_hits_segment(&self, i: usize, a: Point, b: Point) -> bool {
+        let r = self.rects[i];
+        if self.clearance == 0.0 {
+            r.intersects_segment(a, b)
+        } else {
+            r.distance_to_segment(a, b) <= self.clearance
+        }
+    }
+
+    /// The convex polygon (vertices in order) lies inside the area and clear of every obstacle.
+    pub fn convex_polygon_free(&self, poly: &[Point]) -> bool {
+        let Some(bounds) = Rect::bounding(poly) else {
+            return true;
+        };
+        if !poly.iter().all(|&p| self.area.contains(p)) {
+            return false;
+        }
+        self.candidates_near(bounds, |i| !self.rect_hits_convex_polygon(i, poly))
+    }
+
+    fn rect_hits_convex_polygon(&self, i: usize, poly: &[Point]) -> bool {
+        let r = self.rects[i];
+        let c = self.clearance;
+        if poly.iter().any(|&p| r.distance_to_point(p) <= c) {
+            return true;
+        }
+        if convex_polygon_contains(poly, r.center()) {
+            return true;
+        }
+        let n = poly.len();
+        (0..n).any(|e| {
+            let (a, b) = (poly[e], poly[(e + 1) % n]);
+            if c == 0.0 {
+                r.intersects_segment(a, b)
+            } else {
+                r.distance_to_segment(a, b) <= c
+            }
+        })
+    }
+
+    /// The distance from `bounds` to the nearest obstacle is more than the clearance,
+    /// as far as can be told from boxes: `false` means "maybe not".
+    pub fn box_clear(&self, bounds: Rect) -> bool {
+        self.candidates_near(bounds, |i| {
+            self.rects[i].distance_to_rect(bounds) > self.clearance
+        })
+    }
+
+    /// Calls `keep_going(i)` for every obstacle whose grid cells meet `bounds`; stops and
+    /// returns `false` at the first `false`.
+    fn candidates_near(&self, bounds: Rect, mut keep_going: impl FnMut(usize) -> bool) -> bool {
+        let (cx0, cy0) = self.grid.cell_xy(Point::new(bounds.x0, bounds.y0));
+        let (cx1, cy1) = self.grid.cell_xy(Point::new(bounds.x1, bounds.y1));
+        for cy in cy0..=cy1 {
+            for cx in cx0..=cx1 {
+                if !self
+                    .grid
+                    .cell_items(cy * self.grid.nx + cx)
+                    .iter()
+                    .all(|&i| keep_going(i as usize))
+                {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+}
+
+/// The convex polygon (either orientation) holds `p`, boundary included.
+pub fn convex_polygon_contains(poly: &[Point], p: Point) -> bool {
+    let n = poly.len();
+    if n < 3 {
+        return false;
+    }
+    let (mut pos, mut neg) = (false, false);
+    for e in 0..n {
+        let c = (poly[(e + 1) % n] - poly[e]).cross(p - poly[e]);
+        pos |= c > 0.0;
+        neg |= c < 0.0;
+    }
+    !(pos && neg)
+}
+
+impl ObstacleGrid {
+    fn new(area: Rect, rects: &[Rect], clearance: f64) -> Self {
+        let cell = (area.width().max(area.height()) / GRID_CELLS_LONG_SIDE).max(f64::MIN_POSITIVE);
+        let nx = ((area.width() / cell).ceil() as usize).max(1);
+        let ny = ((area.height() / cell).ceil() as usize).max(1);
+        let mut grid = ObstacleGrid {
+            cell,
+            nx,
+            ny,
+            start: vec![0; nx * ny + 1],
+            items: Vec::new(),
+        };
+        let ranges: Vec<_> = rects
+            .iter()
+            .map(|r| grid.cell_range(r.inflate(clearance)))
+            .collect();
+        // Two passes (count, then fill) give compact rows without per-cell allocations.
+        for &(x0, y0, x1, y1) in &ranges {
+            for cy in y0..=y1 {
+                for cx in x0..=x1 {
+                    grid.start[cy * nx + cx + 1] += 1;
+                }
+            }
+        }
+        for c in 0..nx * ny {
+            grid.start[c + 1] += grid.start[c];
+        }
+        let mut fill = grid.start.clone();
+        grid.items = vec![0; grid.start[nx * ny] as usize];
+        for (i, &(x0, y0, x1, y1)) in ranges.iter().enumerate() {
+            for cy in y0..=y1 {
+                for cx in x0..=x1 {
+                    let c = cy * nx + cx;
+                    grid.items[fill[c] as usize] = i as u32;
+                    fill[c] += 1;
+                }
+            }
+        }
+        grid
+    }
+
+    fn cell_xy(&self, p: Point) -> (usize, usize) {
+        let cx = (p.x / self.cell).floor().clamp(0.0, (self.nx - 1) as f64) as usize;
+        let cy = (p.y / self.cell).floor().clamp(0.0, (self.ny - 1) as f64) as usize;
+        (cx, cy)
+    }
+
+    fn cell_of(&self, p: Point) -> usize {
+        let (cx, cy) = self.cell_xy(p);
+        cy * self.nx + cx
+    }
+
+    fn cell_range(&self, r: Rect) -> (usize, usize, usize, usize) {
+        let (x0, y0) = self.cell_xy(Point::new(r.x0, r.y0));
+        let (x1, y1) = self.cell_xy(Point::new(r.x1, r.y1));
+        (x0, y0, x1, y1)
+    }
+
+    fn cell_items(&self, c: usize) -> &[u32] {
+        &self.items[self.start[c] as usize..self.start[c + 1] as usize]
+    }
+
+    /// Visits the obstacle lists of every cell the segment passes through (Amanatides–Woo),
+    /// until `visit` returns `false`.
+    fn walk_segment(&self, a: Point, b: Point, mut visit: impl FnMut(&[u32]) -> bool) {
+        let (mut cx, mut cy) = self.cell_xy(a);
+        let (ex, ey) = self.cell_xy(b);
+        let d = b - a;
+        let step_x: isize = if d.x > 0.0 { 1 } else { -1 };
+        let step_y: isize = if d.y > 0.0 { 1 } else { -1 };
+        let next_boundary =
+            |c: usize, step: isize| (c as f64 + if step > 0 { 1.0 } else { 0.0 }) * self.cell;
+        let mut t_max_x = if d.x != 0.0 {
+            (next_boundary(cx, step_x) - a.x) / d.x
+        } else {
+            f64::INFINITY
+        };
+        let mut t_max_y = if d.y != 0.0 {
+            (next_boundary(cy, step_y) - a.y) / d.y
+        } else {
+            f64::INFINITY
+        };
+        let t_delta_x = if d.x != 0.0 {
+            self.cell / d.x.abs()
+        } else {
+            f64::INFINITY
+        };
+        let t_delta_y = if d.y != 0.0 {
+            self.cell / d.y.abs()
+        } else {
+            f64::INFINITY
+        };
+        let max_steps = self.nx + self.ny + 2;
+        for _ in 0..max_steps {
+            if !visit(self.cell_items(cy * self.nx + cx)) {
+                return;
+            }
+            if cx == ex && cy == ey {
+                return;
+            }
+            // A corner crossing steps in x first; the missed diagonal cell is visited when it
+            // holds the segment, because the y step then follows at the same t.
+            if t_max_x <= t_max_y {
+                let nx = cx as isize + step_x;
+                if nx < 0 || nx >= self.nx as isize {
+                    return;
+                }
+                cx = nx as usize;
+                t_max_x += t_delta_x;
+            } else {
+                let ny = cy as isize + step_y;
+                if ny < 0 || ny >= self.ny as isize {
+                    return;
+                }
+                cy = ny as usize;
+                t_max_y += t_delta_y;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::map::Obstacle;
+
+    fn world(clearance: f64) -> World {
+        let mut m = Map::new(100.0, 80.0, Point::new(1.0, 1.0), Point::new(99.0, 79.0));
+        m.clearance = clearance;
+        m.obstacles.push(Obstacle::new(40.0, 30.0, 20.0, 10.0));
+        let mut low = Obstacle::new(10.0, 50.0, 10.0, 10.0);
+        low.height = Some(5.0);
+        m.obstacles.push(low);
+        m.altitude = Some(10.0);
+        World::new(&m)
+    }
+
+    #[test]
+    fn obstacles_lower_than_the_altitude_are_flown_over() {
+        let w = world(0.0);
+        assert_eq!(w.obstacles().len(), 1);
+        assert!(w.point_free(Point::new(15.0, 55.0)));
+        assert!(!w.point_free(Point::new(50.0, 35.0)));
+    }
+
+    #[test]
+    fn edges_and_corners_collide_and_outside_the_area_collides() {
+        let w = world(0.0);
+        assert!(!w.point_free(Point::new(40.0, 30.0)));
+        assert!(!w.point_free(Point::new(60.0, 35.0)));
+        assert!(w.point_free(Point::new(60.0 + 1e-9, 35.0)));
+        assert_eq!(w.point_hit(Point::new(-1.0, 5.0)), Some(None));
+        assert_eq!(w.point_hit(Point::new(50.0, 35.0)), Some(Some(0)));
+    }
+
+    #[test]
+    fn clearance_rounds_the_corners() {
+        let w = world(2.0);
+        assert!(!w.point_free(Point::new(38.5, 35.0)));
+        // 1.5 m out on both axes from a corner is 2.12 m away: free.
+        assert!(w.point_free(Point::new(38.5, 28.5)));
+        assert!(!w.point_free(Point::new(38.7, 28.7)));
+    }
+
+    #[test]
+    fn segments_against_brute_force() {
+        let w = world(1.0);
+        let mut rng = 12345u64;
+        let mut next = || {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            (rng % 10_000) as f64 / 100.0
+        };
+        for _ in 0..5000 {
+            let a = Point::new(next(), next() * 0.8);
+            let b = Point::new(next(), next() * 0.8);
+            let brute = w
+                .obstacles()
+                .iter()
+                .all(|r| r.distance_to_segment(a, b) > 1.0);
+            assert_eq!(w.segment_free(a, b), brute, "{a:?} {b:?}");
+        }
+    }
+
+    #[test]
+    fn triangle_around_an_obstacle_collides() {
+        let w = world(0.0);
+        let big = [
+            Point::new(20.0, 20.0),
+            Point::new(90.0, 20.0),
+            Point::new(50.0, 70.0),
+        ];
+        assert!(!w.convex_polygon_free(&big));
+        let small = [
+            Point::new(1.0, 1.0),
+            Point::new(5.0, 1.0),
+            Point::new(3.0, 4.0),
+        ];
+        assert!(w.convex_polygon_free(&small));
+        // An edge that clips the obstacle's corner.
+        let clip = [
+            Point::new(30.0, 35.0),
+            Point::new(45.0, 32.0),
+            Point::new(30.0, 20.0),
+        ];
+        assert!(!w.convex_polygon_free(&clip));
+    }
+}

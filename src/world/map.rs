@@ -1,0 +1,611 @@
+//! The map: flight area, rectangle obstacles, start and goal, stored as versioned JSON.
+//!
+//! The format is documented in `maps/README.md`. Loading validates every field and
+//! returns a [`MapError`] naming the field and the value; it never panics.
+
+use crate::geometry::point::Point;
+use crate::geometry::rect::Rect;
+use serde::Serialize;
+use serde_json::{Map as JsonObject, Value};
+use std::fmt;
+
+/// The map format version this build reads and writes.
+pub const MAP_VERSION: u64 = 1;
+
+/// A rectangular flight area `[0, width] x [0, height]` in metres with its obstacles.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Map {
+    /// Format version, always [`MAP_VERSION`] once loaded.
+    pub version: u64,
+    /// A short human name.
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub name: String,
+    /// Extent east, metres.
+    pub width: f64,
+    /// Extent north, metres.
+    pub height: f64,
+    /// Where the flight starts (Step 1).
+    pub start: Point,
+    /// Where the flight ends (Step 1).
+    pub goal: Point,
+    /// Flight altitude in metres: obstacles lower than it are flown over.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub altitude: Option<f64>,
+    /// Safety radius: every obstacle is inflated by it (metres, `>= 0`).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub clearance: f64,
+    /// The buildings, as axis-aligned rectangles.
+    pub obstacles: Vec<Obstacle>,
+    /// A photo shown under the map.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub background: Option<Background>,
+    /// The geographic position of the map's `(0, 0)` corner.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub origin: Option<GeoOrigin>,
+    /// Credit owed for the data the map was made from.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub attribution: Option<String>,
+}
+
+/// One rectangle obstacle with corner `(x, y)` (south-west) and size `w x h`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Obstacle {
+    /// West edge, metres.
+    pub x: f64,
+    /// South edge, metres.
+    pub y: f64,
+    /// Width east, metres (`> 0`).
+    pub w: f64,
+    /// Depth north, metres (`> 0`).
+    pub h: f64,
+    /// Building height in metres; `None` means taller than any flight.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+    /// A name to show.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
+}
+
+/// A background image placed over the map, in map metres.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Background {
+    /// The image file, relative to the map file (or a `data:` URL).
+    pub image: String,
+    /// West edge of the image, metres.
+    pub x: f64,
+    /// South edge of the image, metres.
+    pub y: f64,
+    /// Image width on the ground, metres.
+    pub width: f64,
+    /// Image height on the ground, metres.
+    pub height: f64,
+}
+
+/// The geographic position of the map's `(0, 0)` corner (WGS84 degrees).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct GeoOrigin {
+    /// Latitude, degrees north.
+    pub lat: f64,
+    /// Longitude, degrees east.
+    pub lon: f64,
+    /// Bearing of the map's `+y` axis, degrees clockwise from true north: 0 for maps drawn
+    /// north up (the default), the grid convergence for maps on a UTM grid (about 1.4° for
+    /// the Atlanta tile), so geo-referenced exports land where the buildings are.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub rotation: f64,
+}
+
+impl GeoOrigin {
+    /// An origin whose map is drawn north up.
+    pub const fn new(lat: f64, lon: f64) -> Self {
+        GeoOrigin {
+            lat,
+            lon,
+            rotation: 0.0,
+        }
+    }
+}
+
+/// What is wrong with a map, naming the field and the value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MapError {
+    /// The text is not JSON.
+    Json(String),
+    /// A required field is absent.
+    Missing(String),
+    /// A field has the wrong JSON type.
+    WrongType {
+        /// The field, e.g. `obstacles[2].x`.
+        field: String,
+        /// What it should be.
+        expected: &'static str,
+    },
+    /// A number is NaN or infinite.
+    NotFinite(String),
+    /// A number must be `> 0`.
+    NotPositive {
+        /// The field.
+        field: String,
+        /// The value found.
+        value: f64,
+    },
+    /// A number must be `>= 0`.
+    Negative {
+        /// The field.
+        field: String,
+        /// The value found.
+        value: f64,
+    },
+    /// The `version` is not one this build reads.
+    UnsupportedVersion(String),
+    /// Start or goal lies outside the area.
+    OutsideArea {
+        /// `start` or `goal`.
+        what: &'static str,
+        /// The point.
+        point: Point,
+        /// Area width.
+        width: f64,
+        /// Area height.
+        height: f64,
+    },
+}
+
+impl fmt::Display for MapError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MapError::Json(m) => write!(f, "not a valid map file: {m}"),
+            MapError::Missing(field) => write!(f, "{field} is missing"),
+            MapError::WrongType { field, expected } => write!(f, "{field} must be {expected}"),
+            MapError::NotFinite(field) => write!(f, "{field} must be a finite number"),
+            MapError::NotPositive { field, value } => write!(f, "{field} must be > 0, got {value}"),
+            MapError::Negative { field, value } => write!(f, "{field} must be >= 0, got {value}"),
+            MapError::UnsupportedVersion(v) => {
+                write!(
+                    f,
+                    "version {v} is not supported (this build reads version {MAP_VERSION})"
+                )
+            }
+            MapError::OutsideArea {
+                what,
+                point,
+                width,
+                height,
+            } => write!(
+                f,
+                "{what} [{}, {}] lies outside the {width} x {height} m area",
+                point.x, point.y
+            ),
+        }
+    }
+}
+
+impl std::error::Error for MapError {}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+impl Map {
+    /// An empty map of the given size with start and goal (not yet validated).
+    pub fn new(width: f64, height: f64, start: Point, goal: Point) -> Self {
+        Map {
+            version: MAP_VERSION,
+            name: String::new(),
+            width,
+            height,
+            start,
+            goal,
+            altitude: None,
+            clearance: 0.0,
+            obstacles: Vec::new(),
+            background: None,
+            origin: None,
+            attribution: None,
+        }
+    }
+
+    /// Parses and validates a map from JSON text.
+    pub fn from_json_str(text: &str) -> Result<Map, MapError> {
+        let value: Value = serde_json::from_str(text).map_err(|e| MapError::Json(e.to_string()))?;
+        Map::from_value(&value)
+    }
+
+    /// Reads and validates a map from a parsed JSON value.
+    pub fn from_value(value: &Value) -> Result<Map, MapError> {
+        let root = Fields::object(value, "map")?;
+        let version = root
+            .get("version")
+            .ok_or_else(|| MapError::Missing("version".into()))?;
+        if version.as_u64() != Some(MAP_VERSION) {
+            return Err(MapError::UnsupportedVersion(version.to_string()));
+        }
+        let obstacles = match root.get("obstacles") {
+            None | Some(Value::Null) => Vec::new(),
+            Some(Value::Array(items)) => items
+                .iter()
+                .enumerate()
+                .map(|(i, v)| read_obstacle(v, &format!("obstacles[{i}]")))
+                .collect::<Result<_, _>>()?,
+            Some(_) => {
+                return Err(MapError::WrongType {
+                    field: "obstacles".into(),
+                    expected: "an array",
+                });
+            }
+        };
+        let map = Map {
+            version: MAP_VERSION,
+            name: root.opt_string("name")?.unwrap_or_default(),
+            width: root.number("width")?,
+            height: root.number("height")?,
+            start: root.point("start")?,
+            goal: root.point("goal")?,
+            altitude: root.opt_number("altitude")?,
+            clearance: root.opt_number("clearance")?.unwrap_or(0.0),
+            obstacles,
+            background: root
+                .opt_object("background")?
+                .map(|b| read_background(&b))
+                .transpose()?,
+            origin: root
+                .opt_object("origin")?
+                .map(|o| read_origin(&o))
+                .transpose()?,
+            attribution: root.opt_string("attribution")?,
+        };
+        map.validate()?;
+        Ok(map)
+    }
+
+    /// Checks the invariants every map must hold (for maps built in code, too).
+    pub fn validate(&self) -> Result<(), MapError> {
+        finite_positive("width", self.width)?;
+        finite_positive("height", self.height)?;
+        for (what, p) in [("start", self.start), ("goal", self.goal)] {
+            if !p.is_finite() {
+                return Err(MapError::NotFinite(what.into()));
+            }
+            if !self.area().contains(p) {
+                return Err(MapError::OutsideArea {
+                    what,
+                    point: p,
+                    width: self.width,
+                    height: self.height,
+                });
+            }
+        }
+        if let Some(a) = self.altitude {
+            finite_non_negative("altitude", a)?;
+        }
+        finite_non_negative("clearance", self.clearance)?;
+        for (i, o) in self.obstacles.iter().enumerate() {
+            o.validate(&format!("obstacles[{i}]"))?;
+        }
+        if let Some(b) = &self.background {
+            finite("background.x", b.x)?;
+            finite("background.y", b.y)?;
+            finite_positive("background.width", b.width)?;
+            finite_positive("background.height", b.height)?;
+        }
+        if let Some(o) = self.origin {
+            if !(o.lat.is_finite() && (-90.0..=90.0).contains(&o.lat)) {
+                return Err(MapError::WrongType {
+                    field: "origin.lat".into(),
+                    expected: "a latitude in [-90, 90]",
+                });
+            }
+            if !(o.lon.is_finite() && (-180.0..=180.0).contains(&o.lon)) {
+                return Err(MapError::WrongType {
+                    field: "origin.lon".into(),
+                    expected: "a longitude in [-180, 180]",
+                });
+            }
+            if !(o.rotation.is_finite() && (-180.0..=180.0).contains(&o.rotation)) {
+                return Err(MapError::WrongType {
+                    field: "origin.rotation".into(),
+                    expected: "an angle in [-180, 180] degrees",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The flight area as a rectangle.
+    pub fn area(&self) -> Rect {
+        Rect::from_origin_size(0.0, 0.0, self.width, self.height)
+    }
+
+    /// The map as pretty JSON in the documented format.
+    pub fn to_json_string(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a map always serialises")
+    }
+}
+
+impl Obstacle {
+    /// An obstacle of unlimited height.
+    pub fn new(x: f64, y: f64, w: f64, h: f64) -> Self {
+        Obstacle {
+            x,
+            y,
+            w,
+            h,
+            height: None,
+            label: None,
+        }
+    }
+
+    /// The footprint.
+    pub fn rect(&self) -> Rect {
+        Rect::from_origin_size(self.x, self.y, self.w, self.h)
+    }
+
+    fn validate(&self, at: &str) -> Result<(), MapError> {
+        finite(&format!("{at}.x"), self.x)?;
+        finite(&format!("{at}.y"), self.y)?;
+        finite_positive(&format!("{at}.w"), self.w)?;
+        finite_positive(&format!("{at}.h"), self.h)?;
+        if let Some(h) = self.height {
+            finite_non_negative(&format!("{at}.height"), h)?;
+        }
+        Ok(())
+    }
+}
+
+fn read_obstacle(v: &Value, at: &str) -> Result<Obstacle, MapError> {
+    let o = Fields::object(v, at)?;
+    Ok(Obstacle {
+        x: o.number("x")?,
+        y: o.number("y")?,
+        w: o.number("w")?,
+        h: o.number("h")?,
+        height: o.opt_number("height")?,
+        label: o.opt_string("label")?,
+    })
+}
+
+fn read_background(b: &Fields) -> Result<Background, MapError> {
+    Ok(Background {
+        image: b
+            .opt_string("image")?
+            .ok_or_else(|| MapError::Missing(b.path("image")))?,
+        x: b.opt_number("x")?.unwrap_or(0.0),
+        y: b.opt_number("y")?.unwrap_or(0.0),
+        width: b.number("width")?,
+        height: b.number("height")?,
+    })
+}
+
+fn read_origin(o: &Fields) -> Result<GeoOrigin, MapError> {
+    Ok(GeoOrigin {
+        lat: o.number("lat")?,
+        lon: o.number("lon")?,
+        rotation: o.opt_number("rotation")?.unwrap_or(0.0),
+    })
+}
+
+fn finite(field: &str, v: f64) -> Result<f64, MapError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(MapError::NotFinite(field.into()))
+    }
+}
+
+fn finite_positive(field: &str, v: f64) -> Result<f64, MapError> {
+    finite(field, v)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(MapError::NotPositive {
+            field: field.into(),
+            value: v,
+        })
+    }
+}
+
+fn finite_non_negative(field: &str, v: f64) -> Result<f64, MapError> {
+    finite(field, v)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(MapError::Negative {
+            field: field.into(),
+            value: v,
+        })
+    }
+}
+
+/// A JSON object with its path, for error messages that name the field.
+struct Fields<'a> {
+    obj: &'a JsonObject<String, Value>,
+    at: String,
+}
+
+impl<'a> Fields<'a> {
+    fn object(v: &'a Value, at: &str) -> Result<Self, MapError> {
+        match v {
+            Value::Object(obj) => Ok(Fields {
+                obj,
+                at: at.to_string(),
+            }),
+            _ => Err(MapError::WrongType {
+                field: at.into(),
+                expected: "an object",
+            }),
+        }
+    }
+
+    fn path(&self, key: &str) -> String {
+        if self.at == "map" {
+            key.to_string()
+        } else {
+            format!("{}.{key}", self.at)
+        }
+    }
+
+    fn get(&self, key: &str) -> Option<&'a Value> {
+        self.obj.get(key)
+    }
+
+    fn number(&self, key: &str) -> Result<f64, MapError> {
+        self.opt_number(key)?
+            .ok_or_else(|| MapError::Missing(self.path(key)))
+    }
+
+    fn opt_number(&self, key: &str) -> Result<Option<f64>, MapError> {
+        match self.get(key) {
+            None | Some(Value::Null) => Ok(None),
+            Some(v) => v.as_f64().map(Some).ok_or_else(|| MapError::WrongType {
+                field: self.path(key),
+                expected: "a number",
+            }),
+        }
+    }
+
+    fn opt_string(&self, key: &str) -> Result<Option<String>, MapError> {
+        match self.get(key) {
+            None | Some(Value::Null) => Ok(None),
+            Some(Value::String(s)) => Ok(Some(s.clone())),
+            Some(_) => Err(MapError::WrongType {
+                field: self.path(key),
+                expected: "a string",
+            }),
+        }
+    }
+
+    fn opt_object(&self, key: &str) -> Result<Option<Fields<'a>>, MapError> {
+        match self.get(key) {
+            None | Some(Value::Null) => Ok(None),
+            Some(v) => Fields::object(v, &self.path(key)).map(Some),
+        }
+    }
+
+    fn point(&self, key: &str) -> Result<Point, MapError> {
+        let v = self
+            .get(key)
+            .ok_or_else(|| MapError::Missing(self.path(key)))?;
+        let wrong = || MapError::WrongType {
+            field: self.path(key),
+            expected: "an [x, y] pair of numbers",
+        };
+        match v.as_array().map(Vec::as_slice) {
+            Some([x, y]) => Ok(Point::new(
+                x.as_f64().ok_or_else(wrong)?,
+                y.as_f64().ok_or_else(wrong)?,
+            )),
+            _ => Err(wrong()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"{"version": 1, "width": 200, "height": 150, "start": [10, 10],
+        "goal": [190, 140], "obstacles": [{"x": 50, "y": 40, "w": 30, "h": 20, "height": 12}]}"#;
+
+    fn error_of(text: &str) -> String {
+        Map::from_json_str(text).unwrap_err().to_string()
+    }
+
+    fn with(key: &str, value: &str) -> String {
+        let mut v: Value = serde_json::from_str(GOOD).unwrap();
+        v[key] = serde_json::from_str(value).unwrap();
+        v.to_string()
+    }
+
+    #[test]
+    fn loads_a_good_map() {
+        let m = Map::from_json_str(GOOD).unwrap();
+        assert_eq!(m.obstacles.len(), 1);
+        assert_eq!(m.obstacles[0].height, Some(12.0));
+        assert_eq!(m.start, Point::new(10.0, 10.0));
+    }
+
+    #[test]
+    fn round_trips_through_json() {
+        let m = Map::from_json_str(GOOD).unwrap();
+        assert_eq!(Map::from_json_str(&m.to_json_string()).unwrap(), m);
+    }
+
+    #[test]
+    fn names_the_bad_obstacle_field_and_value() {
+        let text = with(
+            "obstacles",
+            r#"[{"x":1,"y":1,"w":1,"h":1},{"x":1,"y":1,"w":1,"h":1},
+            {"x":1,"y":1,"w":1,"h":1},{"x":1,"y":1,"w":-2,"h":1}]"#,
+        );
+        assert_eq!(error_of(&text), "obstacles[3].w must be > 0, got -2");
+        let text = with("obstacles", r#"[{"x":1,"y":1,"w":1}]"#);
+        assert_eq!(error_of(&text), "obstacles[0].h is missing");
+    }
+
+    #[test]
+    fn start_outside_the_area_is_refused() {
+        assert_eq!(
+            error_of(&with("start", "[250, 10]")),
+            "start [250, 10] lies outside the 200 x 150 m area"
+        );
+    }
+
+    #[test]
+    fn refuses_unknown_versions_missing_fields_and_bad_types() {
+        assert!(error_of(&with("version", "7")).starts_with("version 7 is not supported"));
+        assert_eq!(error_of(r#"{"version":1}"#), "width is missing");
+        assert_eq!(
+            error_of(&with("goal", "[1]")),
+            "goal must be an [x, y] pair of numbers"
+        );
+        assert_eq!(
+            error_of(&with("width", "\"wide\"")),
+            "width must be a number"
+        );
+        assert_eq!(
+            error_of(&with("clearance", "-1")),
+            "clearance must be >= 0, got -1"
+        );
+        assert!(error_of("{not json").starts_with("not a valid map file"));
+        assert_eq!(error_of("[1, 2]"), "map must be an object");
+    }
+
+    #[test]
+    fn origin_rotation_is_optional_and_round_trips() {
+        let m = Map::from_json_str(&with(
+            "origin",
+            r#"{"lat": 33.6, "lon": -84.5, "rotation": 1.4}"#,
+        ))
+        .unwrap();
+        assert_eq!(
+            m.origin,
+            Some(GeoOrigin {
+                rotation: 1.4,
+                ..GeoOrigin::new(33.6, -84.5)
+            })
+        );
+        assert_eq!(Map::from_json_str(&m.to_json_string()).unwrap(), m);
+        let plain = Map::from_json_str(&with("origin", r#"{"lat": 60, "lon": 25}"#)).unwrap();
+        assert_eq!(plain.origin, Some(GeoOrigin::new(60.0, 25.0)));
+        assert!(!plain.to_json_string().contains("rotation"));
+        let bad = with("origin", r#"{"lat": 60, "lon": 25, "rotation": 400}"#);
+        assert_eq!(
+            error_of(&bad),
+            "origin.rotation must be an angle in [-180, 180] degrees"
+        );
+    }
+
+    #[test]
+    fn non_finite_numbers_are_refused() {
+        // JSON has no NaN; a huge literal is refused by the parser, naming where it is.
+        assert!(
+            error_of(r#"{"version": 1, "width": 1e999}"#).contains("number out of range at line 1")
+        );
+        let mut m = Map::from_json_str(GOOD).unwrap();
+        m.obstacles[0].x = f64::NAN;
+        assert_eq!(
+            m.validate().unwrap_err().to_string(),
+            "obstacles[0].x must be a finite number"
+        );
+    }
+}
