@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Sets up what is missing and runs every test: native (`cargo test`), the wasm API in Node
+# Sets up what is missing and runs every check: format and lints (`cargo fmt --check`,
+# `cargo clippy`), native tests (`cargo test`), the wasm API in Node
 # (`wasm-pack test --node`) and the page in headless Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
 bash scripts/setup.sh --browser
+echo "[test] cargo fmt --check"
+cargo fmt --check
+echo "[test] cargo clippy"
+cargo clippy --all-targets --quiet -- -D warnings
 echo "[test] cargo test"
 cargo test --quiet
 echo "[test] wasm-pack test --node"
