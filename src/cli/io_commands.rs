@@ -17,13 +17,6 @@ use bppt::world::map::{Background, GeoOrigin};
 use bppt::{Map, Point, plan};
 use std::path::{Path, PathBuf};
 
-/// TIFF tags of GeoTIFF georeferencing.
-const TAG_MODEL_PIXEL_SCALE: u16 = 33550;
-const TAG_MODEL_TIEPOINT: u16 = 33922;
-const TAG_GEO_KEY_DIRECTORY: u16 = 34735;
-/// GeoKey `ProjectedCSTypeGeoKey`: the EPSG code of a projected CRS.
-const GEOKEY_PROJECTED_CS: u16 = 3072;
-
 pub const IMPORT_USAGE: &str = "  bppt import FILE.geojson|FILE.map|FILE.png|FILE.tif [--origin LAT,LON] [--cell M] [--cover bbox|cells]
                      [--scen FILE.scen --line N] [--start X,Y --goal X,Y] [--labels FOOTPRINTS.geojson]
                      [--extent WEST,SOUTH,WIDTH,HEIGHT] [--threshold 0..255] [--name TEXT] [--attribution TEXT] [--altitude M] [--clearance M]
@@ -266,6 +259,12 @@ fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
 
 #[cfg(not(target_arch = "wasm32"))]
 fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
+    /// TIFF tags of GeoTIFF georeferencing.
+    const TAG_MODEL_PIXEL_SCALE: u16 = 33550;
+    const TAG_MODEL_TIEPOINT: u16 = 33922;
+    const TAG_GEO_KEY_DIRECTORY: u16 = 34735;
+    /// GeoKey `ProjectedCSTypeGeoKey`: the EPSG code of a projected CRS.
+    const GEOKEY_PROJECTED_CS: u16 = 3072;
     use tiff::decoder::{Decoder, DecodingResult};
     use tiff::tags::Tag;
     let err = |e: tiff::TiffError| format!("{path}: {e}");
