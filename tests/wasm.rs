@@ -185,7 +185,7 @@ fn flying_the_fixed_plan_gives_a_flat_trajectory() {
         .map_err(JsValue::from)
         .unwrap();
     let traj: Float64Array = get(&flight, "trajectory").dyn_into().unwrap();
-    assert!(traj.length() > 50 && traj.length() % 5 == 0);
+    assert!(traj.length() > 50 && traj.length().is_multiple_of(5));
     let rows = traj.to_vec();
     let m = bppt::Map::from_json_str(PAPER_AREA_1).unwrap();
     assert_eq!((rows[0], rows[1], rows[2]), (0.0, m.start.x, m.start.y));
