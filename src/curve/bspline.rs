@@ -7,13 +7,11 @@
 //! finite differences. The knot vector is the full one, so any standard evaluator
 //! (`scipy.interpolate.BSpline(knots, control_points, degree)`) reproduces the curve.
 
-use crate::curve::pieces::{Piece, pieces};
+pub use crate::curve::pieces::MAX_DEGREE;
+use crate::curve::pieces::Piece;
 use crate::geometry::point::{Point, Vec2};
 use serde::Serialize;
 use std::fmt;
-
-/// The highest degree accepted ("polynomials of any degree", within reason).
-pub const MAX_DEGREE: usize = 7;
 
 /// A B-spline curve in the plane.
 ///
@@ -292,6 +290,16 @@ impl BSpline {
         (self.degree..self.control_points.len()).filter(|&j| self.knots[j + 1] > self.knots[j])
     }
 
+    /// Span `j` (a non-empty span) as a polynomial [`Piece`].
+    pub fn piece(&self, j: usize) -> Piece {
+        Piece::from_bezier(j, self.knots[j], self.knots[j + 1], &self.bezier_span(j))
+    }
+
+    /// Every non-empty span as a [`Piece`], in curve order.
+    pub fn pieces(&self) -> Vec<Piece> {
+        self.spans().map(|j| self.piece(j)).collect()
+    }
+
     /// The Bézier control points of span `j` (`degree + 1` of them).
     pub fn bezier_span(&self, j: usize) -> Vec<Point> {
         let k = self.degree;
@@ -303,7 +311,7 @@ impl BSpline {
 
     /// The arc length, by Gauss–Legendre quadrature of `|s'(t)|`.
     pub fn length(&self) -> f64 {
-        pieces(self).iter().map(Piece::length).sum()
+        self.pieces().iter().map(Piece::length).sum()
     }
 
     /// Points along the curve at arc-length spacing `step`, both ends included (Step 7).
@@ -312,7 +320,7 @@ impl BSpline {
     /// last gap may be shorter): a table of Gauss–Legendre arc lengths brackets each target,
     /// and Newton steps on `|s'|` refine it, all on the curve's polynomial pieces.
     pub fn points_at_spacing(&self, step: f64) -> Vec<CurvePoint> {
-        let pieces = pieces(self);
+        let pieces = self.pieces();
         // (piece, u, arc length from the curve's start to there)
         let mut table: Vec<(usize, f64, f64)> = Vec::new();
         let mut s = 0.0;
@@ -676,5 +684,63 @@ mod tests {
             BSpline::clamped_uniform(p, 3).unwrap_err(),
             SplineError::NotFinite(2)
         );
+    }
+}
+
+#[cfg(test)]
+mod piece_tests {
+    use super::*;
+
+    fn curve(k: usize) -> BSpline {
+        let pts = (0..9)
+            .map(|i| Point::new(i as f64 * 2.0, ((i * 7) % 5) as f64))
+            .collect();
+        BSpline::clamped_uniform(pts, k).unwrap()
+    }
+
+    #[test]
+    fn pieces_agree_with_de_boor_and_the_derivative_curve() {
+        for k in 1..=MAX_DEGREE.min(7) {
+            let c = curve(k.min(8));
+            let d1 = c.derivative();
+            for p in c.pieces() {
+                for i in 0..=10 {
+                    let u = i as f64 / 10.0;
+                    let t = p.t(u);
+                    assert!(p.point(u).distance(c.eval(t)) < 1e-9, "k={k}");
+                    if k >= 2 && i > 0 && i < 10 {
+                        let a = p.acceleration_u(u) * (1.0 / ((p.b - p.a) * (p.b - p.a)));
+                        assert!(
+                            (a - c.derivative().derivative().eval(t).to_vec2()).length()
+                                < 1e-5 * (1.0 + a.length()),
+                            "k={k}"
+                        );
+                    }
+                    // At a knot the derivative curve of degree 0 takes the next span's value.
+                    if i > 0 && i < 10 {
+                        let v = p.velocity_u(u) * (1.0 / (p.b - p.a));
+                        assert!((v - d1.eval(t).to_vec2()).length() < 1e-7, "k={k}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn speed_bound_holds() {
+        for p in curve(3).pieces() {
+            let max = (0..=100)
+                .map(|i| p.velocity_u(i as f64 / 100.0).length())
+                .fold(0.0, f64::max);
+            assert!(max <= p.speed_bound() + 1e-12 && p.speed_bound() < 3.0 * max);
+        }
+    }
+
+    #[test]
+    fn length_of_a_straight_piece_is_exact() {
+        let c =
+            BSpline::clamped_uniform(vec![Point::new(0.0, 0.0), Point::new(3.0, 4.0)], 3).unwrap();
+        let total: f64 = c.pieces().iter().map(Piece::length).sum();
+        assert!((total - 5.0).abs() < 1e-12);
     }
 }

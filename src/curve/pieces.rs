@@ -1,9 +1,15 @@
 //! A B-spline as polynomial pieces, one per knot span, in the power basis of a local
 //! parameter `u` in `[0, 1]`: the fast form for the many evaluations of Steps 7 and 8
 //! (check points, arc length), where de Boor's recursion and the span search dominate.
+//!
+//! A piece is built from one span's Bézier control points and knows nothing of the spline:
+//! the spline yields its own pieces (`BSpline::pieces`), as kurbo's `QuadSpline::to_quads`.
 
-use crate::curve::bspline::{BSpline, MAX_DEGREE};
 use crate::geometry::point::{Point, Vec2};
+
+/// The highest degree accepted ("polynomials of any degree", within reason): a piece keeps its
+/// power-basis coefficients in a fixed array of `MAX_DEGREE + 1`.
+pub const MAX_DEGREE: usize = 7;
 
 /// One knot span `[a, b]` of a curve as `p(u) = c_0 + c_1 u + ... + c_k u^k`, `u = (t - a) / (b - a)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,10 +26,10 @@ pub struct Piece {
 }
 
 impl Piece {
-    /// Span `j` of `curve` (which must be a non-empty span).
-    pub fn new(curve: &BSpline, j: usize) -> Piece {
-        let k = curve.degree;
-        let bez = curve.bezier_span(j);
+    /// The piece of knot span `span`, `[a, b]` with `a < b`, from its Bézier control points
+    /// `bez` (degree `bez.len() - 1`, at most [`MAX_DEGREE`]).
+    pub fn from_bezier(span: usize, a: f64, b: f64, bez: &[Point]) -> Piece {
+        let k = bez.len() - 1;
         let mut coeffs = [Vec2::default(); MAX_DEGREE + 1];
         // Bézier to power basis: c_m = C(k, m) * sum_i (-1)^(m - i) C(m, i) b_i.
         for (m, c) in coeffs.iter_mut().enumerate().take(k + 1) {
@@ -39,9 +45,9 @@ impl Piece {
             .map(|w| (w[1] - w[0]).length() * k as f64)
             .fold(0.0, f64::max);
         Piece {
-            span: j,
-            a: curve.knots[j],
-            b: curve.knots[j + 1],
+            span,
+            a,
+            b,
             degree: k,
             coeffs,
             speed_bound,
@@ -131,67 +137,4 @@ pub const GAUSS_5: [(f64, f64); 5] = [
 
 fn binomial(n: usize, r: usize) -> f64 {
     (0..r).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
-}
-
-/// Every non-empty span of `curve` as a [`Piece`], in curve order.
-pub fn pieces(curve: &BSpline) -> Vec<Piece> {
-    curve.spans().map(|j| Piece::new(curve, j)).collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn curve(k: usize) -> BSpline {
-        let pts = (0..9)
-            .map(|i| Point::new(i as f64 * 2.0, ((i * 7) % 5) as f64))
-            .collect();
-        BSpline::clamped_uniform(pts, k).unwrap()
-    }
-
-    #[test]
-    fn pieces_agree_with_de_boor_and_the_derivative_curve() {
-        for k in 1..=MAX_DEGREE.min(7) {
-            let c = curve(k.min(8));
-            let d1 = c.derivative();
-            for p in pieces(&c) {
-                for i in 0..=10 {
-                    let u = i as f64 / 10.0;
-                    let t = p.t(u);
-                    assert!(p.point(u).distance(c.eval(t)) < 1e-9, "k={k}");
-                    if k >= 2 && i > 0 && i < 10 {
-                        let a = p.acceleration_u(u) * (1.0 / ((p.b - p.a) * (p.b - p.a)));
-                        assert!(
-                            (a - c.derivative().derivative().eval(t).to_vec2()).length()
-                                < 1e-5 * (1.0 + a.length()),
-                            "k={k}"
-                        );
-                    }
-                    // At a knot the derivative curve of degree 0 takes the next span's value.
-                    if i > 0 && i < 10 {
-                        let v = p.velocity_u(u) * (1.0 / (p.b - p.a));
-                        assert!((v - d1.eval(t).to_vec2()).length() < 1e-7, "k={k}");
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn speed_bound_holds() {
-        for p in pieces(&curve(3)) {
-            let max = (0..=100)
-                .map(|i| p.velocity_u(i as f64 / 100.0).length())
-                .fold(0.0, f64::max);
-            assert!(max <= p.speed_bound() + 1e-12 && p.speed_bound() < 3.0 * max);
-        }
-    }
-
-    #[test]
-    fn length_of_a_straight_piece_is_exact() {
-        let c =
-            BSpline::clamped_uniform(vec![Point::new(0.0, 0.0), Point::new(3.0, 4.0)], 3).unwrap();
-        let total: f64 = pieces(&c).iter().map(Piece::length).sum();
-        assert!((total - 5.0).abs() < 1e-12);
-    }
 }

@@ -24,7 +24,6 @@ pub mod trace;
 use crate::curve::bspline::CurvePoint;
 use crate::curve::bspline::signed_curvature;
 use crate::curve::bspline::{BSpline, MAX_DEGREE};
-use crate::curve::pieces::{Piece, pieces};
 use crate::geometry::point::Point;
 use crate::planner::certify::fit_certified;
 use crate::planner::neighbours::PointGrid;
@@ -543,7 +542,7 @@ impl Run<'_> {
                     point,
                 })),
                 None => {
-                    let found = piece_hits(&Piece::new(spline, j), self.world, self.request.step);
+                    let found = piece_hits(&spline.piece(j), self.world, self.request.step);
                     if let Some(key) = key {
                         cache.insert(
                             key,
@@ -778,7 +777,7 @@ pub fn max_curvature(spline: &BSpline) -> f64 {
         return 0.0;
     }
     let mut best: f64 = 0.0;
-    for p in pieces(spline) {
+    for p in spline.pieces() {
         for s in 0..=CURVATURE_SAMPLES_PER_SPAN {
             let u = s as f64 / CURVATURE_SAMPLES_PER_SPAN as f64;
             // The local parameter's scale cancels in the curvature.

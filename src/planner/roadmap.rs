@@ -25,10 +25,6 @@ pub struct RoadmapSearch {
     pub tested: usize,
     /// Those edges as node index pairs (0 start, 1 goal, 2.. samples), when recorded.
     pub edges_tested: Vec<(u32, u32)>,
-    /// Of those, the ones found clear.
-    pub edges_clear: usize,
-    /// Nodes expanded by A*.
-    pub expanded: usize,
     /// The path in node indices, start to goal, before shortcutting (empty: no path).
     pub path: Vec<u32>,
 }
@@ -85,7 +81,6 @@ pub fn shortest_path(
             continue;
         }
         closed[u] = true;
-        search.expanded += 1;
         if u == 1 {
             break;
         }
@@ -102,7 +97,6 @@ pub fn shortest_path(
                 search.edges_tested.push((u as u32, v as u32));
             }
             if clear {
-                search.edges_clear += 1;
                 g[v] = tentative;
                 parent[v] = u as u32;
                 heap.push(Open {

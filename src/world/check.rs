@@ -59,7 +59,7 @@ pub fn piece_hits(piece: &Piece, world: &World, step: f64) -> Vec<CurvePoint> {
         .collect()
 }
 
-/// Most points checked on one span by [`span_hits`].
+/// Most points checked on one span by [`piece_hits`].
 const MAX_SPAN_CHECK_POINTS: usize = 1 << 16;
 
 /// The first place the curve comes within the clearance of an obstacle or leaves the area,
