@@ -471,22 +471,27 @@ async function main() {
     await page.waitForFunction((b) => document.getElementById('map-select').value !== b, before);
     await page.waitForFunction(() => /Paper area 2/.test(document.getElementById('map-name').textContent));
     check((await page.inputValue('#map-select')) === 'paper-area-2.json', 'ArrowDown did not move to the next map');
-    await page.selectOption('#map-select', 'paper-area-1.json');
     await page.fill('#p-seed', '1');
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
     await settled(page);
   });
 
   await test('the flight step plays on its own, and Play replays it', async () => {
-    await page.locator('#speed').fill('2');
-    await page.click('#steps li[data-step="fly"] button');
-    check(/Flight/.test(await page.textContent('#caption')), 'the Flight chip did not show the flight');
-    check((await page.getAttribute('#btn-play', 'aria-label')) === 'Pause', 'the Flight chip did not play it');
-    await page.waitForFunction(() => document.getElementById('btn-play').getAttribute('aria-label') === 'Play', null, { timeout: 15000 });
-    await page.click('#btn-play');
-    await page.waitForTimeout(300);
-    check(/Flight/.test(await page.textContent('#caption')), `Play after the flight went to: ${await page.textContent('#caption')}`);
-    await page.click('#btn-play');
-    await page.locator('#speed').fill('0');
+    const fc = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(fc, server.url, 'flight-alone');
+    await settled(p);
+    await p.locator('#speed').fill('2');
+    await p.click('#steps li[data-step="fly"] button');
+    check(/Flight/.test(await p.textContent('#caption')), 'the Flight chip did not show the flight');
+    check((await p.getAttribute('#btn-play', 'aria-label')) === 'Pause', 'the Flight chip did not play it');
+    await p.waitForFunction(() => document.getElementById('btn-play').getAttribute('aria-label') === 'Play', null, { timeout: 30000 });
+    const end = await p.textContent('#caption');
+    check(/Flight/.test(end), `the flight stopped at: ${end}`);
+    await p.click('#btn-play');
+    await p.waitForTimeout(300);
+    check(/Flight/.test(await p.textContent('#caption')), `Play after the flight went to: ${await p.textContent('#caption')}`);
+    await fc.close();
   });
 
   await test('explanations: each step is explained one click from the caption', async () => {
