@@ -475,6 +475,9 @@ async function main() {
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
     await settled(page);
+    // Let any late map load of the key presses land before the next test looks at the stages.
+    await page.waitForTimeout(600);
+    await settled(page);
   });
 
   await test('the flight step plays on its own, and Play replays it', async () => {
