@@ -31,6 +31,7 @@
 #![forbid(unsafe_code)]
 
 pub mod curve;
+pub mod error;
 pub mod geometry;
 pub mod io;
 pub mod planner;

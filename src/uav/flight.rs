@@ -144,7 +144,7 @@ impl Default for FlightRequest {
 
 /// A flight parameter out of range, naming the parameter and the value: the planner's
 /// request error, so both read the same.
-pub type FlightRequestError = crate::planner::RequestError;
+pub type FlightRequestError = crate::error::RequestError;
 
 /// Why [`fly`] could not run.
 #[derive(Clone, Debug, PartialEq)]

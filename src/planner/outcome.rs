@@ -1,0 +1,120 @@
+//! How a run ended and what it reports: the status, the numbers, the plan, and the errors
+//! that stop a run before it starts.
+
+use crate::curve::bspline::BSpline;
+use crate::error::RequestError;
+use crate::geometry::point::Point;
+use crate::planner::trace::Trace;
+use crate::world::map::MapError;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Why [`plan`] could not run at all (a run that finds no path is not an error).
+#[derive(Clone, Debug, PartialEq)]
+pub enum PlanError {
+    /// The map is invalid.
+    Map(MapError),
+    /// A parameter is out of range.
+    Request(RequestError),
+}
+
+impl fmt::Display for PlanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PlanError::Map(e) => e.fmt(f),
+            PlanError::Request(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for PlanError {}
+
+impl From<MapError> for PlanError {
+    fn from(e: MapError) -> Self {
+        PlanError::Map(e)
+    }
+}
+
+impl From<RequestError> for PlanError {
+    fn from(e: RequestError) -> Self {
+        PlanError::Request(e)
+    }
+}
+
+/// How a run ended (Steps 2 and 9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// A curve was found.
+    Found,
+    /// No curve was found with these settings.
+    NoPath,
+    /// The start is inside an obstacle (Step 2).
+    InvalidStart,
+    /// The goal is inside an obstacle (Step 2).
+    InvalidGoal,
+}
+
+impl Status {
+    /// The status name of the JSON contract.
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Found => "found",
+            Status::NoPath => "no_path",
+            Status::InvalidStart => "invalid_start",
+            Status::InvalidGoal => "invalid_goal",
+        }
+    }
+}
+
+/// The numbers of a run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Stats {
+    /// Positions drawn (Step 3), sub-area ones included.
+    pub samples: usize,
+    /// Of those, the ones clear of obstacles (Step 4).
+    pub free_samples: usize,
+    /// Positions the selection took into the first chain (Step 5), start and goal excluded.
+    pub selected: usize,
+    /// Control points of the final curve that are sampled positions or start and goal.
+    pub positions_used: usize,
+    /// Fit-and-check rounds (Steps 6 to 8).
+    pub iterations: usize,
+    /// Control points removed over all rounds (Step 8).
+    pub removed: usize,
+    /// Points checked along the final curve at spacing `Δ` (Step 7).
+    pub check_points: usize,
+    /// Arc length of the final curve, metres (0 without one).
+    pub length: f64,
+    /// Largest curvature `|κ|` along the final curve, 1/m.
+    pub max_curvature: f64,
+    /// The final curve is clear everywhere, to 1 mm, not only at the check points.
+    pub continuous_clear: bool,
+    /// Where the final curve first enters an obstacle between check points.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub corner_cut_at: Option<Point>,
+    /// Roadmap edges whose segment test ran (certified mode).
+    pub roadmap_edges: usize,
+    /// Corners the certified fit had to make sharp.
+    pub sharp_corners: usize,
+    /// The margin the certified path keeps from obstacles (the request's, or 0 after the
+    /// fallback).
+    pub margin_used: f64,
+}
+
+/// The result of a run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Plan {
+    /// How it ended.
+    pub status: Status,
+    /// Why it did not find a path, and what to try, in words.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// The final curve (`None` unless found).
+    pub spline: Option<BSpline>,
+    /// The numbers.
+    pub stats: Stats,
+    /// The trace, when asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trace: Option<Trace>,
+}

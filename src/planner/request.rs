@@ -1,0 +1,173 @@
+//! What a run is asked to do: the planner, its parameters and their limits.
+
+use crate::curve::bspline::MAX_DEGREE;
+use crate::error::RequestError;
+use crate::planner::roadmap::DEFAULT_NEIGHBOURS;
+use crate::planner::selection::Criterion;
+use crate::world::map::Map;
+use serde::{Deserialize, Serialize};
+use std::str::FromStr;
+
+/// Most positions a request may ask for in total (`L` plus `M` per obstacle).
+pub const MAX_TOTAL_SAMPLES: usize = 2_000_000;
+
+/// The smallest discretization step accepted, metres.
+pub const MIN_STEP: f64 = 1e-3;
+
+/// The certified mode's default [`PlanRequest::margin`], metres.
+pub const DEFAULT_MARGIN: f64 = 2.0;
+
+/// Which planner runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mode {
+    /// The paper's method, Steps 1 to 9.
+    #[default]
+    Paper,
+    /// Roadmap search and a curve certified clear everywhere.
+    Certified,
+}
+
+impl Mode {
+    /// The names accepted on the command line and in requests.
+    pub const NAMES: [&'static str; 2] = ["paper", "certified"];
+
+    /// The name used in requests.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Paper => "paper",
+            Mode::Certified => "certified",
+        }
+    }
+}
+
+impl FromStr for Mode {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "paper" => Ok(Mode::Paper),
+            "certified" => Ok(Mode::Certified),
+            _ => Err(format!(
+                "mode must be one of {}, got '{s}'",
+                Mode::NAMES.join(", ")
+            )),
+        }
+    }
+}
+
+/// The parameters of one run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlanRequest {
+    /// `L`: random positions over the whole area (Step 3).
+    pub samples: usize,
+    /// `Δ`: the discretization step, metres: the grid positions lie on and the check spacing.
+    pub step: f64,
+    /// The seed of every random draw.
+    pub seed: u64,
+    /// `k`: the spline degree, `1..=7`.
+    pub degree: usize,
+    /// The selection criterion of Step 5 (paper mode).
+    pub criterion: Criterion,
+    /// `M`: extra positions in the sub-area around each obstacle (§4, Fig. 13).
+    pub subarea_samples: usize,
+    /// Which planner runs.
+    pub mode: Mode,
+    /// Most fit/check/prune rounds (paper mode).
+    pub max_iterations: usize,
+    /// Roadmap neighbours per node (certified mode).
+    pub neighbours: usize,
+    /// Extra distance, metres, the certified mode first keeps its path from obstacles, so
+    /// that corners can be rounded widely (lower curvature, flyable at higher speed); it falls
+    /// back to no margin when no path keeps it.
+    pub margin: f64,
+    /// Record a [`Trace`] for animation.
+    pub trace: bool,
+}
+
+impl Default for PlanRequest {
+    fn default() -> Self {
+        PlanRequest {
+            samples: 200,
+            step: 5.0,
+            seed: 1,
+            degree: 3,
+            criterion: Criterion::Nearest,
+            subarea_samples: 0,
+            mode: Mode::Paper,
+            max_iterations: 10_000,
+            neighbours: DEFAULT_NEIGHBOURS,
+            margin: DEFAULT_MARGIN,
+            trace: false,
+        }
+    }
+}
+
+impl PlanRequest {
+    /// Checks every parameter against `map` (the total sample count depends on its obstacles).
+    pub fn validate(&self, map: &Map) -> Result<(), RequestError> {
+        let err = |field, message: String| Err(RequestError { field, message });
+        if !self.step.is_finite() || self.step < MIN_STEP {
+            return err(
+                "step",
+                format!("must be a number >= {MIN_STEP} m, got {}", self.step),
+            );
+        }
+        if self.step > map.width.min(map.height) {
+            return err(
+                "step",
+                format!(
+                    "must not exceed the area's shorter side ({} m), got {}",
+                    map.width.min(map.height),
+                    self.step
+                ),
+            );
+        }
+        if !(1..=MAX_DEGREE).contains(&self.degree) {
+            return err(
+                "degree",
+                format!("must be in 1..={MAX_DEGREE}, got {}", self.degree),
+            );
+        }
+        if self.max_iterations == 0 {
+            return err("max_iterations", "must be at least 1, got 0".into());
+        }
+        if !self.margin.is_finite() || self.margin < 0.0 || self.margin > map.width.max(map.height)
+        {
+            return err(
+                "margin",
+                format!(
+                    "must be a number of metres in [0, {}], got {}",
+                    map.width.max(map.height),
+                    self.margin
+                ),
+            );
+        }
+        if !(1..=64).contains(&self.neighbours) {
+            return err(
+                "neighbours",
+                format!("must be in 1..=64, got {}", self.neighbours),
+            );
+        }
+        let total = self
+            .samples
+            .checked_add(self.subarea_samples.saturating_mul(map.obstacles.len()));
+        match total {
+            Some(t) if self.samples <= MAX_TOTAL_SAMPLES && t <= MAX_TOTAL_SAMPLES => Ok(()),
+            _ if self.samples > MAX_TOTAL_SAMPLES => err(
+                "samples",
+                format!("must be at most {MAX_TOTAL_SAMPLES}, got {}", self.samples),
+            ),
+            _ => err(
+                "subarea_samples",
+                format!(
+                    "gives {} + {} x {} obstacles positions, more than the {MAX_TOTAL_SAMPLES} allowed",
+                    self.samples,
+                    self.subarea_samples,
+                    map.obstacles.len()
+                ),
+            ),
+        }
+    }
+}
