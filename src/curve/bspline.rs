@@ -7,6 +7,9 @@
 //! finite differences. The knot vector is the full one, so any standard evaluator
 //! (`scipy.interpolate.BSpline(knots, control_points, degree)`) reproduces the curve.
 
+use crate::curve::derivative::DerivativeCurve;
+pub use crate::curve::knots::clamped_uniform_knots;
+use crate::curve::knots::{de_boor, find_span};
 pub use crate::curve::pieces::MAX_DEGREE;
 use crate::curve::pieces::Piece;
 use crate::geometry::point::{Point, Vec2};
@@ -15,16 +18,18 @@ use std::fmt;
 
 /// A B-spline curve in the plane.
 ///
-/// Invariants: `1 <= degree <= MAX_DEGREE` for fitted curves (derivatives may have degree 0),
-/// `knots.len() == control_points.len() + degree + 1`, knots non-decreasing.
+/// Invariants, kept by the two constructors ([`BSpline::new`], [`BSpline::clamped_uniform`])
+/// and private fields: `1 <= degree <= MAX_DEGREE`, at least `degree + 1` finite control points,
+/// `knots.len() == control_points.len() + degree + 1` finite non-decreasing knots, a non-empty
+/// domain. Serializes as `{"degree", "knots", "control_points"}` (the `plan --json` contract).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BSpline {
     /// Polynomial degree `k` of every piece.
-    pub degree: usize,
+    degree: usize,
     /// The full knot vector.
-    pub knots: Vec<f64>,
+    knots: Vec<f64>,
     /// The control points `d_i` of eq. (6).
-    pub control_points: Vec<Point>,
+    control_points: Vec<Point>,
 }
 
 /// Why a spline could not be built.
@@ -174,6 +179,21 @@ impl BSpline {
         })
     }
 
+    /// Polynomial degree `k` of every piece, in `1..=MAX_DEGREE`.
+    pub fn degree(&self) -> usize {
+        self.degree
+    }
+
+    /// The full knot vector, `control_points().len() + degree() + 1` entries.
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// The control points `d_i` of eq. (6).
+    pub fn control_points(&self) -> &[Point] {
+        &self.control_points
+    }
+
     /// The parameter interval `[t0, t1]` the curve is defined on.
     pub fn domain(&self) -> (f64, f64) {
         (
@@ -184,17 +204,7 @@ impl BSpline {
 
     /// The index `j` of the knot span `[u_j, u_j+1)` holding `t`, with `degree <= j < n`.
     pub fn span(&self, t: f64) -> usize {
-        let k = self.degree;
-        let n = self.control_points.len();
-        if t >= self.knots[n] {
-            return last_nonempty_span(&self.knots, k, n);
-        }
-        if t <= self.knots[k] {
-            return k;
-        }
-        // The last j in [k, n) with knots[j] <= t.
-        let j = self.knots[k..n].partition_point(|&u| u <= t) + k - 1;
-        j.clamp(k, n - 1)
+        find_span(&self.knots, self.degree, self.control_points.len(), t)
     }
 
     /// The point `s(t)` of eq. (6), by de Boor's algorithm.
@@ -203,51 +213,21 @@ impl BSpline {
         self.de_boor(j, |_| t)
     }
 
-    /// The blossom (polar form) of span `j` at the parameters `ts(1..=degree)`.
-    ///
-    /// With every `ts(r) = t` this is de Boor's algorithm; with the span's end knots it gives
-    /// the span's Bézier control points.
+    /// The blossom of span `j` at the parameters `ts(1..=degree)` ([`de_boor`]).
     fn de_boor(&self, j: usize, ts: impl Fn(usize) -> f64) -> Point {
-        let k = self.degree;
-        let mut d = [Point::ORIGIN; MAX_DEGREE + 1];
-        d[..=k].copy_from_slice(&self.control_points[j - k..=j]);
-        for r in 1..=k {
-            let t = ts(r);
-            for i in (r..=k).rev() {
-                let lo = self.knots[j - k + i];
-                let hi = self.knots[j + 1 + i - r];
-                let alpha = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
-                d[i] = d[i - 1].lerp(d[i], alpha);
-            }
-        }
-        d[k]
+        de_boor(
+            &self.knots,
+            &self.control_points,
+            self.degree,
+            j,
+            ts,
+            Point::lerp,
+        )
     }
 
-    /// The derivative curve `s'(t)`, a B-spline of one degree less (degree 0 stays 0).
-    pub fn derivative(&self) -> BSpline {
-        let k = self.degree;
-        if k == 0 {
-            return BSpline {
-                degree: 0,
-                knots: self.knots.clone(),
-                control_points: vec![Point::ORIGIN; self.control_points.len()],
-            };
-        }
-        let control_points = self
-            .control_points
-            .windows(2)
-            .enumerate()
-            .map(|(i, w)| {
-                let du = self.knots[i + k + 1] - self.knots[i + 1];
-                let scale = if du > 0.0 { k as f64 / du } else { 0.0 };
-                ((w[1] - w[0]) * scale).to_point()
-            })
-            .collect();
-        BSpline {
-            degree: k - 1,
-            knots: self.knots[1..self.knots.len() - 1].to_vec(),
-            control_points,
-        }
+    /// The derivative curve `s'(t)`, a spline of vectors of one degree less.
+    pub fn derivative(&self) -> DerivativeCurve {
+        DerivativeCurve::of_parts(self.degree, &self.knots, &self.control_points, |a, b| b - a)
     }
 
     /// The first and second derivative curves, for repeated evaluation.
@@ -394,16 +374,16 @@ impl BSpline {
 #[derive(Clone, Debug)]
 pub struct Derivatives {
     /// `s'(t)`.
-    pub d1: BSpline,
+    pub d1: DerivativeCurve,
     /// `s''(t)`.
-    pub d2: BSpline,
+    pub d2: DerivativeCurve,
 }
 
 impl Derivatives {
     /// Signed curvature `κ = (x'y'' - y'x'') / |s'|^3` at `t` (0 where the speed vanishes).
     pub fn curvature(&self, t: f64) -> f64 {
-        let v = self.d1.eval(t).to_vec2();
-        let a = self.d2.eval(t).to_vec2();
+        let v = self.d1.eval(t);
+        let a = self.d2.eval(t);
         signed_curvature(v, a)
     }
 }
@@ -416,20 +396,6 @@ pub fn signed_curvature(v: Vec2, a: Vec2) -> f64 {
     } else {
         v.cross(a) / (speed * speed * speed)
     }
-}
-
-/// The clamped knot vector on `[0, 1]` for `n` control points of degree `k`.
-pub fn clamped_uniform_knots(n: usize, k: usize) -> Vec<f64> {
-    let interior = n - k; // number of spans
-    let mut knots = Vec::with_capacity(n + k + 1);
-    knots.extend(std::iter::repeat_n(0.0, k + 1));
-    knots.extend((1..interior).map(|i| i as f64 / interior as f64));
-    knots.extend(std::iter::repeat_n(1.0, k + 1));
-    knots
-}
-
-fn last_nonempty_span(knots: &[f64], k: usize, n: usize) -> usize {
-    (k..n).rev().find(|&j| knots[j + 1] > knots[j]).unwrap_or(k)
 }
 
 fn split_longest_edge(points: &mut Vec<Point>) {
@@ -540,8 +506,8 @@ mod tests {
                 let t = step as f64 / 40.0 + 0.003; // stay off the knots, where s'' jumps
                 let fd1 = (s.eval(t + h) - s.eval(t - h)) * (0.5 / h);
                 let fd2 = (d.d1.eval(t + h) - d.d1.eval(t - h)) * (0.5 / h);
-                let e1 = (d.d1.eval(t).to_vec2() - fd1).length() / (1.0 + fd1.length());
-                let e2 = (d.d2.eval(t).to_vec2() - fd2).length() / (1.0 + fd2.length());
+                let e1 = (d.d1.eval(t) - fd1).length() / (1.0 + fd1.length());
+                let e2 = (d.d2.eval(t) - fd2).length() / (1.0 + fd2.length());
                 assert!(e1 < 1e-6 && e2 < 1e-5, "k={k} t={t}: {e1} {e2}");
             }
         }
@@ -711,7 +677,7 @@ mod piece_tests {
                     if k >= 2 && i > 0 && i < 10 {
                         let a = p.acceleration_u(u) * (1.0 / ((p.b - p.a) * (p.b - p.a)));
                         assert!(
-                            (a - c.derivative().derivative().eval(t).to_vec2()).length()
+                            (a - c.derivative().derivative().eval(t)).length()
                                 < 1e-5 * (1.0 + a.length()),
                             "k={k}"
                         );
@@ -719,7 +685,7 @@ mod piece_tests {
                     // At a knot the derivative curve of degree 0 takes the next span's value.
                     if i > 0 && i < 10 {
                         let v = p.velocity_u(u) * (1.0 / (p.b - p.a));
-                        assert!((v - d1.eval(t).to_vec2()).length() < 1e-7, "k={k}");
+                        assert!((v - d1.eval(t)).length() < 1e-7, "k={k}");
                     }
                 }
             }

@@ -76,7 +76,7 @@ impl Run<'_> {
             }
         }
         let spline = fit.spline;
-        let control = spline.control_points.clone();
+        let control = spline.control_points().to_vec();
         self.record_fit(&spline, &control, Vec::new(), Vec::new());
         Ok(self.finish(Status::Found, Some(spline), None))
     }

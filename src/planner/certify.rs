@@ -173,6 +173,6 @@ mod tests {
         let fit = fit_certified(&poly, 3, &w).unwrap();
         assert_eq!(fit.rounds, 1);
         assert_eq!(fit.sharp_corners, 0);
-        assert_eq!(fit.spline.control_points.len(), 2 + 5);
+        assert_eq!(fit.spline.control_points().len(), 2 + 5);
     }
 }

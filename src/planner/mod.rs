@@ -205,7 +205,7 @@ impl Run<'_> {
 /// The largest `|κ|` over [`CURVATURE_SAMPLES_PER_SPAN`] parameters per span, both ends of
 /// each span included; points where the speed vanishes (sharp corners) are skipped.
 pub fn max_curvature(spline: &BSpline) -> f64 {
-    if spline.degree < 2 {
+    if spline.degree() < 2 {
         return 0.0;
     }
     let mut best: f64 = 0.0;

@@ -79,8 +79,8 @@ impl Run<'_> {
         ids: &[u32],
         cache: &mut HashMap<SpanKey, Vec<(f64, Point)>>,
     ) -> Vec<CurvePoint> {
-        let k = spline.degree;
-        let n = spline.control_points.len();
+        let k = spline.degree();
+        let n = spline.control_points().len();
         let mut hits = Vec::new();
         for j in spline.spans() {
             // With padding (fewer positions than k + 1) the control points are not the ids'.
@@ -89,7 +89,7 @@ impl Run<'_> {
                 from_start: (j - k).min(k) as u8,
                 from_end: (n - 1 - j).min(k) as u8,
             });
-            let (a, b) = (spline.knots[j], spline.knots[j + 1]);
+            let (a, b) = (spline.knots()[j], spline.knots()[j + 1]);
             // Cached hits are (local fraction, point): the span's shape is the same.
             match key.as_ref().and_then(|key| cache.get(key)) {
                 Some(found) => hits.extend(found.iter().map(|&(f, point)| CurvePoint {
@@ -152,7 +152,7 @@ pub(super) fn removals(spline: &BSpline, polygon: &[Point], hits: &[CurvePoint])
     if n <= 2 {
         return Vec::new();
     }
-    let padded = spline.control_points.len() != n;
+    let padded = spline.control_points().len() != n;
     let mut out: Vec<usize> = hits
         .iter()
         .map(|h| {
@@ -166,7 +166,7 @@ pub(super) fn removals(spline: &BSpline, polygon: &[Point], hits: &[CurvePoint])
                     .expect("n > 2")
             } else {
                 let j = spline.span(h.t);
-                let k = spline.degree;
+                let k = spline.degree();
                 let w = spline.basis_array(j, h.t);
                 (0..=k)
                     .map(|r| (j - k + r, w[r]))

@@ -15,7 +15,7 @@
 //! assert!(flight.duration_s > 8.85 && flight.duration_s < 9.0);
 //! ```
 
-use crate::curve::bspline::{BSpline, MAX_DEGREE};
+use crate::curve::bspline::BSpline;
 use crate::geometry::point::Point;
 use crate::uav::guidance::{
     DEFAULT_HEADING_GAIN, DEFAULT_LOOKAHEAD_TIME, FollowGains, Tracker, turn_rate_command,
@@ -282,7 +282,7 @@ pub fn fly(
     validate_curve(spline, request.timing_spacing)?;
     let (t0, t1) = spline.domain();
     let start = spline.eval(t0);
-    let tangent = spline.derivative().eval(t0).to_vec2();
+    let tangent = spline.derivative().eval(t0);
     // A curve that starts at rest (repeated first control points) heads towards its next point.
     let dir = if tangent.length() > 0.0 {
         tangent
@@ -326,27 +326,10 @@ fn fly_checked(spline: &BSpline, world: &World, request: &FlightRequest, start: 
     sim.finish(world, goal, end, timing)
 }
 
-/// Rejects splines whose evaluation would be meaningless or panic.
+/// Rejects curves too short or too long to time and fly.
 fn validate_curve(spline: &BSpline, spacing: f64) -> Result<(), FlightError> {
+    // Degree, knots and control points are the spline's own invariants (`BSpline::new`).
     let bad = |m: String| Err(FlightError::Curve(m));
-    let (k, n) = (spline.degree, spline.control_points.len());
-    if !(1..=MAX_DEGREE).contains(&k) {
-        return bad(format!("degree must be in 1..={MAX_DEGREE}, got {k}"));
-    }
-    if n < k + 1 || spline.knots.len() != n + k + 1 {
-        return bad(format!(
-            "needs at least {} control points and {} knots, got {n} and {}",
-            k + 1,
-            n + k + 1,
-            spline.knots.len()
-        ));
-    }
-    if let Some(i) = spline.control_points.iter().position(|p| !p.is_finite()) {
-        return bad(format!("control_points[{i}] must be finite"));
-    }
-    if spline.knots.iter().any(|u| !u.is_finite()) || spline.knots.windows(2).any(|w| w[1] < w[0]) {
-        return bad("knots must be finite and non-decreasing".into());
-    }
     let (t0, t1) = spline.domain();
     let length = if t1 > t0 { spline.length() } else { 0.0 };
     if length.is_nan() || length <= 0.0 {
@@ -694,12 +677,6 @@ mod tests {
     fn malformed_curves_are_errors_not_panics() {
         let w = open_world();
         let req = FlightRequest::default();
-        let mut s = straight();
-        s.degree = 9;
-        assert!(matches!(fly(&s, &w, &req), Err(FlightError::Curve(_))));
-        let mut s = straight();
-        s.knots.pop();
-        assert!(matches!(fly(&s, &w, &req), Err(FlightError::Curve(_))));
         let point =
             BSpline::clamped_uniform(vec![Point::new(5.0, 5.0), Point::new(5.0, 5.0)], 3).unwrap();
         assert_eq!(

@@ -100,10 +100,7 @@ impl<'a> Tracker<'a> {
     /// The signed curvature at arc length `s` (clamped to the curve).
     pub fn curvature_at(&self, s: f64) -> f64 {
         let t = self.table.t_at(s.clamp(0.0, self.table.length));
-        signed_curvature(
-            self.derivatives.d1.eval(t).to_vec2(),
-            self.derivatives.d2.eval(t).to_vec2(),
-        )
+        signed_curvature(self.derivatives.d1.eval(t), self.derivatives.d2.eval(t))
     }
 
     /// The table segment nearest `p` among those within reach, and the fraction along it.
@@ -128,8 +125,8 @@ impl<'a> Tracker<'a> {
     fn refine(&self, p: Point, mut t: f64, lo: f64, hi: f64) -> f64 {
         for _ in 0..PROJECTION_NEWTON_STEPS {
             let c = self.spline.eval(t) - p;
-            let d1 = self.derivatives.d1.eval(t).to_vec2();
-            let d2 = self.derivatives.d2.eval(t).to_vec2();
+            let d1 = self.derivatives.d1.eval(t);
+            let d2 = self.derivatives.d2.eval(t);
             let slope = d1.length_squared() + c.dot(d2);
             if slope <= 0.0 || !slope.is_finite() {
                 break;
@@ -141,8 +138,8 @@ impl<'a> Tracker<'a> {
 
     fn geometry(&self, p: Point, t: f64, s: f64, segment: usize) -> ClosestPoint {
         let point = self.spline.eval(t);
-        let d1 = self.derivatives.d1.eval(t).to_vec2();
-        let d2 = self.derivatives.d2.eval(t).to_vec2();
+        let d1 = self.derivatives.d1.eval(t);
+        let d2 = self.derivatives.d2.eval(t);
         // Where the parametrisation stops (a sharp corner) the table chord gives the direction.
         let chord = self.table.points[segment + 1].point - self.table.points[segment].point;
         let dir = if d1.length() > 1e-9 { d1 } else { chord };
@@ -256,7 +253,7 @@ mod tests {
             let p = Point::new(0.8 * r * a.cos(), 0.8 * r * a.sin());
             let cp = tr.project(p, 5.0);
             // The residual (p - c) is normal to the curve, and the vehicle is left of it.
-            let tangent = d.d1.eval(cp.t).to_vec2();
+            let tangent = d.d1.eval(cp.t);
             assert!(
                 (p - cp.point).dot(tangent).abs() < 1e-8 * tangent.length(),
                 "a={a}"

@@ -13,6 +13,7 @@
 //! ```
 
 use crate::curve::bspline::{BSpline, CurvePoint, Derivatives, signed_curvature};
+use crate::curve::derivative::DerivativeCurve;
 use crate::geometry::point::Point;
 use serde::Serialize;
 
@@ -41,16 +42,13 @@ pub struct ArcLengthTable {
 
 impl ArcLengthTable {
     /// The table of `spline` at `spacing` metres (`d1` is its derivative).
-    pub fn new(spline: &BSpline, d1: &BSpline, spacing: f64) -> Self {
+    pub fn new(spline: &BSpline, d1: &DerivativeCurve, spacing: f64) -> Self {
         let mut points = spline.points_at_spacing(spacing);
         if points.len() < 2 {
             points.push(points[0]);
         }
         let length = spline.length();
-        let parametric_speeds = points
-            .iter()
-            .map(|p| d1.eval(p.t).to_vec2().length())
-            .collect();
+        let parametric_speeds = points.iter().map(|p| d1.eval(p.t).length()).collect();
         ArcLengthTable {
             spacing,
             length,
@@ -209,7 +207,7 @@ pub fn timing_from_table(
 
 fn sample(d: &Derivatives, table: &ArcLengthTable, i: usize, v: f64) -> TimingSample {
     let t = table.points[i].t;
-    let (d1, d2) = (d.d1.eval(t).to_vec2(), d.d2.eval(t).to_vec2());
+    let (d1, d2) = (d.d1.eval(t), d.d2.eval(t));
     let speed = d1.length();
     let moving = speed > MIN_PARAMETRIC_SPEED;
     let curvature = signed_curvature(d1, d2);
@@ -310,7 +308,7 @@ mod tests {
         let tl = timing_law(&spline, 8.0, 1.0, 0.25);
         for w in tl.profile.windows(3).step_by(7) {
             let rate = w[1].param_rate.unwrap();
-            assert!((rate * d.d1.eval(w[1].t).to_vec2().length() - 8.0).abs() < 1e-9);
+            assert!((rate * d.d1.eval(w[1].t).length() - 8.0).abs() < 1e-9);
             // The central difference of dt/dτ over time is d²t/dτ².
             let fd =
                 (w[2].param_rate.unwrap() - w[0].param_rate.unwrap()) / (w[2].time - w[0].time);

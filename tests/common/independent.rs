@@ -27,10 +27,10 @@ fn basis(knots: &[f64], i: usize, k: usize, t: f64, t_end: f64) -> f64 {
 
 /// The curve point at `t`, as a sum of basis functions times control points (eq. 6).
 pub fn eval(s: &BSpline, t: f64) -> Point {
-    let t_end = s.knots[s.control_points.len()];
+    let t_end = s.knots()[s.control_points().len()];
     let (mut x, mut y) = (0.0, 0.0);
-    for (i, p) in s.control_points.iter().enumerate() {
-        let b = basis(&s.knots, i, s.degree, t, t_end);
+    for (i, p) in s.control_points().iter().enumerate() {
+        let b = basis(s.knots(), i, s.degree(), t, t_end);
         x += b * p.x;
         y += b * p.y;
     }
@@ -39,7 +39,7 @@ pub fn eval(s: &BSpline, t: f64) -> Point {
 
 /// A dense polyline of the curve: `n + 1` points evenly spaced in the parameter.
 pub fn dense(s: &BSpline, n: usize) -> Vec<Point> {
-    let (t0, t1) = (s.knots[s.degree], s.knots[s.control_points.len()]);
+    let (t0, t1) = (s.knots()[s.degree()], s.knots()[s.control_points().len()]);
     (0..=n)
         .map(|i| eval(s, t0 + (t1 - t0) * i as f64 / n as f64))
         .collect()

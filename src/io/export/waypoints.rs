@@ -47,7 +47,7 @@ fn by_tolerance(spline: &BSpline, tol: f64) -> Vec<Point> {
     } else {
         spans
             .iter()
-            .map(|&j| (spline.knots[j], spline.knots[j + 1]))
+            .map(|&j| (spline.knots()[j], spline.knots()[j + 1]))
             .collect()
     };
     for (a, b) in knots {
