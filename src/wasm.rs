@@ -164,6 +164,9 @@ pub fn export_path(
             .unwrap_or(crate::io::export::MissionOptions::default().cruise_speed),
         ..Default::default()
     };
+    let format: crate::io::export::TextFormat = format
+        .parse()
+        .map_err(|e: crate::io::export::ExportError| JsError::new(&e.to_string()))?;
     crate::io::export::path_text(
         &map,
         &s,
@@ -193,8 +196,8 @@ pub fn eval_curve(spline: JsValue, ts: &[f64]) -> Result<JsValue, JsError> {
             )));
         }
         points.push(s.eval(t));
-        d1.push(d.d1.eval(t));
-        d2.push(d.d2.eval(t));
+        d1.push(d.d1.eval(t).to_point());
+        d2.push(d.d2.eval(t).to_point());
         curvature.push(d.curvature(t));
     }
     let out = Object::new();
@@ -305,7 +308,13 @@ fn trace_to_js(t: &Trace) -> Result<JsValue, JsError> {
     set(
         &out,
         "sample_origin",
-        &Int32Array::from(t.sample_origin.as_slice()),
+        &Int32Array::from(
+            t.sample_origin
+                .iter()
+                .map(|o| o.code())
+                .collect::<Vec<i32>>()
+                .as_slice(),
+        ),
     )?;
     let subareas: Vec<f64> = t
         .subareas

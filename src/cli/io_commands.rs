@@ -348,7 +348,10 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
     };
     let bytes: Vec<u8> = match format.as_str() {
         "geojson" | "plan" | "wpl" | "csv" => {
-            export::path_text(&map, need()?, &format, waypoints, &mission)
+            let text_format: export::TextFormat = format
+                .parse()
+                .map_err(|e: export::ExportError| e.to_string())?;
+            export::path_text(&map, need()?, text_format, waypoints, &mission)
                 .map_err(|e| e.to_string())?
                 .into_bytes()
         }

@@ -31,7 +31,7 @@ pub use request::{DEFAULT_MARGIN, MAX_TOTAL_SAMPLES, MIN_STEP, Mode, PlanRequest
 
 use crate::curve::bspline::{BSpline, signed_curvature};
 use crate::geometry::point::Point;
-use crate::planner::sampling::{grid_positions, subarea};
+use crate::planner::sampling::{SampleOrigin, grid_positions, subarea};
 use crate::planner::trace::{FitTrace, Trace};
 use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
 use crate::world::collision::World;
@@ -60,14 +60,14 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
         return Ok(run.finish(
             Status::InvalidStart,
             None,
-            Some(blocked_reason("start", map, &world)),
+            Some(blocked_reason("start", map.start, map, &world)),
         ));
     }
     if !world.point_free(map.goal) {
         return Ok(run.finish(
             Status::InvalidGoal,
             None,
-            Some(blocked_reason("goal", map, &world)),
+            Some(blocked_reason("goal", map.goal, map, &world)),
         ));
     }
     let free = run.sample();
@@ -77,8 +77,8 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
     }
 }
 
-fn blocked_reason(what: &str, map: &Map, world: &World) -> String {
-    let p = if what == "start" { map.start } else { map.goal };
+/// Why the `what` (start or goal) at `p` is not in free space, naming the obstacle.
+fn blocked_reason(what: &str, p: Point, map: &Map, world: &World) -> String {
     match world.point_hit(p) {
         Some(Some(i)) => {
             let o = &map.obstacles[world.source_index(i)];
@@ -128,8 +128,11 @@ impl Run<'_> {
                     let before = positions.len();
                     grid_positions(&mut rng, sub, req.step, req.subarea_samples, &mut positions);
                     if self.trace.is_some() {
-                        origins.resize(before, -1);
-                        origins.resize(positions.len(), self.world.source_index(i) as i32);
+                        origins.resize(before, SampleOrigin::Area);
+                        origins.resize(
+                            positions.len(),
+                            SampleOrigin::SubArea(self.world.source_index(i)),
+                        );
                         areas.push(sub);
                     }
                 }
@@ -152,7 +155,7 @@ impl Run<'_> {
         self.stats.free_samples = free.len();
         if let Some(t) = &mut self.trace {
             if !origins.is_empty() {
-                origins.resize(positions.len(), -1);
+                origins.resize(positions.len(), SampleOrigin::Area);
             }
             t.sample_origin = origins;
             t.samples = positions;

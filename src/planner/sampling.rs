@@ -12,13 +12,30 @@ pub const SUBAREA_MARGIN_FRACTION: f64 = 0.5;
 /// ... but at least this many discretization steps.
 pub const SUBAREA_MIN_MARGIN_STEPS: f64 = 2.0;
 
-/// Where a sampled position came from.
+/// Where a sampled position came from. Serializes as the map obstacle index, or `-1` for the
+/// whole area (the trace's JSON and `Int32Array` form).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SampleOrigin {
     /// Drawn over the whole area.
     Area,
-    /// Drawn in the sub-area of the obstacle with this world index.
+    /// Drawn in the sub-area of the map obstacle with this index.
     SubArea(usize),
+}
+
+impl SampleOrigin {
+    /// The wire form: the obstacle index, or `-1` for [`SampleOrigin::Area`].
+    pub fn code(self) -> i32 {
+        match self {
+            SampleOrigin::Area => -1,
+            SampleOrigin::SubArea(i) => i32::try_from(i).unwrap_or(i32::MAX),
+        }
+    }
+}
+
+impl serde::Serialize for SampleOrigin {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_i32(self.code())
+    }
 }
 
 /// `count` positions drawn uniformly from the grid points `(i Δ, j Δ)` inside `region`.

@@ -3,6 +3,7 @@
 use super::*;
 use crate::curve::bspline::CurvePoint;
 use crate::planner::paper::removals;
+use crate::planner::sampling::SampleOrigin;
 use crate::world::map::Obstacle;
 
 fn map_with_block() -> Map {
@@ -235,7 +236,11 @@ fn subarea_positions_lie_around_obstacles() {
     let sub = t.subareas[0];
     for (i, s) in t.samples.iter().enumerate().skip(10) {
         assert!(sub.contains(*s));
-        assert_eq!(t.sample_origin[i], 0);
+        assert_eq!(t.sample_origin[i], SampleOrigin::SubArea(0));
     }
-    assert!(t.sample_origin[..10].iter().all(|&o| o == -1));
+    assert!(
+        t.sample_origin[..10]
+            .iter()
+            .all(|&o| o == SampleOrigin::Area)
+    );
 }

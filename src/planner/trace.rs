@@ -5,6 +5,7 @@
 
 use crate::geometry::point::Point;
 use crate::geometry::rect::Rect;
+use crate::planner::sampling::SampleOrigin;
 use serde::Serialize;
 
 /// The stages of a run, in order.
@@ -14,9 +15,8 @@ pub struct Trace {
     pub samples: Vec<Point>,
     /// For each position, whether it is free (Step 4).
     pub free: Vec<bool>,
-    /// For each position, the map obstacle whose sub-area it was drawn in, or `-1` for the
-    /// whole area (empty when no sub-area positions were drawn).
-    pub sample_origin: Vec<i32>,
+    /// For each position, where it was drawn (empty when no sub-area positions were drawn).
+    pub sample_origin: Vec<SampleOrigin>,
     /// The sub-areas of §4 (Fig. 13), one per blocking obstacle.
     pub subareas: Vec<Rect>,
     /// The selected chain (Step 5) or the roadmap path, start and goal included.

@@ -18,6 +18,8 @@ pub use svg::map_svg;
 pub use waypoints::{DEFAULT_WAYPOINT_SPACING, Waypoints, waypoints};
 
 use crate::curve::bspline::BSpline;
+use crate::uav::flight::{FlightRequest, fly};
+use crate::world::collision::World;
 use crate::world::map::Map;
 use std::fmt;
 
@@ -25,41 +27,72 @@ use std::fmt;
 pub const DRAW_SAMPLES: usize = 400;
 
 /// The text formats of [`path_text`].
-pub const TEXT_FORMATS: [&str; 5] = ["geojson", "plan", "wpl", "svg", "csv"];
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TextFormat {
+    /// The waypoints as a GeoJSON `LineString` feature.
+    GeoJson,
+    /// A QGroundControl `.plan` mission.
+    Plan,
+    /// A `QGC WPL 110` waypoint file.
+    Wpl,
+    /// The map and the curve as SVG.
+    Svg,
+    /// The eq. (10) flight as a trajectory CSV.
+    Csv,
+}
 
-/// A planned curve on `map` as text in one of [`TEXT_FORMATS`]: the waypoints by `rule` as
+impl TextFormat {
+    /// Every format, by its name.
+    pub const ALL: [(&'static str, TextFormat); 5] = [
+        ("geojson", TextFormat::GeoJson),
+        ("plan", TextFormat::Plan),
+        ("wpl", TextFormat::Wpl),
+        ("svg", TextFormat::Svg),
+        ("csv", TextFormat::Csv),
+    ];
+}
+
+impl std::str::FromStr for TextFormat {
+    type Err = ExportError;
+
+    fn from_str(s: &str) -> Result<Self, ExportError> {
+        let names: Vec<&str> = TextFormat::ALL.iter().map(|(n, _)| *n).collect();
+        TextFormat::ALL
+            .iter()
+            .find(|(n, _)| *n == s)
+            .map(|(_, f)| *f)
+            .ok_or_else(|| ExportError::BadOption {
+                option: "format",
+                message: format!("must be one of {}, got '{s}'", names.join(", ")),
+            })
+    }
+}
+
+/// A planned curve on `map` as text in a [`TextFormat`]: the waypoints by `rule` as
 /// GeoJSON, a QGroundControl mission or WPL file, the map and curve as SVG, or the eq. (10)
 /// flight at the mission's cruise speed as CSV. The CLI and the wasm bindings both write
 /// through here.
 pub fn path_text(
     map: &Map,
     spline: &BSpline,
-    format: &str,
+    format: TextFormat,
     rule: Waypoints,
     mission: &MissionOptions,
 ) -> Result<String, ExportError> {
     match format {
-        "geojson" => Ok(path_geojson(map, &waypoints(spline, rule))),
-        "plan" => qgc_plan(map, &waypoints(spline, rule), mission),
-        "wpl" => qgc_wpl(map, &waypoints(spline, rule), mission),
-        "svg" => Ok(map_svg(map, Some(&spline.polyline(DRAW_SAMPLES)))),
-        "csv" => {
-            let request = crate::uav::flight::FlightRequest {
+        TextFormat::GeoJson => Ok(path_geojson(map, &waypoints(spline, rule))),
+        TextFormat::Plan => qgc_plan(map, &waypoints(spline, rule), mission),
+        TextFormat::Wpl => qgc_wpl(map, &waypoints(spline, rule), mission),
+        TextFormat::Svg => Ok(map_svg(map, Some(&spline.polyline(DRAW_SAMPLES)))),
+        TextFormat::Csv => {
+            let request = FlightRequest {
                 speed: mission.cruise_speed,
                 ..Default::default()
             };
-            let flight = crate::uav::flight::fly(
-                spline,
-                &crate::world::collision::World::new(map),
-                &request,
-            )
-            .map_err(|e| ExportError::Flight(e.to_string()))?;
+            let flight = fly(spline, &World::new(map), &request)
+                .map_err(|e| ExportError::Flight(e.to_string()))?;
             Ok(trajectory_csv(&flight.trajectory, map.origin))
         }
-        other => Err(ExportError::BadOption {
-            option: "format",
-            message: format!("must be one of {}, got '{other}'", TEXT_FORMATS.join(", ")),
-        }),
     }
 }
 
