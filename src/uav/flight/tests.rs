@@ -1,0 +1,274 @@
+//! Tests of `flight.rs`.
+
+use super::*;
+use crate::world::map::Map;
+use std::f64::consts::PI;
+
+fn open_world() -> World {
+    World::new(&Map::new(
+        400.0,
+        400.0,
+        Point::new(1.0, 1.0),
+        Point::new(2.0, 2.0),
+    ))
+}
+
+fn straight() -> BSpline {
+    BSpline::clamped_uniform(vec![Point::new(20.0, 50.0), Point::new(320.0, 50.0)], 3).unwrap()
+}
+
+/// A left-turning half circle of radius `r` around (200, 200), from its bottom point.
+fn half_circle(r: f64) -> BSpline {
+    let pts = (0..=32).map(|i| {
+        let a = -PI / 2.0 + PI * i as f64 / 32.0;
+        Point::new(200.0 + r * a.cos(), 200.0 + r * a.sin())
+    });
+    BSpline::clamped_uniform(pts.collect(), 3).unwrap()
+}
+
+fn tail_cross_track(f: &Flight, spline: &BSpline, seconds: f64) -> f64 {
+    // Cross-track error over the last `seconds` by a global search over a fine polyline
+    // (chords of 1 cm sag < 1e-6 m here): independent of the tracker under test.
+    let curve = spline.polyline(20_000);
+    let to_curve = |p: Point| {
+        curve
+            .windows(2)
+            .map(|w| p.distance(w[0].lerp(w[1], chord_fraction(w[0], w[1], p))))
+            .fold(f64::INFINITY, f64::min)
+    };
+    f.trajectory
+        .iter()
+        .filter(|s| s[0] >= f.duration_s - seconds)
+        .map(|s| to_curve(xy(s)))
+        .fold(0.0, f64::max)
+}
+
+fn chord_fraction(a: Point, b: Point, p: Point) -> f64 {
+    ((p - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0)
+}
+
+#[test]
+fn straight_flight_on_a_straight_curve_has_no_error_and_takes_length_over_v() {
+    let f = fly(&straight(), &open_world(), &FlightRequest::default()).unwrap();
+    assert!(f.reached_goal && f.collision_free, "{:?}", f.end);
+    assert!(f.max_cross_track < 1e-9 && f.max_turn_rate < 1e-9);
+    assert!(
+        (f.duration_s - 30.0).abs() <= 0.1 + 1e-9,
+        "{}",
+        f.duration_s
+    );
+    let last = f.trajectory.last().unwrap();
+    assert!((last[1] - 20.0 - 10.0 * last[0]).abs() < 1e-9, "covers v t");
+}
+
+#[test]
+fn follower_converges_onto_a_straight_curve_from_an_offset() {
+    for model in [FlightModel::Eq10, FlightModel::Eq9] {
+        let req = FlightRequest {
+            model,
+            ..FlightRequest::default()
+        };
+        let f = fly_from(&straight(), &open_world(), &req, Pose::new(20.0, 62.0, 0.4)).unwrap();
+        assert!(f.reached_goal, "{model:?}: {:?}", f.end);
+        assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12);
+        assert!(tail_cross_track(&f, &straight(), 10.0) < 1e-3, "{model:?}");
+    }
+}
+
+#[test]
+fn follower_converges_onto_a_circular_arc() {
+    // Radius 60 m at 10 m/s needs 1/6 rad/s, inside the 30° bank limit of 0.566 rad/s.
+    let spline = half_circle(60.0);
+    for model in [FlightModel::Eq10, FlightModel::Eq9] {
+        let req = FlightRequest {
+            model,
+            ..FlightRequest::default()
+        };
+        let f = fly_from(&spline, &open_world(), &req, Pose::new(200.0, 135.0, 0.2)).unwrap();
+        assert!(
+            f.reached_goal && f.timing.feasible,
+            "{model:?}: {:?}",
+            f.end
+        );
+        assert!(
+            tail_cross_track(&f, &spline, 5.0) < 1e-2,
+            "{model:?}: {}",
+            tail_cross_track(&f, &spline, 5.0)
+        );
+        // On the arc the turn rate is v / R.
+        let mid = &f.trajectory[f.trajectory.len() / 2];
+        assert!((mid[4] - 10.0 / 60.0).abs() < 0.01, "{model:?}: {}", mid[4]);
+    }
+}
+
+#[test]
+fn turn_rate_never_exceeds_u_max_even_on_a_curve_too_tight() {
+    let spline = half_circle(8.0);
+    for model in [FlightModel::Eq10, FlightModel::Eq9] {
+        let req = FlightRequest {
+            model,
+            max_turn_rate: Some(0.4),
+            ..FlightRequest::default()
+        };
+        let f = fly(&spline, &open_world(), &req).unwrap();
+        assert!(!f.timing.feasible);
+        assert!(f.trajectory.iter().all(|s| s[4].abs() <= 0.4 + 1e-12));
+        assert!((f.max_turn_rate - 0.4).abs() < 1e-12, "saturates");
+        // Consecutive headings differ by at most u_max dt.
+        assert!(
+            f.trajectory
+                .windows(2)
+                .all(|w| (w[1][3] - w[0][3]).abs() <= 0.4 * req.dt + 1e-12)
+        );
+    }
+}
+
+#[test]
+fn flight_through_an_obstacle_is_not_collision_free() {
+    let mut map = Map::new(400.0, 400.0, Point::new(1.0, 1.0), Point::new(2.0, 2.0));
+    map.obstacles
+        .push(crate::world::map::Obstacle::new(150.0, 40.0, 10.0, 20.0));
+    let f = fly(&straight(), &World::new(&map), &FlightRequest::default()).unwrap();
+    let at = f.collision_at.unwrap();
+    assert!(!f.collision_free && (at - 13.0).abs() < 0.1, "{at}");
+}
+
+#[test]
+fn step_budget_ends_the_flight() {
+    let req = FlightRequest {
+        max_steps: 10,
+        ..FlightRequest::default()
+    };
+    let f = fly(&straight(), &open_world(), &req).unwrap();
+    assert_eq!(
+        (f.end, f.trajectory.len(), f.reached_goal),
+        (FlightEnd::StepBudget, 11, false)
+    );
+}
+
+#[test]
+fn bad_requests_name_the_field() {
+    let w = open_world();
+    let err = |req: FlightRequest| fly(&straight(), &w, &req).unwrap_err().to_string();
+    assert_eq!(
+        err(FlightRequest {
+            speed: -1.0,
+            ..FlightRequest::default()
+        }),
+        "speed must be > 0 m/s, got -1"
+    );
+    assert_eq!(
+        err(FlightRequest {
+            dt: f64::NAN,
+            ..FlightRequest::default()
+        }),
+        "dt must be > 0 s, got NaN"
+    );
+    assert_eq!(
+        err(FlightRequest {
+            dt: 2.0,
+            ..FlightRequest::default()
+        }),
+        "dt must be at most 1 s, got 2"
+    );
+    assert_eq!(
+        err(FlightRequest {
+            max_turn_rate: Some(0.0),
+            ..FlightRequest::default()
+        }),
+        "max_turn_rate must be > 0 rad/s, got 0"
+    );
+    assert_eq!(
+        err(FlightRequest {
+            max_steps: 0,
+            ..FlightRequest::default()
+        }),
+        "max_steps must be in 1..=2000000, got 0"
+    );
+    let mut g = FlightRequest::default();
+    g.gains.alpha_psi = -2.0;
+    assert_eq!(err(g), "gains.alpha_psi must be > 0 1/s, got -2");
+}
+
+#[test]
+fn malformed_curves_are_errors_not_panics() {
+    let w = open_world();
+    let req = FlightRequest::default();
+    let point =
+        BSpline::clamped_uniform(vec![Point::new(5.0, 5.0), Point::new(5.0, 5.0)], 3).unwrap();
+    assert_eq!(
+        fly(&point, &w, &req).unwrap_err().to_string(),
+        "curve must have a positive length, got 0 m"
+    );
+}
+
+#[test]
+fn request_round_trips_through_json_with_defaults() {
+    let r: FlightRequest = serde_json::from_str(r#"{"speed": 4, "model": "eq9"}"#).unwrap();
+    assert_eq!(
+        (r.speed, r.model, r.dt),
+        (4.0, FlightModel::Eq9, DEFAULT_DT)
+    );
+    assert!(serde_json::from_str::<FlightRequest>(r#"{"sped": 4}"#).is_err());
+    assert!((r.turn_rate_limit() - GRAVITY_TAN_30 / 4.0).abs() < 1e-12);
+}
+
+const GRAVITY_TAN_30: f64 = crate::uav::models::GRAVITY * 0.577_350_269_189_625_8;
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn any_number() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            -100.0..100.0f64,
+            Just(0.0),
+            Just(f64::NAN),
+            Just(f64::INFINITY),
+            Just(-f64::INFINITY),
+            1e-9..1e-3f64
+        ]
+    }
+
+    proptest! {
+        // A fixed seed: the same cases on every run (house style), nothing written to disk.
+        #![proptest_config(ProptestConfig {
+            cases: 64,
+            rng_seed: proptest::test_runner::RngSeed::Fixed(5),
+            failure_persistence: None,
+            ..ProptestConfig::default()
+        })]
+
+        /// Any request is either an error naming a field or a flight within the limits.
+        #[test]
+        fn any_request_is_an_error_or_a_bounded_flight(
+            speed in any_number(), dt in any_number(), u in any_number(), alpha in any_number(), eq9 in any::<bool>()
+        ) {
+            let req = FlightRequest {
+                speed, dt, max_turn_rate: Some(u), model: if eq9 { FlightModel::Eq9 } else { FlightModel::Eq10 },
+                gains: AutopilotGains { alpha_psi: alpha, ..AutopilotGains::DEFAULT }, max_steps: 2_000,
+                ..FlightRequest::default()
+            };
+            match fly(&half_circle(30.0), &open_world(), &req) {
+                Err(FlightError::Request(e)) => prop_assert!(e.to_string().starts_with(e.field)),
+                Err(e) => prop_assert!(false, "unexpected {e}"),
+                Ok(f) => {
+                    prop_assert!(f.trajectory.len() <= 2_001);
+                    prop_assert!(f.trajectory.iter().all(|s| s.iter().all(|v| v.is_finite()) && s[4].abs() <= u + 1e-12));
+                }
+            }
+        }
+
+        /// Random curves fly without panicking and keep |u| <= u_max.
+        #[test]
+        fn random_curves_fly(pts in proptest::collection::vec((0.0..400.0f64, 0.0..400.0f64), 2..12), degree in 1usize..=5) {
+            let pts: Vec<Point> = pts.into_iter().map(|(x, y)| Point::new(x, y)).collect();
+            let spline = BSpline::clamped_uniform(pts, degree).unwrap();
+            let req = FlightRequest { max_steps: 5_000, ..FlightRequest::default() };
+            match fly(&spline, &open_world(), &req) {
+                Ok(f) => prop_assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12),
+                Err(e) => prop_assert!(matches!(e, FlightError::Curve(_)), "{e}"),
+            }
+        }
+    }
+}
