@@ -34,6 +34,7 @@ pub mod curve;
 pub mod error;
 pub mod geometry;
 pub mod io;
+pub mod names;
 pub mod planner;
 pub mod uav;
 pub mod world;

@@ -41,6 +41,18 @@ impl Point {
         (self - other).length_squared()
     }
 
+    /// Distance to the closed segment `a b`.
+    pub fn distance_to_segment(self, a: Point, b: Point) -> f64 {
+        let d = b - a;
+        let len2 = d.length_squared();
+        let t = if len2 > 0.0 {
+            ((self - a).dot(d) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        self.distance(a + d * t)
+    }
+
     /// The point `t` of the way from `self` to `other`.
     pub fn lerp(self, other: Point, t: f64) -> Point {
         self + (other - self) * t

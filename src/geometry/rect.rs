@@ -1,6 +1,6 @@
 //! Axis-aligned rectangles: the paper's obstacles ("objects approximated as cuboids", §4).
 
-use crate::geometry::point::{Point, Vec2};
+use crate::geometry::point::Point;
 use serde::Serialize;
 
 /// A closed axis-aligned rectangle `[x0, x1] x [y0, y1]`.
@@ -153,7 +153,7 @@ impl Rect {
         let ends = self.distance_to_point(a).min(self.distance_to_point(b));
         self.corners()
             .iter()
-            .fold(ends, |m, &c| m.min(point_segment_distance(c, a, b)))
+            .fold(ends, |m, &c| m.min(c.distance_to_segment(a, b)))
     }
 
     /// The four corners, counter-clockwise from south-west.
@@ -170,18 +170,6 @@ impl Rect {
     pub fn center(self) -> Point {
         Point::new(0.5 * (self.x0 + self.x1), 0.5 * (self.y0 + self.y1))
     }
-}
-
-/// Distance from `p` to the closed segment `a b`.
-pub fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
-    let d: Vec2 = b - a;
-    let len2 = d.length_squared();
-    let t = if len2 > 0.0 {
-        ((p - a).dot(d) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    p.distance(a + d * t)
 }
 
 #[cfg(test)]

@@ -57,7 +57,7 @@ pub enum Status {
 
 impl Status {
     /// The status name of the JSON contract.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Status::Found => "found",
             Status::NoPath => "no_path",

@@ -2,6 +2,7 @@
 
 use crate::curve::bspline::MAX_DEGREE;
 use crate::error::RequestError;
+use crate::names::parse_name;
 use crate::planner::roadmap::DEFAULT_NEIGHBOURS;
 use crate::planner::selection::Criterion;
 use crate::world::map::Map;
@@ -30,10 +31,10 @@ pub enum Mode {
 
 impl Mode {
     /// The names accepted on the command line and in requests.
-    pub const NAMES: [&'static str; 2] = ["paper", "certified"];
+    pub const NAMES: [&'static str; 2] = [Mode::Paper.name(), Mode::Certified.name()];
 
     /// The name used in requests.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Mode::Paper => "paper",
             Mode::Certified => "certified",
@@ -45,14 +46,7 @@ impl FromStr for Mode {
     type Err = String;
 
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "paper" => Ok(Mode::Paper),
-            "certified" => Ok(Mode::Certified),
-            _ => Err(format!(
-                "mode must be one of {}, got '{s}'",
-                Mode::NAMES.join(", ")
-            )),
-        }
+        parse_name("mode", s, &Mode::NAMES)
     }
 }
 

@@ -15,6 +15,7 @@
 //! `docs/paper-reading.md` discusses these choices.
 
 use crate::geometry::point::Point;
+use crate::names::parse_name;
 use crate::planner::neighbours::PointGrid;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -26,17 +27,19 @@ use std::str::FromStr;
 pub enum Criterion {
     /// Eq. (3): the nearest forward position.
     #[default]
+    #[serde(alias = "eq3")]
     Nearest,
     /// Eq. (4): of the two nearest forward positions, the one closer to the goal.
+    #[serde(alias = "eq4")]
     CloserOfTwo,
 }
 
 impl Criterion {
     /// The names accepted on the command line and in requests.
-    pub const NAMES: [&'static str; 2] = ["nearest", "closer_of_two"];
+    pub const NAMES: [&'static str; 2] = [Criterion::Nearest.name(), Criterion::CloserOfTwo.name()];
 
     /// The name used in requests.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Criterion::Nearest => "nearest",
             Criterion::CloserOfTwo => "closer_of_two",
@@ -52,15 +55,9 @@ impl fmt::Display for Criterion {
 
 impl FromStr for Criterion {
     type Err = String;
+
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "nearest" | "eq3" => Ok(Criterion::Nearest),
-            "closer_of_two" | "eq4" => Ok(Criterion::CloserOfTwo),
-            _ => Err(format!(
-                "criterion must be one of {}, got '{s}'",
-                Criterion::NAMES.join(", ")
-            )),
-        }
+        parse_name("criterion", s, &Criterion::NAMES)
     }
 }
 

@@ -17,6 +17,7 @@
 
 use crate::curve::bspline::BSpline;
 use crate::geometry::point::Point;
+use crate::names::parse_name;
 use crate::uav::guidance::{
     DEFAULT_HEADING_GAIN, DEFAULT_LOOKAHEAD_TIME, FollowGains, Tracker, turn_rate_command,
 };
@@ -70,10 +71,10 @@ pub enum FlightModel {
 
 impl FlightModel {
     /// The names accepted on the command line and in requests.
-    pub const NAMES: [&'static str; 2] = ["eq9", "eq10"];
+    pub const NAMES: [&'static str; 2] = [FlightModel::Eq9.name(), FlightModel::Eq10.name()];
 
     /// The name used in requests.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             FlightModel::Eq9 => "eq9",
             FlightModel::Eq10 => "eq10",
@@ -85,14 +86,7 @@ impl FromStr for FlightModel {
     type Err = String;
 
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "eq9" => Ok(FlightModel::Eq9),
-            "eq10" => Ok(FlightModel::Eq10),
-            _ => Err(format!(
-                "model must be one of {}, got '{s}'",
-                FlightModel::NAMES.join(", ")
-            )),
-        }
+        parse_name("model", s, &FlightModel::NAMES)
     }
 }
 

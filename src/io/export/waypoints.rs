@@ -3,7 +3,6 @@
 
 use crate::curve::bspline::BSpline;
 use crate::geometry::point::Point;
-use crate::geometry::rect::point_segment_distance;
 
 /// Waypoint spacing used when none is given, metres.
 pub const DEFAULT_WAYPOINT_SPACING: f64 = 10.0;
@@ -61,7 +60,7 @@ fn subdivide(spline: &BSpline, a: f64, b: f64, tol: f64, depth: u32, out: &mut V
     let (pa, pb) = (spline.eval(a), spline.eval(b));
     let strays = (1..TOLERANCE_PROBES).any(|i| {
         let t = a + (b - a) * i as f64 / TOLERANCE_PROBES as f64;
-        point_segment_distance(spline.eval(t), pa, pb) > tol
+        spline.eval(t).distance_to_segment(pa, pb) > tol
     });
     if strays && depth < MAX_SUBDIVISION_DEPTH {
         let m = 0.5 * (a + b);
@@ -109,7 +108,7 @@ mod tests {
         for p in s.polyline(500) {
             let d = fine
                 .windows(2)
-                .map(|w| point_segment_distance(p, w[0], w[1]))
+                .map(|w| p.distance_to_segment(w[0], w[1]))
                 .fold(f64::INFINITY, f64::min);
             assert!(d <= 0.05 + 1e-9, "{d}");
         }
