@@ -21,6 +21,7 @@
 //! ```
 //!
 //! The folders, each standing on the ones listed before it (see `docs/architecture.md`):
+//! * [`error`], [`names`]: the request-field error and the enum names, shared by all.
 //! * [`geometry`]: points, vectors, rectangles.
 //! * [`curve`]: clamped B-splines and their polynomial pieces.
 //! * [`world`]: the map, the collision world built from it, collision checks of a curve.
