@@ -21,6 +21,7 @@
 //! ```
 //!
 //! The folders, each standing on the ones listed before it (see `docs/architecture.md`):
+//! * [`error`], [`names`]: the request-field error and the enum names, shared by all.
 //! * [`geometry`]: points, vectors, rectangles.
 //! * [`curve`]: clamped B-splines and their polynomial pieces.
 //! * [`world`]: the map, the collision world built from it, collision checks of a curve.
@@ -31,8 +32,10 @@
 #![forbid(unsafe_code)]
 
 pub mod curve;
+pub mod error;
 pub mod geometry;
 pub mod io;
+pub mod names;
 pub mod planner;
 pub mod uav;
 pub mod world;
