@@ -19,6 +19,8 @@ fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
     let out = bppt(&[
         "plan",
         "maps/paper-area-1.json",
+        "--mode",
+        "paper",
         "--samples",
         "200",
         "--step",

@@ -71,6 +71,7 @@ fn the_default_map_plans_with_the_default_settings_in_paper_mode() {
                 &map,
                 &PlanRequest {
                     seed,
+                    mode: Mode::Paper,
                     ..PlanRequest::default()
                 },
             )

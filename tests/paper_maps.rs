@@ -80,6 +80,7 @@ fn fixed_seed_run_gives_the_numbers_the_wasm_test_also_asserts() {
         samples: FixedRun::SAMPLES,
         step: FixedRun::STEP,
         seed: FixedRun::SEED,
+        mode: Mode::Paper,
         ..PlanRequest::default()
     };
     let p = plan(&area(PAPER_AREA_1), &req).unwrap();
@@ -98,6 +99,7 @@ fn paper_mode_on_area_1_as_in_fig_4() {
         PlanRequest {
             samples: 200,
             step: 5.0,
+            mode: Mode::Paper,
             ..PlanRequest::default()
         },
     );
@@ -116,6 +118,7 @@ fn paper_mode_on_area_2_fails_often_as_the_paper_reports() {
         PlanRequest {
             samples: 1000,
             step: 10.0,
+            mode: Mode::Paper,
             ..PlanRequest::default()
         },
     );
@@ -129,6 +132,7 @@ fn paper_mode_on_area_2_fails_often_as_the_paper_reports() {
         PlanRequest {
             samples: 200,
             step: 5.0,
+            mode: Mode::Paper,
             ..PlanRequest::default()
         },
     );
@@ -173,6 +177,7 @@ fn sub_areas_help_the_paper_method_in_the_dense_area() {
         PlanRequest {
             samples: 200,
             step: 0.5,
+            mode: Mode::Paper,
             ..PlanRequest::default()
         },
     );
@@ -182,6 +187,7 @@ fn sub_areas_help_the_paper_method_in_the_dense_area() {
             samples: 200,
             step: 0.5,
             subarea_samples: 200,
+            mode: Mode::Paper,
             ..PlanRequest::default()
         },
     );

@@ -128,7 +128,8 @@ proptest! {
     #[test]
     fn bad_parameters_give_errors(step in prop::num::f64::ANY, degree in 0usize..20, samples in 0usize..3_000_000) {
         let map = Map::new(100.0, 80.0, Point::new(1.0, 1.0), Point::new(99.0, 79.0));
-        let req = PlanRequest { step, degree, samples: samples.min(2_500_000), ..PlanRequest::default() };
+        let req = PlanRequest { step, degree, samples: samples.min(2_500_000), mode: Mode::Paper,
+        ..PlanRequest::default() };
         match plan(&map, &PlanRequest { samples: if req.samples > 2_000_000 { req.samples } else { req.samples % 500 }, ..req }) {
             Ok(_) => prop_assert!(step.is_finite() && (1..=7).contains(&degree)),
             Err(e) => {

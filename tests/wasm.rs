@@ -24,7 +24,7 @@ fn map() -> JsValue {
 
 fn request(extra: &str) -> JsValue {
     JSON::parse(&format!(
-        r#"{{"samples": {}, "step": {}, "seed": {}{extra}}}"#,
+        r#"{{"mode": "paper", "samples": {}, "step": {}, "seed": {}{extra}}}"#,
         FixedRun::SAMPLES,
         FixedRun::STEP,
         FixedRun::SEED

@@ -171,6 +171,7 @@ fn request_from(args: &mut Args) -> Result<PlanRequest, String> {
             .value("--margin", "a distance in metres")?
             .unwrap_or(d.margin),
         trace: args.flag("--trace"),
+        ..d
     })
 }
 

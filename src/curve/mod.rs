@@ -1,6 +1,7 @@
 //! Curves: clamped B-splines (paper §2.2) and their polynomial pieces.
 
 pub mod bspline;
+pub mod curvature;
 pub mod derivative;
 pub mod knots;
 pub mod pieces;

@@ -1,103 +1,118 @@
-//! The certified mode's Steps 5 to 8: a shortest path over a roadmap of the free positions,
-//! shortened, then a curve fitted so that it is clear everywhere ([`super::certify`]).
+//! The certified mode's Steps 5 to 9: the search of [`super::search`] (roadmap over positions
+//! and obstacle corners, margins that give way, densification), then the flyable fit of
+//! [`super::flyable`], or the report of where the vehicle cannot turn and how fast it could.
 
 use super::Run;
+use crate::curve::bspline::BSpline;
 use crate::geometry::point::Point;
 use crate::planner::certify::fit_certified;
-use crate::planner::neighbours::PointGrid;
+use crate::planner::flyable::{TooTight, fit_flyable};
 use crate::planner::outcome::{Plan, PlanError, Status};
-use crate::planner::roadmap::{RoadmapSearch, shortcut, shortest_path};
-use crate::planner::trace::FitTrace;
+use crate::planner::search::{DENSIFY_BUDGET, Search};
 use crate::world::check::check_at_spacing;
-use crate::world::collision::World;
+
+/// Steps of the search for the highest flyable speed when a plan is too tight.
+const FLYABLE_SPEED_BISECTIONS: usize = 10;
 
 impl Run<'_> {
-    /// The certified mode: roadmap, shortcut, certified fit.
+    /// The certified mode: roadmap, shortcut, flyable fit.
     pub(super) fn certified(mut self, free: Vec<Point>) -> Result<Plan, PlanError> {
-        // First keeping the margin (when start and goal allow it), then without.
-        let wide = (self.request.margin > 0.0)
-            .then(|| {
-                let mut m = self.map.clone();
-                m.clearance += self.request.margin;
-                World::new(&m)
-            })
-            .filter(|w| w.point_free(self.map.start) && w.point_free(self.map.goal));
-        let mut attempt = None;
-        if let Some(w) = &wide {
-            let kept: Vec<Point> = free.iter().copied().filter(|&p| w.point_free(p)).collect();
-            let (path, grid, search) = self.roadmap_path(w, kept);
-            self.stats.roadmap_edges += search.tested;
-            if !path.is_empty() {
-                attempt = Some((path, grid, search, w, self.request.margin));
-            }
-        }
-        let (path, grid, search, path_world, margin) = match attempt {
-            Some(a) => a,
-            None => {
-                let (path, grid, search) = self.roadmap_path(self.world, free);
-                self.stats.roadmap_edges += search.tested;
-                (path, grid, search, self.world, 0.0)
-            }
+        let req = self.request;
+        let search = Search {
+            map: self.map,
+            world: self.world,
+            free: &free,
+            degree: req.degree,
+            neighbours: req.neighbours,
+            margin: req.margin,
+            kappa_max: req.max_turn_rate / req.speed,
+            step: req.step,
+            seed: req.seed,
+            record: self.trace.is_some(),
         };
-        self.stats.selected = path.len().saturating_sub(2);
-        self.stats.margin_used = margin;
+        let Some(found) = search.run() else {
+            return Ok(self.no_path(&format!(
+                "no chain of clear straight moves joins start and goal, even through every \
+                 obstacle corner and after {DENSIFY_BUDGET} more positions: the goal is walled \
+                 off from the start"
+            )));
+        };
+        self.stats.selected = found.path.len().saturating_sub(2);
+        self.stats.margin_used = found.margin;
+        self.stats.roadmap_edges = found.edges_tested;
+        self.stats.roadmap_nodes = found.nodes;
+        self.stats.densify_rounds = found.densify_rounds;
+        self.stats.removed = found.path.len() - found.short.len();
         if let Some(t) = &mut self.trace {
-            t.roadmap_edges = search
-                .edges_tested
-                .iter()
-                .map(|&(a, b)| [grid.points()[a as usize], grid.points()[b as usize]])
-                .collect();
-            t.chain = path.clone();
+            t.roadmap_edges = found.edges.clone();
+            t.chain = found.path.clone();
+            t.shortcut = found.short.clone();
         }
-        if path.is_empty() {
-            return Ok(self.no_path(
-                "no chain of clear straight moves joins start and goal through the free positions: \
-                 try more positions (L), more neighbours, or sub-area positions (M)",
-            ));
+        if req.degree < 2 {
+            // A polyline has corners, so no curvature bound holds: the clear polygon's fit.
+            let fit = fit_certified(&found.short, req.degree, self.world)
+                .expect("degree validated, points finite");
+            self.stats.positions_used = found.short.len();
+            self.stats.sharp_corners = fit.sharp_corners;
+            return Ok(self.finish_fit(fit.spline, Status::Found, None));
         }
-        let short = shortcut(&path, path_world);
-        self.stats.removed = path.len() - short.len();
-        let fit = fit_certified(&short, self.request.degree, self.world)
-            .expect("degree validated, points finite");
-        self.stats.iterations = fit.rounds;
-        self.stats.sharp_corners = fit.sharp_corners;
-        self.stats.positions_used = short.len();
-        self.stats.check_points =
-            check_at_spacing(&fit.spline, self.world, self.request.step).checked;
-        if let Some(t) = &mut self.trace {
-            t.shortcut = short.clone();
-            for shrunk in &fit.shrunk {
-                t.fits.push(FitTrace {
-                    control_points: short.clone(),
-                    removed: Vec::new(),
-                    hits: shrunk.clone(),
-                    curve: Vec::new(),
-                });
+        match found.fit {
+            Ok(fit) => {
+                self.stats.iterations = 1 + fit.repairs;
+                self.stats.positions_used = fit.polygon.len();
+                Ok(self.finish_fit(fit.spline, Status::Found, None))
             }
+            Err(tight) => Ok(self.too_tight(&found.short, tight)),
         }
-        let spline = fit.spline;
-        let control = spline.control_points().to_vec();
-        self.record_fit(&spline, &control, Vec::new(), Vec::new());
-        Ok(self.finish(Status::Found, Some(spline), None))
     }
 
-    /// Lazy A* over the roadmap of start, goal and `free` (positions free in `world`).
-    fn roadmap_path(
-        &self,
-        world: &World,
-        free: Vec<Point>,
-    ) -> (Vec<Point>, PointGrid, RoadmapSearch) {
-        let mut nodes = Vec::with_capacity(free.len() + 2);
-        nodes.push(self.map.start);
-        nodes.push(self.map.goal);
-        nodes.extend(free);
-        let grid = PointGrid::new(nodes, world.area());
-        let search = shortest_path(&grid, world, self.request.neighbours, self.trace.is_some());
-        let path = search
-            .path
-            .iter()
-            .map(|&v| grid.points()[v as usize])
-            .collect();
-        (path, grid, search)
+    fn finish_fit(mut self, spline: BSpline, status: Status, reason: Option<String>) -> Plan {
+        self.stats.check_points = check_at_spacing(&spline, self.world, self.request.step).checked;
+        let control = spline.control_points().to_vec();
+        self.record_fit(&spline, &control, Vec::new(), Vec::new());
+        self.finish(status, Some(spline), reason)
+    }
+
+    /// No flyable curve at the requested speed: says where and how tight, finds about the
+    /// highest speed at which the same polygon can be flown with the same turn rate (by
+    /// bisection), and returns the curve for that speed (clear, within its bound).
+    fn too_tight(mut self, polygon: &[Point], tight: TooTight) -> Plan {
+        let req = self.request;
+        let u = req.max_turn_rate;
+        let (mut lo, mut hi) = (0.0, req.speed);
+        let mut slower = None;
+        for _ in 0..FLYABLE_SPEED_BISECTIONS {
+            let v = 0.5 * (lo + hi);
+            match fit_flyable(polygon, req.degree, u / v, self.world, self.world) {
+                Ok(fit) => {
+                    lo = v;
+                    slower = Some(fit);
+                }
+                Err(_) => hi = v,
+            }
+        }
+        self.stats.positions_used = polygon.len();
+        self.stats.tight_at = Some(tight.at);
+        let mut reason = format!(
+            "not flyable at {} m/s with a turn rate of {u} rad/s: near [{:.1}, {:.1}] {} \
+             (turn radius {:.1} m)",
+            req.speed,
+            tight.at.x,
+            tight.at.y,
+            tight.what.describe(),
+            tight.needed
+        );
+        let Some(fit) = slower else {
+            reason.push_str("; no slower speed helps: move the start or the goal into the open");
+            return self.finish(Status::NotFlyable, None, Some(reason));
+        };
+        self.stats.flyable_speed = Some(lo);
+        reason.push_str(&format!(
+            "; it can be flown at up to about {lo:.2} m/s (the curve shown), or at {} m/s with a \
+             turn rate of {:.2} rad/s",
+            req.speed,
+            u * req.speed / lo
+        ));
+        self.finish_fit(fit.spline, Status::NotFlyable, Some(reason))
     }
 }

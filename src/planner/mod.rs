@@ -10,26 +10,34 @@
 //!   the control points that carry a colliding point, and a refit (Step 8), until the curve is
 //!   clear or nothing is left to remove (Step 9). It can fail in dense areas and can cut an
 //!   obstacle's corner between two check points; the report says when it does.
-//! * [`Mode::Certified`] keeps Steps 2 to 4 and replaces the greedy chain by a shortest path
-//!   over a roadmap of the same positions (lazy A*), shortened, then fitted so that the curve
-//!   is clear everywhere ([`crate::planner::certify`]), not only at the check points.
+//! * [`Mode::Certified`], the default, keeps Steps 2 to 4 and replaces the greedy chain by a
+//!   shortest path over a roadmap of the same positions and the obstacles' corners (lazy A*,
+//!   densified on its own, [`search`]), shortened, then fitted so that the curve is clear
+//!   everywhere and its curvature never exceeds the vehicle's `max_turn_rate / speed`
+//!   ([`flyable`]), both proven, not sampled.
 
 pub mod certified;
 pub mod certify;
+pub mod flyable;
 pub mod neighbours;
 pub mod outcome;
 pub mod paper;
 pub mod request;
 pub mod roadmap;
 pub mod sampling;
+pub mod search;
 pub mod selection;
 pub mod trace;
 
 pub use crate::error::RequestError;
 pub use outcome::{Plan, PlanError, Stats, Status};
-pub use request::{DEFAULT_MARGIN, MAX_TOTAL_SAMPLES, MIN_STEP, Mode, PlanRequest};
+pub use request::{
+    DEFAULT_MARGIN, DEFAULT_SPEED, DEFAULT_TURN_RATE, MAX_TOTAL_SAMPLES, MIN_STEP, Mode,
+    PlanRequest,
+};
 
-use crate::curve::bspline::{BSpline, signed_curvature};
+use crate::curve::bspline::BSpline;
+use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified};
 use crate::geometry::point::Point;
 use crate::planner::sampling::{SampleOrigin, grid_positions, subarea};
 use crate::planner::trace::{FitTrace, Trace};
@@ -39,8 +47,8 @@ use crate::world::map::Map;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-/// Curvature is sampled at this many parameters per knot span for the report.
-const CURVATURE_SAMPLES_PER_SPAN: usize = 16;
+/// Slack on the curvature bound in the `flyable` verdict (rounding only).
+const CURVATURE_SLACK: f64 = 1e-9;
 
 /// Plans a curve from `map.start` to `map.goal` (Steps 1 to 9).
 pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
@@ -51,7 +59,10 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
         map,
         world: &world,
         request,
-        stats: Stats::default(),
+        stats: Stats {
+            curvature_bound: request.max_turn_rate / request.speed,
+            ..Stats::default()
+        },
         trace: request.trace.then(Trace::default),
     };
 
@@ -191,6 +202,8 @@ impl Run<'_> {
             self.stats.max_curvature = max_curvature(s);
             self.stats.corner_cut_at = first_continuous_hit(s, self.world, CONTINUOUS_TOLERANCE);
             self.stats.continuous_clear = self.stats.corner_cut_at.is_none();
+            self.stats.flyable = self.stats.continuous_clear
+                && self.stats.max_curvature <= self.stats.curvature_bound * (1.0 + CURVATURE_SLACK);
             if let Some(t) = &mut self.trace {
                 t.curve = drawing_polyline(s);
             }
@@ -205,24 +218,17 @@ impl Run<'_> {
     }
 }
 
-/// The largest `|κ|` over [`CURVATURE_SAMPLES_PER_SPAN`] parameters per span, both ends of
-/// each span included; points where the speed vanishes (sharp corners) are skipped.
+/// The largest `|κ|` along the curve, proven span by span to [`DEFAULT_CURVATURE_ACCURACY`]
+/// ([`crate::curve::curvature`]), so no peak between samples is missed; cusps, where the
+/// speed vanishes (sharp corners), are left out.
 pub fn max_curvature(spline: &BSpline) -> f64 {
     if spline.degree() < 2 {
         return 0.0;
     }
-    let mut best: f64 = 0.0;
-    for p in spline.pieces() {
-        for s in 0..=CURVATURE_SAMPLES_PER_SPAN {
-            let u = s as f64 / CURVATURE_SAMPLES_PER_SPAN as f64;
-            // The local parameter's scale cancels in the curvature.
-            let kappa = signed_curvature(p.velocity_u(u), p.acceleration_u(u)).abs();
-            if kappa.is_finite() {
-                best = best.max(kappa);
-            }
-        }
-    }
-    best
+    spline
+        .spans()
+        .map(|j| max_curvature_certified(&spline.bezier_span(j), DEFAULT_CURVATURE_ACCURACY))
+        .fold(0.0, f64::max)
 }
 
 /// A polyline for drawing a curve: 12 points per span.

@@ -53,6 +53,10 @@ pub enum Status {
     InvalidStart,
     /// The goal is inside an obstacle (Step 2).
     InvalidGoal,
+    /// A clear path exists, but the vehicle cannot turn tightly enough to fly it at this
+    /// speed (certified mode): `reason` says where and how tight, `stats.flyable_speed` how
+    /// fast it can go, and `spline` is the curve it can fly at that speed.
+    NotFlyable,
 }
 
 impl Status {
@@ -63,6 +67,7 @@ impl Status {
             Status::NoPath => "no_path",
             Status::InvalidStart => "invalid_start",
             Status::InvalidGoal => "invalid_goal",
+            Status::NotFlyable => "not_flyable",
         }
     }
 }
@@ -97,9 +102,24 @@ pub struct Stats {
     pub roadmap_edges: usize,
     /// Corners the certified fit had to make sharp.
     pub sharp_corners: usize,
-    /// The margin the certified path keeps from obstacles (the request's, or 0 after the
-    /// fallback).
+    /// The margin the certified path keeps from obstacles (the request's, or less where the
+    /// map is narrower).
     pub margin_used: f64,
+    /// The vehicle's curvature bound `max_turn_rate / speed`, 1/m.
+    pub curvature_bound: f64,
+    /// The curve is clear everywhere and its curvature stays within the bound.
+    pub flyable: bool,
+    /// When the plan is too tight for the speed: about the highest speed, m/s, at which it can
+    /// be flown with the same turn rate.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flyable_speed: Option<f64>,
+    /// When the plan is too tight for the speed: where.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tight_at: Option<Point>,
+    /// Positions in the certified roadmap (free samples, densification, obstacle corners).
+    pub roadmap_nodes: usize,
+    /// Densification rounds the certified mode needed (0: the first roadmap had a path).
+    pub densify_rounds: usize,
 }
 
 /// The result of a run.
@@ -110,7 +130,7 @@ pub struct Plan {
     /// Why it did not find a path, and what to try, in words.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
-    /// The final curve (`None` unless found).
+    /// The final curve (`None` unless found or not flyable at the requested speed).
     pub spline: Option<BSpline>,
     /// The numbers.
     pub stats: Stats,

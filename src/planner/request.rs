@@ -22,10 +22,11 @@ pub const DEFAULT_MARGIN: f64 = 2.0;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Mode {
-    /// The paper's method, Steps 1 to 9.
-    #[default]
+    /// The paper's method, Steps 1 to 9, exactly as published (for teaching).
     Paper,
-    /// Roadmap search and a curve certified clear everywhere.
+    /// The default: a roadmap search and a curve certified clear everywhere and within the
+    /// vehicle's curvature bound.
+    #[default]
     Certified,
 }
 
@@ -73,12 +74,29 @@ pub struct PlanRequest {
     /// Roadmap neighbours per node (certified mode).
     pub neighbours: usize,
     /// Extra distance, metres, the certified mode first keeps its path from obstacles, so
-    /// that corners can be rounded widely (lower curvature, flyable at higher speed); it falls
-    /// back to no margin when no path keeps it.
+    /// that corners can be rounded widely; where the map is narrower it gives way (a margin
+    /// for the turn radius, half, none) and the plan reports the margin kept.
     pub margin: f64,
     /// Record a [`Trace`] for animation.
     pub trace: bool,
+    /// The vehicle's constant speed `v^c`, m/s (eq. (10)).
+    pub speed: f64,
+    /// The vehicle's largest turn rate `u_max`, rad/s (eq. (10)): with `speed`, the certified
+    /// mode keeps the curvature at or below `max_turn_rate / speed` everywhere.
+    pub max_turn_rate: f64,
 }
+
+/// The default vehicle's speed, m/s: a small helicopter in a city street.
+pub const DEFAULT_SPEED: f64 = 5.0;
+
+/// The default vehicle's turn-rate limit, rad/s (a 5 m turn radius at the default speed).
+pub const DEFAULT_TURN_RATE: f64 = 1.0;
+
+/// The fastest vehicle accepted, m/s.
+pub const MAX_SPEED: f64 = 1000.0;
+
+/// The largest turn-rate limit accepted, rad/s.
+pub const MAX_TURN_RATE: f64 = 100.0;
 
 impl Default for PlanRequest {
     fn default() -> Self {
@@ -89,11 +107,13 @@ impl Default for PlanRequest {
             degree: 3,
             criterion: Criterion::Nearest,
             subarea_samples: 0,
-            mode: Mode::Paper,
+            mode: Mode::Certified,
             max_iterations: 10_000,
             neighbours: DEFAULT_NEIGHBOURS,
             margin: DEFAULT_MARGIN,
             trace: false,
+            speed: DEFAULT_SPEED,
+            max_turn_rate: DEFAULT_TURN_RATE,
         }
     }
 }
@@ -135,6 +155,27 @@ impl PlanRequest {
                     "must be a number of metres in [0, {}], got {}",
                     map.width.max(map.height),
                     self.margin
+                ),
+            );
+        }
+        if !self.speed.is_finite() || self.speed <= 0.0 || self.speed > MAX_SPEED {
+            return err(
+                "speed",
+                format!(
+                    "must be a speed in (0, {MAX_SPEED}] m/s, got {}",
+                    self.speed
+                ),
+            );
+        }
+        if !self.max_turn_rate.is_finite()
+            || self.max_turn_rate <= 0.0
+            || self.max_turn_rate > MAX_TURN_RATE
+        {
+            return err(
+                "max_turn_rate",
+                format!(
+                    "must be a turn rate in (0, {MAX_TURN_RATE}] rad/s, got {}",
+                    self.max_turn_rate
                 ),
             );
         }

@@ -1,14 +1,14 @@
 //! Step 5 of the certified mode: instead of the paper's greedy chain, a shortest path over a
-//! probabilistic roadmap of the free positions (paper §1.1, PRM, eq. (1)), searched lazily
-//! with A*, then shortened by dropping positions while the polygon stays clear (Step 8's
-//! "remove control points", done where it cannot create a collision).
+//! probabilistic roadmap of the free positions (paper §1.1, PRM, eq. (1)), searched with lazy
+//! weighted A* (an edge is tested only when the search takes it), then shortened by dropping
+//! positions while the polygon stays clear (Step 8's "remove control points", done where it
+//! cannot create a collision).
 //!
 //! Every edge of the returned polygon has passed the exact segment test, which is what lets
 //! the certified fit guarantee a collision-free curve.
 
 use crate::geometry::point::Point;
 use crate::planner::neighbours::PointGrid;
-use crate::world::collision::World;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -16,7 +16,7 @@ use std::collections::BinaryHeap;
 pub const DEFAULT_NEIGHBOURS: usize = 12;
 
 /// Shortcutting gives up on a position after this many blocked tries past the last clear one.
-const SHORTCUT_MISSES: usize = 6;
+pub const SHORTCUT_MISSES: usize = 12;
 
 /// What the roadmap search did, for the trace and the report.
 #[derive(Clone, Debug, Default)]
@@ -29,21 +29,25 @@ pub struct RoadmapSearch {
     pub path: Vec<u32>,
 }
 
+/// An open-list entry of [`shortest_path`]: node `node` reached from `parent` at cost `g`.
 #[derive(PartialEq)]
 struct Open {
     f: f64,
+    g: f64,
     node: u32,
+    parent: u32,
 }
 
 impl Eq for Open {}
 
 impl Ord for Open {
     fn cmp(&self, other: &Self) -> Ordering {
-        // Min-heap on f, ties by node index for determinism.
+        // Min-heap on f; ties by node, then parent, for determinism.
         other
             .f
             .total_cmp(&self.f)
             .then_with(|| other.node.cmp(&self.node))
+            .then_with(|| other.parent.cmp(&self.parent))
     }
 }
 
@@ -53,58 +57,65 @@ impl PartialOrd for Open {
     }
 }
 
-/// A* from node 0 (start) to node 1 (goal) over the roadmap on `grid`'s points, joining each
-/// expanded node to its `k` nearest neighbours and trying the goal directly.
+/// Lazy weighted A* (Cohen, Phillips & Likhachev, 2014) from node 0 (start) to node 1 (goal)
+/// over the `k`-nearest roadmap on `grid`'s points (eq. (1)'s neighbourhood as a k-nearest
+/// set), the goal always a candidate: an edge is tested (`clear(u, v)`) only when the entry
+/// that uses it is taken from the open list, so most edges of the roadmap are never tested.
+/// Returns a shortest path of the roadmap's clear edges.
 pub fn shortest_path(
     grid: &PointGrid,
-    world: &World,
     k: usize,
-    record_edges: bool,
+    record: bool,
+    mut clear: impl FnMut(usize, usize) -> bool,
 ) -> RoadmapSearch {
     let pts = grid.points();
     let n = pts.len();
     let goal = pts[1];
-    let mut g = vec![f64::INFINITY; n];
     let mut parent = vec![u32::MAX; n];
     let mut closed = vec![false; n];
     let mut heap = BinaryHeap::new();
     let mut search = RoadmapSearch::default();
     let mut near = Vec::with_capacity(k + 1);
-    g[0] = 0.0;
-    heap.push(Open {
-        f: pts[0].distance(goal),
-        node: 0,
-    });
-    while let Some(Open { node, .. }) = heap.pop() {
-        let u = node as usize;
-        if closed[u] {
-            continue;
-        }
-        closed[u] = true;
-        if u == 1 {
-            break;
-        }
+    closed[0] = true;
+    // Every way into an open node stays an entry (none is pruned before its edge is tested).
+    let mut expand = |u: usize, g: f64, heap: &mut BinaryHeap<Open>, closed: &[bool]| {
         grid.k_nearest(pts[u], k + 1, |v| v != u && !closed[v], &mut near);
         let direct = (u != 1 && !closed[1]).then_some((0.0, 1));
         for &(_, v) in near.iter().chain(direct.iter()) {
-            let tentative = g[u] + pts[u].distance(pts[v]);
-            if tentative >= g[v] {
-                continue;
-            }
-            let clear = world.segment_free(pts[u], pts[v]);
-            search.tested += 1;
-            if record_edges {
-                search.edges_tested.push((u as u32, v as u32));
-            }
-            if clear {
-                g[v] = tentative;
-                parent[v] = u as u32;
-                heap.push(Open {
-                    f: tentative + pts[v].distance(goal),
-                    node: v as u32,
-                });
-            }
+            let g = g + pts[u].distance(pts[v]);
+            heap.push(Open {
+                f: g + pts[v].distance(goal),
+                g,
+                node: v as u32,
+                parent: u as u32,
+            });
         }
+    };
+    expand(0, 0.0, &mut heap, &closed);
+    while let Some(Open {
+        g,
+        node,
+        parent: from,
+        ..
+    }) = heap.pop()
+    {
+        let v = node as usize;
+        if closed[v] {
+            continue;
+        }
+        search.tested += 1;
+        if record {
+            search.edges_tested.push((from, node));
+        }
+        if !clear(from as usize, v) {
+            continue; // this way in is blocked; `v`'s other entries (other parents) remain
+        }
+        closed[v] = true;
+        parent[v] = from;
+        if v == 1 {
+            break;
+        }
+        expand(v, g, &mut heap, &closed);
     }
     if parent[1] != u32::MAX {
         let mut v = 1u32;
@@ -118,18 +129,21 @@ pub fn shortest_path(
     search
 }
 
-/// Drops positions from a clear polygon while every new edge stays clear (greedy, forward).
-pub fn shortcut(polygon: &[Point], world: &World) -> Vec<Point> {
+/// Drops positions from a clear polygon while every new edge passes `clear(i, j)` (indices
+/// into `polygon`): greedy and forward, from each position the farthest one it reaches before
+/// [`SHORTCUT_MISSES`] blocked tries in a row.
+pub fn shortcut(polygon: &[Point], mut clear: impl FnMut(usize, usize) -> bool) -> Vec<Point> {
     let Some(&first) = polygon.first() else {
         return Vec::new();
     };
+    let n = polygon.len();
     let mut out = vec![first];
     let mut i = 0;
-    while i + 1 < polygon.len() {
+    while i + 1 < n {
         let mut best = i + 1;
         let mut misses = 0;
-        for j in i + 2..polygon.len() {
-            if world.segment_free(polygon[i], polygon[j]) {
+        for j in i + 2..n {
+            if clear(i, j) {
                 best = j;
                 misses = 0;
             } else {
@@ -149,7 +163,15 @@ pub fn shortcut(polygon: &[Point], world: &World) -> Vec<Point> {
 mod tests {
     use super::*;
     use crate::geometry::rect::Rect;
+    use crate::world::collision::World;
     use crate::world::map::{Map, Obstacle};
+
+    fn search(grid: &PointGrid, w: &World, record: bool) -> RoadmapSearch {
+        let pts = grid.points();
+        shortest_path(grid, DEFAULT_NEIGHBOURS, record, |u, v| {
+            w.segment_free(pts[u], pts[v])
+        })
+    }
 
     fn wall_world() -> (Map, World) {
         // A wall across the middle with a gap at the top.
@@ -181,12 +203,12 @@ mod tests {
             .filter(|&p| w.point_free(p))
             .collect();
         let grid = PointGrid::new(pts.clone(), m.area());
-        let search = shortest_path(&grid, &w, DEFAULT_NEIGHBOURS, true);
+        let search = search(&grid, &w, true);
         assert!(!search.path.is_empty());
         let poly: Vec<Point> = search.path.iter().map(|&i| pts[i as usize]).collect();
         assert!(poly.iter().any(|p| p.y > 80.0), "goes over the wall");
         assert!(poly.windows(2).all(|e| w.segment_free(e[0], e[1])));
-        let short = shortcut(&poly, &w);
+        let short = shortcut(&poly, |i, j| w.segment_free(poly[i], poly[j]));
         assert!(short.len() <= poly.len());
         assert!(short.windows(2).all(|e| w.segment_free(e[0], e[1])));
         let len = |p: &[Point]| p.windows(2).map(|e| e[0].distance(e[1])).sum::<f64>();
@@ -206,10 +228,6 @@ mod tests {
             .filter(|&p| w.point_free(p))
             .collect();
         let grid = PointGrid::new(pts, Rect::from_origin_size(0.0, 0.0, 100.0, 100.0));
-        assert!(
-            shortest_path(&grid, &w, DEFAULT_NEIGHBOURS, false)
-                .path
-                .is_empty()
-        );
+        assert!(search(&grid, &w, false).path.is_empty());
     }
 }

@@ -6,6 +6,7 @@
 pub const PAPER_AREA_1: &str = include_str!("../../maps/paper-area-1.json");
 
 /// `bppt plan maps/paper-area-1.json --samples 200 --step 5 --seed 7` (paper mode).
+/// The fixed paper-mode run (`--mode paper`) whose numbers both targets must reproduce.
 pub struct FixedRun;
 
 impl FixedRun {

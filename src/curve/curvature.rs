@@ -1,0 +1,289 @@
+//! Curvature of a Bézier piece proven, not sampled: a bound that cannot miss a peak.
+//!
+//! On a Bézier piece `p(u)` of degree `n`, the numerator `N(u) = p'(u) × p''(u)` and the
+//! squared speed `S(u) = |p'(u)|²` are polynomials of degree `2n - 3` and `2n - 2`. Written in
+//! the Bernstein basis, each lies between its smallest and largest coefficient, so on the
+//! piece
+//!
+//! ```text
+//! |κ(u)| = |N(u)| / S(u)^(3/2) <= max_k |N_k| / (min_k S_k)^(3/2)      (when min_k S_k > 0)
+//! ```
+//!
+//! The bound tightens quadratically under de Casteljau subdivision, so a branch and bound over
+//! halves either proves `|κ| <= limit` everywhere, finds a parameter where `|κ| > limit`, or
+//! (at a depth limit) reports that it could not prove the limit, which callers treat as a
+//! violation.
+
+use crate::geometry::point::{Point, Vec2};
+
+/// Deepest halving of one piece before giving up on a proof (past about 20 halvings the
+/// rounding of the sub-pieces' control points dominates their bounds).
+const MAX_DEPTH: u32 = 20;
+
+/// Curvatures this close (1/m) count as equal in [`max_curvature_certified`]: below it the
+/// bound of a straight piece is rounding noise.
+const ABSOLUTE_ACCURACY: f64 = 1e-6;
+
+/// Relative accuracy of [`max_curvature_certified`]'s answer.
+pub const DEFAULT_CURVATURE_ACCURACY: f64 = 1e-3;
+
+/// What the proof of a curvature limit on a piece found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum CurvatureProof {
+    /// `|κ| <= limit` at every parameter of the piece.
+    Within,
+    /// `|κ| > limit` at this point of the piece (the curvature there is `kappa`).
+    Exceeds {
+        /// Where.
+        at: Point,
+        /// The curvature there, 1/m.
+        kappa: f64,
+    },
+}
+
+/// Proves `|κ| <= limit` on the Bézier piece with control points `ctrl` (degree >= 1).
+pub fn prove_curvature_within(ctrl: &[Point], limit: f64) -> CurvatureProof {
+    if ctrl.len() < 3 {
+        return CurvatureProof::Within; // a line segment has no curvature
+    }
+    prove(ctrl, ctrl, (0.0, 1.0), limit, 0)
+}
+
+/// The proof on the part `(u0, u1)` of the piece `whole`, whose control points are `part`.
+/// Curvatures are evaluated on `whole`, where rounding is smallest.
+fn prove(
+    whole: &[Point],
+    part: &[Point],
+    (u0, u1): (f64, f64),
+    limit: f64,
+    depth: u32,
+) -> CurvatureProof {
+    if bound(part) <= limit {
+        return CurvatureProof::Within;
+    }
+    let mid = 0.5 * (u0 + u1);
+    let kappa = curvature_at(whole, mid).abs();
+    // A NaN curvature (zero speed) is no proof either.
+    if kappa.is_nan() || kappa > limit || depth >= MAX_DEPTH {
+        return CurvatureProof::Exceeds {
+            at: de_casteljau(whole, mid),
+            kappa,
+        };
+    }
+    let (left, right) = split(part, 0.5);
+    match prove(whole, &left, (u0, mid), limit, depth + 1) {
+        CurvatureProof::Within => prove(whole, &right, (mid, u1), limit, depth + 1),
+        found => found,
+    }
+}
+
+/// The largest `|κ|` on the piece, to relative `accuracy` (and 1e-6 1/m): every part of the
+/// piece has its bound within that of the value returned, down to the depth limit, below
+/// which bounds are rounding noise and only evaluated curvatures count.
+pub fn max_curvature_certified(ctrl: &[Point], accuracy: f64) -> f64 {
+    if ctrl.len() < 3 {
+        return 0.0;
+    }
+    let mut best = curvature_at(ctrl, 0.0)
+        .abs()
+        .max(curvature_at(ctrl, 1.0).abs());
+    if !best.is_finite() {
+        best = 0.0;
+    }
+    branch(ctrl, ctrl, (0.0, 1.0), accuracy, 0, &mut best);
+    best
+}
+
+/// Branch and bound on the part `(u0, u1)` of `whole`: `best` is the largest value seen.
+fn branch(
+    whole: &[Point],
+    part: &[Point],
+    (u0, u1): (f64, f64),
+    accuracy: f64,
+    depth: u32,
+    best: &mut f64,
+) {
+    let b = bound(part);
+    if b <= *best * (1.0 + accuracy) + ABSOLUTE_ACCURACY {
+        return;
+    }
+    let mid = 0.5 * (u0 + u1);
+    let kappa = curvature_at(whole, mid).abs();
+    if kappa.is_finite() {
+        *best = best.max(kappa);
+    }
+    if depth >= MAX_DEPTH {
+        // So deep, the bound is rounding noise (and a cusp has none): keep what was evaluated.
+        return;
+    }
+    let (left, right) = split(part, 0.5);
+    branch(whole, &left, (u0, mid), accuracy, depth + 1, best);
+    branch(whole, &right, (mid, u1), accuracy, depth + 1, best);
+}
+
+/// The Bernstein bound on `|κ|` over the whole piece (infinite when the speed may vanish).
+pub fn bound(ctrl: &[Point]) -> f64 {
+    let n = ctrl.len() - 1;
+    if n < 2 {
+        return 0.0;
+    }
+    let h: Vec<Vec2> = ctrl.windows(2).map(|w| (w[1] - w[0]) * n as f64).collect();
+    let a: Vec<Vec2> = h
+        .windows(2)
+        .map(|w| (w[1] - w[0]) * (n - 1) as f64)
+        .collect();
+    let num = product_coefficients(&h, &a, |x, y| x.cross(y));
+    let speed2 = product_coefficients(&h, &h, |x, y| x.dot(y));
+    let min_s = speed2.iter().copied().fold(f64::INFINITY, f64::min);
+    if min_s <= 0.0 {
+        return f64::INFINITY;
+    }
+    let max_n = num.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    max_n / (min_s * min_s.sqrt())
+}
+
+/// Bernstein coefficients of the product of two Bernstein polynomials with vector
+/// coefficients, combined by `op` (a cross or a dot product).
+fn product_coefficients(f: &[Vec2], g: &[Vec2], op: impl Fn(Vec2, Vec2) -> f64) -> Vec<f64> {
+    let (m, n) = (f.len() - 1, g.len() - 1);
+    let mut out = vec![0.0; m + n + 1];
+    for (i, &fi) in f.iter().enumerate() {
+        for (j, &gj) in g.iter().enumerate() {
+            out[i + j] += binomial(m, i) * binomial(n, j) * op(fi, gj);
+        }
+    }
+    for (k, c) in out.iter_mut().enumerate() {
+        *c /= binomial(m + n, k);
+    }
+    out
+}
+
+/// Signed curvature of the Bézier piece at `u`.
+pub fn curvature_at(ctrl: &[Point], u: f64) -> f64 {
+    let n = ctrl.len() - 1;
+    if n < 2 {
+        return 0.0;
+    }
+    let h: Vec<Point> = ctrl
+        .windows(2)
+        .map(|w| ((w[1] - w[0]) * n as f64).to_point())
+        .collect();
+    let a: Vec<Point> = h
+        .windows(2)
+        .map(|w| ((w[1] - w[0]) * (n - 1) as f64).to_point())
+        .collect();
+    let v = de_casteljau(&h, u).to_vec2();
+    let acc = de_casteljau(&a, u).to_vec2();
+    let speed = v.length();
+    v.cross(acc) / (speed * speed * speed)
+}
+
+/// The point at `u` of the Bézier curve with control points `ctrl`.
+pub fn de_casteljau(ctrl: &[Point], u: f64) -> Point {
+    let mut work = ctrl.to_vec();
+    for r in 1..work.len() {
+        for i in 0..work.len() - r {
+            work[i] = work[i].lerp(work[i + 1], u);
+        }
+    }
+    work[0]
+}
+
+/// De Casteljau at `u`: the control points of both parts.
+pub fn split(ctrl: &[Point], u: f64) -> (Vec<Point>, Vec<Point>) {
+    let n = ctrl.len();
+    let mut work = ctrl.to_vec();
+    let mut left = Vec::with_capacity(n);
+    let mut right = Vec::with_capacity(n);
+    left.push(work[0]);
+    right.push(work[n - 1]);
+    for r in 1..n {
+        for i in 0..n - r {
+            work[i] = work[i].lerp(work[i + 1], u);
+        }
+        left.push(work[0]);
+        right.push(work[n - 1 - r]);
+    }
+    right.reverse();
+    (left, right)
+}
+
+fn binomial(n: usize, k: usize) -> f64 {
+    (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The quarter circle of radius `r` as a cubic with the classic handle length 0.5523 r.
+    fn quarter(r: f64) -> [Point; 4] {
+        let c = 0.552_284_749_8 * r;
+        [
+            Point::new(r, 0.0),
+            Point::new(r, c),
+            Point::new(c, r),
+            Point::new(0.0, r),
+        ]
+    }
+
+    #[test]
+    fn a_straight_piece_has_no_curvature() {
+        let line = [
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(2.0, 2.0),
+            Point::new(4.0, 4.0),
+        ];
+        assert_eq!(bound(&line), 0.0);
+        assert_eq!(prove_curvature_within(&line, 1e-9), CurvatureProof::Within);
+    }
+
+    #[test]
+    fn the_parabola_peak_is_found_against_its_closed_form() {
+        // y = x² on [-1, 1] as a quadratic Bézier: κ(0) = 2 is the maximum.
+        let p = [
+            Point::new(-1.0, 1.0),
+            Point::new(0.0, -1.0),
+            Point::new(1.0, 1.0),
+        ];
+        let k = max_curvature_certified(&p, 1e-6);
+        assert!((k - 2.0).abs() < 2e-6, "{k}");
+        assert_eq!(prove_curvature_within(&p, 2.0001), CurvatureProof::Within);
+        match prove_curvature_within(&p, 1.99) {
+            CurvatureProof::Exceeds { kappa, at } => {
+                assert!(kappa > 1.99);
+                assert!(at.x.abs() < 0.2, "{at:?}");
+            }
+            CurvatureProof::Within => panic!("the peak of 2 was missed"),
+        }
+    }
+
+    #[test]
+    fn a_quarter_circle_is_bounded_near_one_over_r() {
+        let q = quarter(5.0);
+        let k = max_curvature_certified(&q, 1e-4);
+        // The cubic's curvature wanders around 1/r by well under 2 %.
+        assert!((k * 5.0 - 1.0).abs() < 0.02, "{k}");
+        // Dense sampling never exceeds the certified maximum.
+        let sampled = (0..=1000)
+            .map(|i| curvature_at(&q, i as f64 / 1000.0).abs())
+            .fold(0.0, f64::max);
+        assert!(sampled <= k * (1.0 + 1e-12), "{sampled} > {k}");
+        assert!(k <= sampled * (1.0 + 2e-4));
+    }
+
+    #[test]
+    fn a_cusp_is_never_proven_within() {
+        // Control points that double back: the speed vanishes inside.
+        let p = [
+            Point::new(0.0, 0.0),
+            Point::new(2.0, 0.0),
+            Point::new(0.0, 0.0),
+        ];
+        assert!(matches!(
+            prove_curvature_within(&p, 1e3),
+            CurvatureProof::Exceeds { .. }
+        ));
+    }
+}

@@ -1,0 +1,331 @@
+//! The certified mode's search (Steps 3 to 9 past the paper): a roadmap over the free
+//! positions and the obstacles' corners, searched with lazy A* while keeping a margin from the
+//! buildings, densified on its own when it finds no path, then the flyable fit
+//! ([`crate::planner::flyable`]) under the vehicle's curvature bound.
+//!
+//! * **Corners as positions.** With rectangle obstacles, a shortest path bends only at
+//!   obstacle corners; the corner of every margin-inflated obstacle (pushed a hair outward)
+//!   joins the random positions, so a gap narrower than the grid step `Δ` is never hidden by
+//!   the grid and the path is close to the shortest one without tuning `L`.
+//! * **Margins that give way.** The path first keeps [`crate::PlanRequest::margin`] from every
+//!   obstacle (room for the arcs of the turns), then a margin that fits the vehicle's turn,
+//!   then half, then none; the start and the goal join the roadmap whatever their own
+//!   clearance. The first margin whose path can be flown wins and is reported.
+//! * **Densification.** While no path is found, more positions are drawn (each round doubles
+//!   them, from a stream derived from the seed) within a budget of positions, so the same seed
+//!   gives the same result on every target.
+
+use crate::geometry::point::Point;
+use crate::planner::flyable::{FlyableFit, TooTight, fit_flyable};
+use crate::planner::neighbours::PointGrid;
+use crate::planner::roadmap::{RoadmapSearch, shortcut, shortest_path};
+use crate::planner::sampling::grid_positions;
+use crate::world::collision::World;
+use crate::world::map::Map;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+/// Most positions the densification may draw in all (on top of the request's `L`).
+pub const DENSIFY_BUDGET: usize = 64_000;
+
+/// Corner positions sit this far (metres) outside the margin-inflated obstacle.
+const CORNER_OFFSET: f64 = 1e-2;
+
+/// A margin that leaves room for a right-angle turn of radius `R` at an obstacle corner is
+/// about `0.3 R` (the arc passes `R (√2 - 1)` inside the corner, `√2` times the margin away).
+const TURN_MARGIN_PER_RADIUS: f64 = 0.35;
+
+/// The stream index of densification round `r` (kept apart from the request's own stream).
+const DENSIFY_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
+
+/// The inputs of one search.
+pub struct Search<'a> {
+    /// The validated map.
+    pub map: &'a Map,
+    /// Its world (clearance only).
+    pub world: &'a World,
+    /// Free positions of Steps 3 and 4.
+    pub free: &'a [Point],
+    /// Spline degree.
+    pub degree: usize,
+    /// Roadmap neighbours per node.
+    pub neighbours: usize,
+    /// The margin asked for, metres.
+    pub margin: f64,
+    /// The curvature bound, 1/m (`u_max / v`).
+    pub kappa_max: f64,
+    /// `Δ`: the grid of the densification positions.
+    pub step: f64,
+    /// The request's seed.
+    pub seed: u64,
+    /// Record the edges tested.
+    pub record: bool,
+}
+
+/// What the search found.
+pub struct Found {
+    /// The roadmap path (before shortcutting) of the winning attempt.
+    pub path: Vec<Point>,
+    /// The shortcut polygon.
+    pub short: Vec<Point>,
+    /// The flyable fit, or why the best polygon could not be flown.
+    pub fit: Result<FlyableFit, TooTight>,
+    /// The margin the winning path keeps.
+    pub margin: f64,
+    /// Roadmap edges tested over every attempt.
+    pub edges_tested: usize,
+    /// The edges of the winning attempt, when recorded.
+    pub edges: Vec<[Point; 2]>,
+    /// Positions the roadmap used (free samples, densification and corners).
+    pub nodes: usize,
+    /// Densification rounds run.
+    pub densify_rounds: usize,
+}
+
+impl Search<'_> {
+    /// Runs every attempt until one gives a flyable curve; `None` when no attempt found a path.
+    pub fn run(&self) -> Option<Found> {
+        let mut edges_tested = 0;
+        let mut best: Option<Found> = None;
+        for margin in self.margins() {
+            let Some(mut found) = self.attempt(margin, false, &mut edges_tested) else {
+                continue;
+            };
+            found.edges_tested = edges_tested;
+            if found.fit.is_ok() {
+                return Some(found);
+            }
+            if best.is_none() {
+                best = Some(found);
+            }
+        }
+        if best.is_none() {
+            // No margin gave a path: densify where the roadmap is least constrained.
+            best = self.attempt(0.0, true, &mut edges_tested);
+        }
+        best.map(|mut b| {
+            b.edges_tested = edges_tested;
+            b
+        })
+    }
+
+    /// The margins tried, widest first, ending with none.
+    fn margins(&self) -> Vec<f64> {
+        let turn = TURN_MARGIN_PER_RADIUS / self.kappa_max;
+        let mut out = vec![self.margin];
+        if turn > self.margin {
+            out.push(turn);
+        }
+        out.extend([self.margin / 2.0, 0.0]);
+        let mut seen: Vec<f64> = Vec::new();
+        out.retain(|&m| {
+            let fresh = m.is_finite() && m >= 0.0 && !seen.iter().any(|&s| (s - m).abs() < 1e-9);
+            seen.push(m);
+            fresh
+        });
+        out
+    }
+
+    /// One margin: roadmap (densified while it has no path, when `densify`), shortcut,
+    /// flyable fit.
+    fn attempt(&self, margin: f64, densify: bool, edges_tested: &mut usize) -> Option<Found> {
+        let wide = (margin > 0.0).then(|| {
+            let mut m = self.map.clone();
+            m.clearance += margin;
+            World::new(&m)
+        });
+        let path_world = wide.as_ref().unwrap_or(self.world);
+        let mut nodes = vec![self.map.start, self.map.goal];
+        nodes.extend(
+            self.free
+                .iter()
+                .copied()
+                .filter(|&p| path_world.point_free(p)),
+        );
+        nodes.extend(corner_positions(path_world));
+        let mut drawn = self.free.len().max(64);
+        let mut rounds = 0;
+        loop {
+            let grid = PointGrid::new(std::mem::take(&mut nodes), path_world.area());
+            let clear = |u: usize, v: usize| {
+                let (a, b) = (grid.points()[u], grid.points()[v]);
+                match (u < 2, v < 2) {
+                    (false, false) => path_world.segment_free(a, b),
+                    (true, _) => end_edge_free(a, b, margin, path_world, self.world),
+                    (false, true) => end_edge_free(b, a, margin, path_world, self.world),
+                }
+            };
+            let search = shortest_path(&grid, self.neighbours, self.record, clear);
+            *edges_tested += search.tested;
+            if !search.path.is_empty() {
+                return Some(self.fly(&grid, &search, path_world, margin, rounds));
+            }
+            if !densify || drawn > DENSIFY_BUDGET {
+                return None;
+            }
+            // Densify: as many positions again as the roadmap has, from a derived stream.
+            nodes = grid.points().to_vec();
+            let mut rng = ChaCha8Rng::seed_from_u64(
+                self.seed ^ DENSIFY_STREAM.wrapping_mul(rounds as u64 + 1),
+            );
+            let mut fresh = Vec::new();
+            grid_positions(
+                &mut rng,
+                path_world.area(),
+                self.step.min(densify_step(path_world)),
+                drawn,
+                &mut fresh,
+            );
+            nodes.extend(fresh.into_iter().filter(|&p| path_world.point_free(p)));
+            drawn *= 2;
+            rounds += 1;
+        }
+    }
+
+    fn fly(
+        &self,
+        grid: &PointGrid,
+        search: &RoadmapSearch,
+        path_world: &World,
+        margin: f64,
+        rounds: usize,
+    ) -> Found {
+        let pts = grid.points();
+        let path: Vec<Point> = search.path.iter().map(|&v| pts[v as usize]).collect();
+        let short = shortcut_ends(&path, margin, path_world, self.world);
+        let fit = fit_flyable(&short, self.degree, self.kappa_max, self.world, path_world);
+        let edges = search
+            .edges_tested
+            .iter()
+            .map(|&(a, b)| [pts[a as usize], pts[b as usize]])
+            .collect();
+        Found {
+            path,
+            short,
+            fit,
+            margin,
+            edges_tested: 0,
+            edges,
+            nodes: pts.len(),
+            densify_rounds: rounds,
+        }
+    }
+}
+
+/// An edge from the start or to the goal (`end`): clear in `world`, and keeping the margin
+/// (clear in `wide`) past the first `2 × margin` metres from the end, where the end's own
+/// neighbourhood may be narrower than the margin.
+fn end_edge_free(end: Point, other: Point, margin: f64, wide: &World, world: &World) -> bool {
+    if wide.segment_free(end, other) {
+        return true;
+    }
+    let len = end.distance(other);
+    let reach = 2.0 * margin;
+    if !world.segment_free(end, other) {
+        return false;
+    }
+    len <= reach || wide.segment_free(end.lerp(other, reach / len), other)
+}
+
+/// The grid of densification positions: fine enough for narrow passages (an eighth of the
+/// area's shorter side over 64, at least a centimetre).
+fn densify_step(world: &World) -> f64 {
+    let a = world.area();
+    (a.width().min(a.height()) / 512.0).max(1e-2)
+}
+
+/// The four corners of every inflated obstacle of `world`, pushed [`CORNER_OFFSET`] outward
+/// along the diagonal, where free.
+pub fn corner_positions(world: &World) -> Vec<Point> {
+    let d = world.clearance() + CORNER_OFFSET;
+    let mut out = Vec::with_capacity(world.obstacles().len() * 4);
+    for r in world.obstacles() {
+        for (x, sx) in [(r.x0, -1.0), (r.x1, 1.0)] {
+            for (y, sy) in [(r.y0, -1.0), (r.y1, 1.0)] {
+                let p = Point::new(x + sx * d, y + sy * d);
+                if world.point_free(p) {
+                    out.push(p);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// [`shortcut`] where every new edge is clear in `wide` (the margin kept), edges that leave
+/// the start or reach the goal as in [`end_edge_free`].
+pub fn shortcut_ends(polygon: &[Point], margin: f64, wide: &World, world: &World) -> Vec<Point> {
+    let n = polygon.len();
+    shortcut(polygon, |i, j| match (i == 0, j + 1 == n) {
+        (true, _) => end_edge_free(polygon[i], polygon[j], margin, wide, world),
+        (false, true) => end_edge_free(polygon[j], polygon[i], margin, wide, world),
+        _ => wide.segment_free(polygon[i], polygon[j]),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::flyable::curvature_violation;
+    use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
+    use crate::world::map::Obstacle;
+
+    fn search<'a>(map: &'a Map, world: &'a World, free: &'a [Point], kappa_max: f64) -> Search<'a> {
+        Search {
+            map,
+            world,
+            free,
+            degree: 3,
+            neighbours: 12,
+            margin: 2.0,
+            kappa_max,
+            step: 5.0,
+            seed: 1,
+            record: false,
+        }
+    }
+
+    #[test]
+    fn a_gap_narrower_than_the_step_is_found_without_any_position() {
+        // A wall across the map with a 2 m gap; no random positions at all.
+        let mut m = Map::new(100.0, 100.0, Point::new(10.0, 50.0), Point::new(90.0, 50.0));
+        m.obstacles.push(Obstacle::new(49.0, 0.0, 2.0, 49.0));
+        m.obstacles.push(Obstacle::new(49.0, 51.0, 2.0, 49.0));
+        let w = World::new(&m);
+        let found = search(&m, &w, &[], 0.2)
+            .run()
+            .expect("a path through the gap");
+        let fit = found.fit.expect("flyable: the gap is on the straight line");
+        assert_eq!(found.margin, 0.0, "a 2 m gap leaves no margin");
+        assert_eq!(
+            first_continuous_hit(&fit.spline, &w, CONTINUOUS_TOLERANCE),
+            None
+        );
+        assert!(curvature_violation(&fit.spline, 0.2).is_none());
+    }
+
+    #[test]
+    fn around_a_block_the_path_is_near_the_shortest_and_keeps_the_margin() {
+        let mut m = Map::new(100.0, 60.0, Point::new(5.0, 30.0), Point::new(95.0, 30.0));
+        m.obstacles.push(Obstacle::new(40.0, 10.0, 20.0, 40.0));
+        let w = World::new(&m);
+        let found = search(&m, &w, &[], 0.2).run().unwrap();
+        assert_eq!(found.margin, 2.0);
+        let fit = found.fit.unwrap();
+        // The shortest way round at 2 m: over the corners (38, 52) and (62, 52).
+        let optimum = 2.0 * (33f64.hypot(22.0)) + 24.0;
+        let len = fit.spline.length();
+        assert!(
+            len > optimum * 0.98 && len < optimum * 1.03,
+            "{len} vs {optimum}"
+        );
+    }
+
+    #[test]
+    fn a_closed_wall_has_no_path_after_densifying() {
+        let mut m = Map::new(100.0, 100.0, Point::new(10.0, 10.0), Point::new(90.0, 10.0));
+        m.obstacles.push(Obstacle::new(45.0, 0.0, 10.0, 100.0));
+        let w = World::new(&m);
+        assert!(search(&m, &w, &[], 0.2).run().is_none());
+    }
+}

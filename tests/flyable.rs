@@ -1,0 +1,228 @@
+//! The default mode's promise, checked from outside the planner: every `found` curve is clear
+//! at a dense independent check, within the vehicle's curvature bound by an independent
+//! evaluation (central differences of a textbook Cox–de Boor evaluator), and flown by eq. (10)
+//! at constant speed within 0.5 m of the curve without touching anything; on random maps, on
+//! the real city street grids and on the motion-planning benchmark images when they are
+//! present; and where no flyable curve exists, the result says where and how fast it can go.
+
+mod common;
+
+use bppt::io::import::{DroppedFileOptions, import_by_name, import_movingai, parse_scenarios};
+use bppt::{FlightRequest, Map, Obstacle, PlanRequest, Point, Status, World, fly, plan};
+use common::independent::{dense, eval, free};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// The flown trajectory stays this close to the curve (the target).
+const CROSS_TRACK_LIMIT: f64 = 0.5;
+
+/// Curvature by central differences of the independent evaluator, over `n` parameters.
+fn independent_max_curvature(s: &bppt::BSpline, n: usize) -> f64 {
+    let (t0, t1) = s.domain();
+    let h = (t1 - t0) * 1e-5;
+    (1..n)
+        .map(|i| {
+            let t = t0 + (t1 - t0) * i as f64 / n as f64;
+            let (a, b, c) = (eval(s, t - h), eval(s, t), eval(s, t + h));
+            let (vx, vy) = ((c.x - a.x) / (2.0 * h), (c.y - a.y) / (2.0 * h));
+            let (ax, ay) = (
+                (c.x - 2.0 * b.x + a.x) / (h * h),
+                (c.y - 2.0 * b.y + a.y) / (h * h),
+            );
+            let speed = vx.hypot(vy);
+            if speed < 1e-9 {
+                0.0
+            } else {
+                (vx * ay - vy * ax).abs() / speed.powi(3)
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Asserts everything a user flies on; returns the curve length.
+fn assert_flyable(map: &Map, req: &PlanRequest, what: &str) -> f64 {
+    let p = plan(map, req).unwrap();
+    assert_eq!(p.status, Status::Found, "{what}: {:?}", p.reason);
+    let s = p.spline.as_ref().unwrap();
+    assert!(p.stats.flyable && p.stats.continuous_clear, "{what}");
+    let poly = dense(s, 20_000);
+    assert!(
+        poly.iter().all(|&q| free(map, q)),
+        "{what}: the dense check found a collision"
+    );
+    let bound = req.max_turn_rate / req.speed;
+    let k = independent_max_curvature(s, 20_000);
+    assert!(
+        k <= bound * 1.001,
+        "{what}: curvature {k} over the bound {bound}"
+    );
+    assert!(p.stats.max_curvature <= bound * (1.0 + 1e-9), "{what}");
+    let fr = FlightRequest {
+        speed: req.speed,
+        max_turn_rate: Some(req.max_turn_rate),
+        ..FlightRequest::default()
+    };
+    let f = fly(s, &World::new(map), &fr).unwrap();
+    assert!(
+        f.collision_free && f.reached_goal,
+        "{what}: flight {:?} at {:?}",
+        f.end,
+        f.collision_at
+    );
+    assert!(
+        f.max_cross_track <= CROSS_TRACK_LIMIT,
+        "{what}: cross-track {}",
+        f.max_cross_track
+    );
+    p.stats.length
+}
+
+fn random_map(rng: &mut ChaCha8Rng) -> Map {
+    let (w, h) = (rng.random_range(80.0..300.0), rng.random_range(80.0..300.0));
+    let mut m = Map::new(w, h, Point::new(3.0, 3.0), Point::new(w - 3.0, h - 3.0));
+    for _ in 0..rng.random_range(0..25) {
+        let (ow, oh) = (rng.random_range(2.0..40.0), rng.random_range(2.0..40.0));
+        let o = Obstacle::new(
+            rng.random_range(0.0..w - ow),
+            rng.random_range(0.0..h - oh),
+            ow,
+            oh,
+        );
+        if o.rect().distance_to_point(m.start) > 1.0 && o.rect().distance_to_point(m.goal) > 1.0 {
+            m.obstacles.push(o);
+        }
+    }
+    m
+}
+
+#[test]
+fn every_found_curve_on_random_maps_is_clear_within_the_bound_and_flown() {
+    let mut rng = ChaCha8Rng::seed_from_u64(2026);
+    let (mut found, mut tight, mut none) = (0, 0, 0);
+    for i in 0..60 {
+        let map = random_map(&mut rng);
+        let req = PlanRequest {
+            seed: i,
+            ..PlanRequest::default()
+        };
+        match plan(&map, &req).unwrap().status {
+            Status::Found => {
+                assert_flyable(&map, &req, &format!("random map {i}"));
+                found += 1;
+            }
+            Status::NotFlyable => tight += 1,
+            _ => none += 1,
+        }
+    }
+    // Random clutter can wall the goal off; it rarely leaves a path too tight to fly.
+    assert!(
+        found >= 50,
+        "found {found}, not flyable {tight}, no path {none}"
+    );
+}
+
+#[test]
+fn a_corridor_narrower_than_the_turn_says_where_and_how_fast_it_can_go() {
+    // An L-shaped corridor 3 m wide: at 20 m/s and 1 rad/s the turn needs a 20 m radius.
+    let mut m = Map::new(
+        120.0,
+        120.0,
+        Point::new(5.0, 10.0),
+        Point::new(110.0, 115.0),
+    );
+    m.obstacles.push(Obstacle::new(0.0, 11.5, 107.0, 108.5));
+    m.obstacles.push(Obstacle::new(0.0, 0.0, 120.0, 8.5));
+    m.obstacles.push(Obstacle::new(113.0, 8.5, 7.0, 111.5));
+    let fast = PlanRequest {
+        speed: 20.0,
+        max_turn_rate: 1.0,
+        ..PlanRequest::default()
+    };
+    let p = plan(&m, &fast).unwrap();
+    assert_eq!(p.status, Status::NotFlyable, "{:?}", p.reason);
+    let at = p.stats.tight_at.unwrap();
+    assert!(
+        at.distance(Point::new(110.0, 10.0)) < 10.0,
+        "the bend, not {at:?}"
+    );
+    let v = p.stats.flyable_speed.expect("a slower speed flies it");
+    assert!(v > 1.0 && v < 20.0, "{v}");
+    assert!(p.reason.unwrap().contains("m/s"));
+    // The speed it names does fly the corridor.
+    assert_flyable(
+        &m,
+        &PlanRequest {
+            speed: v * 0.99,
+            ..fast
+        },
+        "at the flyable speed",
+    );
+}
+
+#[test]
+fn a_two_metre_gap_is_found_with_the_default_step() {
+    let mut m = Map::new(
+        200.0,
+        100.0,
+        Point::new(10.0, 50.0),
+        Point::new(190.0, 50.0),
+    );
+    m.obstacles.push(Obstacle::new(99.0, 0.0, 2.0, 49.0));
+    m.obstacles.push(Obstacle::new(99.0, 51.0, 2.0, 49.0));
+    let p = plan(&m, &PlanRequest::default()).unwrap();
+    assert_eq!(p.stats.margin_used, 0.0, "the gap cannot keep a margin");
+    assert_flyable(&m, &PlanRequest::default(), "2 m gap");
+}
+
+fn data(path: &str) -> Option<String> {
+    let p = format!("{}/../shared/data/{path}", env!("CARGO_MANIFEST_DIR"));
+    if std::path::Path::new(&p).exists() {
+        Some(p)
+    } else {
+        eprintln!("skipped: {p} is absent");
+        None
+    }
+}
+
+#[test]
+fn city_street_scenarios_are_flown_near_the_grid_optimum() {
+    for city in ["Berlin_1_256", "Boston_2_256", "Paris_0_256"] {
+        let Some(map_path) = data(&format!("movingai-street/{city}.map")) else {
+            return;
+        };
+        let text = std::fs::read_to_string(&map_path).unwrap();
+        let scen =
+            parse_scenarios(&std::fs::read_to_string(format!("{map_path}.scen")).unwrap()).unwrap();
+        let step = scen.len() / 10;
+        let mut ratios = Vec::new();
+        for s in scen.iter().skip(step / 2).step_by(step).take(10) {
+            let map = import_movingai(&text, Some(s), 2.0).unwrap();
+            let req = PlanRequest::default();
+            let len = assert_flyable(&map, &req, &format!("{city} line {}", s.line));
+            ratios.push(len / (s.optimal * 2.0));
+        }
+        ratios.sort_by(f64::total_cmp);
+        let median = ratios[ratios.len() / 2];
+        assert!(
+            median <= 1.10,
+            "{city}: median length {median} of the octile optimum"
+        );
+    }
+}
+
+#[test]
+fn benchmark_images_are_flown_from_corner_to_corner() {
+    for family in ["forest", "single_bugtrap", "alternating_gaps", "mazes"] {
+        for i in 900..905 {
+            let Some(path) = data(&format!("motion-planning-datasets/{family}/{i}.png")) else {
+                return;
+            };
+            let opts = DroppedFileOptions {
+                cell: Some(1.0),
+                ..DroppedFileOptions::default()
+            };
+            let map = import_by_name("image.png", &std::fs::read(&path).unwrap(), &opts).unwrap();
+            assert_flyable(&map, &PlanRequest::default(), &format!("{family}/{i}"));
+        }
+    }
+}
