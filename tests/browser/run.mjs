@@ -498,6 +498,9 @@ async function main() {
   });
 
   await test('explanations: each step is explained one click from the caption', async () => {
+    // Let a late replan of the earlier tests land before the stages are read.
+    await page.waitForTimeout(600);
+    await settled(page);
     const max = Number(await page.getAttribute('#scrub', 'max'));
     await page.locator('#scrub').fill('0');
     await page.click('#btn-explain');
