@@ -52,6 +52,6 @@ pub use planner::{Mode, Plan, PlanError, PlanRequest, RequestError, Stats, Statu
 pub use uav::{
     AutopilotGains, CourseModel, Flight, FlightEnd, FlightError, FlightModel, FlightRequest,
     FlightRequestError, PathGenerator, PathTiming, Pose, SixStateModel, TightSection, TimingSample,
-    fly, fly_from, timing_law,
+    TrajectorySample, fly, fly_from, timing_law,
 };
 pub use world::{Map, MapError, Obstacle, World};

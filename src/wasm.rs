@@ -89,7 +89,7 @@ pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, J
         crate::uav::flight::fly(&s, &world, &request).map_err(|e| JsError::new(&e.to_string()))?;
     let rows = std::mem::take(&mut flight.trajectory);
     let out = to_js(&flight)?;
-    let flat: Vec<f64> = rows.iter().flatten().copied().collect();
+    let flat: Vec<f64> = rows.iter().flat_map(|r| r.to_array()).collect();
     set(
         &out.clone().into(),
         "trajectory",

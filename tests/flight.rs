@@ -87,7 +87,7 @@ fn flights(path: &str) -> Vec<(u64, f64, Flight, f64)> {
                 assert!(
                     f.trajectory
                         .windows(2)
-                        .all(|w| (w[1][0] - w[0][0] - f.dt).abs() < 1e-9),
+                        .all(|w| (w[1].t - w[0].t - f.dt).abs() < 1e-9),
                     "fixed step"
                 );
                 out.push((seed, speed, f, room));

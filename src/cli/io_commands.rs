@@ -17,12 +17,18 @@ use bppt::world::map::{Background, GeoOrigin};
 use bppt::{Map, Point, plan};
 use std::path::{Path, PathBuf};
 
-pub const IMPORT_USAGE: &str = "  bppt import FILE.geojson|FILE.map|FILE.png|FILE.tif [--origin LAT,LON] [--cell M] [--cover bbox|cells]
-                     [--scen FILE.scen --line N] [--start X,Y --goal X,Y] [--labels FOOTPRINTS.geojson]
-                     [--extent WEST,SOUTH,WIDTH,HEIGHT] [--threshold 0..255] [--name TEXT] [--attribution TEXT] [--altitude M] [--clearance M]
-                     [-o MAP.json]
-  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options] [--spacing M | --tolerance M]
-                     [--speed M/S] [--scale PX/M] [-o FILE]";
+/// `bppt import`'s usage lines.
+pub const IMPORT_USAGE: &str =
+    "  bppt import FILE.geojson|FILE.map|FILE.png|FILE.tif [--origin LAT,LON] [--cell M]
+                     [--cover bbox|cells] [--scen FILE.scen --line N] [--start X,Y --goal X,Y]
+                     [--labels FOOTPRINTS.geojson] [--extent WEST,SOUTH,WIDTH,HEIGHT]
+                     [--threshold 0..255] [--name TEXT] [--attribution TEXT] [--altitude M]
+                     [--clearance M] [-o MAP.json]";
+
+/// `bppt export`'s usage lines.
+pub const EXPORT_USAGE: &str =
+    "  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options]
+                     [--spacing M | --tolerance M] [--speed M/S] [--scale PX/M] [-o FILE]";
 
 /// `bppt import`: any supported file into a map in the project's format.
 pub fn cmd_import(mut args: Args) -> Result<(), String> {

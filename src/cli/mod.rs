@@ -33,16 +33,38 @@ fn emit(line: &str) {
     }
 }
 
-const USAGE: &str = "usage:
-  bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion nearest|closer_of_two]
-                     [--subarea-samples M] [--mode paper|certified] [--neighbours N] [--margin M] [--max-iterations N]
-                     [--trace] [--json] [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
-  bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5] [--mode paper|certified]
-                     [--budget-ms T]
-  bppt import FILE.geojson|.map|.png|.tif [--origin LAT,LON] [--cell M] [--cover bbox|cells] [--labels FILE]
-                     [--scen FILE --line N] [--start X,Y --goal X,Y] [-o MAP.json]
-  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options] [--spacing M] [--tolerance M]
-                     [--speed V] [-o FILE]";
+/// `bppt plan`'s usage lines.
+const PLAN_USAGE: &str = "  bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K]
+                     [--criterion nearest|closer_of_two] [--subarea-samples M]
+                     [--mode paper|certified] [--neighbours N] [--margin M] [--max-iterations N]
+                     [--trace] [--json]
+                     [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]";
+
+/// `bppt bench`'s usage lines.
+const BENCH_USAGE: &str =
+    "  bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5]
+                     [--mode paper|certified] [--budget-ms T]";
+
+/// Every command accepts `--help` (`-h`) and `--version` (`-V`).
+const COMMON_USAGE: &str = "  bppt [COMMAND] --help | --version";
+
+/// The usage of one command, or of all (each listed once).
+fn usage(command: Option<&str>) -> String {
+    let one = match command {
+        Some("plan") => PLAN_USAGE,
+        Some("bench") => BENCH_USAGE,
+        Some("import") => io_commands::IMPORT_USAGE,
+        Some("export") => io_commands::EXPORT_USAGE,
+        _ => {
+            return format!(
+                "usage:\n{PLAN_USAGE}\n{BENCH_USAGE}\n{}\n{}\n{COMMON_USAGE}",
+                io_commands::IMPORT_USAGE,
+                io_commands::EXPORT_USAGE
+            );
+        }
+    };
+    format!("usage:\n{one}\n{COMMON_USAGE}")
+}
 
 pub fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -57,17 +79,27 @@ pub fn main() -> ExitCode {
 
 fn run(args: Vec<String>) -> Result<(), String> {
     let mut args = Args::new(args);
-    match args.next_positional().as_deref() {
+    if args.flag("--version") || args.flag("-V") {
+        out!("bppt {}", env!("CARGO_PKG_VERSION"));
+        return Ok(());
+    }
+    let help = args.flag("--help") || args.flag("-h");
+    let command = args.next_positional();
+    if help {
+        out!("{}", usage(command.as_deref()));
+        return Ok(());
+    }
+    match command.as_deref() {
         Some("plan") => cmd_plan(args),
         Some("bench") => cmd_bench(args),
         Some("import") => io_commands::cmd_import(args),
         Some("export") => io_commands::cmd_export(args),
-        Some("help" | "--help" | "-h") => {
-            out!("{USAGE}\n{}", io_commands::IMPORT_USAGE);
+        Some("help") => {
+            out!("{}", usage(args.next_positional().as_deref()));
             Ok(())
         }
-        Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
-        None => Err(format!("no command given\n{USAGE}")),
+        Some(other) => Err(format!("unknown command '{other}' (see bppt --help)")),
+        None => Err("no command given (see bppt --help)".into()),
     }
 }
 
@@ -132,7 +164,7 @@ impl Args {
 
     fn finish(self) -> Result<(), String> {
         match self.items.first() {
-            Some(a) => Err(format!("unexpected argument '{a}'\n{USAGE}")),
+            Some(a) => Err(format!("unexpected argument '{a}' (see bppt --help)")),
             None => Ok(()),
         }
     }

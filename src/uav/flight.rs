@@ -229,6 +229,39 @@ pub enum FlightEnd {
     StepBudget,
 }
 
+/// One step of a flown trajectory. Serializes as `[t, x, y, psi, u]`, the JSON contract.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TrajectorySample {
+    /// Time, seconds.
+    pub t: f64,
+    /// East, metres.
+    pub x: f64,
+    /// North, metres.
+    pub y: f64,
+    /// Heading, rad from east counter-clockwise, unwrapped.
+    pub psi: f64,
+    /// The turn rate commanded from here, rad/s (for eq. 9, `α_ψ (ψ^c - ψ)`).
+    pub u: f64,
+}
+
+impl TrajectorySample {
+    /// The position.
+    pub fn position(&self) -> Point {
+        Point::new(self.x, self.y)
+    }
+
+    /// `[t, x, y, psi, u]`.
+    pub fn to_array(self) -> [f64; 5] {
+        [self.t, self.x, self.y, self.psi, self.u]
+    }
+}
+
+impl Serialize for TrajectorySample {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.to_array().serialize(s)
+    }
+}
+
 /// A flown trajectory and what it shows.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Flight {
@@ -240,9 +273,8 @@ pub struct Flight {
     pub turn_rate_limit: f64,
     /// The step, seconds.
     pub dt: f64,
-    /// `[t, x, y, ψ, u]` every step: time (s), position (m), heading (rad, unwrapped) and the
-    /// turn rate commanded from there (rad/s; for eq. 9, `α_ψ (ψ^c - ψ)`).
-    pub trajectory: Vec<[f64; 5]>,
+    /// Every step, serialized as `[t, x, y, ψ, u]` rows.
+    pub trajectory: Vec<TrajectorySample>,
     /// Flight time, seconds.
     pub duration_s: f64,
     /// Largest `|e|`, the distance to the tracked closest point, metres.
@@ -343,7 +375,7 @@ struct Simulation<'r> {
     gains: FollowGains,
     pose: Pose,
     time: f64,
-    trajectory: Vec<[f64; 5]>,
+    trajectory: Vec<TrajectorySample>,
     cross_track: Vec<f64>,
 }
 
@@ -379,8 +411,13 @@ impl<'r> Simulation<'r> {
             }
             let u = turn_rate_command(&cp, self.pose.psi, req.speed, &self.gains);
             let (rate, next) = self.advance(u);
-            self.trajectory
-                .push([self.time, self.pose.x, self.pose.y, self.pose.psi, rate]);
+            self.trajectory.push(TrajectorySample {
+                t: self.time,
+                x: self.pose.x,
+                y: self.pose.y,
+                psi: self.pose.psi,
+                u: rate,
+            });
             self.cross_track.push(cp.cross_track);
             let to_goal = self.pose.position().distance(goal);
             let near_end = length - cp.s <= req.goal_tolerance + travel;
@@ -435,10 +472,10 @@ impl<'r> Simulation<'r> {
         let collision_at = self
             .trajectory
             .windows(2)
-            .find(|w| !world.segment_free(xy(&w[0]), xy(&w[1])))
-            .map(|w| w[0][0]);
+            .find(|w| !world.segment_free(w[0].position(), w[1].position()))
+            .map(|w| w[0].t);
         let collision_at = collision_at.or_else(|| {
-            (self.trajectory.len() == 1 && !world.point_free(xy(&self.trajectory[0])))
+            (self.trajectory.len() == 1 && !world.point_free(self.trajectory[0].position()))
                 .then_some(0.0)
         });
         Flight {
@@ -452,7 +489,7 @@ impl<'r> Simulation<'r> {
             max_turn_rate: self
                 .trajectory
                 .iter()
-                .map(|s| s[4].abs())
+                .map(|s| s.u.abs())
                 .fold(0.0, f64::max),
             collision_free: collision_at.is_none(),
             collision_at,
@@ -463,10 +500,6 @@ impl<'r> Simulation<'r> {
             timing,
         }
     }
-}
-
-fn xy(sample: &[f64; 5]) -> Point {
-    Point::new(sample[1], sample[2])
 }
 
 /// The vehicle is beyond the goal along the curve's final heading.

@@ -8,7 +8,8 @@ pub mod rk4;
 pub mod timing;
 
 pub use flight::{
-    Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError, fly, fly_from,
+    Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError,
+    TrajectorySample, fly, fly_from,
 };
 pub use models::{AutopilotGains, CourseModel, PathGenerator, Pose, SixStateModel};
 pub use timing::{PathTiming, TightSection, TimingSample, timing_law};

@@ -43,10 +43,8 @@ pub struct ArcLengthTable {
 impl ArcLengthTable {
     /// The table of `spline` at `spacing` metres (`d1` is its derivative).
     pub fn new(spline: &BSpline, d1: &DerivativeCurve, spacing: f64) -> Self {
-        let mut points = spline.points_at_spacing(spacing);
-        if points.len() < 2 {
-            points.push(points[0]);
-        }
+        // Both ends are always in: `points_at_spacing` returns at least two points.
+        let points = spline.points_at_spacing(spacing);
         let length = spline.length();
         let parametric_speeds = points.iter().map(|p| d1.eval(p.t).length()).collect();
         ArcLengthTable {

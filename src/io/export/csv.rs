@@ -1,22 +1,23 @@
 //! A flown trajectory as CSV: rows `t, x, y, psi, u`, plus `lat, lon` when geo-referenced.
 //!
-//! The exporter takes any `[t, x, y, psi, u]` rows (time s, position m, heading rad from
-//! east counter-clockwise, turn rate rad/s), as [`crate::fly`] writes them.
+//! The exporter takes the samples [`crate::fly`] writes (time s, position m, heading rad from
+//! east counter-clockwise, turn rate rad/s).
 
 use crate::geometry::point::Point;
 use crate::io::geo::LocalFrame;
+use crate::uav::flight::TrajectorySample;
 use crate::world::map::GeoOrigin;
 use std::fmt::Write;
 
 /// The CSV text: a header, then one line per row.
-pub fn trajectory_csv(rows: &[[f64; 5]], origin: Option<GeoOrigin>) -> String {
+pub fn trajectory_csv(rows: &[TrajectorySample], origin: Option<GeoOrigin>) -> String {
     let frame = origin.map(LocalFrame::new);
     let mut out = String::from(if frame.is_some() {
         "t,x,y,psi,u,lat,lon\n"
     } else {
         "t,x,y,psi,u\n"
     });
-    for &[t, x, y, psi, u] in rows {
+    for &TrajectorySample { t, x, y, psi, u } in rows {
         let _ = write!(out, "{t:.3},{x:.3},{y:.3},{psi:.6},{u:.6}");
         if let Some(f) = &frame {
             let g = f.to_geo(Point::new(x, y));
@@ -44,10 +45,14 @@ mod tests {
 
     #[test]
     fn csv_parses_back_with_and_without_geo_columns() {
-        let rows = [[0.0, 1.0, 2.0, 0.5, -0.1], [0.5, 3.0, 4.0, 0.6, 0.0]];
+        let row = |t, x, y, psi, u| TrajectorySample { t, x, y, psi, u };
+        let rows = [row(0.0, 1.0, 2.0, 0.5, -0.1), row(0.5, 3.0, 4.0, 0.6, 0.0)];
         let (h, r) = parse(&trajectory_csv(&rows, None));
         assert_eq!(h, ["t", "x", "y", "psi", "u"]);
-        assert_eq!(r, vec![rows[0].to_vec(), rows[1].to_vec()]);
+        assert_eq!(
+            r,
+            vec![rows[0].to_array().to_vec(), rows[1].to_array().to_vec()]
+        );
         let (h, r) = parse(&trajectory_csv(&rows, Some(GeoOrigin::new(60.0, 25.0))));
         assert_eq!(h, ["t", "x", "y", "psi", "u", "lat", "lon"]);
         assert!(r.iter().all(|row| row.len() == 7));

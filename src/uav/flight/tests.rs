@@ -38,8 +38,8 @@ fn tail_cross_track(f: &Flight, spline: &BSpline, seconds: f64) -> f64 {
     };
     f.trajectory
         .iter()
-        .filter(|s| s[0] >= f.duration_s - seconds)
-        .map(|s| to_curve(xy(s)))
+        .filter(|s| s.t >= f.duration_s - seconds)
+        .map(|s| to_curve(s.position()))
         .fold(0.0, f64::max)
 }
 
@@ -58,7 +58,7 @@ fn straight_flight_on_a_straight_curve_has_no_error_and_takes_length_over_v() {
         f.duration_s
     );
     let last = f.trajectory.last().unwrap();
-    assert!((last[1] - 20.0 - 10.0 * last[0]).abs() < 1e-9, "covers v t");
+    assert!((last.x - 20.0 - 10.0 * last.t).abs() < 1e-9, "covers v t");
 }
 
 #[test]
@@ -97,7 +97,7 @@ fn follower_converges_onto_a_circular_arc() {
         );
         // On the arc the turn rate is v / R.
         let mid = &f.trajectory[f.trajectory.len() / 2];
-        assert!((mid[4] - 10.0 / 60.0).abs() < 0.01, "{model:?}: {}", mid[4]);
+        assert!((mid.u - 10.0 / 60.0).abs() < 0.01, "{model:?}: {}", mid.u);
     }
 }
 
@@ -112,13 +112,13 @@ fn turn_rate_never_exceeds_u_max_even_on_a_curve_too_tight() {
         };
         let f = fly(&spline, &open_world(), &req).unwrap();
         assert!(!f.timing.feasible);
-        assert!(f.trajectory.iter().all(|s| s[4].abs() <= 0.4 + 1e-12));
+        assert!(f.trajectory.iter().all(|s| s.u.abs() <= 0.4 + 1e-12));
         assert!((f.max_turn_rate - 0.4).abs() < 1e-12, "saturates");
         // Consecutive headings differ by at most u_max dt.
         assert!(
             f.trajectory
                 .windows(2)
-                .all(|w| (w[1][3] - w[0][3]).abs() <= 0.4 * req.dt + 1e-12)
+                .all(|w| (w[1].psi - w[0].psi).abs() <= 0.4 * req.dt + 1e-12)
         );
     }
 }
@@ -254,7 +254,7 @@ mod properties {
                 Err(e) => prop_assert!(false, "unexpected {e}"),
                 Ok(f) => {
                     prop_assert!(f.trajectory.len() <= 2_001);
-                    prop_assert!(f.trajectory.iter().all(|s| s.iter().all(|v| v.is_finite()) && s[4].abs() <= u + 1e-12));
+                    prop_assert!(f.trajectory.iter().all(|s| s.to_array().iter().all(|v| v.is_finite()) && s.u.abs() <= u + 1e-12));
                 }
             }
         }
