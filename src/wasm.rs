@@ -129,52 +129,74 @@ pub fn import_file(name: &str, bytes: &[u8], options: JsValue) -> Result<JsValue
     to_js(&map)
 }
 
-/// Exports a planned spline on `map` as text: `format` is `geojson` (a LineString, lon/lat
-/// when the map is geo-referenced), `plan` (QGroundControl mission), `wpl` (QGC WPL 110),
-/// `svg` (the map and path) or `csv` (the eq. (10) flight at `speed`).
+/// Exports a planned spline on `map`: `format` is `plan` (QGroundControl mission), `wpl`
+/// (QGC WPL 110), `geojson` (the mission's waypoints, lon/lat when the map is
+/// geo-referenced), `svg` (the map and path) or `csv` (the eq. (10) flight of the vehicle).
 ///
-/// `options`: `{spacing?: metres between waypoints, speed?: m/s}`.
+/// `options`: `{tolerance?: chord error m | spacing?: m, speed?: m/s, max_turn_rate?: rad/s,
+/// vehicle?: 'multirotor' | 'fixed_wing', end?: 'land' | 'rtl' | 'loiter',
+/// yaw?: 'unchanged' | 'heading', fence_vertices?, fence_reach?: m, home_altitude?: m AMSL}`;
+/// the defaults are the CLI's. Returns `{text, notes}`: the file, and what the autopilot will
+/// do with it in sentences.
 #[wasm_bindgen(js_name = exportPath)]
 pub fn export_path(
     map: JsValue,
     spline: JsValue,
     format: &str,
     options: JsValue,
-) -> Result<String, JsError> {
+) -> Result<JsValue, JsError> {
+    use crate::io::export::{MissionOptions, Waypoints};
     #[derive(serde::Deserialize, Default)]
     #[serde(deny_unknown_fields, default)]
     struct Raw {
         spacing: Option<f64>,
+        tolerance: Option<f64>,
         speed: Option<f64>,
+        max_turn_rate: Option<f64>,
+        vehicle: Option<crate::io::export::Vehicle>,
+        end: Option<crate::io::export::MissionEnd>,
+        yaw: Option<crate::io::export::Yaw>,
+        fence_vertices: Option<usize>,
+        fence_reach: Option<f64>,
+        home_altitude: Option<f64>,
     }
     let map = read_map(map)?;
     let s = read_spline(spline)?;
     let raw: Raw = read_options(options, "export options")?;
-    let spacing = raw
-        .spacing
-        .unwrap_or(crate::io::export::DEFAULT_WAYPOINT_SPACING);
-    if !spacing.is_finite() || spacing <= 0.0 {
-        return Err(JsError::new(&format!(
-            "spacing must be > 0 m, got {spacing}"
-        )));
-    }
-    let mission = crate::io::export::MissionOptions {
-        cruise_speed: raw
-            .speed
-            .unwrap_or(crate::io::export::MissionOptions::default().cruise_speed),
-        ..Default::default()
+    let d = MissionOptions::default();
+    let waypoints = match (raw.spacing, raw.tolerance) {
+        (Some(_), Some(_)) => return Err(JsError::new("give spacing or tolerance, not both")),
+        (Some(v), None) => Waypoints::Spacing(v),
+        (None, Some(v)) => Waypoints::Tolerance(v),
+        (None, None) => d.waypoints,
+    };
+    let mission = MissionOptions {
+        speed: raw.speed.unwrap_or(d.speed),
+        max_turn_rate: raw.max_turn_rate.unwrap_or(d.max_turn_rate),
+        vehicle: raw.vehicle.unwrap_or(d.vehicle),
+        end: raw.end.unwrap_or(d.end),
+        yaw: raw.yaw.unwrap_or(d.yaw),
+        waypoints,
+        fence: crate::io::export::FenceOptions {
+            max_vertices: raw.fence_vertices.unwrap_or(d.fence.max_vertices),
+            reach: raw.fence_reach.unwrap_or(d.fence.reach),
+        },
+        home_altitude: raw.home_altitude.unwrap_or(d.home_altitude),
+        ..d
     };
     let format: crate::io::export::TextFormat = format
         .parse()
         .map_err(|e: crate::io::export::ExportError| JsError::new(&e.to_string()))?;
-    crate::io::export::path_text(
-        &map,
-        &s,
-        format,
-        crate::io::export::Waypoints::Spacing(spacing),
-        &mission,
-    )
-    .map_err(|e| JsError::new(&e.to_string()))
+    let e = crate::io::export::path_export(&map, &s, format, &mission)
+        .map_err(|e| JsError::new(&e.to_string()))?;
+    let out = Object::new();
+    set(&out, "text", &JsValue::from_str(&e.text))?;
+    let notes = js_sys::Array::new();
+    for n in &e.notes {
+        notes.push(&JsValue::from_str(n));
+    }
+    set(&out, "notes", &notes)?;
+    Ok(out.into())
 }
 
 /// Evaluates a spline `{degree, knots, control_points}` at the parameters `ts`.

@@ -294,14 +294,24 @@ fn the_atlanta_map_exports_a_mission_ending_at_the_goal() {
     )
     .unwrap();
     assert_eq!(result.status, Status::Found);
-    let points = export::waypoints(result.spline.as_ref().unwrap(), Waypoints::Spacing(20.0));
-    let text = export::qgc_plan(&map, &points, &MissionOptions::default()).unwrap();
+    let spline = result.spline.as_ref().unwrap();
+    let text = export::path_text(
+        &map,
+        spline,
+        export::TextFormat::Plan,
+        &MissionOptions::default(),
+    )
+    .unwrap();
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     let items = v["mission"]["items"].as_array().unwrap();
-    assert_eq!(items.len(), points.len());
-    let last = items.last().unwrap()["params"].as_array().unwrap();
+    let last = items.last().unwrap();
+    assert_eq!(last["command"], 21, "lands at the goal");
+    let p = last["params"].as_array().unwrap();
     let frame = bppt::io::geo::LocalFrame::new(map.origin.unwrap());
-    let goal = frame.to_local(last[4].as_f64().unwrap(), last[5].as_f64().unwrap());
+    let goal = frame.to_local(p[4].as_f64().unwrap(), p[5].as_f64().unwrap());
     assert!(goal.distance(map.goal) < 1e-6);
-    assert_eq!(v["geoFence"]["polygons"].as_array().unwrap().len(), 43);
+    let fence = &v["bppt"]["fence"];
+    assert!(fence["vertices"].as_u64().unwrap() <= 64, "{fence}");
+    assert!(!v["geoFence"]["polygons"].as_array().unwrap().is_empty());
+    let _ = Waypoints::default();
 }

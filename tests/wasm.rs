@@ -238,9 +238,11 @@ fn exports_parse_back() {
         .map_err(JsValue::from)
         .unwrap();
     let spline = get(&result, "spline");
-    let text = bppt::wasm::export_path(map(), spline.clone(), "geojson", JsValue::UNDEFINED)
+    let out = bppt::wasm::export_path(map(), spline.clone(), "geojson", JsValue::UNDEFINED)
         .map_err(JsValue::from)
         .unwrap();
+    let text = get(&out, "text").as_string().unwrap();
+    assert!(js_sys::Array::from(&get(&out, "notes")).length() >= 1);
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert_eq!(
         v["geometry"]["type"]
@@ -264,7 +266,17 @@ fn exports_parse_back() {
     )
     .map_err(JsValue::from)
     .unwrap();
+    let csv = get(&csv, "text").as_string().unwrap();
     assert!(csv.starts_with("t,x,y,psi,u\n") && csv.lines().count() > 10);
+    let e = bppt::wasm::export_path(
+        map(),
+        spline.clone(),
+        "csv",
+        JSON::parse(r#"{"vehicle": "boat"}"#).unwrap(),
+    )
+    .map_err(JsValue::from)
+    .unwrap_err();
+    assert!(error_message(e).contains("boat"));
     let e = bppt::wasm::export_path(map(), spline, "kml", JsValue::UNDEFINED)
         .map_err(JsValue::from)
         .unwrap_err();

@@ -8,7 +8,7 @@
 //! the tile's projected CRS. Without `-o`, the map goes to stdout.
 
 use super::{Args, load_map, request_from};
-use bppt::io::export::{self, MissionOptions, Waypoints};
+use bppt::io::export::{self, FenceOptions, MissionOptions, Waypoints};
 use bppt::io::import::imagery::{
     STRETCH_HIGH_PERCENTILE, STRETCH_LOW_PERCENTILE, encode_gray_png, stretch_to_u8,
 };
@@ -28,7 +28,10 @@ pub const IMPORT_USAGE: &str =
 /// `bppt export`'s usage lines.
 pub const EXPORT_USAGE: &str =
     "  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options]
-                     [--spacing M | --tolerance M] [--speed M/S] [--scale PX/M] [-o FILE]";
+                     [--tolerance M | --spacing M] [--speed M/S] [--max-turn-rate RAD/S]
+                     [--vehicle multirotor|fixed_wing] [--end land|rtl|loiter]
+                     [--yaw unchanged|heading] [--fence-vertices N] [--fence-reach M]
+                     [--home-altitude M] [--scale PX/M] [-o FILE]";
 
 /// `bppt import`: any supported file into a map in the project's format.
 pub fn cmd_import(mut args: Args) -> Result<(), String> {
@@ -325,14 +328,15 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
     let format: String = args
         .value("--format", "geojson, plan, wpl, csv, svg or png")?
         .ok_or("export needs --format")?;
-    let spacing: Option<f64> = args.value("--spacing", "a waypoint spacing in metres")?;
-    let tolerance: Option<f64> = args.value("--tolerance", "a deviation tolerance in metres")?;
-    let speed: Option<f64> = args.value("--speed", "a cruise speed in m/s")?;
+    let mission = mission_options(&mut args)?;
     let scale: f64 = args
         .value("--scale", "pixels per metre")?
         .unwrap_or(export::DEFAULT_PNG_SCALE);
-    let request = request_from(&mut args)?;
+    let mut request = request_from(&mut args)?;
     args.finish()?;
+    mission.validate().map_err(|e| e.to_string())?;
+    // The curve is planned for the vehicle that will fly it.
+    (request.speed, request.max_turn_rate) = (mission.speed, mission.max_turn_rate);
     let map = load_map(&path)?;
     let result = plan(&map, &request).map_err(|e| e.to_string())?;
     let spline = result.spline.as_ref();
@@ -344,22 +348,17 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
             )
         })
     };
-    let waypoints = match (spacing, tolerance) {
-        (_, Some(t)) => Waypoints::Tolerance(t),
-        (s, None) => Waypoints::Spacing(s.unwrap_or(export::DEFAULT_WAYPOINT_SPACING)),
-    };
-    let mission = MissionOptions {
-        cruise_speed: speed.unwrap_or(MissionOptions::default().cruise_speed),
-        ..MissionOptions::default()
-    };
     let bytes: Vec<u8> = match format.as_str() {
         "geojson" | "plan" | "wpl" | "csv" => {
             let text_format: export::TextFormat = format
                 .parse()
                 .map_err(|e: export::ExportError| e.to_string())?;
-            export::path_text(&map, need()?, text_format, waypoints, &mission)
-                .map_err(|e| e.to_string())?
-                .into_bytes()
+            let e = export::path_export(&map, need()?, text_format, &mission)
+                .map_err(|e| e.to_string())?;
+            for note in &e.notes {
+                eprintln!("bppt: {note}");
+            }
+            e.text.into_bytes()
         }
         "svg" => export::map_svg(
             &map,
@@ -391,6 +390,48 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
             }
         }
     }
+}
+
+/// The vehicle and mission options of `bppt export` (defaults: the planner's vehicle).
+fn mission_options(args: &mut Args) -> Result<MissionOptions, String> {
+    let d = MissionOptions::default();
+    let spacing: Option<f64> = args.value("--spacing", "a waypoint spacing in metres")?;
+    let tolerance: Option<f64> = args.value("--tolerance", "a chord error in metres")?;
+    let waypoints = match (spacing, tolerance) {
+        (Some(_), Some(_)) => return Err("give --spacing or --tolerance, not both".into()),
+        (Some(s), None) => Waypoints::Spacing(s),
+        (None, Some(t)) => Waypoints::Tolerance(t),
+        (None, None) => d.waypoints,
+    };
+    Ok(MissionOptions {
+        speed: args.value("--speed", "a speed in m/s")?.unwrap_or(d.speed),
+        max_turn_rate: args
+            .value("--max-turn-rate", "a turn rate in rad/s")?
+            .unwrap_or(d.max_turn_rate),
+        vehicle: args
+            .value("--vehicle", "multirotor or fixed_wing")?
+            .unwrap_or(d.vehicle),
+        end: args.value("--end", "land, rtl or loiter")?.unwrap_or(d.end),
+        yaw: args
+            .value("--yaw", "unchanged or heading")?
+            .unwrap_or(d.yaw),
+        waypoints,
+        fence: FenceOptions {
+            max_vertices: args
+                .value(
+                    "--fence-vertices",
+                    "a whole number of vertices (0: no fence)",
+                )?
+                .unwrap_or(d.fence.max_vertices),
+            reach: args
+                .value("--fence-reach", "a distance in metres")?
+                .unwrap_or(d.fence.reach),
+        },
+        home_altitude: args
+            .value("--home-altitude", "metres above mean sea level")?
+            .unwrap_or(d.home_altitude),
+        ..d
+    })
 }
 
 /// The view as PNG, with the map's background image when it can be read (a PNG next to the map).

@@ -11,12 +11,12 @@
 //! let line = BSpline::clamped_uniform(vec![map.start, map.goal], 3).unwrap();
 //! let flight = fly(&line, &World::new(&map), &FlightRequest::default()).unwrap();
 //! assert!(flight.reached_goal && flight.collision_free && flight.timing.feasible);
-//! // 90 m at 10 m/s, ending within `goal_tolerance` (1 m) of the goal.
-//! assert!(flight.duration_s > 8.85 && flight.duration_s < 9.0);
+//! // 90 m at 5 m/s, ending at the goal.
+//! assert!((flight.duration_s - 18.0).abs() < 0.01 && flight.final_distance_to_goal < 0.01);
 //! ```
 
 use crate::curve::bspline::BSpline;
-use crate::geometry::point::Point;
+use crate::geometry::point::{Point, Vec2};
 use crate::names::parse_name;
 use crate::uav::guidance::{
     DEFAULT_HEADING_GAIN, DEFAULT_LOOKAHEAD_TIME, FollowGains, Tracker, turn_rate_command,
@@ -31,8 +31,8 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
 
-/// Default speed `v^c`, m/s.
-pub const DEFAULT_SPEED: f64 = 10.0;
+/// Default speed `v^c`, m/s: the planner's, so a plan and its flight agree.
+pub const DEFAULT_SPEED: f64 = crate::planner::request::DEFAULT_SPEED;
 
 /// Default integration and guidance step, seconds.
 pub const DEFAULT_DT: f64 = 0.05;
@@ -54,6 +54,9 @@ pub const MAX_TABLE_POINTS: f64 = 2_000_000.0;
 
 /// Fraction of the domain probed for the start heading where `s'(t0) = 0`.
 const START_PROBE: f64 = 1e-6;
+
+/// A last partial step shorter than this share of `dt` is not taken.
+const FINAL_STEP_MIN: f64 = 1e-6;
 
 /// The closest-point search reaches this many steps of travel (`v dt`) along the curve.
 const TRACKER_REACH_STEPS: f64 = 3.0;
@@ -421,7 +424,36 @@ impl<'r> Simulation<'r> {
             self.cross_track.push(cp.cross_track);
             let to_goal = self.pose.position().distance(goal);
             let near_end = length - cp.s <= req.goal_tolerance + travel;
-            if near_end && to_goal <= req.goal_tolerance {
+            if near_end
+                && to_goal <= req.goal_tolerance + travel
+                && past_end(next, goal, cp.heading)
+            {
+                // The goal lies within this step: fly the part of it that ends abreast of the
+                // goal, so the trajectory ends there and not up to a step short.
+                let ahead = (goal - self.pose.position())
+                    .dot(Vec2::new(cp.heading.cos(), cp.heading.sin()));
+                let tau = (ahead / req.speed).clamp(0.0, req.dt);
+                if tau > FINAL_STEP_MIN * req.dt {
+                    self.pose = self.advance_by(u, tau);
+                    self.time += tau;
+                    self.trajectory.push(TrajectorySample {
+                        t: self.time,
+                        x: self.pose.x,
+                        y: self.pose.y,
+                        psi: self.pose.psi,
+                        u: rate,
+                    });
+                    self.cross_track
+                        .push(tracker.project(self.pose.position(), reach).cross_track);
+                }
+                let to_goal = self.pose.position().distance(goal);
+                return if to_goal <= req.goal_tolerance {
+                    FlightEnd::ReachedGoal
+                } else {
+                    FlightEnd::PassedGoal
+                };
+            }
+            if near_end && to_goal <= req.goal_tolerance && cp.s >= length {
                 return FlightEnd::ReachedGoal;
             }
             if cp.s >= length
@@ -438,6 +470,24 @@ impl<'r> Simulation<'r> {
             // From the step count, not summed: no drift over long flights.
             self.time = steps as f64 * req.dt;
         }
+    }
+
+    /// The pose `tau` seconds later under the command `u` (the last, partial step).
+    fn advance_by(&self, u: f64, tau: f64) -> Pose {
+        let partial = FlightRequest {
+            dt: tau,
+            ..self.request.clone()
+        };
+        Simulation {
+            request: &partial,
+            gains: self.gains,
+            pose: self.pose,
+            time: self.time,
+            trajectory: Vec::new(),
+            cross_track: Vec::new(),
+        }
+        .advance(u)
+        .1
     }
 
     /// The turn rate applied now and the pose one step later, for the chosen model.

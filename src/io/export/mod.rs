@@ -4,20 +4,31 @@
 //! Exporters return text or bytes; writing files is the caller's business.
 
 pub mod csv;
+pub mod describe;
+pub mod fence;
 pub mod geojson;
+pub mod mission;
 pub mod qgc;
 pub mod raster;
 pub mod svg;
 pub mod waypoints;
 
 pub use csv::trajectory_csv;
+pub use fence::{DEFAULT_FENCE_REACH, DEFAULT_FENCE_VERTICES, Fence, FenceOptions};
 pub use geojson::path_geojson;
-pub use qgc::{DEFAULT_MISSION_ALTITUDE, MissionOptions, qgc_plan, qgc_wpl};
+pub use mission::{
+    DEFAULT_MISSION_ALTITUDE, Mission, MissionEnd, MissionItem, MissionOptions, Vehicle, Yaw,
+    build_mission,
+};
+pub use qgc::{qgc_plan, qgc_wpl};
 pub use raster::{DEFAULT_PNG_SCALE, map_png};
 pub use svg::map_svg;
-pub use waypoints::{DEFAULT_WAYPOINT_SPACING, Waypoints, waypoints};
+pub use waypoints::{
+    DEFAULT_WAYPOINT_SPACING, DEFAULT_WAYPOINT_TOLERANCE, Waypoints, waypoints, waypoints_along,
+};
 
 use crate::curve::bspline::BSpline;
+use crate::io::geo::LocalFrame;
 use crate::uav::flight::{FlightRequest, fly};
 use crate::world::collision::World;
 use crate::world::map::Map;
@@ -68,32 +79,95 @@ impl std::str::FromStr for TextFormat {
     }
 }
 
-/// A planned curve on `map` as text in a [`TextFormat`]: the waypoints by `rule` as
-/// GeoJSON, a QGroundControl mission or WPL file, the map and curve as SVG, or the eq. (10)
-/// flight at the mission's cruise speed as CSV. The CLI and the wasm bindings both write
+/// An export: the file's text and what it means, in sentences (for a mission: what the
+/// autopilot will do, and what the fence left out).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathExport {
+    /// The file.
+    pub text: String,
+    /// What it says, for the person who exports it.
+    pub notes: Vec<String>,
+}
+
+/// A planned curve on `map` in a [`TextFormat`]: the mission (`.plan`, WPL), the mission's
+/// waypoints as GeoJSON, the map and curve as SVG, or the eq. (10) flight of the same vehicle
+/// (speed and turn rate of `options`) as CSV. The CLI and the wasm bindings both write
 /// through here.
-pub fn path_text(
+pub fn path_export(
     map: &Map,
     spline: &BSpline,
     format: TextFormat,
-    rule: Waypoints,
-    mission: &MissionOptions,
-) -> Result<String, ExportError> {
-    match format {
-        TextFormat::GeoJson => Ok(path_geojson(map, &waypoints(spline, rule))),
-        TextFormat::Plan => qgc_plan(map, &waypoints(spline, rule), mission),
-        TextFormat::Wpl => qgc_wpl(map, &waypoints(spline, rule), mission),
-        TextFormat::Svg => Ok(map_svg(map, Some(&spline.polyline(DRAW_SAMPLES)))),
-        TextFormat::Csv => {
+    options: &MissionOptions,
+) -> Result<PathExport, ExportError> {
+    options.validate()?;
+    let frame = map.origin.map(LocalFrame::new);
+    match (format, frame) {
+        (TextFormat::Plan, Some(f)) => {
+            let m = build_mission(map, spline, options, "QGroundControl plan")?;
+            Ok(PathExport {
+                text: qgc_plan(&m, &f),
+                notes: m.notes,
+            })
+        }
+        (TextFormat::Wpl, Some(_)) => {
+            let m = build_mission(map, spline, options, "QGC WPL file")?;
+            let mut notes = m.notes.clone();
+            notes.push("The WPL format holds no geofence: export the .plan for one.".into());
+            Ok(PathExport {
+                text: qgc_wpl(&m),
+                notes,
+            })
+        }
+        (TextFormat::Plan, None) => Err(ExportError::NotGeoReferenced("QGroundControl plan")),
+        (TextFormat::Wpl, None) => Err(ExportError::NotGeoReferenced("QGC WPL file")),
+        (TextFormat::GeoJson, _) => {
+            let world = World::new(map);
+            let wps = waypoints_along(spline, options.waypoints, Some(&world));
+            let points: Vec<_> = wps.iter().map(|c| c.point).collect();
+            let err = waypoints::chord_error(spline, &wps, 32);
+            Ok(PathExport {
+                text: path_geojson(map, &points),
+                notes: vec![format!(
+                    "{} waypoints within {err:.2} m of the planned curve.",
+                    points.len()
+                )],
+            })
+        }
+        (TextFormat::Svg, _) => Ok(PathExport {
+            text: map_svg(map, Some(&spline.polyline(DRAW_SAMPLES))),
+            notes: Vec::new(),
+        }),
+        (TextFormat::Csv, _) => {
             let request = FlightRequest {
-                speed: mission.cruise_speed,
+                speed: options.speed,
+                max_turn_rate: Some(options.max_turn_rate),
                 ..Default::default()
             };
             let flight = fly(spline, &World::new(map), &request)
                 .map_err(|e| ExportError::Flight(e.to_string()))?;
-            Ok(trajectory_csv(&flight.trajectory, map.origin))
+            let notes = vec![format!(
+                "The eq. (10) flight at {} m/s, turn rate up to {} rad/s: {:.1} s, ends {:.3} m from the goal.",
+                options.speed,
+                options.max_turn_rate,
+                flight.duration_s,
+                flight.final_distance_to_goal
+            )];
+            Ok(PathExport {
+                text: trajectory_csv(&flight.trajectory, map.origin),
+                notes,
+            })
         }
     }
+}
+
+/// The text of [`path_export`].
+pub fn path_text(
+    map: &Map,
+    spline: &BSpline,
+    format: TextFormat,
+    options: &MissionOptions,
+) -> Result<String, ExportError> {
+    path_export(map, spline, format, options).map(|e| e.text)
 }
 
 /// Why an export could not be made.

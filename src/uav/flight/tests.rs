@@ -4,6 +4,14 @@ use super::*;
 use crate::world::map::Map;
 use std::f64::consts::PI;
 
+/// The tests' closed forms are worked out at 10 m/s.
+fn ten() -> FlightRequest {
+    FlightRequest {
+        speed: 10.0,
+        ..FlightRequest::default()
+    }
+}
+
 fn open_world() -> World {
     World::new(&Map::new(
         400.0,
@@ -49,7 +57,7 @@ fn chord_fraction(a: Point, b: Point, p: Point) -> f64 {
 
 #[test]
 fn straight_flight_on_a_straight_curve_has_no_error_and_takes_length_over_v() {
-    let f = fly(&straight(), &open_world(), &FlightRequest::default()).unwrap();
+    let f = fly(&straight(), &open_world(), &ten()).unwrap();
     assert!(f.reached_goal && f.collision_free, "{:?}", f.end);
     assert!(f.max_cross_track < 1e-9 && f.max_turn_rate < 1e-9);
     assert!(
@@ -64,10 +72,7 @@ fn straight_flight_on_a_straight_curve_has_no_error_and_takes_length_over_v() {
 #[test]
 fn follower_converges_onto_a_straight_curve_from_an_offset() {
     for model in [FlightModel::Eq10, FlightModel::Eq9] {
-        let req = FlightRequest {
-            model,
-            ..FlightRequest::default()
-        };
+        let req = FlightRequest { model, ..ten() };
         let f = fly_from(&straight(), &open_world(), &req, Pose::new(20.0, 62.0, 0.4)).unwrap();
         assert!(f.reached_goal, "{model:?}: {:?}", f.end);
         assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12);
@@ -80,10 +85,7 @@ fn follower_converges_onto_a_circular_arc() {
     // Radius 60 m at 10 m/s needs 1/6 rad/s, inside the 30° bank limit of 0.566 rad/s.
     let spline = half_circle(60.0);
     for model in [FlightModel::Eq10, FlightModel::Eq9] {
-        let req = FlightRequest {
-            model,
-            ..FlightRequest::default()
-        };
+        let req = FlightRequest { model, ..ten() };
         let f = fly_from(&spline, &open_world(), &req, Pose::new(200.0, 135.0, 0.2)).unwrap();
         assert!(
             f.reached_goal && f.timing.feasible,
@@ -108,7 +110,7 @@ fn turn_rate_never_exceeds_u_max_even_on_a_curve_too_tight() {
         let req = FlightRequest {
             model,
             max_turn_rate: Some(0.4),
-            ..FlightRequest::default()
+            ..ten()
         };
         let f = fly(&spline, &open_world(), &req).unwrap();
         assert!(!f.timing.feasible);
@@ -128,7 +130,7 @@ fn flight_through_an_obstacle_is_not_collision_free() {
     let mut map = Map::new(400.0, 400.0, Point::new(1.0, 1.0), Point::new(2.0, 2.0));
     map.obstacles
         .push(crate::world::map::Obstacle::new(150.0, 40.0, 10.0, 20.0));
-    let f = fly(&straight(), &World::new(&map), &FlightRequest::default()).unwrap();
+    let f = fly(&straight(), &World::new(&map), &ten()).unwrap();
     let at = f.collision_at.unwrap();
     assert!(!f.collision_free && (at - 13.0).abs() < 0.1, "{at}");
 }
@@ -137,7 +139,7 @@ fn flight_through_an_obstacle_is_not_collision_free() {
 fn step_budget_ends_the_flight() {
     let req = FlightRequest {
         max_steps: 10,
-        ..FlightRequest::default()
+        ..ten()
     };
     let f = fly(&straight(), &open_world(), &req).unwrap();
     assert_eq!(
@@ -153,39 +155,36 @@ fn bad_requests_name_the_field() {
     assert_eq!(
         err(FlightRequest {
             speed: -1.0,
-            ..FlightRequest::default()
+            ..ten()
         }),
         "speed must be > 0 m/s, got -1"
     );
     assert_eq!(
         err(FlightRequest {
             dt: f64::NAN,
-            ..FlightRequest::default()
+            ..ten()
         }),
         "dt must be > 0 s, got NaN"
     );
     assert_eq!(
-        err(FlightRequest {
-            dt: 2.0,
-            ..FlightRequest::default()
-        }),
+        err(FlightRequest { dt: 2.0, ..ten() }),
         "dt must be at most 1 s, got 2"
     );
     assert_eq!(
         err(FlightRequest {
             max_turn_rate: Some(0.0),
-            ..FlightRequest::default()
+            ..ten()
         }),
         "max_turn_rate must be > 0 rad/s, got 0"
     );
     assert_eq!(
         err(FlightRequest {
             max_steps: 0,
-            ..FlightRequest::default()
+            ..ten()
         }),
         "max_steps must be in 1..=2000000, got 0"
     );
-    let mut g = FlightRequest::default();
+    let mut g = ten();
     g.gains.alpha_psi = -2.0;
     assert_eq!(err(g), "gains.alpha_psi must be > 0 1/s, got -2");
 }
@@ -193,7 +192,7 @@ fn bad_requests_name_the_field() {
 #[test]
 fn malformed_curves_are_errors_not_panics() {
     let w = open_world();
-    let req = FlightRequest::default();
+    let req = ten();
     let point =
         BSpline::clamped_uniform(vec![Point::new(5.0, 5.0), Point::new(5.0, 5.0)], 3).unwrap();
     assert_eq!(
@@ -247,7 +246,7 @@ mod properties {
             let req = FlightRequest {
                 speed, dt, max_turn_rate: Some(u), model: if eq9 { FlightModel::Eq9 } else { FlightModel::Eq10 },
                 gains: AutopilotGains { alpha_psi: alpha, ..AutopilotGains::DEFAULT }, max_steps: 2_000,
-                ..FlightRequest::default()
+                ..ten()
             };
             match fly(&half_circle(30.0), &open_world(), &req) {
                 Err(FlightError::Request(e)) => prop_assert!(e.to_string().starts_with(e.field)),
@@ -264,7 +263,7 @@ mod properties {
         fn random_curves_fly(pts in proptest::collection::vec((0.0..400.0f64, 0.0..400.0f64), 2..12), degree in 1usize..=5) {
             let pts: Vec<Point> = pts.into_iter().map(|(x, y)| Point::new(x, y)).collect();
             let spline = BSpline::clamped_uniform(pts, degree).unwrap();
-            let req = FlightRequest { max_steps: 5_000, ..FlightRequest::default() };
+            let req = FlightRequest { max_steps: 5_000, ..ten() };
             match fly(&spline, &open_world(), &req) {
                 Ok(f) => prop_assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12),
                 Err(e) => prop_assert!(matches!(e, FlightError::Curve(_)), "{e}"),
