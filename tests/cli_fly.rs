@@ -70,6 +70,8 @@ fn plan_without_fly_has_no_flight_block_and_summary_has_a_flight_line() {
         "--samples",
         "400",
         "--fly",
+        "--speed",
+        "10",
     ]);
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
