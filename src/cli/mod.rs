@@ -2,15 +2,18 @@
 //!
 //! ```text
 //! bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion NAME]
-//!                    [--subarea-samples M] [--mode paper|certified] [--neighbours N]
-//!                    [--max-iterations N] [--trace] [--json]
-//!                    [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
+//!                    [--subarea-samples M] [--mode certified|paper] [--neighbours N]
+//!                    [--max-iterations N] [--speed V] [--max-turn-rate U] [--trace] [--json]
+//!                    [--fly [--dt DT] [--model eq9|eq10]]
 //! bppt bench [MAP.json ...] [--samples 100,1000,...] [--steps 0.5,5] [--mode M] [--budget-ms T]
+//! bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N] [--speed V]
+//!                    [--max-turn-rate U] [--mode M]
 //! ```
 //! Bad input exits with status 2 and one line on stderr naming the problem.
 
 use bppt::{Flight, FlightRequest, Map, Plan, PlanRequest, World, fly, plan};
 mod io_commands;
+mod scenarios;
 
 use serde_json::{Value, json};
 use std::process::ExitCode;
@@ -36,14 +39,16 @@ fn emit(line: &str) {
 /// `bppt plan`'s usage lines.
 const PLAN_USAGE: &str = "  bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K]
                      [--criterion nearest|closer_of_two] [--subarea-samples M]
-                     [--mode paper|certified] [--neighbours N] [--margin M] [--max-iterations N]
-                     [--trace] [--json]
-                     [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]";
+                     [--mode certified|paper] [--neighbours N] [--margin M] [--max-iterations N]
+                     [--speed V] [--max-turn-rate U]   (the vehicle: shapes the plan)
+                     [--trace] [--json] [--fly [--dt DT] [--model eq9|eq10]]";
 
 /// `bppt bench`'s usage lines.
 const BENCH_USAGE: &str =
     "  bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5]
-                     [--mode paper|certified] [--budget-ms T]";
+                     [--mode certified|paper] [--budget-ms T]
+  bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N]
+                     [--speed V] [--max-turn-rate U] [--mode certified|paper]";
 
 /// Every command accepts `--help` (`-h`) and `--version` (`-V`).
 const COMMON_USAGE: &str = "  bppt [COMMAND] --help | --version";
@@ -202,15 +207,18 @@ fn request_from(args: &mut Args) -> Result<PlanRequest, String> {
         margin: args
             .value("--margin", "a distance in metres")?
             .unwrap_or(d.margin),
+        speed: args.value("--speed", "a speed in m/s")?.unwrap_or(d.speed),
+        max_turn_rate: args
+            .value("--max-turn-rate", "a turn rate in rad/s")?
+            .unwrap_or(d.max_turn_rate),
         trace: args.flag("--trace"),
-        ..d
     })
 }
 
 fn cmd_plan(mut args: Args) -> Result<(), String> {
     let path = args.next_positional().ok_or("plan needs a MAP.json")?;
     let request = request_from(&mut args)?;
-    let flight_request = flight_request_from(&mut args)?;
+    let flight_request = flight_request_from(&mut args, &request)?;
     let as_json = args.flag("--json");
     args.finish()?;
     let map = load_map(&path)?;
@@ -288,16 +296,36 @@ fn print_summary(path: &str, result: &Plan, request: &PlanRequest, plan_ms: f64)
         match s.corner_cut_at {
             None => out!("  clear everywhere (continuous check to 1 mm)"),
             Some(p) => out!(
-                "  clear at every check point, but cuts an obstacle between them near [{:.2}, {:.2}]",
+                "  WARNING: clear at every check point, but the curve cuts an obstacle between them near [{:.2}, {:.2}]: do not fly it",
                 p.x,
                 p.y
             ),
         }
+        let verdict = if s.flyable { "flyable" } else { "NOT flyable" };
+        out!(
+            "  {verdict} at {} m/s with a turn rate of {} rad/s: curvature bound {:.4} 1/m (turn radius {:.2} m)",
+            request.speed,
+            request.max_turn_rate,
+            s.curvature_bound,
+            1.0 / s.curvature_bound
+        );
+    }
+    if request.mode == bppt::Mode::Certified && s.roadmap_nodes > 0 {
+        out!(
+            "  roadmap: {} positions (with obstacle corners), {} edges tested, {} densification round(s), margin kept {} m",
+            s.roadmap_nodes,
+            s.roadmap_edges,
+            s.densify_rounds,
+            s.margin_used
+        );
     }
     out!("  plan time {plan_ms:.3} ms");
 }
 
 fn cmd_bench(mut args: Args) -> Result<(), String> {
+    if let Some(map_path) = args.value::<String>("--scenarios", "a Moving AI .map file")? {
+        return cmd_bench_scenarios(args, &map_path);
+    }
     let samples: Vec<usize> = args
         .list("--samples", "a comma-separated list of counts")?
         .unwrap_or(vec![100, 1000, 10_000, 100_000]);
@@ -369,6 +397,53 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
     Ok(())
 }
 
+/// `bppt bench --scenarios`: Moving AI scenario lines planned and flown, one row each.
+fn cmd_bench_scenarios(mut args: Args, map_path: &str) -> Result<(), String> {
+    let scen_path: String = args
+        .value("--scen", "a Moving AI .scen file")?
+        .ok_or("--scenarios needs --scen FILE.scen")?;
+    let cell: f64 = args
+        .value("--cell", "a cell size in metres")?
+        .unwrap_or(2.0);
+    let count: usize = args
+        .value("--count", "a number of scenarios")?
+        .unwrap_or(20);
+    let d = PlanRequest::default();
+    let request = PlanRequest {
+        speed: args.value("--speed", "a speed in m/s")?.unwrap_or(d.speed),
+        max_turn_rate: args
+            .value("--max-turn-rate", "a turn rate in rad/s")?
+            .unwrap_or(d.max_turn_rate),
+        mode: args.value("--mode", "a mode name")?.unwrap_or(d.mode),
+        ..d
+    };
+    args.finish()?;
+    let read = |p: &str| std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"));
+    let map_text = read(map_path)?;
+    let all = bppt::io::import::parse_scenarios(&read(&scen_path)?)
+        .map_err(|e| format!("{scen_path}: {e}"))?;
+    let started = Instant::now();
+    let clock = move || started.elapsed().as_secs_f64() * 1e3;
+    let mut runs = Vec::new();
+    for s in scenarios::spread(&all, count) {
+        runs.push(
+            scenarios::run_scenario(&map_text, s, cell, &request, &clock)
+                .map_err(|e| format!("{scen_path} line {}: {e}", s.line))?,
+        );
+    }
+    out!(
+        "# bppt bench --scenarios {map_path}: {} of {} scenario lines, {cell} m cells, {} mode, {} m/s, {} rad/s (curvature bound {:.3} 1/m)",
+        runs.len(),
+        all.len(),
+        request.mode.name(),
+        request.speed,
+        request.max_turn_rate,
+        request.max_turn_rate / request.speed
+    );
+    out!("{}", scenarios::table(&runs));
+    Ok(())
+}
+
 /// Runs one case with seeds 1, 2, ... until the time budget is spent (3 to 200 runs).
 fn bench_case(
     map: &Map,
@@ -398,14 +473,18 @@ fn bench_case(
     Ok((median, n, found))
 }
 
-/// `--fly` and its options, validated; `None` without `--fly`.
-fn flight_request_from(args: &mut Args) -> Result<Option<FlightRequest>, String> {
-    let d = FlightRequest::default();
+/// `--fly` and its options, validated; `None` without `--fly`. The vehicle (speed and turn
+/// rate) is the plan's, so the curve is flown by the vehicle it was planned for.
+fn flight_request_from(
+    args: &mut Args,
+    plan: &PlanRequest,
+) -> Result<Option<FlightRequest>, String> {
+    let d = FlightRequest {
+        speed: plan.speed,
+        max_turn_rate: Some(plan.max_turn_rate),
+        ..FlightRequest::default()
+    };
     let r = FlightRequest {
-        speed: args.value("--speed", "a speed in m/s")?.unwrap_or(d.speed),
-        max_turn_rate: args
-            .value("--max-turn-rate", "a turn rate in rad/s")?
-            .or(d.max_turn_rate),
         dt: args
             .value("--dt", "a time step in seconds")?
             .unwrap_or(d.dt),
@@ -413,10 +492,10 @@ fn flight_request_from(args: &mut Args) -> Result<Option<FlightRequest>, String>
         ..d
     };
     if !args.flag("--fly") {
-        return if r == FlightRequest::default() {
+        return if r == d {
             Ok(None)
         } else {
-            Err("--speed, --max-turn-rate, --dt and --model need --fly".into())
+            Err("--dt and --model need --fly".into())
         };
     }
     r.validate().map_err(|e| e.to_string())?;

@@ -36,6 +36,12 @@ const MAX_REPAIRS: usize = 64;
 /// Outward pushes tried for a corner whose arc cuts an obstacle, as fractions of the radius.
 const PUSH_FRACTIONS: [f64; 6] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75];
 
+/// How far two corners of a jog are moved apart, as fractions of the shorter outer edge.
+const STRETCH_FRACTIONS: [f64; 6] = [0.1, 0.2, 0.3, 0.45, 0.6, 0.8];
+
+/// How far a corner next to the start or the goal may slide, in turn radii.
+const SLIDE_RADII: [f64; 8] = [0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0];
+
 /// A curve that respects the bound, and how it was reached.
 #[derive(Clone, Debug)]
 pub struct FlyableFit {
@@ -145,8 +151,8 @@ pub fn fit_flyable(
             let relieved = nearest_corner(&poly, at).is_some_and(|c| {
                 repairs < MAX_REPAIRS
                     && [c, c - 1].into_iter().any(|e| {
-                        relieve(&mut poly, &mut pushes, e, repair_world)
-                            || relieve(&mut poly, &mut pushes, e, world)
+                        relieve(&mut poly, &mut pushes, e, radius, repair_world)
+                            || relieve(&mut poly, &mut pushes, e, radius, world)
                     })
             });
             if !relieved {
@@ -246,7 +252,8 @@ fn make_room(
             return Ok(());
         };
         if *repairs >= MAX_REPAIRS
-            || !(relieve(poly, pushes, e, world) || relieve(poly, pushes, e, fallback))
+            || !(relieve(poly, pushes, e, radius, world)
+                || relieve(poly, pushes, e, radius, fallback))
         {
             let at = poly[e].lerp(poly[e + 1], 0.5);
             return Err(TooTight {
@@ -276,7 +283,13 @@ fn overfull_edge(poly: &[Point], radius: f64) -> Option<usize> {
 
 /// Makes edge `e` roomier: merges its two corners into one at the crossing of their outer
 /// edges, or drops one of them, whichever keeps the polygon clear.
-fn relieve(poly: &mut Vec<Point>, pushes: &mut Vec<usize>, e: usize, world: &World) -> bool {
+fn relieve(
+    poly: &mut Vec<Point>,
+    pushes: &mut Vec<usize>,
+    e: usize,
+    radius: f64,
+    world: &World,
+) -> bool {
     let n = poly.len();
     let (a, b) = (e, e + 1);
     if a >= 1 && b + 1 < n {
@@ -309,6 +322,68 @@ fn relieve(poly: &mut Vec<Point>, pushes: &mut Vec<usize>, e: usize, world: &Wor
         poly.drain(a..=b);
         pushes.drain(a..=b);
         return true;
+    }
+    if a >= 1 && b + 1 < n {
+        return stretch(poly, a, radius, world);
+    }
+    // The edge leaves the start or reaches the goal: slide its corner along its other edge.
+    let c = if a == 0 { b } else { a };
+    c >= 1 && c + 1 < n && slide_end_corner(poly, c, radius, world)
+}
+
+/// Slides corner `c`, next to the start or the goal, along the line of its other edge (on
+/// past itself, or back towards its other neighbour), the smallest distance that gives the
+/// edge from the end room for the fillet and keeps every edge clear: the vehicle's heading at
+/// the start (or the goal) is free, so the first turn can begin farther out.
+fn slide_end_corner(poly: &mut [Point], c: usize, radius: f64, world: &World) -> bool {
+    let n = poly.len();
+    let (end, other) = if c == 1 { (0, 2) } else { (n - 1, n - 3) };
+    let along = unit(poly[c] - poly[other]);
+    let reach = poly[c].distance(poly[other]);
+    let mut steps: Vec<f64> = SLIDE_RADII
+        .iter()
+        .flat_map(|&f| [f * radius, -f * radius])
+        .collect();
+    steps.retain(|&s| s > -0.8 * reach);
+    for s in steps {
+        let v = poly[c] + along * s;
+        let mut trial = poly.to_vec();
+        trial[c] = v;
+        let edges_clear = world.segment_free(trial[end], v) && world.segment_free(v, trial[other]);
+        if edges_clear
+            && overfull_edge(&trial, radius).is_none_or(|e| e != c.min(end) && e != c.min(other))
+        {
+            poly[c] = v;
+            return true;
+        }
+    }
+    false
+}
+
+/// Moves corners `a` and `a + 1` apart along their outer edges (`a` back along the edge
+/// into it, `a + 1` on along the edge out of it) until the edge between them is long enough
+/// for both fillets, keeping it clear: a jog becomes a longer, gentler diagonal.
+fn stretch(poly: &mut [Point], a: usize, radius: f64, world: &World) -> bool {
+    let b = a + 1;
+    let (back, ahead) = (poly[a - 1] - poly[a], poly[b + 1] - poly[b]);
+    let room = back.length().min(ahead.length());
+    let (u_back, u_ahead) = (unit(back), unit(ahead));
+    for f in STRETCH_FRACTIONS {
+        let s = f * room;
+        let (va, vb) = (poly[a] + u_back * s, poly[b] + u_ahead * s);
+        if !world.segment_free(va, vb) {
+            continue;
+        }
+        let trial = [poly[a - 1], va, vb, poly[b + 1]];
+        let t = |p: &[Point], i| tangent_length(&turn(p, i), radius);
+        let fits = t(&trial, 1) + t(&trial, 2) <= va.distance(vb)
+            && t(&trial, 1) <= trial[0].distance(va)
+            && t(&trial, 2) <= vb.distance(trial[3]);
+        if fits {
+            poly[a] = va;
+            poly[b] = vb;
+            return true;
+        }
     }
     false
 }

@@ -1,0 +1,162 @@
+//! Moving AI scenario runs: each line of a `.scen` file planned on its `.map` grid (cells of
+//! `cell` metres), and what a user of the plan depends on measured per scenario: found,
+//! certified clear, largest curvature against the vehicle's bound, the eq. (10) flight's
+//! cross-track error and collisions, length over the grid (octile) optimum, and plan time.
+//!
+//! The clock is passed in by the caller.
+
+use bppt::io::import::{ImportError, Scenario, import_movingai};
+use bppt::{FlightRequest, PlanError, PlanRequest, Status, World, fly, plan};
+
+/// One scenario's numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenarioRun {
+    /// The scenario's line in its file.
+    pub line: usize,
+    /// How the plan ended.
+    pub status: Status,
+    /// The curve is clear everywhere (the continuous check).
+    pub certified: bool,
+    /// The curve's largest curvature, 1/m (proven).
+    pub max_curvature: f64,
+    /// The vehicle's bound, 1/m.
+    pub bound: f64,
+    /// The eq. (10) flight's largest distance from the curve, metres (NaN without a flight).
+    pub cross_track: f64,
+    /// The flight touched nothing and reached the goal.
+    pub flown: bool,
+    /// Curve length over the scenario's octile optimum (NaN when not found).
+    pub length_ratio: f64,
+    /// Plan time, milliseconds (the planning only, not the flight).
+    pub plan_ms: f64,
+}
+
+/// Why a scenario could not be run.
+#[derive(Debug)]
+pub enum ScenarioError {
+    /// The map or the scenario line is malformed.
+    Import(ImportError),
+    /// The plan request was refused.
+    Plan(PlanError),
+}
+
+impl std::fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ScenarioError::Import(e) => e.fmt(f),
+            ScenarioError::Plan(e) => e.fmt(f),
+        }
+    }
+}
+
+/// Plans scenario `s` on `map_text` at `cell` metres per cell with `request`, timing the plan
+/// with `clock` (milliseconds), and flies the result with eq. (10) at the request's vehicle.
+pub fn run_scenario(
+    map_text: &str,
+    s: &Scenario,
+    cell: f64,
+    request: &PlanRequest,
+    clock: &dyn Fn() -> f64,
+) -> Result<ScenarioRun, ScenarioError> {
+    let map = import_movingai(map_text, Some(s), cell).map_err(ScenarioError::Import)?;
+    let t0 = clock();
+    let result = plan(&map, request).map_err(ScenarioError::Plan)?;
+    let plan_ms = clock() - t0;
+    let bound = request.max_turn_rate / request.speed;
+    let mut run = ScenarioRun {
+        line: s.line,
+        status: result.status,
+        certified: false,
+        max_curvature: f64::NAN,
+        bound,
+        cross_track: f64::NAN,
+        flown: false,
+        length_ratio: f64::NAN,
+        plan_ms,
+    };
+    let Some(spline) = result
+        .spline
+        .as_ref()
+        .filter(|_| result.status == Status::Found)
+    else {
+        return Ok(run);
+    };
+    run.certified = result.stats.continuous_clear;
+    run.max_curvature = result.stats.max_curvature;
+    run.length_ratio = result.stats.length / (s.optimal * cell);
+    let fr = FlightRequest {
+        speed: request.speed,
+        max_turn_rate: Some(request.max_turn_rate),
+        ..FlightRequest::default()
+    };
+    if let Ok(f) = fly(spline, &World::new(&map), &fr) {
+        run.cross_track = f.max_cross_track;
+        run.flown = f.collision_free && f.reached_goal;
+    }
+    Ok(run)
+}
+
+/// `count` scenario lines spread evenly over `all` (every line when `count >= all.len()`).
+pub fn spread(all: &[Scenario], count: usize) -> Vec<&Scenario> {
+    if count >= all.len() {
+        return all.iter().collect();
+    }
+    (0..count)
+        .map(|i| &all[(i * all.len() + all.len() / 2) / count])
+        .collect()
+}
+
+/// The median of the finite values (NaN when none).
+pub fn median(values: impl Iterator<Item = f64>) -> f64 {
+    let mut v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// The table of [`run_scenario`] results, one row per scenario and a median row.
+pub fn table(runs: &[ScenarioRun]) -> String {
+    let mut out = String::from(
+        "| line | status | certified | max κ / bound | cross-track m | flown | length / octile | plan ms |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in runs {
+        out.push_str(&format!(
+            "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.2} |\n",
+            r.line,
+            r.status.name(),
+            yes(r.certified),
+            r.max_curvature / r.bound,
+            r.cross_track,
+            yes(r.flown),
+            r.length_ratio,
+            r.plan_ms
+        ));
+    }
+    let found = runs.iter().filter(|r| r.status == Status::Found).count();
+    let within = runs
+        .iter()
+        .filter(|r| r.max_curvature <= r.bound * (1.0 + 1e-9))
+        .count();
+    out.push_str(&format!(
+        "| median ({found}/{} found, {} certified, {within} within bound, {} flown) | | | {:.3} | {:.3} | | {:.3} | {:.2} |\n",
+        runs.len(),
+        runs.iter().filter(|r| r.certified).count(),
+        runs.iter().filter(|r| r.flown).count(),
+        median(runs.iter().map(|r| r.max_curvature / r.bound)),
+        median(runs.iter().map(|r| r.cross_track)),
+        median(runs.iter().map(|r| r.length_ratio)),
+        median(runs.iter().map(|r| r.plan_ms)),
+    ));
+    out
+}
+
+fn yes(b: bool) -> &'static str {
+    if b { "yes" } else { "no" }
+}
