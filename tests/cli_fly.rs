@@ -72,10 +72,31 @@ fn plan_without_fly_has_no_flight_block_and_summary_has_a_flight_line() {
         "--fly",
     ]);
     let text = String::from_utf8(out.stdout).unwrap();
+    // The plan's vehicle flies it: the default 5 m/s and 1 rad/s shaped the curve.
     assert!(
-        text.contains("  flight (eq10, 10 m/s, u_max 0.566 rad/s): reached the goal"),
+        text.contains("  flight (eq10, 5 m/s, u_max 1.000 rad/s): reached the goal"),
         "{text}"
     );
+    assert!(text.contains("collision-free"), "{text}");
+    assert!(
+        text.contains("  flyable at 5 m/s with a turn rate of 1 rad/s"),
+        "{text}"
+    );
+    assert!(!text.contains("curve too tight"), "{text}");
+    // The paper's curve is not shaped by the vehicle: flown at 10 m/s it is too tight.
+    let out = bppt(&[
+        "plan",
+        "maps/paper-area-1.json",
+        "--mode",
+        "paper",
+        "--speed",
+        "10",
+        "--max-turn-rate",
+        "0.566",
+        "--fly",
+    ]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("NOT flyable at 10 m/s"), "{text}");
     assert!(text.contains("curve too tight"), "{text}");
 }
 

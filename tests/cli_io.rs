@@ -137,3 +137,32 @@ fn bad_files_fail_with_one_clear_line_and_write_nothing() {
     assert!(!ok && err.contains("cannot tell the format"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Regression (issue 9): a 1 m wall across the whole map gives the paper's `found` (every check
+/// point at Δ = 5 m is clear), and `export` wrote that mission without a word.
+#[test]
+fn export_refuses_a_paper_curve_that_cuts_a_wall_unless_asked() {
+    let dir = temp_dir("cut");
+    let map = dir.join("wall.json");
+    std::fs::write(
+        &map,
+        r#"{"version": 1, "width": 100, "height": 60, "start": [5, 30], "goal": [95, 30],
+            "origin": {"lat": 60.17, "lon": 24.94},
+            "obstacles": [{"x": 52.2, "y": 0, "w": 1, "h": 60}]}"#,
+    )
+    .unwrap();
+    let m = map.to_str().unwrap();
+    let plan_args = ["--mode", "paper", "--samples", "0", "--format", "wpl"];
+    let (ok, _, err) = bppt(&[&["export", m][..], &plan_args[..]].concat());
+    assert!(!ok, "a cut curve was exported");
+    assert!(
+        err.contains("cuts an obstacle near") && err.contains("--allow-cut"),
+        "{err}"
+    );
+    let (ok, out, err) = bppt(&[&["export", m][..], &plan_args[..], &["--allow-cut"][..]].concat());
+    assert!(ok, "{err}");
+    assert!(out.starts_with("QGC WPL 110"), "{out}");
+    // The default mode finds no way through a closed wall, and says so.
+    let (ok, _, err) = bppt(&["export", m, "--format", "wpl"]);
+    assert!(!ok && err.contains("no path found (no_path)"), "{err}");
+}

@@ -28,7 +28,8 @@ pub const IMPORT_USAGE: &str =
 /// `bppt export`'s usage lines.
 pub const EXPORT_USAGE: &str =
     "  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options]
-                     [--spacing M | --tolerance M] [--speed M/S] [--scale PX/M] [-o FILE]";
+                     [--spacing M | --tolerance M] [--speed M/S] [--scale PX/M] [-o FILE]
+                     [--allow-cut]   (export a curve that cuts an obstacle between check points)";
 
 /// `bppt import`: any supported file into a map in the project's format.
 pub fn cmd_import(mut args: Args) -> Result<(), String> {
@@ -331,18 +332,36 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
     let scale: f64 = args
         .value("--scale", "pixels per metre")?
         .unwrap_or(export::DEFAULT_PNG_SCALE);
+    let allow_cut = args.flag("--allow-cut");
     let request = request_from(&mut args)?;
     args.finish()?;
     let map = load_map(&path)?;
     let result = plan(&map, &request).map_err(|e| e.to_string())?;
     let spline = result.spline.as_ref();
     let need = || {
-        spline.ok_or_else(|| {
+        if result.status == bppt::Status::NotFlyable {
+            return Err(format!(
+                "{path}: {}; nothing exported (plan at the speed it names, with --speed)",
+                result.reason.as_deref().unwrap_or("not flyable")
+            ));
+        }
+        let s = spline.ok_or_else(|| {
             format!(
                 "{path}: no path found ({}); nothing to export",
                 result.status.name()
             )
-        })
+        })?;
+        match result.stats.corner_cut_at {
+            Some(p) if !allow_cut => Err(format!(
+                "{path}: the curve cuts an obstacle near [{:.2}, {:.2}] between its check points \
+                 ({} mode): refusing to export a path that hits a building; use --mode certified, \
+                 or --allow-cut to export it anyway",
+                p.x,
+                p.y,
+                request.mode.name()
+            )),
+            _ => Ok(s),
+        }
     };
     let waypoints = match (spacing, tolerance) {
         (_, Some(t)) => Waypoints::Tolerance(t),
