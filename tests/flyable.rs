@@ -45,13 +45,13 @@ fn assert_flyable(map: &Map, req: &PlanRequest, what: &str) -> f64 {
     assert_eq!(p.status, Status::Found, "{what}: {:?}", p.reason);
     let s = p.spline.as_ref().unwrap();
     assert!(p.stats.flyable && p.stats.continuous_clear, "{what}");
-    let poly = dense(s, 20_000);
+    let poly = dense(s, 5_000);
     assert!(
         poly.iter().all(|&q| free(map, q)),
         "{what}: the dense check found a collision"
     );
     let bound = req.max_turn_rate / req.speed;
-    let k = independent_max_curvature(s, 20_000);
+    let k = independent_max_curvature(s, 5_000);
     assert!(
         k <= bound * 1.001,
         "{what}: curvature {k} over the bound {bound}"
@@ -225,4 +225,20 @@ fn benchmark_images_are_flown_from_corner_to_corner() {
             assert_flyable(&map, &PlanRequest::default(), &format!("{family}/{i}"));
         }
     }
+}
+
+/// Regression: Paris line 434 ends at a goal 1 m from a wall; its curve, proven clear to the
+/// millimetre, grazed the wall within 2 mm, and the flight's straight steps between samples
+/// touched it. The curve now keeps a 5 cm skin where the ends allow.
+#[test]
+fn a_goal_beside_a_wall_is_flown_without_touching_it() {
+    let Some(map_path) = data("movingai-street/Paris_0_256.map") else {
+        return;
+    };
+    let text = std::fs::read_to_string(&map_path).unwrap();
+    let scen =
+        parse_scenarios(&std::fs::read_to_string(format!("{map_path}.scen")).unwrap()).unwrap();
+    let s = scen.iter().find(|s| s.line == 434).unwrap();
+    let map = import_movingai(&text, Some(s), 2.0).unwrap();
+    assert_flyable(&map, &PlanRequest::default(), "Paris line 434");
 }

@@ -10,17 +10,37 @@ use crate::planner::flyable::{TooTight, fit_flyable};
 use crate::planner::outcome::{Plan, PlanError, Status};
 use crate::planner::search::{DENSIFY_BUDGET, Search};
 use crate::world::check::check_at_spacing;
+use crate::world::collision::World;
+use crate::world::map::Map;
 
 /// Steps of the search for the highest flyable speed when a plan is too tight.
 const FLYABLE_SPEED_BISECTIONS: usize = 10;
+
+/// The flyable curve keeps this much more than the map's clearance from every obstacle
+/// (metres), where the start and the goal allow: a curve proven clear to the millimetre can
+/// still graze a wall, and the flight's straight steps between samples (a sagitta of
+/// `v u dt² / 8`, a few millimetres) would then touch it.
+pub const FLIGHT_SKIN: f64 = 0.05;
+
+/// The world the certified curve is proven in: the map's obstacles grown by [`FLIGHT_SKIN`],
+/// unless that would swallow the start or the goal.
+fn skin_world(map: &Map) -> Option<World> {
+    let mut m = map.clone();
+    m.clearance += FLIGHT_SKIN;
+    let w = World::new(&m);
+    (w.point_free(map.start) && w.point_free(map.goal)).then_some(w)
+}
 
 impl Run<'_> {
     /// The certified mode: roadmap, shortcut, flyable fit.
     pub(super) fn certified(mut self, free: Vec<Point>) -> Result<Plan, PlanError> {
         let req = self.request;
+        let skin = skin_world(self.map);
+        let proof_world = skin.as_ref().unwrap_or(self.world);
         let search = Search {
             map: self.map,
             world: self.world,
+            proof_world,
             free: &free,
             degree: req.degree,
             neighbours: req.neighbours,
@@ -62,7 +82,7 @@ impl Run<'_> {
                 self.stats.positions_used = fit.polygon.len();
                 Ok(self.finish_fit(fit.spline, Status::Found, None))
             }
-            Err(tight) => Ok(self.too_tight(&found.short, tight)),
+            Err(tight) => Ok(self.too_tight(&found.short, tight, proof_world)),
         }
     }
 
@@ -76,14 +96,14 @@ impl Run<'_> {
     /// No flyable curve at the requested speed: says where and how tight, finds about the
     /// highest speed at which the same polygon can be flown with the same turn rate (by
     /// bisection), and returns the curve for that speed (clear, within its bound).
-    fn too_tight(mut self, polygon: &[Point], tight: TooTight) -> Plan {
+    fn too_tight(mut self, polygon: &[Point], tight: TooTight, world: &World) -> Plan {
         let req = self.request;
         let u = req.max_turn_rate;
         let (mut lo, mut hi) = (0.0, req.speed);
         let mut slower = None;
         for _ in 0..FLYABLE_SPEED_BISECTIONS {
             let v = 0.5 * (lo + hi);
-            match fit_flyable(polygon, req.degree, u / v, self.world, self.world) {
+            match fit_flyable(polygon, req.degree, u / v, world, world) {
                 Ok(fit) => {
                     lo = v;
                     slower = Some(fit);

@@ -15,6 +15,11 @@ use std::collections::BinaryHeap;
 /// Neighbours each roadmap node is joined to (the `N_x` of eq. (1) as a k-nearest set).
 pub const DEFAULT_NEIGHBOURS: usize = 12;
 
+/// The A* heuristic's weight `w`: a found path is at most `w` times the roadmap's shortest
+/// (weighted A*, Pohl 1970), for far fewer expansions on city maps, and the shortcut that
+/// follows takes back most of the difference.
+pub const HEURISTIC_WEIGHT: f64 = 1.5;
+
 /// Shortcutting gives up on a position after this many blocked tries past the last clear one.
 pub const SHORTCUT_MISSES: usize = 12;
 
@@ -84,7 +89,7 @@ pub fn shortest_path(
         for &(_, v) in near.iter().chain(direct.iter()) {
             let g = g + pts[u].distance(pts[v]);
             heap.push(Open {
-                f: g + pts[v].distance(goal),
+                f: g + HEURISTIC_WEIGHT * pts[v].distance(goal),
                 g,
                 node: v as u32,
                 parent: u as u32,

@@ -44,6 +44,8 @@ pub struct Search<'a> {
     pub map: &'a Map,
     /// Its world (clearance only).
     pub world: &'a World,
+    /// The world the flyable curve is proven in (`world`, or stricter).
+    pub proof_world: &'a World,
     /// Free positions of Steps 3 and 4.
     pub free: &'a [Point],
     /// Spline degree.
@@ -193,7 +195,13 @@ impl Search<'_> {
         let pts = grid.points();
         let path: Vec<Point> = search.path.iter().map(|&v| pts[v as usize]).collect();
         let short = shortcut_ends(&path, margin, path_world, self.world);
-        let fit = fit_flyable(&short, self.degree, self.kappa_max, self.world, path_world);
+        let fit = fit_flyable(
+            &short,
+            self.degree,
+            self.kappa_max,
+            self.proof_world,
+            path_world,
+        );
         let edges = search
             .edges_tested
             .iter()
@@ -274,6 +282,7 @@ mod tests {
         Search {
             map,
             world,
+            proof_world: world,
             free,
             degree: 3,
             neighbours: 12,
