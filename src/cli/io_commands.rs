@@ -31,7 +31,8 @@ pub const EXPORT_USAGE: &str =
                      [--tolerance M | --spacing M] [--speed M/S] [--max-turn-rate RAD/S]
                      [--vehicle multirotor|fixed_wing] [--end land|rtl|loiter]
                      [--yaw unchanged|heading] [--fence-vertices N] [--fence-reach M]
-                     [--home-altitude M] [--scale PX/M] [-o FILE]";
+                     [--home-altitude M] [--scale PX/M] [-o FILE]
+                     [--allow-cut]   (export a curve that cuts an obstacle between check points)";
 
 /// `bppt import`: any supported file into a map in the project's format.
 pub fn cmd_import(mut args: Args) -> Result<(), String> {
@@ -332,6 +333,7 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
     let scale: f64 = args
         .value("--scale", "pixels per metre")?
         .unwrap_or(export::DEFAULT_PNG_SCALE);
+    let allow_cut = args.flag("--allow-cut");
     let mut request = request_from(&mut args)?;
     args.finish()?;
     mission.validate().map_err(|e| e.to_string())?;
@@ -341,12 +343,29 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
     let result = plan(&map, &request).map_err(|e| e.to_string())?;
     let spline = result.spline.as_ref();
     let need = || {
-        spline.ok_or_else(|| {
+        if result.status == bppt::Status::NotFlyable {
+            return Err(format!(
+                "{path}: {}; nothing exported (plan at the speed it names, with --speed)",
+                result.reason.as_deref().unwrap_or("not flyable")
+            ));
+        }
+        let s = spline.ok_or_else(|| {
             format!(
                 "{path}: no path found ({}); nothing to export",
                 result.status.name()
             )
-        })
+        })?;
+        match result.stats.corner_cut_at {
+            Some(p) if !allow_cut => Err(format!(
+                "{path}: the curve cuts an obstacle near [{:.2}, {:.2}] between its check points \
+                 ({} mode): refusing to export a path that hits a building; use --mode certified, \
+                 or --allow-cut to export it anyway",
+                p.x,
+                p.y,
+                request.mode.name()
+            )),
+            _ => Ok(s),
+        }
     };
     let bytes: Vec<u8> = match format.as_str() {
         "geojson" | "plan" | "wpl" | "csv" => {

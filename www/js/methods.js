@@ -39,7 +39,8 @@ export const PARAMS = [
   { key: 'criterion', id: 'p-criterion', kind: 'choice', label: 'Selection', default: 'nearest' },
   { key: 'margin', id: 'p-margin', kind: 'number', label: 'margin', unit: 'm', default: 2 },
   { key: 'seed', id: 'p-seed', kind: 'int', label: 'seed', default: 1 },
-  { key: 'speed', id: 'p-speed', kind: 'positive', label: 'speed', unit: 'm/s', default: 10, flight: true },
+  // The core's DEFAULT_SPEED (src/planner/request.rs): one default for plan, flight, export and page.
+  { key: 'speed', id: 'p-speed', kind: 'positive', label: 'speed', unit: 'm/s', default: 5, flight: true },
   { key: 'max_turn_rate', id: 'p-turn', kind: 'positive', label: 'turn rate', unit: 'rad/s', default: 0.5, flight: true },
 ];
 
