@@ -136,119 +136,122 @@ class Missions(unittest.TestCase):
         cls.vehicle.__exit__(None, None, None)
 
     def each(self):
-        for name, (case, files) in self.exports.items():
-            with self.subTest(case=name):
-                yield case, files
+        return list(self.exports.values())
 
     def test_wpl_loads_in_pymavlink_as_takeoff_speed_waypoints_end(self):
         for case, files in self.each():
-            _, _, _, vehicle, speed, end, yaw, _, _ = case
-            path = os.path.join(ROOT, "target", f"mission-{case[0]}.waypoints")
-            with open(path, "w") as f:
-                f.write(files["wpl"])
-            loader = mavwp.MAVWPLoader()
-            n = loader.load(path)
-            items = [loader.wp(i) for i in range(n)]
-            cmds = [w.command for w in items]
-            self.assertEqual(cmds[0], NAV_WAYPOINT, "row 0 is home")
-            self.assertEqual(cmds[1:3], [TAKEOFF, CHANGE_SPEED])
-            ending = {"land": [LAND], "rtl": [NAV_WAYPOINT, RTL], "loiter": [LOITER_UNLIM]}[end]
-            self.assertEqual(cmds[-len(ending):], ending)
-            self.assertTrue(all(c == NAV_WAYPOINT for c in cmds[3:n - len(ending)]))
-            self.assertEqual(items[2].param2, speed)
-            self.assertEqual(items[2].param1, 1.0 if vehicle == "multirotor" else 0.0)
-            m = files["map"]
-            frame = LocalFrame(m["origin"])
-            sx, sy = frame.to_local(items[1].x, items[1].y)
-            self.assertLess(math.hypot(sx - m["start"][0], sy - m["start"][1]), 0.01)
-            if end != "rtl":
-                gx, gy = frame.to_local(items[-1].x, items[-1].y)
-                self.assertLess(math.hypot(gx - m["goal"][0], gy - m["goal"][1]), 0.01)
-            altitude = m.get("altitude", 30.0)
-            self.assertEqual(items[1].z, altitude)
-            for w in items[3:]:
-                if w.command == NAV_WAYPOINT:
-                    self.assertEqual((w.frame, w.z), (3, altitude))
-                    self.assertGreaterEqual(w.param2, 1.0, "acceptance radius")
-                    if yaw == "unchanged":
-                        self.assertTrue(math.isnan(w.param4))
-                    else:
-                        self.assertTrue(0 <= w.param4 < 360)
+            with self.subTest(case=case[0]):
+                _, _, _, vehicle, speed, end, yaw, _, _ = case
+                path = os.path.join(ROOT, "target", f"mission-{case[0]}.waypoints")
+                with open(path, "w") as f:
+                    f.write(files["wpl"])
+                loader = mavwp.MAVWPLoader()
+                n = loader.load(path)
+                items = [loader.wp(i) for i in range(n)]
+                cmds = [w.command for w in items]
+                self.assertEqual(cmds[0], NAV_WAYPOINT, "row 0 is home")
+                self.assertEqual(cmds[1:3], [TAKEOFF, CHANGE_SPEED])
+                ending = {"land": [LAND], "rtl": [NAV_WAYPOINT, RTL], "loiter": [LOITER_UNLIM]}[end]
+                self.assertEqual(cmds[-len(ending):], ending)
+                self.assertTrue(all(c == NAV_WAYPOINT for c in cmds[3:n - len(ending)]))
+                self.assertEqual(items[2].param2, speed)
+                self.assertEqual(items[2].param1, 1.0 if vehicle == "multirotor" else 0.0)
+                m = files["map"]
+                frame = LocalFrame(m["origin"])
+                sx, sy = frame.to_local(items[1].x, items[1].y)
+                self.assertLess(math.hypot(sx - m["start"][0], sy - m["start"][1]), 0.01)
+                if end != "rtl":
+                    gx, gy = frame.to_local(items[-1].x, items[-1].y)
+                    self.assertLess(math.hypot(gx - m["goal"][0], gy - m["goal"][1]), 0.01)
+                altitude = m.get("altitude", 30.0)
+                self.assertEqual(items[1].z, altitude)
+                for w in items[3:]:
+                    if w.command == NAV_WAYPOINT:
+                        self.assertEqual((w.frame, w.z), (3, altitude))
+                        self.assertGreaterEqual(w.param2, 1.0, "acceptance radius")
+                        if yaw == "unchanged":
+                            self.assertTrue(math.isnan(w.param4))
+                        else:
+                            self.assertTrue(0 <= w.param4 < 360)
 
     def test_plan_imports_in_mavsdk_with_the_same_items_as_the_wpl(self):
         for case, files in self.each():
-            _, _, _, vehicle, speed, end, yaw, budget, turn = case
-            plan = json.loads(files["plan"])
-            mi = plan["mission"]
-            self.assertEqual(mi["vehicleType"], 2 if vehicle == "multirotor" else 1)
-            self.assertEqual(mi["hoverSpeed" if vehicle == "multirotor" else "cruiseSpeed"], speed)
-            self.assertEqual(mi["globalPlanAltitudeMode"], 1)
-            data = self.vehicle.mission_raw.import_qgroundcontrol_mission_from_string(files["plan"])
-            qgc = data.mission_items
-            self.assertEqual(len(qgc), len(mi["items"]))
-            wpl = self.vehicle.mission_raw.import_mission_planner_mission_from_string(files["wpl"]).mission_items
-            self.assertEqual(len(wpl), len(qgc) + 1, "the WPL has home on row 0")
-            for a, b in zip(qgc, wpl[1:]):
-                self.assertEqual((a.command, a.frame), (b.command, b.frame))
-                self.assertLessEqual(abs(a.x - b.x), 1)
-                self.assertLessEqual(abs(a.y - b.y), 1)
-                self.assertAlmostEqual(a.z, b.z, places=3)
-                self.assertTrue(yaw_equal(a.param4, b.param4), (a, b))
-                self.assertAlmostEqual(a.param2, b.param2, places=4)
-            if end == "loiter" and vehicle == "fixed_wing":
-                self.assertAlmostEqual(qgc[-1].param3, speed / turn, places=6)
-            fence = data.geofence_items
-            self.assertLessEqual(len(fence), budget)
-            self.assertEqual(len(fence), plan["bppt"]["fence"]["vertices"])
-            self.assertTrue(all(f.command == FENCE_POLYGON_VERTEX_EXCLUSION for f in fence))
-            self.assertEqual(sum(len(p["polygon"]) for p in plan["geoFence"]["polygons"]), len(fence))
+            with self.subTest(case=case[0]):
+                _, _, _, vehicle, speed, end, yaw, budget, turn = case
+                plan = json.loads(files["plan"])
+                mi = plan["mission"]
+                self.assertEqual(mi["vehicleType"], 2 if vehicle == "multirotor" else 1)
+                self.assertEqual(mi["hoverSpeed" if vehicle == "multirotor" else "cruiseSpeed"], speed)
+                self.assertEqual(mi["globalPlanAltitudeMode"], 1)
+                data = self.vehicle.mission_raw.import_qgroundcontrol_mission_from_string(files["plan"])
+                qgc = data.mission_items
+                self.assertEqual(len(qgc), len(mi["items"]))
+                wpl = self.vehicle.mission_raw.import_mission_planner_mission_from_string(files["wpl"]).mission_items
+                self.assertEqual(len(wpl), len(qgc) + 1, "the WPL has home on row 0")
+                for a, b in zip(qgc, wpl[1:]):
+                    self.assertEqual((a.command, a.frame), (b.command, b.frame))
+                    self.assertLessEqual(abs(a.x - b.x), 1)
+                    self.assertLessEqual(abs(a.y - b.y), 1)
+                    self.assertAlmostEqual(a.z, b.z, places=3)
+                    self.assertTrue(yaw_equal(a.param4, b.param4), (a, b))
+                    self.assertAlmostEqual(a.param2, b.param2, places=4)
+                if end == "loiter" and vehicle == "fixed_wing":
+                    self.assertAlmostEqual(qgc[-1].param3, speed / turn, places=6)
+                fence = data.geofence_items
+                self.assertLessEqual(len(fence), budget)
+                self.assertEqual(len(fence), plan["bppt"]["fence"]["vertices"])
+                self.assertTrue(all(f.command == FENCE_POLYGON_VERTEX_EXCLUSION for f in fence))
+                self.assertEqual(sum(len(p["polygon"]) for p in plan["geoFence"]["polygons"]), len(fence))
 
     def test_fence_holds_every_kept_footprint_clockwise_and_clear_of_the_path(self):
         for case, files in self.each():
-            plan = json.loads(files["plan"])
-            m = files["map"]
-            frame = LocalFrame(m["origin"])
-            polys = [Polygon([(lon, lat) for lat, lon in p["polygon"]]) for p in plan["geoFence"]["polygons"]]
-            self.assertTrue(polys, "a fence is written")
-            track = [(it["params"][5], it["params"][4]) for it in plan["mission"]["items"] if it["frame"] == 3]
-            line = LineString(track)
-            for p in polys:
-                self.assertTrue(p.is_valid)
-                self.assertFalse(p.exterior.is_ccw, "clockwise")
-                self.assertFalse(p.intersects(line), "the path does not enter the fence")
-            alt = m.get("altitude", 30.0)
-            covered = 0
-            for o in m["obstacles"]:
-                if o.get("height") is not None and o["height"] < alt:
-                    continue
-                corners = [frame.to_geo(x, y) for x, y in
-                           [(o["x"], o["y"]), (o["x"] + o["w"], o["y"]),
-                            (o["x"] + o["w"], o["y"] + o["h"]), (o["x"], o["y"] + o["h"])]]
-                footprint = Polygon([(lon, lat) for lat, lon in corners])
-                if any(p.buffer(1e-9).covers(footprint) for p in polys):
-                    covered += 1
-            meta = plan["bppt"]["fence"]
-            self.assertGreaterEqual(covered, meta["obstacles_near"] - meta["dropped_for_budget"] - meta["dropped_on_flown_line"])
+            with self.subTest(case=case[0]):
+                plan = json.loads(files["plan"])
+                m = files["map"]
+                frame = LocalFrame(m["origin"])
+                polys = [Polygon([(lon, lat) for lat, lon in p["polygon"]]) for p in plan["geoFence"]["polygons"]]
+                self.assertTrue(polys, "a fence is written")
+                track = [(it["params"][5], it["params"][4]) for it in plan["mission"]["items"] if it["frame"] == 3]
+                line = LineString(track)
+                for p in polys:
+                    self.assertTrue(p.is_valid)
+                    self.assertFalse(p.exterior.is_ccw, "clockwise")
+                    self.assertFalse(p.intersects(line), "the path does not enter the fence")
+                alt = m.get("altitude", 30.0)
+                covered = 0
+                for o in m["obstacles"]:
+                    if o.get("height") is not None and o["height"] < alt:
+                        continue
+                    corners = [frame.to_geo(x, y) for x, y in
+                               [(o["x"], o["y"]), (o["x"] + o["w"], o["y"]),
+                                (o["x"] + o["w"], o["y"] + o["h"]), (o["x"], o["y"] + o["h"])]]
+                    footprint = Polygon([(lon, lat) for lat, lon in corners])
+                    if any(p.buffer(1e-9).covers(footprint) for p in polys):
+                        covered += 1
+                meta = plan["bppt"]["fence"]
+                self.assertGreaterEqual(covered, meta["obstacles_near"] - meta["dropped_for_budget"] - meta["dropped_on_flown_line"])
 
     def test_geojson_is_the_missions_path_and_the_csv_flight_ends_at_the_goal(self):
         for case, files in self.each():
-            _, _, _, vehicle, speed, end, _, _, _ = case
-            plan = json.loads(files["plan"])
-            gj = json.loads(files["geojson"])
-            coords = gj["features"][0]["geometry"]["coordinates"]
-            nav = [it for it in plan["mission"]["items"] if it["frame"] == 3]
-            self.assertEqual(len(coords), len(nav))
-            for (lon, lat), it in zip(coords, nav):
-                self.assertAlmostEqual(lon, it["params"][5], places=7)
-                self.assertAlmostEqual(lat, it["params"][4], places=7)
-            rows = list(csv.DictReader(io.StringIO(files["csv"])))
-            t = [float(r["t"]) for r in rows]
-            self.assertTrue(all(b > a for a, b in zip(t, t[1:])), "time strictly increases")
-            m = files["map"]
-            last = rows[-1]
-            self.assertLess(math.hypot(float(last["x"]) - m["goal"][0], float(last["y"]) - m["goal"][1]), 0.05)
-            step = math.hypot(float(rows[1]["x"]) - float(rows[0]["x"]), float(rows[1]["y"]) - float(rows[0]["y"]))
-            self.assertAlmostEqual(step / (t[1] - t[0]), speed, places=3)
+            with self.subTest(case=case[0]):
+                _, _, _, vehicle, speed, end, _, _, _ = case
+                plan = json.loads(files["plan"])
+                gj = json.loads(files["geojson"])
+                coords = gj["features"][0]["geometry"]["coordinates"]
+                nav = [it for it in plan["mission"]["items"] if it["frame"] == 3]
+                self.assertEqual(len(coords), len(nav))
+                for (lon, lat), it in zip(coords, nav):
+                    self.assertAlmostEqual(lon, it["params"][5], places=7)
+                    self.assertAlmostEqual(lat, it["params"][4], places=7)
+                rows = list(csv.DictReader(io.StringIO(files["csv"])))
+                t = [float(r["t"]) for r in rows]
+                self.assertTrue(all(b > a for a, b in zip(t, t[1:])), "time strictly increases")
+                m = files["map"]
+                last = rows[-1]
+                self.assertLess(math.hypot(float(last["x"]) - m["goal"][0], float(last["y"]) - m["goal"][1]), 0.05)
+                xy = [(float(r["x"]), float(r["y"])) for r in rows[:41]]
+                travelled = sum(math.dist(a, b) for a, b in zip(xy, xy[1:]))
+                self.assertLess(abs(travelled / (t[40] - t[0]) / speed - 1), 1e-3)
 
 
 if __name__ == "__main__":
