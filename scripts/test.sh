@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up what is missing and runs every check: format and lints (`cargo fmt --check`,
-# `cargo clippy`), native tests (`cargo test`), the wasm API in Node
+# `cargo clippy`), native tests (`cargo test`), the exported missions in real ground-station
+# parsers (`scripts/test-missions.sh`), the wasm API in Node
 # (`wasm-pack test --node`) and the page in headless Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +13,8 @@ echo "[test] cargo clippy"
 cargo clippy --all-targets --quiet -- -D warnings
 echo "[test] cargo test"
 cargo test --quiet
+echo "[test] missions read back by pymavlink, MAVSDK and shapely"
+bash scripts/test-missions.sh
 echo "[test] wasm-pack test --node"
 wasm-pack test --node
 if [ -f scripts/test-browser.sh ]; then

@@ -70,8 +70,6 @@ fn plan_without_fly_has_no_flight_block_and_summary_has_a_flight_line() {
         "--samples",
         "400",
         "--fly",
-        "--speed",
-        "10",
     ]);
     let text = String::from_utf8(out.stdout).unwrap();
     // The plan's vehicle flies it: the default 5 m/s and 1 rad/s shaped the curve.

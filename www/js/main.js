@@ -20,6 +20,7 @@ import { humanize } from './words.js';
 import { Timeline, buildStages } from './animation.js';
 import { buildStepChips, updatePlayer } from './player.js';
 import { notify } from './notice.js';
+import { ExportPanel } from './export-panel.js';
 import { constantSpeedFlight, trajectoryFlight } from './flight.js';
 import { showIdle, showBusy, showError, showResult, curvatureSeries, drawPlots } from './results.js';
 import { saveLocal, loadLocal, encodeScenario, decodeScenario, readLocation, shareUrl } from './storage.js';
@@ -299,49 +300,21 @@ async function importFile(file) {
   }
 }
 
-/** Path exports of the last found plan, written by the core (`exportPath`). */
-const PATH_EXPORTS = {
-  plan: { ext: 'plan', type: 'application/json' },
-  wpl: { ext: 'waypoints', type: 'text/plain' },
-  geojson: { ext: 'geojson', type: 'application/geo+json' },
-  csv: { ext: 'csv', type: 'text/csv' },
-  svg: { ext: 'svg', type: 'image/svg+xml' },
-};
-
+/** The export panel follows the last plan: shown for a found one, its buttons off while stale. */
 function refreshPathExport() {
-  const box = $('path-export');
-  const found = app.run?.result?.status === 'found';
-  box.hidden = !found || app.embed;
-  if (!found) return;
-  const geo = Boolean(app.run.map?.origin);
-  // A stale path is not exported: its replacement is milliseconds away.
-  for (const b of box.querySelectorAll('button')) b.disabled = app.run.stale || (!geo && (b.dataset.format === 'plan' || b.dataset.format === 'wpl'));
-  $('path-export-note').textContent = geo
-    ? 'Waypoints every 10 m along the curve, at the map\'s flight altitude.'
-    : 'Missions need a geo-referenced map (an "origin"); GeoJSON is then in local metres.';
+  app.exportPanel?.refresh(app.run?.result?.status === 'found', app.embed);
 }
 
 function wirePathExport() {
-  $('path-export').addEventListener('click', (e) => {
-    const format = e.target?.dataset?.format;
-    if (!format || !app.run?.result?.spline || app.run.stale) return;
-    if (format === 'png') {
-      // The view as it is on screen (photo, buildings, the stage shown), as drawn by the page.
-      $('map-canvas').toBlob((blob) => {
-        if (blob) download(fileName(app.run.map).replace(/\.json$/, '-view.png'), blob, 'image/png');
-        else notify('Could not export the view as PNG.', 'bad');
-      }, 'image/png');
-      return;
-    }
-    try {
-      const speed = Number(app.params.flight?.()?.speed) || undefined;
-      const text = wasm.exportPath(app.run.map, app.run.result.spline, format, { spacing: 10, ...(speed ? { speed } : {}) });
-      const { ext, type } = PATH_EXPORTS[format];
-      download(fileName(app.run.map).replace(/\.json$/, `-path.${ext}`), text, type);
-    } catch (err) {
-      notify(`Could not export the path: ${err.message}.`, 'bad');
-    }
-  });
+  const current = () => (app.run?.result?.spline
+    ? { map: app.run.map, spline: app.run.result.spline, stale: app.run.stale }
+    : null);
+  // The view as it is on screen (photo, buildings, the stage shown), as drawn by the page.
+  const exportView = () => $('map-canvas').toBlob((blob) => {
+    if (blob) download(fileName(app.run.map).replace(/\.json$/, '-view.png'), blob, 'image/png');
+    else notify('Could not export the view as PNG.', 'bad');
+  }, 'image/png');
+  app.exportPanel = new ExportPanel(wasm, current, () => app.params.flight?.(), exportView);
 }
 
 async function loadPhoto(file) {

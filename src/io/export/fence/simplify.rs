@@ -328,7 +328,7 @@ mod tests {
             keep_out: 1.0,
             max_growth: 100.0,
         };
-        let out = &simplify(&[stairs.clone()], 3, &limits)[0];
+        let out = &simplify(std::slice::from_ref(&stairs), 3, &limits)[0];
         assert_eq!(out.len(), 3, "{out:?}");
         assert!(signed_area2(out) < 0.0);
         for &p in &stairs {
@@ -346,7 +346,7 @@ mod tests {
             keep_out: 1.0,
             max_growth: 100.0,
         };
-        let out = &simplify(&[stairs.clone()], 3, &limits)[0];
+        let out = &simplify(std::slice::from_ref(&stairs), 3, &limits)[0];
         assert_eq!(out.len(), 4, "{out:?}");
         assert!(
             polygon_segment_distance(out, line[0].0, line[0].1) >= 1.0,

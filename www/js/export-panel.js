@@ -1,0 +1,110 @@
+// The path export panel: the mission choices (vehicle, end, yaw, chord tolerance, fence
+// budget), the files written by the core (`exportPath`), and what the autopilot will do with
+// the mission, in the core's own sentences (the same the CLI prints).
+
+import { download, fileName } from './maps.js';
+import { notify } from './notice.js';
+
+/** File name ending and MIME type of each text export. */
+export const PATH_EXPORTS = {
+  plan: { ext: 'plan', type: 'application/json' },
+  wpl: { ext: 'waypoints', type: 'text/plain' },
+  geojson: { ext: 'geojson', type: 'application/geo+json' },
+  csv: { ext: 'csv', type: 'text/csv' },
+  svg: { ext: 'svg', type: 'image/svg+xml' },
+};
+
+/** The choices' defaults: the core's (`MissionOptions::default`). */
+export const MISSION_DEFAULTS = { vehicle: 'multirotor', end: 'land', yaw: 'unchanged', tolerance: 0.5, fence_vertices: 64 };
+
+/** Formats that need a geo-referenced map. */
+const MISSION_FORMATS = new Set(['plan', 'wpl']);
+
+export class ExportPanel {
+  /**
+   * @param {object} wasm the core's bindings
+   * @param {() => {map: object, spline: object, stale: boolean} | null} current the plan to export
+   * @param {() => {speed?: number, max_turn_rate?: number}} vehicle the page's vehicle limits
+   * @param {(format: string) => void} exportView exports what the page draws (PNG)
+   */
+  constructor(wasm, current, vehicle, exportView) {
+    this.wasm = wasm;
+    this.current = current;
+    this.vehicle = vehicle;
+    this.exportView = exportView;
+    this.box = document.getElementById('path-export');
+    this.notes = document.getElementById('mission-notes');
+    this.note = document.getElementById('path-export-note');
+    this.box.addEventListener('click', (e) => this.onClick(e.target?.dataset?.format));
+    for (const el of this.box.querySelectorAll('.mission-options select, .mission-options input')) {
+      el.addEventListener('change', () => this.refresh());
+    }
+  }
+
+  /** The options the core reads, from the choices and the page's vehicle. */
+  options() {
+    const v = (id) => document.getElementById(id).value;
+    const number = (id, fallback) => {
+      const n = Number(v(id));
+      return v(id) !== '' && Number.isFinite(n) ? n : fallback;
+    };
+    const limits = this.vehicle() || {};
+    const out = {
+      vehicle: v('mission-vehicle'),
+      end: v('mission-end'),
+      yaw: v('mission-yaw'),
+      tolerance: number('mission-tolerance', MISSION_DEFAULTS.tolerance),
+      fence_vertices: Math.round(number('mission-fence', MISSION_DEFAULTS.fence_vertices)),
+    };
+    if (Number(limits.speed) > 0) out.speed = Number(limits.speed);
+    if (Number(limits.max_turn_rate) > 0) out.max_turn_rate = Number(limits.max_turn_rate);
+    return out;
+  }
+
+  /** Shows or hides the panel for the current plan and says what the mission will do. */
+  refresh(found, hidden) {
+    if (found !== undefined) this.found = found;
+    if (hidden !== undefined) this.hidden = hidden;
+    this.box.hidden = !this.found || this.hidden;
+    if (this.box.hidden) return;
+    const run = this.current();
+    const geo = Boolean(run?.map?.origin);
+    for (const b of this.box.querySelectorAll('button')) {
+      b.disabled = !run || run.stale || (!geo && MISSION_FORMATS.has(b.dataset.format));
+    }
+    this.notes.replaceChildren();
+    if (!run || run.stale) return;
+    if (!geo) {
+      this.note.textContent = 'Missions need a geo-referenced map (an "origin"); GeoJSON is then in local metres.';
+      return;
+    }
+    try {
+      const { notes } = this.wasm.exportPath(run.map, run.spline, 'plan', this.options());
+      for (const n of notes) {
+        const li = document.createElement('li');
+        li.textContent = n;
+        if (/^Warning/.test(n)) li.className = 'warn';
+        this.notes.append(li);
+      }
+      this.note.textContent = 'What the autopilot will do with the mission (.plan; the WPL holds the same items, without the fence):';
+    } catch (err) {
+      this.note.textContent = `No mission: ${err.message}.`;
+    }
+  }
+
+  onClick(format) {
+    const run = this.current();
+    if (!format || !run || run.stale) return;
+    if (format === 'png') {
+      this.exportView(format);
+      return;
+    }
+    try {
+      const { text } = this.wasm.exportPath(run.map, run.spline, format, this.options());
+      const { ext, type } = PATH_EXPORTS[format];
+      download(fileName(run.map).replace(/\.json$/, `-path.${ext}`), text, type);
+    } catch (err) {
+      notify(`Could not export the path: ${err.message}.`, 'bad');
+    }
+  }
+}
