@@ -84,10 +84,13 @@ fn flights(path: &str) -> Vec<(u64, f64, Flight, f64)> {
                     f.max_turn_rate <= f.turn_rate_limit + 1e-12,
                     "{path} seed {seed} v {speed}"
                 );
+                // Fixed steps, but for the last, partial one that ends abreast of the goal.
+                let gaps: Vec<f64> = f.trajectory.windows(2).map(|w| w[1].t - w[0].t).collect();
+                let (last, steps) = gaps.split_last().unwrap();
                 assert!(
-                    f.trajectory
-                        .windows(2)
-                        .all(|w| (w[1].t - w[0].t - f.dt).abs() < 1e-9),
+                    steps.iter().all(|g| (g - f.dt).abs() < 1e-9)
+                        && *last > 0.0
+                        && *last <= f.dt + 1e-9,
                     "fixed step"
                 );
                 out.push((seed, speed, f, room));
