@@ -21,7 +21,8 @@
 //! ```
 //!
 //! The folders, each standing on the ones listed before it (see `docs/architecture.md`):
-//! * [`error`], [`names`]: the request-field error and the enum names, shared by all.
+//! * [`error`], [`names`], [`limits`]: the request-field error, the enum names and the
+//!   resource limits, shared by all.
 //! * [`geometry`]: points, vectors, rectangles.
 //! * [`curve`]: clamped B-splines and their polynomial pieces.
 //! * [`world`]: the map, the collision world built from it, collision checks of a curve.
@@ -35,8 +36,10 @@ pub mod curve;
 pub mod error;
 pub mod geometry;
 pub mod io;
+pub mod limits;
 pub mod names;
 pub mod planner;
+pub mod strict_json;
 pub mod uav;
 pub mod world;
 

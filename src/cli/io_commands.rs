@@ -7,6 +7,7 @@
 //! `MAP.png` next to `-o MAP.json` as the background, and `--labels` gives its footprints in
 //! the tile's projected CRS. Without `-o`, the map goes to stdout.
 
+use super::files::{self, background_bytes, read_bytes, read_text, write_file, write_stdout};
 use super::{Args, load_map, request_from};
 use bppt::io::export::{self, MissionOptions, Waypoints};
 use bppt::io::import::imagery::{
@@ -28,7 +29,8 @@ pub const IMPORT_USAGE: &str =
 /// `bppt export`'s usage lines.
 pub const EXPORT_USAGE: &str =
     "  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options]
-                     [--spacing M | --tolerance M] [--speed M/S] [--scale PX/M] [-o FILE]";
+                     [--spacing M | --tolerance M] [--speed M/S] [--scale PX/M]
+                     [--background IMAGE.png] [-o FILE]";
 
 /// `bppt import`: any supported file into a map in the project's format.
 pub fn cmd_import(mut args: Args) -> Result<(), String> {
@@ -67,13 +69,10 @@ pub fn cmd_import(mut args: Args) -> Result<(), String> {
         map.width,
         map.height
     );
-    let text = map.to_json_string();
+    let text = map.to_json_string() + "\n";
     match out {
-        Some(o) => std::fs::write(&o, text + "\n").map_err(|e| format!("cannot write {o}: {e}")),
-        None => {
-            println!("{text}");
-            Ok(())
-        }
+        Some(o) => write_file(&o, text.as_bytes()),
+        None => write_stdout(text.as_bytes()),
     }
 }
 
@@ -213,8 +212,7 @@ fn import_geotiff(path: &str, opts: &ImportArgs, out: Option<&str>) -> Result<Ma
         STRETCH_HIGH_PERCENTILE,
     );
     let png = encode_gray_png(tile.width, tile.height, &pixels).map_err(|e| e.to_string())?;
-    std::fs::write(&image_path, &png)
-        .map_err(|e| format!("cannot write {}: {e}", image_path.display()))?;
+    files::write_file(&image_path.to_string_lossy(), &png)?;
     eprintln!("bppt: wrote {} ({} bytes)", image_path.display(), png.len());
     let (w, h) = (
         f64::from(tile.width) * tile.pixel.0,
@@ -274,9 +272,10 @@ fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
     use tiff::decoder::{Decoder, DecodingResult};
     use tiff::tags::Tag;
     let err = |e: tiff::TiffError| format!("{path}: {e}");
-    let file = std::fs::File::open(path).map_err(|e| format!("cannot read {path}: {e}"))?;
-    let mut d = Decoder::new(std::io::BufReader::new(file)).map_err(err)?;
+    let bytes = read_bytes(path)?;
+    let mut d = Decoder::new(std::io::Cursor::new(bytes)).map_err(err)?;
     let (width, height) = d.dimensions().map_err(err)?;
+    bppt::limits::check_image(width.into(), height.into()).map_err(|e| format!("{path}: {e}"))?;
     let samples = match d.read_image().map_err(err)? {
         DecodingResult::U16(v) if v.len() == (width * height) as usize => v,
         DecodingResult::U8(v) if v.len() == (width * height) as usize => {
@@ -292,6 +291,14 @@ fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
         .map_err(|_| format!("{path}: no GeoTIFF ModelTiepoint tag"))?;
     if scale.len() < 2 || tie.len() < 6 {
         return Err(format!("{path}: malformed GeoTIFF georeferencing tags"));
+    }
+    if !(scale[..2].iter().all(|s| s.is_finite() && *s > 0.0) && tie.iter().all(|t| t.is_finite()))
+    {
+        return Err(format!(
+            "{path}: the GeoTIFF pixel scale must be finite and > 0 and the tie point finite, got scale {:?} and tie point {:?}",
+            &scale[..2],
+            &tie[..6]
+        ));
     }
     let keys = d
         .get_tag_u16_vec(Tag::Unknown(TAG_GEO_KEY_DIRECTORY))
@@ -331,6 +338,13 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
     let scale: f64 = args
         .value("--scale", "pixels per metre")?
         .unwrap_or(export::DEFAULT_PNG_SCALE);
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(format!(
+            "--scale must be a number of pixels per metre > 0, got {scale}"
+        ));
+    }
+    let background: Option<String> =
+        args.value("--background", "an image file to draw under the map")?;
     let request = request_from(&mut args)?;
     args.finish()?;
     let map = load_map(&path)?;
@@ -371,6 +385,7 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
             &path,
             spline.map(|s| s.polyline(export::DRAW_SAMPLES)).as_deref(),
             scale,
+            background.as_deref(),
         )?,
         other => {
             return Err(format!(
@@ -379,34 +394,20 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
         }
     };
     match out {
-        Some(o) => std::fs::write(&o, bytes).map_err(|e| format!("cannot write {o}: {e}")),
-        None => {
-            use std::io::Write;
-            match std::io::stdout().write_all(&bytes) {
-                // A closed reader (`bppt export ... | head`) is not an error.
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-                    Err(format!("cannot write the output: {e}"))
-                }
-                _ => Ok(()),
-            }
-        }
+        Some(o) => write_file(&o, &bytes),
+        None => write_stdout(&bytes),
     }
 }
 
-/// The view as PNG, with the map's background image when it can be read (a PNG next to the map).
+/// The view as PNG, with the background image (see [`background_bytes`]).
 fn render_png(
     map: &Map,
     map_path: &str,
     path: Option<&[Point]>,
     scale: f64,
+    given_background: Option<&str>,
 ) -> Result<Vec<u8>, String> {
-    let background = map.background.as_ref().and_then(|b| {
-        let file = Path::new(map_path)
-            .parent()
-            .unwrap_or(Path::new("."))
-            .join(&b.image);
-        std::fs::read(file).ok()
-    });
+    let background = background_bytes(map, map_path, given_background)?;
     export::map_png(map, path, background.as_deref(), scale).map_err(|e| e.to_string())
 }
 
@@ -420,12 +421,4 @@ fn file_stem(path: &str) -> String {
     Path::new(path)
         .file_stem()
         .map_or(String::new(), |s| s.to_string_lossy().into_owned())
-}
-
-fn read_text(path: &str) -> Result<String, String> {
-    std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))
-}
-
-fn read_bytes(path: &str) -> Result<Vec<u8>, String> {
-    std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))
 }

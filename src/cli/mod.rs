@@ -10,6 +10,7 @@
 //! Bad input exits with status 2 and one line on stderr naming the problem.
 
 use bppt::{Flight, FlightRequest, Map, Plan, PlanRequest, World, fly, plan};
+mod files;
 mod io_commands;
 
 use serde_json::{Value, json};
@@ -171,7 +172,7 @@ impl Args {
 }
 
 fn load_map(path: &str) -> Result<Map, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+    let text = files::read_text(path)?;
     Map::from_json_str(&text).map_err(|e| format!("{path}: {e}"))
 }
 

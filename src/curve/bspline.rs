@@ -315,7 +315,11 @@ impl BSpline {
             }
         }
         let total = s;
-        let mut out = Vec::with_capacity((total / step) as usize + 2);
+        // Callers bound `total / step` (`limits::check_points`); the capacity is capped anyway.
+        let capacity = ((total / step) as usize)
+            .saturating_add(2)
+            .min(crate::limits::MAX_CHECK_POINTS as usize);
+        let mut out = Vec::with_capacity(capacity);
         let (t_start, t_end) = self.domain();
         out.push(CurvePoint {
             t: t_start,

@@ -2,6 +2,7 @@
 
 use crate::curve::bspline::MAX_DEGREE;
 use crate::error::RequestError;
+use crate::limits::{MAX_STEPS_PER_SIDE, Num};
 use crate::names::parse_name;
 use crate::planner::roadmap::DEFAULT_NEIGHBOURS;
 use crate::planner::selection::Criterion;
@@ -93,7 +94,7 @@ pub const DEFAULT_SPEED: f64 = 5.0;
 pub const DEFAULT_TURN_RATE: f64 = 1.0;
 
 /// The fastest vehicle accepted, m/s.
-pub const MAX_SPEED: f64 = 1000.0;
+pub const MAX_SPEED: f64 = crate::limits::MAX_SPEED;
 
 /// The largest turn-rate limit accepted, rad/s.
 pub const MAX_TURN_RATE: f64 = 100.0;
@@ -125,7 +126,7 @@ impl PlanRequest {
         if !self.step.is_finite() || self.step < MIN_STEP {
             return err(
                 "step",
-                format!("must be a number >= {MIN_STEP} m, got {}", self.step),
+                format!("must be a number >= {MIN_STEP} m, got {}", Num(self.step)),
             );
         }
         if self.step > map.width.min(map.height) {
@@ -133,8 +134,21 @@ impl PlanRequest {
                 "step",
                 format!(
                     "must not exceed the area's shorter side ({} m), got {}",
-                    map.width.min(map.height),
-                    self.step
+                    Num(map.width.min(map.height)),
+                    Num(self.step)
+                ),
+            );
+        }
+        let side = map.width.max(map.height);
+        if side / self.step > MAX_STEPS_PER_SIDE {
+            return err(
+                "step",
+                format!(
+                    "{} m is too fine for a {} m area: {} steps along its longer side, over the limit of {}",
+                    Num(self.step),
+                    Num(side),
+                    Num((side / self.step).ceil()),
+                    Num(MAX_STEPS_PER_SIDE)
                 ),
             );
         }
@@ -153,8 +167,8 @@ impl PlanRequest {
                 "margin",
                 format!(
                     "must be a number of metres in [0, {}], got {}",
-                    map.width.max(map.height),
-                    self.margin
+                    Num(map.width.max(map.height)),
+                    Num(self.margin)
                 ),
             );
         }
@@ -163,7 +177,7 @@ impl PlanRequest {
                 "speed",
                 format!(
                     "must be a speed in (0, {MAX_SPEED}] m/s, got {}",
-                    self.speed
+                    Num(self.speed)
                 ),
             );
         }
@@ -175,7 +189,7 @@ impl PlanRequest {
                 "max_turn_rate",
                 format!(
                     "must be a turn rate in (0, {MAX_TURN_RATE}] rad/s, got {}",
-                    self.max_turn_rate
+                    Num(self.max_turn_rate)
                 ),
             );
         }

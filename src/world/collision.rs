@@ -6,8 +6,19 @@ use crate::geometry::point::Point;
 use crate::geometry::rect::Rect;
 use crate::world::map::Map;
 
-/// Grid cells along the longer side of the area.
+/// Grid cells along the longer side of the area, at most.
 const GRID_CELLS_LONG_SIDE: f64 = 128.0;
+
+/// Obstacle-list entries the grid may hold whatever the obstacles (4 bytes each).
+const GRID_ITEMS_BASE: u64 = 1 << 22;
+
+/// Further entries per obstacle: a building in a city meets a few cells.
+const GRID_ITEMS_PER_OBSTACLE: u64 = 16;
+
+/// Most entries of the obstacle lists for `n` obstacles.
+fn grid_item_budget(n: usize) -> u64 {
+    GRID_ITEMS_BASE + GRID_ITEMS_PER_OBSTACLE * n as u64
+}
 
 /// A query-ready view of a map's obstacles.
 ///
@@ -31,7 +42,7 @@ struct ObstacleGrid {
     nx: usize,
     ny: usize,
     /// `items[start[c]..start[c + 1]]` are the obstacles whose inflated box meets cell `c`.
-    start: Vec<u32>,
+    start: Vec<usize>,
     items: Vec<u32>,
 }
 
@@ -205,44 +216,68 @@ pub fn convex_polygon_contains(poly: &[Point], p: Point) -> bool {
 }
 
 impl ObstacleGrid {
+    /// A grid as fine as [`GRID_CELLS_LONG_SIDE`] allows while its lists stay within
+    /// [`grid_item_budget`]: obstacles that each cover much of the area (many thousands
+    /// over one spot) make it coarser, so memory grows with the obstacle count, not with
+    /// obstacles times cells.
     fn new(area: Rect, rects: &[Rect], clearance: f64) -> Self {
-        let cell = (area.width().max(area.height()) / GRID_CELLS_LONG_SIDE).max(f64::MIN_POSITIVE);
-        let nx = ((area.width() / cell).ceil() as usize).max(1);
-        let ny = ((area.height() / cell).ceil() as usize).max(1);
-        let mut grid = ObstacleGrid {
+        let budget = grid_item_budget(rects.len());
+        let mut cells_long_side = GRID_CELLS_LONG_SIDE;
+        loop {
+            let grid = ObstacleGrid::empty(area, cells_long_side);
+            let ranges: Vec<_> = rects
+                .iter()
+                .map(|r| grid.cell_range(r.inflate(clearance)))
+                .collect();
+            let total: u64 = ranges
+                .iter()
+                .map(|&(x0, y0, x1, y1)| ((x1 - x0 + 1) * (y1 - y0 + 1)) as u64)
+                .sum();
+            if total <= budget || cells_long_side <= 1.0 {
+                return grid.filled(&ranges, total as usize);
+            }
+            cells_long_side = (cells_long_side / 2.0).floor();
+        }
+    }
+
+    fn empty(area: Rect, cells_long_side: f64) -> Self {
+        let cell = (area.width().max(area.height()) / cells_long_side).max(f64::MIN_POSITIVE);
+        let nx = ((area.width() / cell).ceil() as usize).clamp(1, cells_long_side as usize);
+        let ny = ((area.height() / cell).ceil() as usize).clamp(1, cells_long_side as usize);
+        ObstacleGrid {
             cell,
             nx,
             ny,
             start: vec![0; nx * ny + 1],
             items: Vec::new(),
-        };
-        let ranges: Vec<_> = rects
-            .iter()
-            .map(|r| grid.cell_range(r.inflate(clearance)))
-            .collect();
-        // Two passes (count, then fill) give compact rows without per-cell allocations.
-        for &(x0, y0, x1, y1) in &ranges {
+        }
+    }
+
+    /// Two passes (count, then fill) give compact rows without per-cell allocations.
+    fn filled(mut self, ranges: &[(usize, usize, usize, usize)], total: usize) -> Self {
+        let nx = self.nx;
+        for &(x0, y0, x1, y1) in ranges {
             for cy in y0..=y1 {
                 for cx in x0..=x1 {
-                    grid.start[cy * nx + cx + 1] += 1;
+                    self.start[cy * nx + cx + 1] += 1;
                 }
             }
         }
-        for c in 0..nx * ny {
-            grid.start[c + 1] += grid.start[c];
+        for c in 0..nx * self.ny {
+            self.start[c + 1] += self.start[c];
         }
-        let mut fill = grid.start.clone();
-        grid.items = vec![0; grid.start[nx * ny] as usize];
+        let mut fill = self.start.clone();
+        self.items = vec![0; total];
         for (i, &(x0, y0, x1, y1)) in ranges.iter().enumerate() {
             for cy in y0..=y1 {
                 for cx in x0..=x1 {
                     let c = cy * nx + cx;
-                    grid.items[fill[c] as usize] = i as u32;
+                    self.items[fill[c]] = i as u32;
                     fill[c] += 1;
                 }
             }
         }
-        grid
+        self
     }
 
     fn cell_xy(&self, p: Point) -> (usize, usize) {
@@ -263,7 +298,7 @@ impl ObstacleGrid {
     }
 
     fn cell_items(&self, c: usize) -> &[u32] {
-        &self.items[self.start[c] as usize..self.start[c + 1] as usize]
+        &self.items[self.start[c]..self.start[c + 1]]
     }
 
     /// Visits the obstacle lists of every cell the segment passes through (Amanatides–Woo),
@@ -339,6 +374,26 @@ mod tests {
         m.obstacles.push(low);
         m.altitude = Some(10.0);
         World::new(&m)
+    }
+
+    /// Issue 10 item 1: 262,145 obstacles over the whole area overflowed a `u32` count
+    /// (index out of bounds) and 30,000 took 2 GB; the grid now coarsens instead.
+    #[test]
+    fn many_obstacles_over_the_whole_area_build_a_small_grid() {
+        let mut m = Map::new(
+            1000.0,
+            1000.0,
+            Point::new(1.0, 1.0),
+            Point::new(999.0, 999.0),
+        );
+        m.obstacles = vec![Obstacle::new(0.0, 0.0, 1000.0, 1000.0); 262_145];
+        let w = World::new(&m);
+        assert!(w.grid.items.len() as u64 <= grid_item_budget(262_145));
+        assert!(!w.point_free(Point::new(500.0, 500.0)));
+        assert!(!w.segment_free(Point::new(1.0, 1.0), Point::new(2.0, 2.0)));
+        // Small obstacles keep the fine grid.
+        let w = world(0.0);
+        assert_eq!((w.grid.nx, w.grid.ny), (128, 103));
     }
 
     #[test]

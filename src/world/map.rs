@@ -5,6 +5,8 @@
 
 use crate::geometry::point::Point;
 use crate::geometry::rect::Rect;
+use crate::limits::{self, LimitError, MAX_AREA_SIDE, MAX_OBSTACLES, Num};
+use crate::strict_json::{self, JsonError};
 use serde::Serialize;
 use serde_json::{Map as JsonObject, Value};
 use std::fmt;
@@ -96,6 +98,30 @@ pub struct GeoOrigin {
 }
 
 impl GeoOrigin {
+    /// Checks latitude, longitude and rotation ranges, naming the field.
+    pub fn validate(&self) -> Result<(), MapError> {
+        let o = self;
+        if !(o.lat.is_finite() && (-90.0..=90.0).contains(&o.lat)) {
+            return Err(MapError::WrongType {
+                field: "origin.lat".into(),
+                expected: "a latitude in [-90, 90]",
+            });
+        }
+        if !(o.lon.is_finite() && (-180.0..=180.0).contains(&o.lon)) {
+            return Err(MapError::WrongType {
+                field: "origin.lon".into(),
+                expected: "a longitude in [-180, 180]",
+            });
+        }
+        if !(o.rotation.is_finite() && (-180.0..=180.0).contains(&o.rotation)) {
+            return Err(MapError::WrongType {
+                field: "origin.rotation".into(),
+                expected: "an angle in [-180, 180] degrees",
+            });
+        }
+        Ok(())
+    }
+
     /// An origin whose map is drawn north up.
     pub const fn new(lat: f64, lon: f64) -> Self {
         GeoOrigin {
@@ -111,6 +137,17 @@ impl GeoOrigin {
 pub enum MapError {
     /// The text is not JSON.
     Json(String),
+    /// A key this format does not have (a typo such as `obstacle` would else be ignored).
+    UnknownField {
+        /// The key, with its path.
+        field: String,
+        /// The keys allowed there.
+        expected: &'static [&'static str],
+    },
+    /// A key given twice in one object.
+    Duplicate(String),
+    /// The map is larger than the [`limits`] allow.
+    Limit(LimitError),
     /// A required field is absent.
     Missing(String),
     /// A field has the wrong JSON type.
@@ -155,11 +192,22 @@ impl fmt::Display for MapError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             MapError::Json(m) => write!(f, "not a valid map file: {m}"),
+            MapError::UnknownField { field, expected } => write!(
+                f,
+                "{field} is not a map field (expected one of {})",
+                expected.join(", ")
+            ),
+            MapError::Duplicate(field) => write!(f, "{field} is given twice"),
+            MapError::Limit(e) => write!(f, "{e}"),
             MapError::Missing(field) => write!(f, "{field} is missing"),
             MapError::WrongType { field, expected } => write!(f, "{field} must be {expected}"),
             MapError::NotFinite(field) => write!(f, "{field} must be a finite number"),
-            MapError::NotPositive { field, value } => write!(f, "{field} must be > 0, got {value}"),
-            MapError::Negative { field, value } => write!(f, "{field} must be >= 0, got {value}"),
+            MapError::NotPositive { field, value } => {
+                write!(f, "{field} must be > 0, got {}", Num(*value))
+            }
+            MapError::Negative { field, value } => {
+                write!(f, "{field} must be >= 0, got {}", Num(*value))
+            }
             MapError::UnsupportedVersion(v) => {
                 write!(
                     f,
@@ -173,8 +221,11 @@ impl fmt::Display for MapError {
                 height,
             } => write!(
                 f,
-                "{what} [{}, {}] lies outside the {width} x {height} m area",
-                point.x, point.y
+                "{what} [{}, {}] lies outside the {} x {} m area",
+                Num(point.x),
+                Num(point.y),
+                Num(*width),
+                Num(*height)
             ),
         }
     }
@@ -205,15 +256,22 @@ impl Map {
         }
     }
 
-    /// Parses and validates a map from JSON text.
+    /// Parses and validates a map from JSON text (at most [`limits::MAX_INPUT_BYTES`]);
+    /// a key given twice is an error, as is a number that is not finite.
     pub fn from_json_str(text: &str) -> Result<Map, MapError> {
-        let value: Value = serde_json::from_str(text).map_err(|e| MapError::Json(e.to_string()))?;
+        limits::check_input_bytes("the map file", text.len() as u64).map_err(MapError::Limit)?;
+        let value = strict_json::parse(text).map_err(|e| match e {
+            JsonError::NotFinite(field) => MapError::NotFinite(field),
+            JsonError::Duplicate(field) => MapError::Duplicate(field),
+            e @ JsonError::Syntax { .. } => MapError::Json(e.to_string()),
+        })?;
         Map::from_value(&value)
     }
 
     /// Reads and validates a map from a parsed JSON value.
     pub fn from_value(value: &Value) -> Result<Map, MapError> {
         let root = Fields::object(value, "map")?;
+        root.only(&MAP_KEYS)?;
         let version = root
             .get("version")
             .ok_or_else(|| MapError::Missing("version".into()))?;
@@ -262,6 +320,17 @@ impl Map {
     pub fn validate(&self) -> Result<(), MapError> {
         finite_positive("width", self.width)?;
         finite_positive("height", self.height)?;
+        let limit = |e| MapError::Limit(e);
+        limits::check("the map's width", self.width, MAX_AREA_SIDE, " m").map_err(limit)?;
+        limits::check("the map's height", self.height, MAX_AREA_SIDE, " m").map_err(limit)?;
+        let n = self.obstacles.len();
+        limits::check(
+            "the map's obstacle count",
+            n as f64,
+            MAX_OBSTACLES as f64,
+            "",
+        )
+        .map_err(limit)?;
         for (what, p) in [("start", self.start), ("goal", self.goal)] {
             if !p.is_finite() {
                 return Err(MapError::NotFinite(what.into()));
@@ -289,24 +358,7 @@ impl Map {
             finite_positive("background.height", b.height)?;
         }
         if let Some(o) = self.origin {
-            if !(o.lat.is_finite() && (-90.0..=90.0).contains(&o.lat)) {
-                return Err(MapError::WrongType {
-                    field: "origin.lat".into(),
-                    expected: "a latitude in [-90, 90]",
-                });
-            }
-            if !(o.lon.is_finite() && (-180.0..=180.0).contains(&o.lon)) {
-                return Err(MapError::WrongType {
-                    field: "origin.lon".into(),
-                    expected: "a longitude in [-180, 180]",
-                });
-            }
-            if !(o.rotation.is_finite() && (-180.0..=180.0).contains(&o.rotation)) {
-                return Err(MapError::WrongType {
-                    field: "origin.rotation".into(),
-                    expected: "an angle in [-180, 180] degrees",
-                });
-            }
+            o.validate()?;
         }
         Ok(())
     }
@@ -352,8 +404,34 @@ impl Obstacle {
     }
 }
 
+/// The keys of a map file.
+const MAP_KEYS: [&str; 12] = [
+    "version",
+    "name",
+    "width",
+    "height",
+    "start",
+    "goal",
+    "altitude",
+    "clearance",
+    "obstacles",
+    "background",
+    "origin",
+    "attribution",
+];
+
+/// The keys of an obstacle.
+const OBSTACLE_KEYS: [&str; 6] = ["x", "y", "w", "h", "height", "label"];
+
+/// The keys of a background.
+const BACKGROUND_KEYS: [&str; 5] = ["image", "x", "y", "width", "height"];
+
+/// The keys of an origin.
+const ORIGIN_KEYS: [&str; 3] = ["lat", "lon", "rotation"];
+
 fn read_obstacle(v: &Value, at: &str) -> Result<Obstacle, MapError> {
     let o = Fields::object(v, at)?;
+    o.only(&OBSTACLE_KEYS)?;
     Ok(Obstacle {
         x: o.number("x")?,
         y: o.number("y")?,
@@ -365,6 +443,7 @@ fn read_obstacle(v: &Value, at: &str) -> Result<Obstacle, MapError> {
 }
 
 fn read_background(b: &Fields) -> Result<Background, MapError> {
+    b.only(&BACKGROUND_KEYS)?;
     Ok(Background {
         image: b
             .opt_string("image")?
@@ -377,6 +456,7 @@ fn read_background(b: &Fields) -> Result<Background, MapError> {
 }
 
 fn read_origin(o: &Fields) -> Result<GeoOrigin, MapError> {
+    o.only(&ORIGIN_KEYS)?;
     Ok(GeoOrigin {
         lat: o.number("lat")?,
         lon: o.number("lon")?,
@@ -441,6 +521,17 @@ impl<'a> Fields<'a> {
             key.to_string()
         } else {
             format!("{}.{key}", self.at)
+        }
+    }
+
+    /// Every key is one of `allowed`.
+    fn only(&self, allowed: &'static [&'static str]) -> Result<(), MapError> {
+        match self.obj.keys().find(|k| !allowed.contains(&k.as_str())) {
+            None => Ok(()),
+            Some(k) => Err(MapError::UnknownField {
+                field: self.path(k),
+                expected: allowed,
+            }),
         }
     }
 

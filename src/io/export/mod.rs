@@ -18,6 +18,7 @@ pub use svg::map_svg;
 pub use waypoints::{DEFAULT_WAYPOINT_SPACING, Waypoints, waypoints};
 
 use crate::curve::bspline::BSpline;
+use crate::limits;
 use crate::uav::flight::{FlightRequest, fly};
 use crate::world::collision::World;
 use crate::world::map::Map;
@@ -79,6 +80,7 @@ pub fn path_text(
     rule: Waypoints,
     mission: &MissionOptions,
 ) -> Result<String, ExportError> {
+    check_options(spline, rule, mission)?;
     match format {
         TextFormat::GeoJson => Ok(path_geojson(map, &waypoints(spline, rule))),
         TextFormat::Plan => qgc_plan(map, &waypoints(spline, rule), mission),
@@ -94,6 +96,22 @@ pub fn path_text(
             Ok(trajectory_csv(&flight.trajectory, map.origin))
         }
     }
+}
+
+/// The waypoint rule and the cruise speed within the shared [`crate::limits`].
+pub fn check_options(
+    spline: &BSpline,
+    rule: Waypoints,
+    mission: &MissionOptions,
+) -> Result<(), ExportError> {
+    let bad = |option, message| ExportError::BadOption { option, message };
+    let length = spline.length();
+    match rule {
+        Waypoints::Spacing(v) => limits::check_waypoint_step("spacing", v, length),
+        Waypoints::Tolerance(v) => limits::check_waypoint_step("tolerance", v, 0.0),
+    }
+    .map_err(|m| bad("waypoints:", m))?;
+    limits::check_speed("cruise speed", mission.cruise_speed).map_err(|m| bad("mission:", m))
 }
 
 /// Why an export could not be made.

@@ -134,6 +134,9 @@ fn decode_rgba(bytes: &[u8]) -> Result<Rgba, ExportError> {
     let err = |e: png::DecodingError| ExportError::Image(format!("background PNG: {e}"));
     let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::normalize_to_color8());
+    let header = decoder.read_header_info().map_err(err)?;
+    crate::limits::check_image(header.width.into(), header.height.into())
+        .map_err(|e| ExportError::Image(format!("background PNG: {e}")))?;
     let mut reader = decoder.read_info().map_err(err)?;
     let mut buf = vec![
         0;

@@ -12,6 +12,7 @@ use super::{Cover, DEFAULT_CELL, ImportError, check_cell, place_start_goal};
 use crate::geometry::point::Point;
 use crate::geometry::rect::Rect;
 use crate::io::geo::{LocalFrame, UtmZone, utm_grid_convergence, utm_to_geo};
+use crate::world::map::MapError;
 use crate::world::map::{GeoOrigin, Map, Obstacle};
 use serde_json::Value;
 
@@ -88,6 +89,15 @@ struct Footprint {
 /// the caller may move them. Name and attribution are left empty for the caller.
 pub fn import_geojson(text: &str, options: &GeoJsonOptions) -> Result<Map, ImportError> {
     let cell = check_cell(options.cell)?;
+    if let Some(o) = options.origin {
+        o.validate().map_err(|e| ImportError::BadOption {
+            option: "origin:",
+            message: e.to_string(),
+        })?;
+    }
+    crate::limits::check_input_bytes("the GeoJSON text", text.len() as u64)
+        .map_err(|e| ImportError::NotGeoJson(e.to_string()))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let value: Value =
         serde_json::from_str(text).map_err(|e| ImportError::NotGeoJson(e.to_string()))?;
     let mut footprints = read_footprints(&value)?;
@@ -109,6 +119,11 @@ pub fn import_geojson(text: &str, options: &GeoJsonOptions) -> Result<Map, Impor
     // On the edge lattice, so that obstacles clipped to it keep short sizes.
     let area = round_outward(area);
     let mut map = Map::new(area.width(), area.height(), Point::ORIGIN, Point::ORIGIN);
+    for (what, side) in [("width", map.width), ("height", map.height)] {
+        let limit = crate::limits::MAX_AREA_SIDE;
+        crate::limits::check(&format!("the area's {what}"), side, limit, " m")
+            .map_err(|e| ImportError::Map(MapError::Limit(e)))?;
+    }
     map.origin = origin;
     for f in &footprints {
         let rings: Vec<Vec<Point>> = f
@@ -378,7 +393,14 @@ fn read_feature(f: &Value, i: usize, out: &mut Vec<Footprint>) -> Result<(), Imp
         });
     }
     let props = f.get("properties");
-    let height = props.and_then(building_height);
+    let height = props
+        .map(building_height)
+        .transpose()
+        .map_err(|key| ImportError::BadGeometry {
+            feature: i,
+            message: format!("properties.{key} is not a finite number"),
+        })?
+        .flatten();
     let label = props.and_then(label_of);
     match f.get("geometry") {
         None | Some(Value::Null) => Ok(()),
@@ -482,31 +504,36 @@ fn read_position(p: &Value) -> Option<[f64; 2]> {
     }
 }
 
-/// `height` in metres (a number, or text starting with one, like "12.13 m"), else
-/// `levels` (or `building:levels`) times [`LEVEL_HEIGHT`].
-fn building_height(props: &Value) -> Option<f64> {
-    let number = |key: &str| {
-        props
-            .get(key)
-            .and_then(leading_number)
-            .filter(|v| v.is_finite() && *v >= 0.0)
+/// `height` in metres (a number, or text holding one with an optional unit, like "12.13 m"
+/// or "1.2e1"), else `levels` (or `building:levels`) times [`LEVEL_HEIGHT`]. A value that
+/// reads as a number but not a finite one ("1e400", "inf") is an error naming its key;
+/// text that is no number ("tall") or a negative height is skipped.
+fn building_height(props: &Value) -> Result<Option<f64>, &'static str> {
+    let number = |key: &'static str| match props.get(key).and_then(number_in) {
+        Some(v) if !v.is_finite() => Err(key),
+        v => Ok(v.filter(|v| *v >= 0.0)),
     };
-    number("height").or_else(|| {
-        number("levels")
-            .or_else(|| number("building:levels"))
-            .map(|l| l * LEVEL_HEIGHT)
-    })
+    if let Some(h) = number("height")? {
+        return Ok(Some(h));
+    }
+    let levels = match number("levels")? {
+        Some(l) => Some(l),
+        None => number("building:levels")?,
+    };
+    Ok(levels.map(|l| l * LEVEL_HEIGHT))
 }
 
-fn leading_number(v: &Value) -> Option<f64> {
+/// The number a JSON number or a text (`"12"`, `"12.5 m"`, `"12m"`, `"1.2e1"`) starts with.
+fn number_in(v: &Value) -> Option<f64> {
     match v {
         Value::Number(n) => n.as_f64(),
         Value::String(s) => {
             let s = s.trim();
-            let end = s
-                .find(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
-                .unwrap_or(s.len());
-            s[..end].parse().ok()
+            let prefix = |ok: fn(char) -> bool| &s[..s.find(|c| !ok(c)).unwrap_or(s.len())];
+            // With an exponent first ("1.2e1 m"), else the plain digits ("12,5" is 12).
+            let with_exponent = prefix(|c| c.is_ascii_digit() || ".-+eE".contains(c));
+            let plain = prefix(|c| c.is_ascii_digit() || c == '.' || c == '-');
+            with_exponent.parse().or_else(|_| plain.parse()).ok()
         }
         _ => None,
     }

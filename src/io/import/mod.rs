@@ -263,6 +263,45 @@ pub fn place_start_goal(map: &mut Map) -> Result<(), ImportError> {
     Ok(())
 }
 
+/// Start and goal of a map made from `grid` (cells `cell` metres square): as
+/// [`place_start_goal`] where its coarse search finds room, else the centres of the free
+/// cells nearest the south-west and north-east corners, preferring cells whose eight
+/// neighbours are free too. Any grid with a free cell gets both, however thin its free
+/// space (a 150 x 1 strip, a checkerboard, 4-pixel stripes).
+pub fn place_start_goal_on_grid(map: &mut Map, grid: &Grid, cell: f64) -> Result<(), ImportError> {
+    if place_start_goal(map).is_ok() {
+        return Ok(());
+    }
+    let (w, h) = (grid.width, grid.height);
+    let free = |c: usize, r: usize| !grid.blocked(c, r);
+    let roomy = |c: usize, r: usize| {
+        (r.saturating_sub(1)..=(r + 1).min(h - 1))
+            .all(|rr| (c.saturating_sub(1)..=(c + 1).min(w - 1)).all(|cc| free(cc, rr)))
+    };
+    let nearest = |key: &dyn Fn(usize, usize) -> usize| {
+        let mut best: [Option<(usize, usize, usize)>; 2] = [None, None]; // [roomy, any]
+        for r in 0..h {
+            for c in (0..w).filter(|&c| free(c, r)) {
+                let k = key(c, r);
+                let slot = usize::from(!roomy(c, r));
+                for b in best.iter_mut().skip(slot) {
+                    if b.is_none_or(|b| k < b.0) {
+                        *b = Some((k, c, r));
+                    }
+                }
+            }
+        }
+        best[0]
+            .or(best[1])
+            .map(|(_, c, r)| Point::new((c as f64 + 0.5) * cell, (r as f64 + 0.5) * cell))
+    };
+    map.start = nearest(&|c, r| c * c + r * r).ok_or(ImportError::NoFreeSpace("start"))?;
+    let (far_c, far_r) = (w - 1, h - 1);
+    map.goal = nearest(&|c, r| (far_c - c).pow(2) + (far_r - r).pow(2))
+        .ok_or(ImportError::NoFreeSpace("goal"))?;
+    Ok(())
+}
+
 fn free_near(map: &Map, corner: Point) -> Option<Point> {
     let world = World::new(map);
     let area = map.area();

@@ -8,7 +8,7 @@
 //! square, with the map's `y` running north (up), so row `r` lies at `y = (H - 1 - r) * cell`.
 
 use super::cover::Grid;
-use super::{ImportError, check_cell, place_start_goal};
+use super::{ImportError, check_cell, place_start_goal_on_grid};
 use crate::geometry::point::Point;
 use crate::world::map::{Map, Obstacle};
 
@@ -75,6 +75,7 @@ pub fn parse_movingai_map(text: &str) -> Result<Grid, ImportError> {
     }
     let width = width.ok_or_else(|| bad(1, "the header has no width".into()))?;
     let height = height.ok_or_else(|| bad(1, "the header has no height".into()))?;
+    crate::limits::check_grid(width as u64, height as u64).map_err(|e| bad(1, e.to_string()))?;
     let rows: Vec<(usize, &str)> = lines.filter(|(_, l)| !l.is_empty()).collect();
     if rows.len() != height {
         return Err(ImportError::SizeMismatch {
@@ -83,8 +84,8 @@ pub fn parse_movingai_map(text: &str) -> Result<Grid, ImportError> {
             found: rows.len(),
         });
     }
-    let mut grid = Grid::new(width, height);
-    for (i, (n, row)) in rows.iter().enumerate() {
+    // Every row is checked before the grid is allocated: the text, not the header, sizes it.
+    for (n, row) in &rows {
         let count = row.chars().count();
         if count != width {
             return Err(bad(
@@ -92,6 +93,9 @@ pub fn parse_movingai_map(text: &str) -> Result<Grid, ImportError> {
                 format!("row has {count} cells, but the header says width {width}"),
             ));
         }
+    }
+    let mut grid = Grid::new(width, height);
+    for (i, (_, row)) in rows.iter().enumerate() {
         for (col, ch) in row.chars().enumerate() {
             grid.set(col, height - 1 - i, !PASSABLE.contains(&ch));
         }
@@ -167,7 +171,7 @@ pub fn import_movingai(
     let grid = parse_movingai_map(map_text)?;
     let mut map = map_from_grid(&grid, cell);
     match scenario {
-        None => place_start_goal(&mut map)?,
+        None => place_start_goal_on_grid(&mut map, &grid, cell)?,
         Some(s) => {
             if (s.width, s.height) != (grid.width, grid.height) {
                 let message = format!(

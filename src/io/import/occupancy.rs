@@ -2,7 +2,7 @@
 
 use super::cover::Grid;
 use super::movingai::map_from_grid;
-use super::{DEFAULT_CELL, ImportError, check_cell, place_start_goal};
+use super::{DEFAULT_CELL, ImportError, check_cell, place_start_goal_on_grid};
 use crate::world::map::Map;
 
 /// Pixels darker than this (luminance `0..=255`) are obstacles.
@@ -31,6 +31,9 @@ pub fn occupancy_grid_from_png(bytes: &[u8], threshold: u8) -> Result<Grid, Impo
     let image = |e: png::DecodingError| ImportError::Image(format!("PNG: {e}"));
     let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::normalize_to_color8());
+    let header = decoder.read_header_info().map_err(image)?;
+    crate::limits::check_image(header.width.into(), header.height.into())
+        .map_err(|e| ImportError::Image(format!("PNG: {e}")))?;
     let mut reader = decoder.read_info().map_err(image)?;
     let size = reader
         .output_buffer_size()
@@ -74,7 +77,7 @@ pub fn import_occupancy_png(bytes: &[u8], options: &OccupancyOptions) -> Result<
     let cell = check_cell(options.cell)?;
     let grid = occupancy_grid_from_png(bytes, options.threshold)?;
     let mut map = map_from_grid(&grid, cell);
-    place_start_goal(&mut map)?;
+    place_start_goal_on_grid(&mut map, &grid, cell)?;
     map.validate()?;
     Ok(map)
 }

@@ -96,14 +96,77 @@ fn origin_rotation_is_optional_and_round_trips() {
 
 #[test]
 fn non_finite_numbers_are_refused() {
-    // JSON has no NaN; a huge literal is refused by the parser, naming where it is.
-    assert!(
-        error_of(r#"{"version": 1, "width": 1e999}"#).contains("number out of range at line 1")
-    );
+    // JSON has no NaN; a huge literal or a NaN is refused naming its field (issue 10 item 8).
+    for bad in ["1e999", "NaN", "Infinity", "-Infinity"] {
+        assert_eq!(
+            error_of(&format!(r#"{{"version": 1, "width": {bad}}}"#)),
+            "width must be a finite number",
+            "{bad}"
+        );
+    }
     let mut m = Map::from_json_str(GOOD).unwrap();
     m.obstacles[0].x = f64::NAN;
     assert_eq!(
         m.validate().unwrap_err().to_string(),
         "obstacles[0].x must be a finite number"
+    );
+}
+
+/// Issue 10 item 5: `"obstacle"` for `"obstacles"` was ignored, so the map planned straight
+/// through its buildings.
+#[test]
+fn unknown_keys_are_refused_naming_them() {
+    let typo = GOOD.replace("\"obstacles\"", "\"obstacle\"");
+    assert_eq!(
+        error_of(&typo),
+        "obstacle is not a map field (expected one of version, name, width, height, start, \
+         goal, altitude, clearance, obstacles, background, origin, attribution)"
+    );
+    let inner = GOOD.replace("\"height\": 12", "\"heigth\": 12");
+    assert!(
+        error_of(&inner).starts_with("obstacles[0].heigth is not a map field"),
+        "{}",
+        error_of(&inner)
+    );
+    let bg = with(
+        "background",
+        r#"{"image": "a.png", "width": 1, "height": 1, "z": 0}"#,
+    );
+    assert!(error_of(&bg).starts_with("background.z is not a map field"));
+}
+
+/// Issue 10 item 5: with a key twice the last one won silently.
+#[test]
+fn duplicate_keys_are_refused_naming_them() {
+    let twice = GOOD.replace("\"width\": 200,", "\"width\": 200, \"width\": 20,");
+    assert_eq!(error_of(&twice), "width is given twice");
+    let inner = GOOD.replace("\"w\": 30,", "\"w\": 30, \"w\": 1,");
+    assert_eq!(error_of(&inner), "obstacles[0].w is given twice");
+}
+
+/// Strings are not numbers, and a byte-order mark does not hide the map (issue 10 item 8).
+#[test]
+fn strings_are_not_numbers_and_a_bom_is_skipped() {
+    let text = GOOD.replace("\"width\": 200", "\"width\": \"200\"");
+    assert_eq!(error_of(&text), "width must be a number");
+    assert!(Map::from_json_str(&format!("\u{feff}{GOOD}")).is_ok());
+}
+
+/// Issue 10 items 2 and 5: a 1e300 m area planned to `found` with "length inf m"; areas and
+/// obstacle counts now have limits, and numbers print short (item 8).
+#[test]
+fn areas_and_obstacle_counts_have_limits() {
+    let huge = GOOD.replace("\"width\": 200", "\"width\": 1e300");
+    assert_eq!(
+        error_of(&huge),
+        "the map's width is 1e300 m, over the limit of 1000000 m"
+    );
+    let tiny = GOOD.replace("\"width\": 200", "\"width\": -1e-300");
+    assert_eq!(error_of(&tiny), "width must be > 0, got -1e-300");
+    let mut m = Map::from_json_str(GOOD).unwrap();
+    m.obstacles = vec![Obstacle::new(1.0, 1.0, 1.0, 1.0); crate::limits::MAX_OBSTACLES + 1];
+    assert_eq!(
+        m.validate().unwrap_err().to_string(),
+        "the map's obstacle count is 1000001, over the limit of 1000000"
     );
 }

@@ -174,7 +174,7 @@ fn bad_files_say_what_is_wrong() {
         err(r#"{"type": "Polygon", "coordinates": [[[1, 2], [3, "x"], [1, 1], [1, 2]]]}"#),
         r#"features[0]: position [3,"x"] must be [x, y] numbers"#
     );
-    let huge = r#"{"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 0]]]}"#;
+    let huge = r#"{"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [1, 1], [0, 0]]]}"#;
     let fine = GeoJsonOptions {
         cover: Cover::Cells,
         cell: 0.5,

@@ -1,0 +1,117 @@
+//! The CLI's file side: reading inputs within the shared limits, finding a map's background
+//! image without letting a shared map file read arbitrary paths, and writing to stdout.
+
+use bppt::limits::{self, MAX_BACKGROUND_BYTES, MAX_INPUT_BYTES};
+use bppt::world::map::Map;
+use std::io::{Read, Write};
+use std::path::{Component, Path};
+
+/// The bytes of a file the user named, at most `limit` of them (a FIFO or `/dev/zero`
+/// given on the command line is read only that far).
+pub fn read_limited(path: &str, limit: u64) -> Result<Vec<u8>, String> {
+    let cannot = |e: std::io::Error| format!("cannot read {path}: {e}");
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    let meta = file.metadata().map_err(cannot)?;
+    if meta.is_dir() {
+        return Err(format!("cannot read {path}: it is a directory"));
+    }
+    let too_big = |n: u64| {
+        limits::check(&format!("{path}'s size"), n as f64, limit as f64, " bytes")
+            .map_err(|e| e.to_string())
+    };
+    if meta.is_file() {
+        too_big(meta.len())?;
+    }
+    let mut bytes = Vec::new();
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    too_big(bytes.len() as u64)?;
+    Ok(bytes)
+}
+
+/// A text file the user named, within [`MAX_INPUT_BYTES`].
+pub fn read_text(path: &str) -> Result<String, String> {
+    String::from_utf8(read_bytes(path)?)
+        .map_err(|e| format!("cannot read {path}: not UTF-8 text ({e})"))
+}
+
+/// A file the user named, within [`MAX_INPUT_BYTES`].
+pub fn read_bytes(path: &str) -> Result<Vec<u8>, String> {
+    read_limited(path, MAX_INPUT_BYTES)
+}
+
+/// The map's background image bytes: `given` (a file the user passed with `--background`)
+/// as it is, else the map's `background.image` resolved in the map file's folder. A map is
+/// data people share, so its image must be a relative path that stays in that folder and a
+/// regular file under [`MAX_BACKGROUND_BYTES`]. `None` when there is nothing to draw
+/// (no background, a `data:` URL, or a missing file, which is reported on stderr).
+pub fn background_bytes(
+    map: &Map,
+    map_path: &str,
+    given: Option<&str>,
+) -> Result<Option<Vec<u8>>, String> {
+    if let Some(p) = given {
+        return read_limited(p, MAX_BACKGROUND_BYTES).map(Some);
+    }
+    let Some(b) = &map.background else {
+        return Ok(None);
+    };
+    if b.image.starts_with("data:") {
+        return Ok(None);
+    }
+    let refuse = |why: &str| {
+        Err(format!(
+            "{map_path}: background.image '{}' {why} (pass --background FILE to draw a file of your choice)",
+            b.image.escape_debug()
+        ))
+    };
+    let rel = Path::new(&b.image);
+    let inside = rel
+        .components()
+        .all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
+    if b.image.is_empty() || !inside {
+        return refuse("must be a file in the map's folder (a relative path without '..')");
+    }
+    let dir = match Path::new(map_path).parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let file = dir.join(rel);
+    let meta = match std::fs::metadata(&file) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            eprintln!(
+                "bppt: {map_path}: background {} not found; drawn without it",
+                file.display()
+            );
+            return Ok(None);
+        }
+        Err(e) => return Err(format!("cannot read {}: {e}", file.display())),
+    };
+    if !meta.is_file() {
+        return refuse("is not a regular file");
+    }
+    // A symbolic link inside the folder may still point out of it.
+    let real = |p: &Path| std::fs::canonicalize(p).map_err(|e| format!("{}: {e}", p.display()));
+    if !real(&file)?.starts_with(real(dir)?) {
+        return refuse("leads out of the map's folder");
+    }
+    read_limited(&file.to_string_lossy(), MAX_BACKGROUND_BYTES).map(Some)
+}
+
+/// Writes all of `bytes` to stdout; a closed reader (`| head`) is not an error.
+pub fn write_stdout(bytes: &[u8]) -> Result<(), String> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(bytes).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("cannot write the output: {e}"))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Writes `bytes` to the file `path`.
+pub fn write_file(path: &str, bytes: &[u8]) -> Result<(), String> {
+    std::fs::write(path, bytes).map_err(|e| format!("cannot write {path}: {e}"))
+}
