@@ -244,7 +244,7 @@ pub fn check_cell(cell: f64) -> Result<f64, ImportError> {
     } else {
         Err(ImportError::BadOption {
             option: "cell",
-            message: format!("must be a size > 0 in metres, got {cell}"),
+            message: format!("must be a size > 0 in metres, got {}", crate::limits::Num(cell)),
         })
     }
 }

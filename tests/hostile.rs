@@ -1,0 +1,424 @@
+//! Issue 10, one test per item: hostile and huge input to the `bppt` command gives one clear
+//! line and a non-zero exit, in bounded memory, never a panic (exit 101) or an abort (134).
+//! Every input is generated here and small; none is committed.
+
+use bppt::io::import::imagery::encode_gray_png;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("bppt-hostile-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs `bppt` and returns (exit code, stdout, stderr).
+fn bppt(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// Exit 2 with one line on stderr that contains `needle`.
+fn refused(args: &[&str], needle: &str) -> String {
+    let (code, _, err) = bppt(args);
+    assert_eq!(code, 2, "{args:?}: {err}");
+    assert!(err.contains(needle), "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    err
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn map_json(width: f64, height: f64, obstacles: &str) -> String {
+    format!(
+        r#"{{"version": 1, "width": {width}, "height": {height}, "start": [1, 1],
+            "goal": [{}, {}], "obstacles": [{obstacles}]}}"#,
+        width - 1.0,
+        height - 1.0
+    )
+}
+
+fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, bytes).unwrap();
+    p
+}
+
+/// A PNG whose header declares `width x height` pixels of 1-bit grey, with a tiny body.
+fn png_header_only(width: u32, height: u32) -> Vec<u8> {
+    fn crc32(bytes: &[u8]) -> u32 {
+        let mut c = !0u32;
+        for &b in bytes {
+            c ^= u32::from(b);
+            for _ in 0..8 {
+                c = if c & 1 == 1 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
+            }
+        }
+        !c
+    }
+    fn chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
+        out.extend_from_slice(&(data.len() as u32).to_be_bytes());
+        let mut body = kind.to_vec();
+        body.extend_from_slice(data);
+        out.extend_from_slice(&body);
+        out.extend_from_slice(&crc32(&body).to_be_bytes());
+    }
+    let mut out = b"\x89PNG\r\n\x1a\n".to_vec();
+    let mut ihdr = width.to_be_bytes().to_vec();
+    ihdr.extend_from_slice(&height.to_be_bytes());
+    ihdr.extend_from_slice(&[1, 0, 0, 0, 0]); // 1-bit grey, deflate, no interlace
+    chunk(&mut out, b"IHDR", &ihdr);
+    chunk(&mut out, b"IDAT", &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01]);
+    chunk(&mut out, b"IEND", &[]);
+    out
+}
+
+/// Item 1: 30,000 obstacles over the whole area took 2 GB and 12 s to say `invalid_start`.
+#[test]
+fn item1_many_whole_area_obstacles_plan_quickly() {
+    let dir = temp_dir("item1");
+    let one = r#"{"x": 0, "y": 0, "w": 1000, "h": 1000}"#;
+    let obstacles = vec![one; 30_000].join(",");
+    let map = write(&dir, "m.json", map_json(1000.0, 1000.0, &obstacles));
+    let (code, out, err) = bppt(&["plan", s(&map), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"invalid_start\""), "{out}");
+}
+
+/// Item 2: sizes that asked for gigabytes or terabytes are refused before allocating.
+#[test]
+fn item2_huge_work_is_refused_naming_the_limit() {
+    let dir = temp_dir("item2");
+    let wide = write(&dir, "wide.json", map_json(1e7, 1e7, ""));
+    refused(&["plan", s(&wide)], "the map's width is 10000000 m, over the limit");
+    let big = write(&dir, "big.json", map_json(1e6, 1e6, ""));
+    refused(
+        &["plan", s(&big), "--step", "0.01"],
+        "step 0.01 m is too fine for a 1000000 m area",
+    );
+    refused(&["bench", s(&big), "--steps", "0.01"], "too fine");
+    let far = r#"{"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:3395"}},
+        "features": [{"type": "Feature", "properties": {}, "geometry": {"type": "Polygon",
+        "coordinates": [[[0, 0], [1e20, 0], [1e20, 1e20], [0, 0]]]}}]}"#;
+    let far = write(&dir, "far.geojson", far);
+    refused(&["import", s(&far)], "over the limit of 1000000 m");
+    let ends = r#"{"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [[[-170, -70], [-169.9, -70], [-169.9, -69.9], [-170, -70]]]}},
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [[[170, 80], [170.1, 80], [170.1, 80.1], [170, 80]]]}}]}"#;
+    let ends = write(&dir, "ends.geojson", ends);
+    refused(&["import", s(&ends)], "over the limit of 1000000 m");
+    let tall = write(
+        &dir,
+        "tall.map",
+        format!(
+            "type octile\nheight 1000000\nwidth 1000000\nmap\n{}",
+            ".\n".repeat(1000)
+        ),
+    );
+    refused(&["import", s(&tall)], "over the limit of 100000000 cells");
+    // Rows are checked before the grid is allocated: 1,000,000 one-cell rows under a header
+    // that claims 10,000 columns.
+    let claim = write(
+        &dir,
+        "claim.map",
+        format!("type octile\nheight 100000\nwidth 1000\nmap\n{}", ".\n".repeat(100_000)),
+    );
+    refused(&["import", s(&claim)], "row has 1 cells, but the header says width 1000");
+    let png = write(&dir, "huge.png", png_header_only(60_000, 60_000));
+    refused(
+        &["import", s(&png)],
+        "the image size 60000 x 60000 is 3600000000 pixels, over the limit of 100000000 pixels",
+    );
+    let with_bg = write(
+        &dir,
+        "bg.json",
+        r#"{"version": 1, "width": 100, "height": 100, "start": [1, 1], "goal": [99, 99],
+            "background": {"image": "huge.png", "width": 100, "height": 100}}"#,
+    );
+    refused(
+        &["export", s(&with_bg), "--format", "png", "-o", s(&dir.join("o.png"))],
+        "the image size 60000 x 60000",
+    );
+}
+
+/// Item 3: `background.image` is a relative path inside the map's folder, to a regular file.
+#[test]
+fn item3_background_images_stay_in_the_maps_folder() {
+    let dir = temp_dir("item3");
+    let out = dir.join("out.png");
+    let map_with = |name: &str, image: &str| {
+        write(
+            &dir,
+            name,
+            format!(
+                r#"{{"version": 1, "width": 40, "height": 40, "start": [1, 1], "goal": [39, 39],
+                    "background": {{"image": "{image}", "width": 40, "height": 40}}}}"#
+            ),
+        )
+    };
+    fn export<'a>(map: &'a Path, out: &'a Path) -> Vec<&'a str> {
+        vec!["export", s(map), "--format", "png", "-o", s(out)]
+    }
+    let passwd = map_with("passwd.json", "../../../../etc/passwd");
+    refused(&export(&passwd, &out), "a relative path without '..'");
+    let zero = map_with("zero.json", "/dev/zero");
+    refused(&export(&zero, &out), "a relative path without '..'");
+    let status = Command::new("mkfifo").arg(dir.join("fifo.png")).status();
+    if status.is_ok_and(|s| s.success()) {
+        let fifo = map_with("fifo.json", "fifo.png");
+        refused(&export(&fifo, &out), "is not a regular file");
+    }
+    #[cfg(unix)]
+    {
+        let _ = std::os::unix::fs::symlink("/etc/hostname", dir.join("link.png"));
+        let link = map_with("link.json", "link.png");
+        refused(&export(&link, &out), "leads out of the map's folder");
+    }
+    // An image in the folder is drawn; one elsewhere is drawn when passed on the command line.
+    let png = encode_gray_png(4, 4, &[200; 16]).unwrap();
+    write(&dir, "ok.png", &png);
+    let ok = map_with("ok.json", "ok.png");
+    let (code, _, err) = bppt(&export(&ok, &out));
+    assert_eq!(code, 0, "{err}");
+    let elsewhere = temp_dir("item3-elsewhere").join("bg.png");
+    std::fs::write(&elsewhere, &png).unwrap();
+    let mut args = export(&passwd, &out);
+    args.extend(["--background", s(&elsewhere)]);
+    let (code, _, err) = bppt(&args);
+    assert_eq!(code, 0, "{err}");
+}
+
+/// Item 4: `import` to stdout panicked on a closed pipe and on a full disk.
+#[test]
+fn item4_import_to_a_closed_pipe_or_a_full_disk_exits_cleanly() {
+    let dir = temp_dir("item4");
+    let rows = format!("{}\n", ".".repeat(300)).repeat(300);
+    let grid = write(&dir, "g.map", format!("type octile\nheight 300\nwidth 300\nmap\n{rows}"));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_bppt"))
+        .args(["import", s(&grid)])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader goes away, as `| head -c1` does
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    if let Ok(full) = std::fs::File::create("/dev/full") {
+        let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
+            .args(["import", s(&grid)])
+            .stdout(full)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.contains("cannot write the output"), "{err}");
+    }
+}
+
+/// Item 5: a typo'd key, a key twice, a height as text with an exponent, an overflowing one.
+#[test]
+fn item5_silent_misreads_are_errors_or_read_right() {
+    let dir = temp_dir("item5");
+    let typo = write(
+        &dir,
+        "typo.json",
+        map_json(100.0, 100.0, r#"{"x": 40, "y": 0, "w": 20, "h": 100}"#)
+            .replace("\"obstacles\"", "\"obstacle\""),
+    );
+    refused(&["plan", s(&typo)], "obstacle is not a map field");
+    let twice = write(
+        &dir,
+        "twice.json",
+        map_json(100.0, 100.0, "").replace("\"width\": 100,", "\"width\": 100, \"width\": 50,"),
+    );
+    refused(&["plan", s(&twice)], "width is given twice");
+    let feature = |height: &str| {
+        format!(
+            r#"{{"type": "Feature", "properties": {{"height": {height}}}, "geometry": {{"type": "Polygon",
+            "coordinates": [[[24.9400, 60.1700], [24.9405, 60.1700], [24.9405, 60.1703], [24.9400, 60.1700]]]}}}}"#
+        )
+    };
+    let two = format!(
+        r#"{{"type": "FeatureCollection", "features": [{}, {}]}}"#,
+        feature("\"1.2e1\""),
+        feature("3")
+    );
+    let gj = write(&dir, "h.geojson", two);
+    let (code, out, err) = bppt(&["import", s(&gj), "--origin", "60.1699,24.9399"]);
+    assert_eq!(code, 0, "{err}");
+    let m = bppt::Map::from_json_str(&out).unwrap();
+    assert!(m.obstacles.iter().any(|o| o.height == Some(12.0)), "{out}");
+    let inf = format!(
+        r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+        feature("\"1e400\"")
+    );
+    let gj = write(&dir, "inf.geojson", inf);
+    refused(&["import", s(&gj)], "features[0]: properties.height is not a finite number");
+}
+
+/// Item 6: bad speeds and spacings reached the mission files.
+#[test]
+fn item6_export_refuses_bad_speeds_and_spacings() {
+    let dir = temp_dir("item6");
+    let map = write(
+        &dir,
+        "m.json",
+        map_json(100.0, 100.0, "").replace(
+            "\"version\": 1,",
+            r#""version": 1, "origin": {"lat": 60.17, "lon": 24.94},"#,
+        ),
+    );
+    for speed in ["0", "NaN", "1e308", "-3", "inf"] {
+        refused(
+            &["export", s(&map), "--format", "plan", "--speed", speed],
+            "cruise speed must be a speed in (0, 1000] m/s",
+        );
+    }
+    for spacing in ["0", "-5", "NaN", "1e-300"] {
+        refused(
+            &["export", s(&map), "--format", "plan", "--spacing", spacing],
+            "spacing must be a number of metres >= 0.001",
+        );
+    }
+    refused(
+        &["export", s(&map), "--format", "geojson", "--spacing", "0.001"],
+        "over the limit of 100000 waypoints",
+    );
+    let (code, out, err) = bppt(&["export", s(&map), "--format", "plan", "--speed", "12"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"cruiseSpeed\": 12"), "{out}");
+}
+
+/// Item 7: importers that found "no free position" in maps with free cells.
+#[test]
+fn item7_thin_free_space_still_gets_a_start_and_a_goal() {
+    let dir = temp_dir("item7");
+    let strip = write(&dir, "strip.map", format!("type octile\nheight 1\nwidth 150\nmap\n{}\n", ".".repeat(150)));
+    let checker: String = (0..200)
+        .map(|r| {
+            (0..200)
+                .map(|c| if (r + c) % 2 == 0 { '.' } else { '@' })
+                .collect::<String>()
+                + "\n"
+        })
+        .collect();
+    let checker = write(&dir, "checker.map", format!("type octile\nheight 200\nwidth 200\nmap\n{checker}"));
+    let wide = write(&dir, "wide.png", encode_gray_png(200, 1, &[255; 200]).unwrap());
+    let tall = write(&dir, "tall.png", encode_gray_png(1, 200, &[255; 200]).unwrap());
+    let stripes: Vec<u8> = (0..800 * 800)
+        .map(|i| if (i % 800) / 4 % 2 == 0 { 0 } else { 255 })
+        .collect();
+    let stripes = write(&dir, "stripes.png", encode_gray_png(800, 800, &stripes).unwrap());
+    for file in [&strip, &checker, &wide, &tall, &stripes] {
+        let (code, out, err) = bppt(&["import", s(file)]);
+        assert_eq!(code, 0, "{}: {err}", file.display());
+        let m = bppt::Map::from_json_str(&out).unwrap();
+        let world = bppt::World::new(&m);
+        assert!(world.point_free(m.start) && world.point_free(m.goal), "{}", file.display());
+    }
+}
+
+/// Item 8: errors that printed 300 digits, blamed the wrong thing or wrote broken XML.
+#[test]
+fn item8_errors_name_the_problem_shortly() {
+    let dir = temp_dir("item8");
+    let grid = write(&dir, "g.map", "type octile\nheight 2\nwidth 2\nmap\n..\n..\n");
+    let err = refused(&["import", s(&grid), "--cell", "1e300"], "is 2e300 m, over the limit");
+    assert!(err.len() < 200, "{err}");
+    let nan = write(&dir, "nan.json", map_json(100.0, 100.0, r#"{"x": NaN, "y": 0, "w": 1, "h": 1}"#));
+    refused(&["plan", s(&nan)], "obstacles[0].x must be a finite number");
+    let gj = write(
+        &dir,
+        "o.geojson",
+        r#"{"type": "Polygon", "coordinates": [[[24.94, 60.17], [24.95, 60.17], [24.95, 60.18], [24.94, 60.17]]]}"#,
+    );
+    refused(&["import", s(&gj), "--origin", "100,500"], "origin.lat must be a latitude in [-90, 90]");
+    let labelled = write(
+        &dir,
+        "l.json",
+        map_json(100.0, 100.0, r#"{"x": 40, "y": 40, "w": 10, "h": 10, "label": "a\u0000b"}"#),
+    );
+    let (code, svg, err) = bppt(&["export", s(&labelled), "--format", "svg"]);
+    assert_eq!(code, 0, "{err}");
+    roxmltree::Document::parse(&svg).expect("well-formed SVG");
+}
+
+/// Item 9: `--help` and `--version` on every command.
+#[test]
+fn item9_help_and_version_work_everywhere() {
+    for cmd in [&[][..], &["plan"], &["bench"], &["import"], &["export"]] {
+        for flag in ["--help", "-h", "--version"] {
+            let mut args = cmd.to_vec();
+            args.push(flag);
+            let (code, out, err) = bppt(&args);
+            assert_eq!(code, 0, "{args:?}: {err}");
+            assert!(out.contains("usage") || out.contains("bppt 0"), "{args:?}: {out}");
+        }
+    }
+}
+
+/// A 16-bit GeoTIFF of `w x h` pixels at `scale` units per pixel, north-west corner at
+/// (500000, 4000000), written with `compression`.
+fn geotiff(path: &Path, w: u32, h: u32, scale: f64, compression: tiff::encoder::Compression) {
+    use tiff::encoder::{TiffEncoder, colortype::Gray16};
+    use tiff::tags::Tag;
+    let file = std::fs::File::create(path).unwrap();
+    let mut enc = TiffEncoder::new(file).unwrap().with_compression(compression);
+    let mut image = enc.new_image::<Gray16>(w, h).unwrap();
+    let e = image.encoder();
+    e.write_tag(Tag::Unknown(33550), &[scale, scale, 0.0][..]).unwrap();
+    e.write_tag(Tag::Unknown(33922), &[0.0, 0.0, 0.0, 500_000.0, 4_000_000.0, 0.0][..])
+        .unwrap();
+    let samples: Vec<u16> = (0..w * h).map(|i| (i * 37 % 65536) as u16).collect();
+    image.write_data(&samples).unwrap();
+}
+
+/// Item 8: LZW and Deflate GeoTIFFs (the common encodings) were refused; a pixel scale of
+/// NaN or 0 was blamed on the labels file after the PNG had been written.
+#[test]
+fn item8_geotiffs_lzw_deflate_and_bad_scales() {
+    use tiff::encoder::{Compression, DeflateLevel};
+    let dir = temp_dir("item8-tiff");
+    let labels = write(
+        &dir,
+        "labels.geojson",
+        r#"{"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32616"}},
+            "features": [{"type": "Feature", "properties": {}, "geometry": {"type": "Polygon",
+            "coordinates": [[[500010, 3999960], [500020, 3999960], [500020, 3999970], [500010, 3999960]]]}}]}"#,
+    );
+    for (name, c) in [
+        ("lzw.tif", Compression::Lzw),
+        ("deflate.tif", Compression::Deflate(DeflateLevel::Balanced)),
+    ] {
+        let tif = dir.join(name);
+        geotiff(&tif, 40, 40, 1.0, c);
+        let out = dir.join(format!("{name}.json"));
+        let (code, _, err) = bppt(&["import", s(&tif), "--labels", s(&labels), "-o", s(&out)]);
+        assert_eq!(code, 0, "{name}: {err}");
+        let m = bppt::Map::from_json_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        assert_eq!((m.width, m.height), (40.0, 40.0));
+        assert!(out.with_extension("png").exists());
+    }
+    for scale in [0.0, f64::NAN] {
+        let tif = dir.join("bad.tif");
+        geotiff(&tif, 8, 8, scale, Compression::Uncompressed);
+        let out = dir.join("bad.json");
+        let err = refused(
+            &["import", s(&tif), "--labels", s(&labels), "-o", s(&out)],
+            "the GeoTIFF pixel scale must be finite and > 0",
+        );
+        assert!(err.contains("bad.tif"), "{err}");
+        assert!(!out.with_extension("png").exists(), "no PNG is written for a bad tile");
+    }
+}
