@@ -60,7 +60,11 @@ fn png_header_only(width: u32, height: u32) -> Vec<u8> {
         for &b in bytes {
             c ^= u32::from(b);
             for _ in 0..8 {
-                c = if c & 1 == 1 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
+                c = if c & 1 == 1 {
+                    0xEDB8_8320 ^ (c >> 1)
+                } else {
+                    c >> 1
+                };
             }
         }
         !c
@@ -77,7 +81,11 @@ fn png_header_only(width: u32, height: u32) -> Vec<u8> {
     ihdr.extend_from_slice(&height.to_be_bytes());
     ihdr.extend_from_slice(&[1, 0, 0, 0, 0]); // 1-bit grey, deflate, no interlace
     chunk(&mut out, b"IHDR", &ihdr);
-    chunk(&mut out, b"IDAT", &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01]);
+    chunk(
+        &mut out,
+        b"IDAT",
+        &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01],
+    );
     chunk(&mut out, b"IEND", &[]);
     out
 }
@@ -99,7 +107,10 @@ fn item1_many_whole_area_obstacles_plan_quickly() {
 fn item2_huge_work_is_refused_naming_the_limit() {
     let dir = temp_dir("item2");
     let wide = write(&dir, "wide.json", map_json(1e7, 1e7, ""));
-    refused(&["plan", s(&wide)], "the map's width is 10000000 m, over the limit");
+    refused(
+        &["plan", s(&wide)],
+        "the map's width is 10000000 m, over the limit",
+    );
     let big = write(&dir, "big.json", map_json(1e6, 1e6, ""));
     refused(
         &["plan", s(&big), "--step", "0.01"],
@@ -130,9 +141,15 @@ fn item2_huge_work_is_refused_naming_the_limit() {
     let claim = write(
         &dir,
         "claim.map",
-        format!("type octile\nheight 100000\nwidth 1000\nmap\n{}", ".\n".repeat(100_000)),
+        format!(
+            "type octile\nheight 100000\nwidth 1000\nmap\n{}",
+            ".\n".repeat(100_000)
+        ),
     );
-    refused(&["import", s(&claim)], "row has 1 cells, but the header says width 1000");
+    refused(
+        &["import", s(&claim)],
+        "row has 1 cells, but the header says width 1000",
+    );
     let png = write(&dir, "huge.png", png_header_only(60_000, 60_000));
     refused(
         &["import", s(&png)],
@@ -145,7 +162,14 @@ fn item2_huge_work_is_refused_naming_the_limit() {
             "background": {"image": "huge.png", "width": 100, "height": 100}}"#,
     );
     refused(
-        &["export", s(&with_bg), "--format", "png", "-o", s(&dir.join("o.png"))],
+        &[
+            "export",
+            s(&with_bg),
+            "--format",
+            "png",
+            "-o",
+            s(&dir.join("o.png")),
+        ],
         "the image size 60000 x 60000",
     );
 }
@@ -202,7 +226,11 @@ fn item3_background_images_stay_in_the_maps_folder() {
 fn item4_import_to_a_closed_pipe_or_a_full_disk_exits_cleanly() {
     let dir = temp_dir("item4");
     let rows = format!("{}\n", ".".repeat(300)).repeat(300);
-    let grid = write(&dir, "g.map", format!("type octile\nheight 300\nwidth 300\nmap\n{rows}"));
+    let grid = write(
+        &dir,
+        "g.map",
+        format!("type octile\nheight 300\nwidth 300\nmap\n{rows}"),
+    );
     let mut child = Command::new(env!("CARGO_BIN_EXE_bppt"))
         .args(["import", s(&grid)])
         .stdout(Stdio::piped())
@@ -264,7 +292,10 @@ fn item5_silent_misreads_are_errors_or_read_right() {
         feature("\"1e400\"")
     );
     let gj = write(&dir, "inf.geojson", inf);
-    refused(&["import", s(&gj)], "features[0]: properties.height is not a finite number");
+    refused(
+        &["import", s(&gj)],
+        "features[0]: properties.height is not a finite number",
+    );
 }
 
 /// Item 6: bad speeds and spacings reached the mission files.
@@ -292,7 +323,14 @@ fn item6_export_refuses_bad_speeds_and_spacings() {
         );
     }
     refused(
-        &["export", s(&map), "--format", "geojson", "--spacing", "0.001"],
+        &[
+            "export",
+            s(&map),
+            "--format",
+            "geojson",
+            "--spacing",
+            "0.001",
+        ],
         "over the limit of 100000 waypoints",
     );
     let (code, out, err) = bppt(&["export", s(&map), "--format", "plan", "--speed", "12"]);
@@ -304,7 +342,14 @@ fn item6_export_refuses_bad_speeds_and_spacings() {
 #[test]
 fn item7_thin_free_space_still_gets_a_start_and_a_goal() {
     let dir = temp_dir("item7");
-    let strip = write(&dir, "strip.map", format!("type octile\nheight 1\nwidth 150\nmap\n{}\n", ".".repeat(150)));
+    let strip = write(
+        &dir,
+        "strip.map",
+        format!(
+            "type octile\nheight 1\nwidth 150\nmap\n{}\n",
+            ".".repeat(150)
+        ),
+    );
     let checker: String = (0..200)
         .map(|r| {
             (0..200)
@@ -313,19 +358,39 @@ fn item7_thin_free_space_still_gets_a_start_and_a_goal() {
                 + "\n"
         })
         .collect();
-    let checker = write(&dir, "checker.map", format!("type octile\nheight 200\nwidth 200\nmap\n{checker}"));
-    let wide = write(&dir, "wide.png", encode_gray_png(200, 1, &[255; 200]).unwrap());
-    let tall = write(&dir, "tall.png", encode_gray_png(1, 200, &[255; 200]).unwrap());
+    let checker = write(
+        &dir,
+        "checker.map",
+        format!("type octile\nheight 200\nwidth 200\nmap\n{checker}"),
+    );
+    let wide = write(
+        &dir,
+        "wide.png",
+        encode_gray_png(200, 1, &[255; 200]).unwrap(),
+    );
+    let tall = write(
+        &dir,
+        "tall.png",
+        encode_gray_png(1, 200, &[255; 200]).unwrap(),
+    );
     let stripes: Vec<u8> = (0..800 * 800)
         .map(|i| if (i % 800) / 4 % 2 == 0 { 0 } else { 255 })
         .collect();
-    let stripes = write(&dir, "stripes.png", encode_gray_png(800, 800, &stripes).unwrap());
+    let stripes = write(
+        &dir,
+        "stripes.png",
+        encode_gray_png(800, 800, &stripes).unwrap(),
+    );
     for file in [&strip, &checker, &wide, &tall, &stripes] {
         let (code, out, err) = bppt(&["import", s(file)]);
         assert_eq!(code, 0, "{}: {err}", file.display());
         let m = bppt::Map::from_json_str(&out).unwrap();
         let world = bppt::World::new(&m);
-        assert!(world.point_free(m.start) && world.point_free(m.goal), "{}", file.display());
+        assert!(
+            world.point_free(m.start) && world.point_free(m.goal),
+            "{}",
+            file.display()
+        );
     }
 }
 
@@ -333,21 +398,39 @@ fn item7_thin_free_space_still_gets_a_start_and_a_goal() {
 #[test]
 fn item8_errors_name_the_problem_shortly() {
     let dir = temp_dir("item8");
-    let grid = write(&dir, "g.map", "type octile\nheight 2\nwidth 2\nmap\n..\n..\n");
-    let err = refused(&["import", s(&grid), "--cell", "1e300"], "is 2e300 m, over the limit");
+    let grid = write(
+        &dir,
+        "g.map",
+        "type octile\nheight 2\nwidth 2\nmap\n..\n..\n",
+    );
+    let err = refused(
+        &["import", s(&grid), "--cell", "1e300"],
+        "is 2e300 m, over the limit",
+    );
     assert!(err.len() < 200, "{err}");
-    let nan = write(&dir, "nan.json", map_json(100.0, 100.0, r#"{"x": NaN, "y": 0, "w": 1, "h": 1}"#));
+    let nan = write(
+        &dir,
+        "nan.json",
+        map_json(100.0, 100.0, r#"{"x": NaN, "y": 0, "w": 1, "h": 1}"#),
+    );
     refused(&["plan", s(&nan)], "obstacles[0].x must be a finite number");
     let gj = write(
         &dir,
         "o.geojson",
         r#"{"type": "Polygon", "coordinates": [[[24.94, 60.17], [24.95, 60.17], [24.95, 60.18], [24.94, 60.17]]]}"#,
     );
-    refused(&["import", s(&gj), "--origin", "100,500"], "origin.lat must be a latitude in [-90, 90]");
+    refused(
+        &["import", s(&gj), "--origin", "100,500"],
+        "origin.lat must be a latitude in [-90, 90]",
+    );
     let labelled = write(
         &dir,
         "l.json",
-        map_json(100.0, 100.0, r#"{"x": 40, "y": 40, "w": 10, "h": 10, "label": "a\u0000b"}"#),
+        map_json(
+            100.0,
+            100.0,
+            r#"{"x": 40, "y": 40, "w": 10, "h": 10, "label": "a\u0000b"}"#,
+        ),
     );
     let (code, svg, err) = bppt(&["export", s(&labelled), "--format", "svg"]);
     assert_eq!(code, 0, "{err}");
@@ -363,7 +446,10 @@ fn item9_help_and_version_work_everywhere() {
             args.push(flag);
             let (code, out, err) = bppt(&args);
             assert_eq!(code, 0, "{args:?}: {err}");
-            assert!(out.contains("usage") || out.contains("bppt 0"), "{args:?}: {out}");
+            assert!(
+                out.contains("usage") || out.contains("bppt 0"),
+                "{args:?}: {out}"
+            );
         }
     }
 }
@@ -374,12 +460,18 @@ fn geotiff(path: &Path, w: u32, h: u32, scale: f64, compression: tiff::encoder::
     use tiff::encoder::{TiffEncoder, colortype::Gray16};
     use tiff::tags::Tag;
     let file = std::fs::File::create(path).unwrap();
-    let mut enc = TiffEncoder::new(file).unwrap().with_compression(compression);
+    let mut enc = TiffEncoder::new(file)
+        .unwrap()
+        .with_compression(compression);
     let mut image = enc.new_image::<Gray16>(w, h).unwrap();
     let e = image.encoder();
-    e.write_tag(Tag::Unknown(33550), &[scale, scale, 0.0][..]).unwrap();
-    e.write_tag(Tag::Unknown(33922), &[0.0, 0.0, 0.0, 500_000.0, 4_000_000.0, 0.0][..])
+    e.write_tag(Tag::Unknown(33550), &[scale, scale, 0.0][..])
         .unwrap();
+    e.write_tag(
+        Tag::Unknown(33922),
+        &[0.0, 0.0, 0.0, 500_000.0, 4_000_000.0, 0.0][..],
+    )
+    .unwrap();
     let samples: Vec<u16> = (0..w * h).map(|i| (i * 37 % 65536) as u16).collect();
     image.write_data(&samples).unwrap();
 }
@@ -419,6 +511,9 @@ fn item8_geotiffs_lzw_deflate_and_bad_scales() {
             "the GeoTIFF pixel scale must be finite and > 0",
         );
         assert!(err.contains("bad.tif"), "{err}");
-        assert!(!out.with_extension("png").exists(), "no PNG is written for a bad tile");
+        assert!(
+            !out.with_extension("png").exists(),
+            "no PNG is written for a bad tile"
+        );
     }
 }

@@ -243,86 +243,23 @@ fn import_geotiff(path: &str, opts: &ImportArgs, out: Option<&str>) -> Result<Ma
     Ok(map)
 }
 
-/// A single-band 16-bit GeoTIFF: samples and its north-west corner and pixel size.
-struct GeoTiff {
-    width: u32,
-    height: u32,
-    samples: Vec<u16>,
-    /// Projected coordinates of the top-left corner of the top-left pixel.
-    corner: (f64, f64),
-    /// Pixel size east and south, in CRS units.
-    pixel: (f64, f64),
-}
-
 /// The CLI is native; `wasm-pack test` still compiles it for wasm32, where the `tiff` crate
 /// (a native-only dependency) is absent.
 #[cfg(target_arch = "wasm32")]
-fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
+fn read_geotiff(path: &str) -> Result<import::GeoTiff, String> {
     Err(format!("{path}: GeoTIFF import needs the native bppt"))
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
-    /// TIFF tags of GeoTIFF georeferencing.
-    const TAG_MODEL_PIXEL_SCALE: u16 = 33550;
-    const TAG_MODEL_TIEPOINT: u16 = 33922;
-    const TAG_GEO_KEY_DIRECTORY: u16 = 34735;
-    /// GeoKey `ProjectedCSTypeGeoKey`: the EPSG code of a projected CRS.
-    const GEOKEY_PROJECTED_CS: u16 = 3072;
-    use tiff::decoder::{Decoder, DecodingResult};
-    use tiff::tags::Tag;
-    let err = |e: tiff::TiffError| format!("{path}: {e}");
-    let bytes = read_bytes(path)?;
-    let mut d = Decoder::new(std::io::Cursor::new(bytes)).map_err(err)?;
-    let (width, height) = d.dimensions().map_err(err)?;
-    bppt::limits::check_image(width.into(), height.into()).map_err(|e| format!("{path}: {e}"))?;
-    let samples = match d.read_image().map_err(err)? {
-        DecodingResult::U16(v) if v.len() == (width * height) as usize => v,
-        DecodingResult::U8(v) if v.len() == (width * height) as usize => {
-            v.into_iter().map(|b| u16::from(b) << 8).collect()
-        }
-        _ => return Err(format!("{path}: expected one band of 8- or 16-bit samples")),
-    };
-    let scale = d
-        .get_tag_f64_vec(Tag::Unknown(TAG_MODEL_PIXEL_SCALE))
-        .map_err(|_| format!("{path}: no GeoTIFF ModelPixelScale tag"))?;
-    let tie = d
-        .get_tag_f64_vec(Tag::Unknown(TAG_MODEL_TIEPOINT))
-        .map_err(|_| format!("{path}: no GeoTIFF ModelTiepoint tag"))?;
-    if scale.len() < 2 || tie.len() < 6 {
-        return Err(format!("{path}: malformed GeoTIFF georeferencing tags"));
-    }
-    if !(scale[..2].iter().all(|s| s.is_finite() && *s > 0.0) && tie.iter().all(|t| t.is_finite()))
-    {
-        return Err(format!(
-            "{path}: the GeoTIFF pixel scale must be finite and > 0 and the tie point finite, got scale {:?} and tie point {:?}",
-            &scale[..2],
-            &tie[..6]
-        ));
-    }
-    let keys = d
-        .get_tag_u16_vec(Tag::Unknown(TAG_GEO_KEY_DIRECTORY))
-        .unwrap_or_default();
-    if let Some(code) = keys
-        .chunks_exact(4)
-        .skip(1)
-        .find(|k| k[0] == GEOKEY_PROJECTED_CS)
-        .map(|k| k[3])
-    {
+fn read_geotiff(path: &str) -> Result<import::GeoTiff, String> {
+    let tile = import::read_geotiff(&read_bytes(path)?).map_err(|e| format!("{path}: {e}"))?;
+    if let Some(code) = tile.epsg {
         eprintln!(
-            "bppt: {path}: EPSG:{code}, {width} x {height} px at {} x {} units",
-            scale[0], scale[1]
+            "bppt: {path}: EPSG:{code}, {} x {} px at {} x {} units",
+            tile.width, tile.height, tile.pixel.0, tile.pixel.1
         );
     }
-    // The tie point maps raster (i, j) to (X, Y); the corner is raster (0, 0).
-    let corner = (tie[3] - tie[0] * scale[0], tie[4] + tie[1] * scale[1]);
-    Ok(GeoTiff {
-        width,
-        height,
-        samples,
-        corner,
-        pixel: (scale[0], scale[1]),
-    })
+    Ok(tile)
 }
 
 /// `bppt export`: plan on a map, then write the path (or the view) in another format.

@@ -89,11 +89,14 @@ pub fn map_svg(map: &Map, path: Option<&[Point]>) -> String {
 
 fn escape(text: &str) -> String {
     // XML 1.0 allows no control characters but tab, line feed and carriage return.
-    text.replace(|c: char| c.is_control() && !matches!(c, '\t' | '\n' | '\r'), "\u{fffd}")
-        .replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    text.replace(
+        |c: char| c.is_control() && !matches!(c, '\t' | '\n' | '\r'),
+        "\u{fffd}",
+    )
+    .replace('&', "&amp;")
+    .replace('<', "&lt;")
+    .replace('>', "&gt;")
+    .replace('"', "&quot;")
 }
 
 #[cfg(test)]

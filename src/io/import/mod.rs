@@ -7,6 +7,7 @@
 
 pub mod cover;
 pub mod geojson;
+pub mod geotiff;
 pub mod imagery;
 pub mod movingai;
 pub mod occupancy;
@@ -20,6 +21,9 @@ use std::str::FromStr;
 
 pub use cover::{CellRect, Grid};
 pub use geojson::{GeoJsonOptions, ProjectedExtent, import_geojson};
+pub use geotiff::GeoTiff;
+#[cfg(not(target_arch = "wasm32"))]
+pub use geotiff::read_geotiff;
 pub use movingai::{Scenario, import_movingai, parse_movingai_map, parse_scenarios};
 pub use occupancy::{OccupancyOptions, import_occupancy_png};
 
@@ -244,7 +248,10 @@ pub fn check_cell(cell: f64) -> Result<f64, ImportError> {
     } else {
         Err(ImportError::BadOption {
             option: "cell",
-            message: format!("must be a size > 0 in metres, got {}", crate::limits::Num(cell)),
+            message: format!(
+                "must be a size > 0 in metres, got {}",
+                crate::limits::Num(cell)
+            ),
         })
     }
 }

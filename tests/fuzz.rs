@@ -1,0 +1,327 @@
+//! A bounded fuzz harness on stable Rust (issue 10): every parser (map JSON, GeoJSON,
+//! Moving AI `.map` and `.scen`, occupancy PNG, GeoTIFF) and the planner's requests get
+//! random bytes and mutations of valid inputs (flipped bytes, cuts, repeats, and tokens such
+//! as `NaN`, `1e400`, a second key, a byte-order mark). Each must answer `Ok` or a one-line
+//! error, never panic; what parses must hold its invariants.
+//!
+//! `BPPT_FUZZ_CASES` sets the cases per target (default 200, a few seconds in all; CI runs
+//! the default). `cargo test --test fuzz -- --nocapture` prints how many inputs ran.
+
+use bppt::io::import::imagery::encode_gray_png;
+use bppt::io::import::{self, Cover, GeoJsonOptions};
+use bppt::{Map, Mode, PlanRequest, Status, World, plan};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestRunner};
+
+/// Cases per target.
+fn cases() -> u32 {
+    std::env::var("BPPT_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(200)
+}
+
+/// Tokens that broke parsers before, spliced into valid inputs.
+const TOKENS: &[&str] = &[
+    "NaN", "Infinity", "-Infinity", "1e400", "-1e309", "1e308", "1e-320", "-0", "0", "-5",
+    "99999999999999999999", "\"12\"", "\"1.2e1\"", "null", "true", "[]", "{}", "[", "]", "{",
+    "}", ",", ":", "\"", "\"width\": 1,", "\"obstacle\": [],", "\"x\": 1,", "\u{feff}", "\u{0}",
+    "\n", "\r\n", "@", ".", "height 1000000", "width 1000000", "\t", "version 1",
+];
+
+/// One edit of an input.
+#[derive(Clone, Debug)]
+enum Edit {
+    Flip(usize, u8),
+    Cut(usize, usize),
+    Repeat(usize, usize),
+    Token(usize, usize),
+    Truncate(usize),
+}
+
+fn edits() -> impl Strategy<Value = Vec<Edit>> {
+    let edit = prop_oneof![
+        (any::<usize>(), any::<u8>()).prop_map(|(p, b)| Edit::Flip(p, b)),
+        (any::<usize>(), 0usize..64).prop_map(|(p, n)| Edit::Cut(p, n)),
+        (any::<usize>(), 1usize..64).prop_map(|(p, n)| Edit::Repeat(p, n)),
+        (any::<usize>(), 0..TOKENS.len()).prop_map(|(p, t)| Edit::Token(p, t)),
+        any::<usize>().prop_map(Edit::Truncate),
+    ];
+    proptest::collection::vec(edit, 1..6)
+}
+
+fn apply(seed: &[u8], edits: &[Edit]) -> Vec<u8> {
+    let mut v = seed.to_vec();
+    for e in edits {
+        let at = |p: usize| if v.is_empty() { 0 } else { p % (v.len() + 1) };
+        match *e {
+            Edit::Flip(p, b) if !v.is_empty() => {
+                let i = p % v.len();
+                v[i] ^= b;
+            }
+            Edit::Cut(p, n) => {
+                let i = at(p);
+                let j = (i + n).min(v.len());
+                v.drain(i..j);
+            }
+            Edit::Repeat(p, n) => {
+                let i = at(p);
+                let j = (i + n).min(v.len());
+                let piece = v[i..j].to_vec();
+                v.splice(i..i, piece);
+            }
+            Edit::Token(p, t) => {
+                let i = at(p);
+                v.splice(i..i, TOKENS[t].bytes());
+            }
+            Edit::Truncate(p) => {
+                let i = at(p);
+                v.truncate(i);
+            }
+            Edit::Flip(..) => {}
+        }
+    }
+    v
+}
+
+/// Inputs: a mutation of one of `seeds`, or plain random bytes.
+fn inputs(seeds: Vec<Vec<u8>>) -> impl Strategy<Value = Vec<u8>> {
+    let n = seeds.len();
+    prop_oneof![
+        4 => (0..n, edits()).prop_map(move |(i, e)| apply(&seeds[i], &e)),
+        1 => proptest::collection::vec(any::<u8>(), 0..256),
+    ]
+}
+
+/// Runs `check` on `cases()` inputs and prints how many ran.
+fn fuzz(name: &str, strategy: impl Strategy<Value = Vec<u8>>, check: impl Fn(&[u8])) {
+    let config = Config {
+        cases: cases(),
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let mut runner = TestRunner::new_with_rng(
+        config,
+        proptest::test_runner::TestRng::deterministic_rng(proptest::test_runner::RngAlgorithm::ChaCha),
+    );
+    let count = std::cell::Cell::new(0u64);
+    let result = runner.run(&strategy, |bytes| {
+        count.set(count.get() + 1);
+        check(&bytes);
+        Ok(())
+    });
+    eprintln!("fuzz {name}: {} inputs", count.get());
+    if let Err(e) = result {
+        panic!("fuzz {name}: {e}");
+    }
+}
+
+/// An error message is one non-empty line.
+fn one_line(e: &impl std::fmt::Display) {
+    let m = e.to_string();
+    assert!(!m.trim().is_empty() && !m.contains('\n'), "bad message: {m:?}");
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+const MAP: &str = r#"{"version": 1, "name": "x", "width": 100, "height": 60, "start": [5, 30],
+  "goal": [95, 30], "altitude": 10, "clearance": 1,
+  "obstacles": [{"x": 40, "y": 10, "w": 20, "h": 40, "height": 12, "label": "a"},
+                {"x": 70, "y": 0, "w": 5, "h": 5}],
+  "background": {"image": "a.png", "x": 0, "y": 0, "width": 100, "height": 60},
+  "origin": {"lat": 60.17, "lon": 24.94, "rotation": 1.5}, "attribution": "me"}"#;
+
+#[test]
+fn fuzz_map_json() {
+    fuzz("map JSON", inputs(vec![MAP.into()]), |b| {
+        match Map::from_json_str(&text(b)) {
+            Ok(m) => {
+                m.validate().expect("a loaded map is valid");
+                let again = Map::from_json_str(&m.to_json_string()).expect("round trip");
+                assert_eq!(again, m);
+                let _ = World::new(&m);
+            }
+            Err(e) => one_line(&e),
+        }
+    });
+}
+
+const GEOJSON: &str = r#"{"type": "FeatureCollection", "features": [
+  {"type": "Feature", "properties": {"height": "12.5 m", "name": "A", "osm_id": 7},
+   "geometry": {"type": "Polygon", "coordinates": [[[24.9400, 60.1700], [24.9405, 60.1700], [24.9405, 60.1703], [24.9400, 60.1700]]]}},
+  {"type": "Feature", "properties": {"levels": 3},
+   "geometry": {"type": "MultiPolygon", "coordinates": [[[[24.9410, 60.1710], [24.9412, 60.1710], [24.9412, 60.1712], [24.9410, 60.1710]]]]}}]}"#;
+
+const GEOJSON_PROJECTED: &str = r#"{"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32616"}},
+  "features": [{"type": "Feature", "properties": {}, "geometry": {"type": "Polygon",
+  "coordinates": [[[500010, 3999960], [500020, 3999960], [500020, 3999970], [500010, 3999960]]]}}]}"#;
+
+#[test]
+fn fuzz_geojson() {
+    let seeds = vec![GEOJSON.into(), GEOJSON_PROJECTED.into()];
+    fuzz("GeoJSON", inputs(seeds), |b| {
+        for cover in [Cover::BoundingBox, Cover::Cells] {
+            let o = GeoJsonOptions {
+                cover,
+                cell: 1.0,
+                ..GeoJsonOptions::default()
+            };
+            match import::import_geojson(&text(b), &o) {
+                Ok(m) => m.validate().expect("an imported map is valid"),
+                Err(e) => one_line(&e),
+            }
+        }
+    });
+}
+
+const GRID: &str = "type octile\nheight 4\nwidth 6\nmap\n......\n.@@...\n.@@.T.\n......\n";
+const SCEN: &str = "version 1\n0\tg.map\t6\t4\t0\t0\t5\t3\t6.5\n";
+
+#[test]
+fn fuzz_movingai_map() {
+    fuzz("Moving AI .map", inputs(vec![GRID.into()]), |b| {
+        match import::import_movingai(&text(b), None, 1.0) {
+            Ok(m) => m.validate().expect("an imported map is valid"),
+            Err(e) => one_line(&e),
+        }
+    });
+}
+
+#[test]
+fn fuzz_movingai_scen() {
+    let grid = import::parse_movingai_map(GRID).unwrap();
+    let _ = grid;
+    fuzz("Moving AI .scen", inputs(vec![SCEN.into()]), |b| {
+        match import::parse_scenarios(&text(b)) {
+            Ok(all) => {
+                for s in all.iter().take(4) {
+                    match import::import_movingai(GRID, Some(s), 1.0) {
+                        Ok(m) => m.validate().expect("valid"),
+                        Err(e) => one_line(&e),
+                    }
+                }
+            }
+            Err(e) => one_line(&e),
+        }
+    });
+}
+
+#[test]
+fn fuzz_occupancy_png() {
+    let px: Vec<u8> = (0..64).map(|i| if i % 5 == 0 { 0 } else { 255 }).collect();
+    let seeds = vec![
+        encode_gray_png(8, 8, &px).unwrap(),
+        bppt::io::import::imagery::encode_rgba_png(2, 2, &[0, 0, 0, 255, 9, 9, 9, 0, 255, 255, 255, 255, 1, 2, 3, 4]).unwrap(),
+    ];
+    fuzz("PNG", inputs(seeds), |b| {
+        match import::import_occupancy_png(b, &import::OccupancyOptions::default()) {
+            Ok(m) => m.validate().expect("valid"),
+            Err(e) => one_line(&e),
+        }
+    });
+}
+
+#[test]
+fn fuzz_geotiff() {
+    use tiff::encoder::{Compression, TiffEncoder, colortype::Gray16};
+    use tiff::tags::Tag;
+    let tile = |c: Compression| {
+        let mut out = std::io::Cursor::new(Vec::new());
+        let mut enc = TiffEncoder::new(&mut out).unwrap().with_compression(c);
+        let mut image = enc.new_image::<Gray16>(6, 4).unwrap();
+        let e = image.encoder();
+        e.write_tag(Tag::Unknown(33550), &[1.0, 1.0, 0.0][..]).unwrap();
+        e.write_tag(Tag::Unknown(33922), &[0.0, 0.0, 0.0, 5e5, 4e6, 0.0][..])
+            .unwrap();
+        image.write_data(&[7u16; 24]).unwrap();
+        out.into_inner()
+    };
+    let seeds = vec![tile(Compression::Uncompressed), tile(Compression::Lzw)];
+    fuzz("GeoTIFF", inputs(seeds), |b| match import::read_geotiff(b) {
+        Ok(t) => {
+            assert_eq!(t.samples.len(), (t.width * t.height) as usize);
+            assert!(t.pixel.0 > 0.0 && t.pixel.1 > 0.0);
+        }
+        Err(e) => one_line(&e),
+    });
+}
+
+/// Field values for requests: in range, at the edges and far out.
+const REQUEST_VALUES: &[&str] = &[
+    "0", "1", "2", "3", "7", "8", "64", "65", "200", "-1", "0.001", "0.5", "5", "1e9", "1e308",
+    "-1e308", "1e-300", "\"x\"", "null", "true", "[]", "\"paper\"", "\"certified\"",
+    "\"nearest\"", "\"closer_of_two\"", "18446744073709551615", "2000001",
+];
+
+const REQUEST_FIELDS: &[&str] = &[
+    "samples", "step", "seed", "degree", "criterion", "subarea_samples", "mode",
+    "max_iterations", "neighbours", "margin", "trace", "speed", "max_turn_rate", "other",
+];
+
+/// A small random map and a request whose fields come from [`REQUEST_VALUES`].
+fn plan_case() -> impl Strategy<Value = (Map, String)> {
+    let obstacle = (0.0..90.0f64, 0.0..50.0f64, 0.5..30.0f64, 0.5..30.0f64)
+        .prop_map(|(x, y, w, h)| bppt::Obstacle::new(x, y, w, h));
+    let map = (proptest::collection::vec(obstacle, 0..8), 0.0..3.0f64).prop_map(|(obs, c)| {
+        let mut m = Map::new(100.0, 60.0, bppt::Point::new(2.0, 2.0), bppt::Point::new(98.0, 58.0));
+        m.obstacles = obs;
+        m.clearance = c;
+        m
+    });
+    let fields = proptest::collection::vec(
+        (0..REQUEST_FIELDS.len(), 0..REQUEST_VALUES.len()),
+        0..6,
+    )
+    .prop_map(|kv| {
+        let body: Vec<String> = kv
+            .iter()
+            .map(|&(k, v)| format!("\"{}\": {}", REQUEST_FIELDS[k], REQUEST_VALUES[v]))
+            .collect();
+        format!("{{{}}}", body.join(", "))
+    });
+    (map, fields)
+}
+
+#[test]
+fn fuzz_plan_requests() {
+    let config = Config {
+        cases: cases(),
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let mut runner = TestRunner::new_with_rng(
+        config,
+        proptest::test_runner::TestRng::deterministic_rng(proptest::test_runner::RngAlgorithm::ChaCha),
+    );
+    let (count, planned) = (std::cell::Cell::new(0u64), std::cell::Cell::new(0u64));
+    let result = runner.run(&plan_case(), |(map, json)| {
+        count.set(count.get() + 1);
+        let Ok(mut request) = serde_json::from_str::<PlanRequest>(&json) else {
+            return Ok(());
+        };
+        // Keep each case quick: the budget, not the values, is what is bounded here.
+        request.samples = request.samples.min(300);
+        request.subarea_samples = request.subarea_samples.min(20);
+        request.max_iterations = request.max_iterations.min(50);
+        match plan(&map, &request) {
+            Ok(p) => {
+                planned.set(planned.get() + 1);
+                if p.status == Status::Found && request.mode == Mode::Certified {
+                    assert!(p.stats.continuous_clear, "{json}");
+                }
+            }
+            Err(e) => one_line(&e),
+        }
+        Ok(())
+    });
+    eprintln!(
+        "fuzz plan requests: {} inputs, {} planned",
+        count.get(),
+        planned.get()
+    );
+    if let Err(e) = result {
+        panic!("fuzz plan requests: {e}");
+    }
+}
