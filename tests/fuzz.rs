@@ -23,10 +23,43 @@ fn cases() -> u32 {
 
 /// Tokens that broke parsers before, spliced into valid inputs.
 const TOKENS: &[&str] = &[
-    "NaN", "Infinity", "-Infinity", "1e400", "-1e309", "1e308", "1e-320", "-0", "0", "-5",
-    "99999999999999999999", "\"12\"", "\"1.2e1\"", "null", "true", "[]", "{}", "[", "]", "{",
-    "}", ",", ":", "\"", "\"width\": 1,", "\"obstacle\": [],", "\"x\": 1,", "\u{feff}", "\u{0}",
-    "\n", "\r\n", "@", ".", "height 1000000", "width 1000000", "\t", "version 1",
+    "NaN",
+    "Infinity",
+    "-Infinity",
+    "1e400",
+    "-1e309",
+    "1e308",
+    "1e-320",
+    "-0",
+    "0",
+    "-5",
+    "99999999999999999999",
+    "\"12\"",
+    "\"1.2e1\"",
+    "null",
+    "true",
+    "[]",
+    "{}",
+    "[",
+    "]",
+    "{",
+    "}",
+    ",",
+    ":",
+    "\"",
+    "\"width\": 1,",
+    "\"obstacle\": [],",
+    "\"x\": 1,",
+    "\u{feff}",
+    "\u{0}",
+    "\n",
+    "\r\n",
+    "@",
+    ".",
+    "height 1000000",
+    "width 1000000",
+    "\t",
+    "version 1",
 ];
 
 /// One edit of an input.
@@ -102,7 +135,9 @@ fn fuzz(name: &str, strategy: impl Strategy<Value = Vec<u8>>, check: impl Fn(&[u
     };
     let mut runner = TestRunner::new_with_rng(
         config,
-        proptest::test_runner::TestRng::deterministic_rng(proptest::test_runner::RngAlgorithm::ChaCha),
+        proptest::test_runner::TestRng::deterministic_rng(
+            proptest::test_runner::RngAlgorithm::ChaCha,
+        ),
     );
     let count = std::cell::Cell::new(0u64);
     let result = runner.run(&strategy, |bytes| {
@@ -119,7 +154,10 @@ fn fuzz(name: &str, strategy: impl Strategy<Value = Vec<u8>>, check: impl Fn(&[u
 /// An error message is one non-empty line.
 fn one_line(e: &impl std::fmt::Display) {
     let m = e.to_string();
-    assert!(!m.trim().is_empty() && !m.contains('\n'), "bad message: {m:?}");
+    assert!(
+        !m.trim().is_empty() && !m.contains('\n'),
+        "bad message: {m:?}"
+    );
 }
 
 fn text(bytes: &[u8]) -> String {
@@ -135,8 +173,10 @@ const MAP: &str = r#"{"version": 1, "name": "x", "width": 100, "height": 60, "st
 
 #[test]
 fn fuzz_map_json() {
-    fuzz("map JSON", inputs(vec![MAP.into()]), |b| {
-        match Map::from_json_str(&text(b)) {
+    fuzz(
+        "map JSON",
+        inputs(vec![MAP.into()]),
+        |b| match Map::from_json_str(&text(b)) {
             Ok(m) => {
                 m.validate().expect("a loaded map is valid");
                 let again = Map::from_json_str(&m.to_json_string()).expect("round trip");
@@ -144,8 +184,8 @@ fn fuzz_map_json() {
                 let _ = World::new(&m);
             }
             Err(e) => one_line(&e),
-        }
-    });
+        },
+    );
 }
 
 const GEOJSON: &str = r#"{"type": "FeatureCollection", "features": [
@@ -181,20 +221,24 @@ const SCEN: &str = "version 1\n0\tg.map\t6\t4\t0\t0\t5\t3\t6.5\n";
 
 #[test]
 fn fuzz_movingai_map() {
-    fuzz("Moving AI .map", inputs(vec![GRID.into()]), |b| {
-        match import::import_movingai(&text(b), None, 1.0) {
+    fuzz(
+        "Moving AI .map",
+        inputs(vec![GRID.into()]),
+        |b| match import::import_movingai(&text(b), None, 1.0) {
             Ok(m) => m.validate().expect("an imported map is valid"),
             Err(e) => one_line(&e),
-        }
-    });
+        },
+    );
 }
 
 #[test]
 fn fuzz_movingai_scen() {
     let grid = import::parse_movingai_map(GRID).unwrap();
     let _ = grid;
-    fuzz("Moving AI .scen", inputs(vec![SCEN.into()]), |b| {
-        match import::parse_scenarios(&text(b)) {
+    fuzz(
+        "Moving AI .scen",
+        inputs(vec![SCEN.into()]),
+        |b| match import::parse_scenarios(&text(b)) {
             Ok(all) => {
                 for s in all.iter().take(4) {
                     match import::import_movingai(GRID, Some(s), 1.0) {
@@ -204,8 +248,8 @@ fn fuzz_movingai_scen() {
                 }
             }
             Err(e) => one_line(&e),
-        }
-    });
+        },
+    );
 }
 
 #[test]
@@ -213,14 +257,21 @@ fn fuzz_occupancy_png() {
     let px: Vec<u8> = (0..64).map(|i| if i % 5 == 0 { 0 } else { 255 }).collect();
     let seeds = vec![
         encode_gray_png(8, 8, &px).unwrap(),
-        bppt::io::import::imagery::encode_rgba_png(2, 2, &[0, 0, 0, 255, 9, 9, 9, 0, 255, 255, 255, 255, 1, 2, 3, 4]).unwrap(),
+        bppt::io::import::imagery::encode_rgba_png(
+            2,
+            2,
+            &[0, 0, 0, 255, 9, 9, 9, 0, 255, 255, 255, 255, 1, 2, 3, 4],
+        )
+        .unwrap(),
     ];
-    fuzz("PNG", inputs(seeds), |b| {
-        match import::import_occupancy_png(b, &import::OccupancyOptions::default()) {
+    fuzz(
+        "PNG",
+        inputs(seeds),
+        |b| match import::import_occupancy_png(b, &import::OccupancyOptions::default()) {
             Ok(m) => m.validate().expect("valid"),
             Err(e) => one_line(&e),
-        }
-    });
+        },
+    );
 }
 
 #[test]
@@ -232,32 +283,71 @@ fn fuzz_geotiff() {
         let mut enc = TiffEncoder::new(&mut out).unwrap().with_compression(c);
         let mut image = enc.new_image::<Gray16>(6, 4).unwrap();
         let e = image.encoder();
-        e.write_tag(Tag::Unknown(33550), &[1.0, 1.0, 0.0][..]).unwrap();
+        e.write_tag(Tag::Unknown(33550), &[1.0, 1.0, 0.0][..])
+            .unwrap();
         e.write_tag(Tag::Unknown(33922), &[0.0, 0.0, 0.0, 5e5, 4e6, 0.0][..])
             .unwrap();
         image.write_data(&[7u16; 24]).unwrap();
         out.into_inner()
     };
     let seeds = vec![tile(Compression::Uncompressed), tile(Compression::Lzw)];
-    fuzz("GeoTIFF", inputs(seeds), |b| match import::read_geotiff(b) {
-        Ok(t) => {
-            assert_eq!(t.samples.len(), (t.width * t.height) as usize);
-            assert!(t.pixel.0 > 0.0 && t.pixel.1 > 0.0);
+    fuzz("GeoTIFF", inputs(seeds), |b| {
+        match import::read_geotiff(b) {
+            Ok(t) => {
+                assert_eq!(t.samples.len(), (t.width * t.height) as usize);
+                assert!(t.pixel.0 > 0.0 && t.pixel.1 > 0.0);
+            }
+            Err(e) => one_line(&e),
         }
-        Err(e) => one_line(&e),
     });
 }
 
 /// Field values for requests: in range, at the edges and far out.
 const REQUEST_VALUES: &[&str] = &[
-    "0", "1", "2", "3", "7", "8", "64", "65", "200", "-1", "0.001", "0.5", "5", "1e9", "1e308",
-    "-1e308", "1e-300", "\"x\"", "null", "true", "[]", "\"paper\"", "\"certified\"",
-    "\"nearest\"", "\"closer_of_two\"", "18446744073709551615", "2000001",
+    "0",
+    "1",
+    "2",
+    "3",
+    "7",
+    "8",
+    "64",
+    "65",
+    "200",
+    "-1",
+    "0.001",
+    "0.5",
+    "5",
+    "1e9",
+    "1e308",
+    "-1e308",
+    "1e-300",
+    "\"x\"",
+    "null",
+    "true",
+    "[]",
+    "\"paper\"",
+    "\"certified\"",
+    "\"nearest\"",
+    "\"closer_of_two\"",
+    "18446744073709551615",
+    "2000001",
 ];
 
 const REQUEST_FIELDS: &[&str] = &[
-    "samples", "step", "seed", "degree", "criterion", "subarea_samples", "mode",
-    "max_iterations", "neighbours", "margin", "trace", "speed", "max_turn_rate", "other",
+    "samples",
+    "step",
+    "seed",
+    "degree",
+    "criterion",
+    "subarea_samples",
+    "mode",
+    "max_iterations",
+    "neighbours",
+    "margin",
+    "trace",
+    "speed",
+    "max_turn_rate",
+    "other",
 ];
 
 /// A small random map and a request whose fields come from [`REQUEST_VALUES`].
@@ -265,22 +355,25 @@ fn plan_case() -> impl Strategy<Value = (Map, String)> {
     let obstacle = (0.0..90.0f64, 0.0..50.0f64, 0.5..30.0f64, 0.5..30.0f64)
         .prop_map(|(x, y, w, h)| bppt::Obstacle::new(x, y, w, h));
     let map = (proptest::collection::vec(obstacle, 0..8), 0.0..3.0f64).prop_map(|(obs, c)| {
-        let mut m = Map::new(100.0, 60.0, bppt::Point::new(2.0, 2.0), bppt::Point::new(98.0, 58.0));
+        let mut m = Map::new(
+            100.0,
+            60.0,
+            bppt::Point::new(2.0, 2.0),
+            bppt::Point::new(98.0, 58.0),
+        );
         m.obstacles = obs;
         m.clearance = c;
         m
     });
-    let fields = proptest::collection::vec(
-        (0..REQUEST_FIELDS.len(), 0..REQUEST_VALUES.len()),
-        0..6,
-    )
-    .prop_map(|kv| {
-        let body: Vec<String> = kv
-            .iter()
-            .map(|&(k, v)| format!("\"{}\": {}", REQUEST_FIELDS[k], REQUEST_VALUES[v]))
-            .collect();
-        format!("{{{}}}", body.join(", "))
-    });
+    let fields =
+        proptest::collection::vec((0..REQUEST_FIELDS.len(), 0..REQUEST_VALUES.len()), 0..6)
+            .prop_map(|kv| {
+                let body: Vec<String> = kv
+                    .iter()
+                    .map(|&(k, v)| format!("\"{}\": {}", REQUEST_FIELDS[k], REQUEST_VALUES[v]))
+                    .collect();
+                format!("{{{}}}", body.join(", "))
+            });
     (map, fields)
 }
 
@@ -293,7 +386,9 @@ fn fuzz_plan_requests() {
     };
     let mut runner = TestRunner::new_with_rng(
         config,
-        proptest::test_runner::TestRng::deterministic_rng(proptest::test_runner::RngAlgorithm::ChaCha),
+        proptest::test_runner::TestRng::deterministic_rng(
+            proptest::test_runner::RngAlgorithm::ChaCha,
+        ),
     );
     let (count, planned) = (std::cell::Cell::new(0u64), std::cell::Cell::new(0u64));
     let result = runner.run(&plan_case(), |(map, json)| {
