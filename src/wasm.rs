@@ -98,6 +98,33 @@ pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, J
     Ok(out)
 }
 
+/// Parses and validates a map file's text: unknown or duplicate keys and numbers that are not
+/// finite are refused, naming the field (`JSON.parse` would keep the last of two keys).
+#[wasm_bindgen(js_name = parseMap)]
+pub fn parse_map(text: &str) -> Result<JsValue, JsError> {
+    let map = Map::from_json_str(text).map_err(|e| JsError::new(&e.to_string()))?;
+    to_js(&map)
+}
+
+/// The core's resource limits (the CLI's too), for the page to check a size before it reads
+/// or sends anything: `{maxInputBytes, maxObstacles, maxImagePixels, maxGridCells,
+/// maxAreaSide}`.
+#[wasm_bindgen]
+pub fn limits() -> Result<JsValue, JsError> {
+    use crate::limits as l;
+    let out = Object::new();
+    for (key, v) in [
+        ("maxInputBytes", l::MAX_INPUT_BYTES as f64),
+        ("maxObstacles", l::MAX_OBSTACLES as f64),
+        ("maxImagePixels", l::MAX_IMAGE_PIXELS as f64),
+        ("maxGridCells", l::MAX_GRID_CELLS as f64),
+        ("maxAreaSide", l::MAX_AREA_SIDE),
+    ] {
+        set(&out, key, &JsValue::from_f64(v))?;
+    }
+    Ok(out.into())
+}
+
 /// Imports a dropped file by its name's extension (`.geojson`/`.json` building footprints,
 /// Moving AI `.map`, occupancy `.png`) into a new map; throws naming what is wrong. Nothing of
 /// the current map is touched: the page replaces it only with what this returns.
@@ -218,6 +245,7 @@ pub fn points_at_spacing(spline: JsValue, step: f64) -> Result<Float64Array, JsE
             crate::planner::MIN_STEP
         )));
     }
+    crate::limits::check_points(s.length(), step).map_err(|e| JsError::new(&e.to_string()))?;
     let pts: Vec<Point> = s
         .points_at_spacing(step)
         .into_iter()

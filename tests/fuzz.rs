@@ -6,6 +6,7 @@
 //!
 //! `BPPT_FUZZ_CASES` sets the cases per target (default 200, a few seconds in all; CI runs
 //! the default). `cargo test --test fuzz -- --nocapture` prints how many inputs ran.
+#![cfg(not(target_arch = "wasm32"))] // native only: the CLI, files and the `tiff` crate
 
 use bppt::io::import::imagery::encode_gray_png;
 use bppt::io::import::{self, Cover, GeoJsonOptions};

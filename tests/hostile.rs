@@ -1,6 +1,7 @@
 //! Issue 10, one test per item: hostile and huge input to the `bppt` command gives one clear
 //! line and a non-zero exit, in bounded memory, never a panic (exit 101) or an abort (134).
 //! Every input is generated here and small; none is committed.
+#![cfg(not(target_arch = "wasm32"))] // native only: the CLI, files and the `tiff` crate
 
 use bppt::io::import::imagery::encode_gray_png;
 use std::path::{Path, PathBuf};

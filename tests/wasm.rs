@@ -273,3 +273,36 @@ fn exports_parse_back() {
         "format must be one of geojson, plan, wpl, svg, csv, got 'kml'"
     );
 }
+
+/// Issue 10: hostile input through the wasm API throws an `Error` with the core's text (the
+/// same limits as the CLI), never traps.
+#[wasm_bindgen_test]
+fn hostile_input_throws_the_cores_words() {
+    let throws = |r: Result<JsValue, wasm_bindgen::JsError>| {
+        error_message(r.map_err(JsValue::from).unwrap_err())
+    };
+    let twice = r#"{"version": 1, "width": 100, "width": 5, "height": 100, "start": [1, 1], "goal": [9, 9]}"#;
+    assert_eq!(throws(bppt::wasm::parse_map(twice)), "width is given twice");
+    let typo = r#"{"version": 1, "width": 100, "height": 100, "start": [1, 1], "goal": [9, 9], "obstacle": []}"#;
+    assert!(
+        throws(bppt::wasm::validate_map(JSON::parse(typo).unwrap()))
+            .starts_with("obstacle is not a map field")
+    );
+    let huge = r#"{"version": 1, "width": 1e300, "height": 100, "start": [1, 1], "goal": [9, 9]}"#;
+    assert_eq!(
+        throws(bppt::wasm::parse_map(huge)),
+        "the map's width is 1e300 m, over the limit of 1000000 m"
+    );
+    let limits = bppt::wasm::limits().unwrap();
+    assert_eq!(
+        num(&limits, "maxInputBytes"),
+        bppt::limits::MAX_INPUT_BYTES as f64
+    );
+    let grid = "type octile\nheight 1000000\nwidth 1000000\nmap\n.\n";
+    let e = throws(bppt::wasm::import_file(
+        "g.map",
+        grid.as_bytes(),
+        JsValue::UNDEFINED,
+    ));
+    assert!(e.contains("over the limit of 100000000 cells"), "{e}");
+}

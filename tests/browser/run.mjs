@@ -6,6 +6,7 @@ import { chromium } from 'playwright-core';
 import { readFile, writeFile, mkdtemp } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { crc32, deflateRawSync } from 'node:zlib';
 import { startServer } from './server.mjs';
 
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
@@ -76,6 +77,20 @@ async function drag(page, from, to) {
 }
 
 const buildings = async (page) => Number(/(\d+) building/.exec(await page.textContent('#map-size'))[1]);
+
+/** A PNG whose header declares `width x height` 1-bit grey pixels, with a few bytes of body. */
+function pngHeaderOnly(width, height) {
+  const chunk = (kind, data) => {
+    const body = Buffer.concat([Buffer.from(kind, 'ascii'), data]);
+    const len = Buffer.alloc(4); len.writeUInt32BE(data.length);
+    const crc = Buffer.alloc(4); crc.writeUInt32BE(crc32(body));
+    return Buffer.concat([len, body, crc]);
+  };
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(width, 0); ihdr.writeUInt32BE(height, 4); ihdr[8] = 1;
+  return Buffer.concat([Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]), chunk('IHDR', ihdr),
+    chunk('IDAT', Buffer.from([0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01])), chunk('IEND', Buffer.alloc(0))]);
+}
 const inputValue = (page, id) => page.inputValue(`#${id}`);
 
 async function canvasHash(page) {
@@ -607,6 +622,48 @@ async function main() {
     check(res.y + res.height <= 640, 'the result is below the fold');
     await p.screenshot({ path: join(SHOTS, 'bppt-embed-900x640.png') });
     await em.close();
+  });
+
+  await test('hostile input (issue 10): an unknown key, a huge PNG, an over-limit size in the editor, an inflating link: a message each, the map kept', async () => {
+    const before = await buildings(page);
+    const dims = await mapDims(page);
+    const dismiss = async () => { if (await page.isVisible('#notice button')) await page.click('#notice button'); };
+    // A typo'd key would have planned straight through the buildings.
+    const typo = join(tmp, 'typo.json');
+    await writeFile(typo, JSON.stringify({ version: 1, width: 100, height: 100, start: [1, 1], goal: [9, 9], obstacle: [{ x: 1, y: 1, w: 2, h: 3 }] }));
+    await page.setInputFiles('#file-import', typo);
+    await page.waitForFunction(() => /obstacle is not a map field/.test(document.getElementById('notice').textContent));
+    check(/not changed/.test(await page.textContent('#notice')), `message: ${await page.textContent('#notice')}`);
+    check(await buildings(page) === before, 'a map with an unknown key changed the map');
+    await dismiss();
+    // A key given twice: the last would have won silently.
+    const twice = join(tmp, 'twice.json');
+    await writeFile(twice, '{"version": 1, "width": 100, "width": 5, "height": 100, "start": [1, 1], "goal": [9, 9]}');
+    await page.setInputFiles('#file-import', twice);
+    await page.waitForFunction(() => /width is given twice/.test(document.getElementById('notice').textContent));
+    check(await buildings(page) === before, 'a map with a key twice changed the map');
+    await dismiss();
+    // A 60000 x 60000 PNG header in a few bytes: refused before any pixel is allocated.
+    const png = join(tmp, 'huge.png');
+    await writeFile(png, pngHeaderOnly(60000, 60000));
+    await page.setInputFiles('#file-import', png);
+    await page.waitForFunction(() => /over the limit of 100000000 pixels/.test(document.getElementById('notice').textContent));
+    check(await buildings(page) === before, 'a huge PNG changed the map');
+    await dismiss();
+    // The area typed as 1e300 m in the Map panel: the core's limit, shown beside the form.
+    await page.fill('#m-width', '1e300');
+    await page.dispatchEvent('#m-width', 'change');
+    await page.waitForFunction(() => /over the limit/.test(document.getElementById('map-err').textContent));
+    await page.fill('#m-width', String(dims.width));
+    await page.dispatchEvent('#m-width', 'change');
+    check((await mapDims(page)).width === dims.width && await buildings(page) === before, 'the editor kept a refused size');
+    // A share link whose scenario inflates past the core's input limit.
+    const bomb = deflateRawSync(Buffer.alloc(200 * 1024 * 1024, 32), { level: 9 }).toString('base64url');
+    const ctx = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(ctx, `${server.url}#s=${bomb}`, 'inflating-link');
+    check(/could not be read/.test(await p.textContent('#notice')) && /over the limit/.test(await p.textContent('#notice')), `message: ${await p.textContent('#notice')}`);
+    check(await buildings(p) > 0, 'an inflating link lost the map');
+    await ctx.close();
   });
 
   await test('a broken share link says so and keeps the map', async () => {

@@ -24,8 +24,11 @@ function resizeArea(m, width, height) {
 }
 
 export class Inspector {
-  constructor(model) {
+  /** `validate(map)` throws in the core's words when an edit would make a map it refuses
+   *  (an area over the size limit, say); the edit is then not made. */
+  constructor(model, validate = null) {
     this.model = model;
+    this.validate = validate;
     this.selected = null;
     $('map-form').addEventListener('change', () => this.commitMap());
     $('sel-form').addEventListener('change', () => this.commitSelection());
@@ -48,7 +51,7 @@ export class Inspector {
     if (!(clear >= 0)) problems.push('The clearance must be 0 m or more.');
     err.textContent = problems.join(' ');
     if (problems.length) return;
-    this.model.commit((m) => {
+    this.commitChecked(err, (m) => {
       m.name = $('m-name').value;
       if (!scaling) { m.start = start; m.goal = goal; }
       if (width !== m.width || height !== m.height) resizeArea(m, width, height);
@@ -69,12 +72,27 @@ export class Inspector {
     err.textContent = problems.join(' ');
     if (problems.length) return;
     const label = $('o-label').value.trim();
-    this.model.commit((m) => {
+    this.commitChecked(err, (m) => {
       const o = m.obstacles[i];
       Object.assign(o, { x, y, w, h });
       if (height == null) delete o.height; else o.height = height;
       if (label) o.label = label; else delete o.label;
     });
+  }
+
+  /** Commits `mutate` when the core accepts the map it makes; else shows why in `err`. */
+  commitChecked(err, mutate) {
+    if (this.validate) {
+      const candidate = JSON.parse(JSON.stringify(this.model.map));
+      mutate(candidate);
+      try {
+        this.validate(candidate);
+      } catch (e) {
+        err.textContent = `${e.message}. The map was not changed.`;
+        return;
+      }
+    }
+    this.model.commit(mutate);
   }
 
   /** Shows the map's values (and the selection's) in the forms, leaving a field being typed in alone. */

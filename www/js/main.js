@@ -283,6 +283,9 @@ const IMPORTED_BY_CORE = /\.(geojson|map|png)$/i;
 
 async function importFile(file) {
   try {
+    // The core's limit, checked before the browser reads the file into memory.
+    const max = wasm.limits().maxInputBytes;
+    if (file.size > max) throw new Error(`the file is ${file.size} bytes, over the limit of ${max} bytes`);
     let map;
     const text = IMPORTED_BY_CORE.test(file.name) ? null : await file.text();
     if (text !== null && !/"type"\s*:\s*"(FeatureCollection|Feature)"/.test(text.slice(0, 4096))) {
@@ -520,7 +523,7 @@ function wireKeys() {
 async function initialScenario(list, loc) {
   if (loc.scenario) {
     try {
-      const s = await decodeScenario(loc.scenario);
+      const s = await decodeScenario(loc.scenario, wasm.limits().maxInputBytes);
       const { map, base, source } = await mapFromLink(wasm, s, list, fetchMap);
       return { params: s.params, map, base, source, shared: true };
     } catch (e) {
@@ -623,7 +626,7 @@ async function main() {
     onSelect: () => refreshChrome(),
     onCursor: (p) => { $('cursor-pos').textContent = p ? `x ${p[0].toFixed(1)} m, y ${p[1].toFixed(1)} m` : ''; },
   });
-  app.inspector = new Inspector(app.model);
+  app.inspector = new Inspector(app.model, (m) => wasm.validateMap(m));
   app.params = new ParamsPanel($('params'), {
     wasm, getMap: () => app.model.map, flyAvailable: FLY_AVAILABLE,
     onChange: () => { saveSoon(); replan({}, { delay: PARAM_DEBOUNCE_MS }); },

@@ -48,13 +48,8 @@ export async function fetchMap(wasm, file) {
 
 /** Parses and validates an imported JSON file's text; throws with the reason. */
 export function parseMapText(wasm, text) {
-  let raw;
-  try {
-    raw = JSON.parse(text);
-  } catch (e) {
-    throw new Error(`the file is not JSON (${e.message})`);
-  }
-  return wasm.validateMap(raw);
+  // The core reads the text itself: JSON.parse would keep the last of two keys silently.
+  return wasm.parseMap(text);
 }
 
 /** The URL a map's background image loads from: data: URLs as they are, others against `base`. */

@@ -49,9 +49,32 @@ export async function encodeScenario(scenario) {
   return toBase64Url(await pipe(bytes, new CompressionStream('deflate-raw')));
 }
 
-/** The inverse of `encodeScenario`; throws on text that is not one. */
-export async function decodeScenario(text) {
-  const bytes = await pipe(fromBase64Url(text), new DecompressionStream('deflate-raw'));
+/** Inflates `bytes`, throwing as soon as the output passes `limit` bytes (a small link may
+ *  inflate to gigabytes). */
+async function inflateWithin(bytes, limit) {
+  const reader = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
+  const chunks = [];
+  let total = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    total += value.length;
+    if (total > limit) {
+      reader.cancel().catch(() => {});
+      throw new Error(`the scenario is over the limit of ${limit} bytes unpacked`);
+    }
+    chunks.push(value);
+  }
+  const out = new Uint8Array(total);
+  let at = 0;
+  for (const c of chunks) { out.set(c, at); at += c.length; }
+  return out;
+}
+
+/** The inverse of `encodeScenario`, unpacking at most `limit` bytes (the core's input limit);
+ *  throws on text that is not one. */
+export async function decodeScenario(text, limit = Infinity) {
+  const bytes = await inflateWithin(fromBase64Url(text), limit);
   return JSON.parse(new TextDecoder().decode(bytes));
 }
 

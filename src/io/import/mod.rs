@@ -197,6 +197,12 @@ pub fn import_by_name(
     let ext = name
         .rsplit_once('.')
         .map_or(String::new(), |(_, e)| e.to_ascii_lowercase());
+    crate::limits::check_input_bytes(&format!("'{name}'"), bytes.len() as u64).map_err(|e| {
+        ImportError::BadOption {
+            option: "file",
+            message: e.to_string(),
+        }
+    })?;
     let cell = options.cell.unwrap_or(DEFAULT_CELL);
     let text = || {
         std::str::from_utf8(bytes).map_err(|e| ImportError::BadOption {
