@@ -355,7 +355,7 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
         "# ratio: median / median of the smallest L on the same map and step; L log L ratio for reference"
     );
     out!(
-        "{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7}",
+        "{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7} {:>8}",
         "map",
         "step",
         "L",
@@ -363,7 +363,8 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
         "median_ms",
         "ratio",
         "LlogL",
-        "found"
+        "found",
+        "flyable"
     );
     for path in &maps {
         let map = load_map(path)?;
@@ -373,7 +374,7 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
         for &step in &steps {
             let mut base: Option<(usize, f64)> = None;
             for &l in &samples {
-                let (median, runs, found) = bench_case(
+                let (median, runs, found, flyable) = bench_case(
                     &map,
                     PlanRequest {
                         samples: l,
@@ -386,10 +387,11 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
                 let (l0, m0) = *base.get_or_insert((l, median));
                 let nlogn = |n: usize| (n.max(2) as f64) * (n.max(2) as f64).ln();
                 out!(
-                    "{name:<28} {step:>6} {l:>8} {runs:>6} {median:>11.4} {:>9.2} {:>9.2} {:>6.0}%",
+                    "{name:<28} {step:>6} {l:>8} {runs:>6} {median:>11.4} {:>9.2} {:>9.2} {:>6.0}% {:>7.0}%",
                     median / m0,
                     nlogn(l) / nlogn(l0),
-                    100.0 * found as f64 / runs as f64
+                    100.0 * found as f64 / runs as f64,
+                    100.0 * flyable as f64 / runs as f64
                 );
             }
         }
@@ -444,14 +446,16 @@ fn cmd_bench_scenarios(mut args: Args, map_path: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Runs one case with seeds 1, 2, ... until the time budget is spent (3 to 200 runs).
+/// Runs one case with seeds 1, 2, ... until the time budget is spent (3 to 200 runs):
+/// the median time, the runs, how many found a path and how many of those are flyable (clear
+/// everywhere and within the vehicle's curvature bound).
 fn bench_case(
     map: &Map,
     request: PlanRequest,
     budget_ms: f64,
-) -> Result<(f64, usize, usize), String> {
+) -> Result<(f64, usize, usize, usize), String> {
     let mut times = Vec::new();
-    let mut found = 0;
+    let (mut found, mut flyable) = (0, 0);
     let all = Instant::now();
     while times.len() < 3 || (times.len() < 200 && all.elapsed().as_secs_f64() * 1e3 < budget_ms) {
         let req = PlanRequest {
@@ -462,6 +466,7 @@ fn bench_case(
         let p = plan(map, &req).map_err(|e| e.to_string())?;
         times.push(t.elapsed().as_secs_f64() * 1e3);
         found += usize::from(p.status == bppt::Status::Found);
+        flyable += usize::from(p.status == bppt::Status::Found && p.stats.flyable);
     }
     times.sort_by(f64::total_cmp);
     let n = times.len();
@@ -470,7 +475,7 @@ fn bench_case(
     } else {
         0.5 * (times[n / 2 - 1] + times[n / 2])
     };
-    Ok((median, n, found))
+    Ok((median, n, found, flyable))
 }
 
 /// `--fly` and its options, validated; `None` without `--fly`. The vehicle (speed and turn

@@ -28,8 +28,10 @@ use rand_chacha::ChaCha8Rng;
 /// Most positions the densification may draw in all (on top of the request's `L`).
 pub const DENSIFY_BUDGET: usize = 64_000;
 
-/// Corner positions sit this far (metres) outside the margin-inflated obstacle.
-const CORNER_OFFSET: f64 = 1e-2;
+/// Corner positions sit this far (metres, along each axis) outside the margin-inflated
+/// obstacle: more than the flyable curve's skin ([`crate::planner::certified::FLIGHT_SKIN`]),
+/// so that a curve through a corner position can keep it.
+const CORNER_OFFSET: f64 = 0.1;
 
 /// A margin that leaves room for a right-angle turn of radius `R` at an obstacle corner is
 /// about `0.3 R` (the arc passes `R (√2 - 1)` inside the corner, `√2` times the margin away).
