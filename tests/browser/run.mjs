@@ -409,6 +409,11 @@ async function main() {
     await settled(page);
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
+    // The result shown must be the new map's, not the one before it.
+    await page.waitForFunction(() => {
+      const s = document.getElementById('status');
+      return s.dataset.map === document.getElementById('map-name').textContent.trim() && s.dataset.status;
+    });
     check(await settled(page) === 'found', 'picking a map from the collection did not plan it');
     const first = await page.textContent('#status');
     await page.fill('#p-seed', '7');
@@ -498,23 +503,31 @@ async function main() {
   });
 
   await test('explanations: each step is explained one click from the caption', async () => {
-    // Let a late replan of the earlier tests land before the stages are read.
-    await page.waitForTimeout(600);
-    await settled(page);
-    const max = Number(await page.getAttribute('#scrub', 'max'));
-    await page.locator('#scrub').fill('0');
-    await page.click('#btn-explain');
-    check(await page.isVisible('#explain'), 'no explanation');
-    check(/Step 3: random positions/.test(await page.textContent('#explain')), 'the explanation is not about Step 3');
-    const seen = new Set();
-    for (let i = 0; i <= max; i++) {
-      await page.locator('#scrub').fill(String(i));
-      const h = await page.textContent('#explain h3');
-      seen.add(h.split(':')[0]);
-      if (/Step 5/.test(h)) check(/eq\. \(3\)/.test(await page.textContent('#explain')), 'Step 5 lacks eq. (3)');
-      if (/Step 6/.test(h)) check(/Clamped B-spline/.test(await page.textContent('#explain')), 'Step 6 lacks the clamped B-spline');
+    // The paper's method has every step; a late replan of an earlier test may still land
+    // (a stage list that changes under the scrub), so the walk is retried on a settled page.
+    await page.selectOption('#p-mode', 'paper');
+    let seen = new Set();
+    for (let attempt = 0; attempt < 3; attempt++) {
+      await page.waitForTimeout(600);
+      await settled(page);
+      const max = Number(await page.getAttribute('#scrub', 'max'));
+      await page.locator('#scrub').fill('0');
+      if (!(await page.isVisible('#explain'))) await page.click('#btn-explain');
+      check(await page.isVisible('#explain'), 'no explanation');
+      check(/Step 3: random positions/.test(await page.textContent('#explain')), 'the explanation is not about Step 3');
+      seen = new Set();
+      for (let i = 0; i <= max; i++) {
+        await page.locator('#scrub').fill(String(i));
+        const h = await page.textContent('#explain h3');
+        seen.add(h.split(':')[0]);
+        if (/Step 5/.test(h)) check(/eq\. \(3\)/.test(await page.textContent('#explain')), 'Step 5 lacks eq. (3)');
+        if (/Step 6/.test(h)) check(/Clamped B-spline/.test(await page.textContent('#explain')), 'Step 6 lacks the clamped B-spline');
+      }
+      const stable = Number(await page.getAttribute('#scrub', 'max')) === max;
+      if (stable && ['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'].every((x) => seen.has(x))) break;
     }
     check(['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'].every((x) => seen.has(x)), `explained: ${[...seen].join(', ')}`);
+    const max = Number(await page.getAttribute('#scrub', 'max'));
     await page.locator('#scrub').fill(String(max - 1));
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-explain.png') });
     await page.click('#btn-explain');

@@ -209,6 +209,8 @@ function applyResult(reply, snap) {
   app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError, map });
   document.getElementById('status').dataset.seed = String(request.seed);
+  // Which map the shown result is for (tests wait for it after picking a map).
+  document.getElementById('status').dataset.map = map.name || 'Untitled map';
   drawPlots(series);
   const stages = result.status.startsWith('invalid') ? [] : buildStages(result, request, flight);
   app.timeline.load(stages, false);
