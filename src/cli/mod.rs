@@ -47,8 +47,7 @@ const PLAN_USAGE: &str = "  bppt plan MAP.json [--samples L] [--step D] [--seed 
 const BENCH_USAGE: &str =
     "  bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5]
                      [--mode certified|paper] [--budget-ms T]
-  bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N]
-                     [--speed V] [--max-turn-rate U] [--mode certified|paper]";
+  bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N] [plan options]";
 
 /// Every command accepts `--help` (`-h`) and `--version` (`-V`).
 const COMMON_USAGE: &str = "  bppt [COMMAND] --help | --version";
@@ -410,15 +409,8 @@ fn cmd_bench_scenarios(mut args: Args, map_path: &str) -> Result<(), String> {
     let count: usize = args
         .value("--count", "a number of scenarios")?
         .unwrap_or(20);
-    let d = PlanRequest::default();
-    let request = PlanRequest {
-        speed: args.value("--speed", "a speed in m/s")?.unwrap_or(d.speed),
-        max_turn_rate: args
-            .value("--max-turn-rate", "a turn rate in rad/s")?
-            .unwrap_or(d.max_turn_rate),
-        mode: args.value("--mode", "a mode name")?.unwrap_or(d.mode),
-        ..d
-    };
+    // Every plan option applies (the seed, L, the vehicle, the mode...).
+    let request = request_from(&mut args)?;
     args.finish()?;
     let read = |p: &str| std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"));
     let map_text = read(map_path)?;

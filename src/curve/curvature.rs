@@ -14,6 +14,7 @@
 //! (at a depth limit) reports that it could not prove the limit, which callers treat as a
 //! violation.
 
+use crate::curve::bezier::{de_casteljau, split};
 use crate::geometry::point::{Point, Vec2};
 
 /// Deepest halving of one piece before giving up on a proof (past about 20 halvings the
@@ -176,36 +177,6 @@ pub fn curvature_at(ctrl: &[Point], u: f64) -> f64 {
     let acc = de_casteljau(&a, u).to_vec2();
     let speed = v.length();
     v.cross(acc) / (speed * speed * speed)
-}
-
-/// The point at `u` of the Bézier curve with control points `ctrl`.
-pub fn de_casteljau(ctrl: &[Point], u: f64) -> Point {
-    let mut work = ctrl.to_vec();
-    for r in 1..work.len() {
-        for i in 0..work.len() - r {
-            work[i] = work[i].lerp(work[i + 1], u);
-        }
-    }
-    work[0]
-}
-
-/// De Casteljau at `u`: the control points of both parts.
-pub fn split(ctrl: &[Point], u: f64) -> (Vec<Point>, Vec<Point>) {
-    let n = ctrl.len();
-    let mut work = ctrl.to_vec();
-    let mut left = Vec::with_capacity(n);
-    let mut right = Vec::with_capacity(n);
-    left.push(work[0]);
-    right.push(work[n - 1]);
-    for r in 1..n {
-        for i in 0..n - r {
-            work[i] = work[i].lerp(work[i + 1], u);
-        }
-        left.push(work[0]);
-        right.push(work[n - 1 - r]);
-    }
-    right.reverse();
-    (left, right)
 }
 
 fn binomial(n: usize, k: usize) -> f64 {

@@ -1,5 +1,6 @@
 //! Curves: clamped B-splines (paper §2.2) and their polynomial pieces.
 
+pub mod bezier;
 pub mod bspline;
 pub mod curvature;
 pub mod derivative;

@@ -3,6 +3,7 @@
 //! check closes that gap: it subdivides each Bézier piece until every piece's control hull is
 //! provably clear (convex-hull property) or shorter than a tolerance.
 
+use crate::curve::bezier::split;
 use crate::curve::bspline::{BSpline, CurvePoint};
 use crate::curve::pieces::Piece;
 use crate::geometry::point::Point;
@@ -89,28 +90,9 @@ fn bezier_hit(ctrl: &[Point], world: &World, tolerance: f64, depth: u32) -> Opti
         // A piece this small is as good as its chord.
         return (!world.segment_free(first, last)).then(|| first.lerp(last, 0.5));
     }
-    let (left, right) = split_half(ctrl);
+    let (left, right) = split(ctrl, 0.5);
     bezier_hit(&left, world, tolerance, depth + 1)
         .or_else(|| bezier_hit(&right, world, tolerance, depth + 1))
-}
-
-/// De Casteljau at `u = 1/2`: the control points of both halves.
-fn split_half(ctrl: &[Point]) -> (Vec<Point>, Vec<Point>) {
-    let n = ctrl.len();
-    let mut work = ctrl.to_vec();
-    let mut left = Vec::with_capacity(n);
-    let mut right = Vec::with_capacity(n);
-    left.push(work[0]);
-    right.push(work[n - 1]);
-    for r in 1..n {
-        for i in 0..n - r {
-            work[i] = work[i].lerp(work[i + 1], 0.5);
-        }
-        left.push(work[0]);
-        right.push(work[n - 1 - r]);
-    }
-    right.reverse();
-    (left, right)
 }
 
 #[cfg(test)]
@@ -170,19 +152,5 @@ mod tests {
         )
         .unwrap();
         assert!(first_continuous_hit(&c, &w, CONTINUOUS_TOLERANCE).is_some());
-    }
-
-    #[test]
-    fn halves_reproduce_the_piece() {
-        let ctrl = [
-            Point::new(0.0, 0.0),
-            Point::new(1.0, 3.0),
-            Point::new(4.0, -1.0),
-            Point::new(5.0, 2.0),
-        ];
-        let (l, r) = split_half(&ctrl);
-        assert_eq!(l[0], ctrl[0]);
-        assert_eq!(r[3], ctrl[3]);
-        assert_eq!(l[3], r[0]);
     }
 }
