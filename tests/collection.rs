@@ -32,9 +32,10 @@ fn collection() -> Vec<(String, Map, bool)> {
 }
 
 #[test]
-fn certified_mode_plans_every_collection_map_clear_everywhere() {
+fn certified_mode_plans_every_collection_map_clear_everywhere_and_flyable() {
     for (file, map, _) in collection() {
         for seed in 0..SEEDS {
+            // The default vehicle (5 m/s, 1 rad/s), which the page also uses.
             let req = PlanRequest {
                 samples: 1000,
                 step: 2.0,
@@ -50,6 +51,12 @@ fn certified_mode_plans_every_collection_map_clear_everywhere() {
                 p.reason
             );
             assert!(p.stats.continuous_clear, "{file} seed {seed}");
+            assert!(
+                p.stats.flyable && p.stats.max_curvature <= p.stats.curvature_bound,
+                "{file} seed {seed}: curvature {} over {}",
+                p.stats.max_curvature,
+                p.stats.curvature_bound
+            );
             let poly = dense(p.spline.as_ref().unwrap(), 3000);
             for q in at_spacing(&poly, req.step) {
                 assert!(free(&map, q), "{file} seed {seed}: {q:?} in collision");
