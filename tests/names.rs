@@ -26,7 +26,16 @@ where
 
 #[test]
 fn names_are_the_serde_names_and_parse_back() {
-    round_trips(&[Mode::Paper, Mode::Certified], Mode::name);
+    round_trips(
+        &[
+            Mode::Paper,
+            Mode::Certified,
+            Mode::Prm,
+            Mode::Rrt,
+            Mode::RrtConnect,
+        ],
+        Mode::name,
+    );
     round_trips(
         &[Criterion::Nearest, Criterion::CloserOfTwo],
         Criterion::name,
@@ -43,6 +52,6 @@ fn names_are_the_serde_names_and_parse_back() {
     assert_eq!("eq4".parse::<Criterion>().unwrap(), Criterion::CloserOfTwo);
     assert_eq!(
         "fast".parse::<Mode>().unwrap_err(),
-        "mode must be one of paper, certified, got 'fast'"
+        "mode must be one of paper, certified, prm, rrt, rrt_connect, got 'fast'"
     );
 }

@@ -2,8 +2,8 @@
 //!
 //! ```text
 //! bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion NAME]
-//!                    [--subarea-samples M] [--mode paper|certified] [--neighbours N]
-//!                    [--max-iterations N] [--trace] [--json]
+//!                    [--subarea-samples M] [--mode paper|certified|prm|rrt|rrt_connect]
+//!                    [--neighbours N] [--max-iterations N] [--trace] [--json]
 //!                    [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
 //! bppt bench [MAP.json ...] [--samples 100,1000,...] [--steps 0.5,5] [--mode M] [--budget-ms T]
 //! ```
@@ -36,14 +36,14 @@ fn emit(line: &str) {
 /// `bppt plan`'s usage lines.
 const PLAN_USAGE: &str = "  bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K]
                      [--criterion nearest|closer_of_two] [--subarea-samples M]
-                     [--mode paper|certified] [--neighbours N] [--margin M] [--max-iterations N]
-                     [--trace] [--json]
+                     [--mode paper|certified|prm|rrt|rrt_connect] [--neighbours N] [--margin M]
+                     [--max-iterations N] [--trace] [--json]
                      [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]";
 
 /// `bppt bench`'s usage lines.
 const BENCH_USAGE: &str =
     "  bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5]
-                     [--mode paper|certified] [--budget-ms T]";
+                     [--mode paper|certified|prm|rrt|rrt_connect] [--budget-ms T]";
 
 /// Every command accepts `--help` (`-h`) and `--version` (`-V`).
 const COMMON_USAGE: &str = "  bppt [COMMAND] --help | --version";

@@ -15,15 +15,21 @@
 //!   densified on its own, [`search`]), shortened, then fitted so that the curve is clear
 //!   everywhere and its curvature never exceeds the vehicle's `max_turn_rate / speed`
 //!   ([`flyable`]), both proven, not sampled.
+//! * [`Mode::Prm`], [`Mode::Rrt`] and [`Mode::RrtConnect`] are the baselines the paper builds
+//!   on (§1.1, §1.2), on the same map, sampler, collision checks and seed ([`baseline`]); their
+//!   result is the polyline they find, as a degree-1 spline.
 
+pub mod baseline;
 pub mod certified;
 pub mod certify;
 pub mod flyable;
 pub mod neighbours;
 pub mod outcome;
 pub mod paper;
+pub mod prm;
 pub mod request;
 pub mod roadmap;
+pub mod rrt;
 pub mod sampling;
 pub mod search;
 pub mod selection;
@@ -46,6 +52,9 @@ use crate::world::collision::World;
 use crate::world::map::Map;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+
+/// Turns below this, radians, leave a polyline straight for the `flyable` verdict.
+const STRAIGHT_TOLERANCE: f64 = 1e-9;
 
 /// Slack on the curvature bound in the `flyable` verdict (rounding only).
 const CURVATURE_SLACK: f64 = 1e-9;
@@ -81,10 +90,15 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
             Some(blocked_reason("goal", map.goal, map, &world)),
         ));
     }
+    if matches!(request.mode, Mode::Rrt | Mode::RrtConnect) {
+        return run.tree(); // draws its own positions, as many as it grows toward
+    }
     let free = run.sample();
     match request.mode {
         Mode::Paper => run.paper(free),
         Mode::Certified => run.certified(free),
+        Mode::Prm => run.prm(free),
+        Mode::Rrt | Mode::RrtConnect => unreachable!("handled above"),
     }
 }
 
@@ -203,6 +217,7 @@ impl Run<'_> {
             self.stats.corner_cut_at = first_continuous_hit(s, self.world, CONTINUOUS_TOLERANCE);
             self.stats.continuous_clear = self.stats.corner_cut_at.is_none();
             self.stats.flyable = self.stats.continuous_clear
+                && !polyline_corner(s)
                 && self.stats.max_curvature <= self.stats.curvature_bound * (1.0 + CURVATURE_SLACK);
             if let Some(t) = &mut self.trace {
                 t.curve = drawing_polyline(s);
@@ -229,6 +244,19 @@ pub fn max_curvature(spline: &BSpline) -> f64 {
         .spans()
         .map(|j| max_curvature_certified(&spline.bezier_span(j), DEFAULT_CURVATURE_ACCURACY))
         .fold(0.0, f64::max)
+}
+
+/// A degree-1 curve turns somewhere (a corner: no curvature bound holds there). Corners of
+/// less than [`STRAIGHT_TOLERANCE`] radians do not count.
+fn polyline_corner(spline: &BSpline) -> bool {
+    spline.degree() == 1
+        && spline.control_points().windows(3).any(|w| {
+            let (a, b) = (w[1] - w[0], w[2] - w[1]);
+            let (la, lb) = (a.length(), b.length());
+            la > 0.0
+                && lb > 0.0
+                && (a.cross(b).abs() > STRAIGHT_TOLERANCE * la * lb || a.dot(b) < 0.0)
+        })
 }
 
 /// A polyline for drawing a curve: 12 points per span.

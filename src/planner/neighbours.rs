@@ -108,6 +108,22 @@ impl PointGrid {
         }
     }
 
+    /// Every point within distance `r` of `q` (eq. (1)'s `N_x`), as indices in increasing
+    /// order, so the result does not depend on the bucket layout.
+    pub fn within(&self, q: Point, r: f64, out: &mut Vec<usize>) {
+        out.clear();
+        let (qx, qy) = self.cell_xy(q);
+        let rings = ((r / self.cell).ceil() as isize + 1).min(self.nx.max(self.ny) as isize);
+        for ring in 0..=rings {
+            self.visit_ring(qx, qy, ring, |i| {
+                if q.distance_squared(self.points[i]) <= r * r {
+                    out.push(i);
+                }
+            });
+        }
+        out.sort_unstable();
+    }
+
     /// The nearest accepted point to `q`.
     pub fn nearest(&self, q: Point, accept: impl FnMut(usize) -> bool) -> Option<(f64, usize)> {
         let mut out = Vec::with_capacity(1);
@@ -185,6 +201,23 @@ mod tests {
                 .collect();
             brute.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             assert_eq!(out, brute[..7].to_vec());
+        }
+    }
+
+    #[test]
+    fn within_matches_brute_force() {
+        let pts = cloud(2000);
+        let grid = PointGrid::new(pts.clone(), Rect::from_origin_size(0.0, 0.0, 200.0, 150.0));
+        let mut out = Vec::new();
+        for (q, r) in cloud(40)
+            .into_iter()
+            .zip([0.5, 3.0, 11.0, 40.0].into_iter().cycle())
+        {
+            grid.within(q, r, &mut out);
+            let brute: Vec<usize> = (0..pts.len())
+                .filter(|&i| q.distance(pts[i]) <= r)
+                .collect();
+            assert_eq!(out, brute, "q {q:?}, r {r}");
         }
     }
 

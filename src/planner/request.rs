@@ -28,18 +28,42 @@ pub enum Mode {
     /// vehicle's curvature bound.
     #[default]
     Certified,
+    /// Baseline: a probabilistic roadmap (paper §1.1, eq. (1)): the free positions joined to
+    /// every neighbour within `maxdistance`, then a shortest path; the result is the polyline
+    /// (a degree-1 spline).
+    Prm,
+    /// Baseline: a rapidly-exploring random tree (paper §1.2, eq. (2)) grown from the start
+    /// toward random grid positions by steps of at most `Δ`; the result is the polyline.
+    Rrt,
+    /// Baseline: RRT-Connect (Kuffner & LaValle, 2000), two trees grown toward each other.
+    RrtConnect,
 }
 
 impl Mode {
     /// The names accepted on the command line and in requests.
-    pub const NAMES: [&'static str; 2] = [Mode::Paper.name(), Mode::Certified.name()];
+    pub const NAMES: [&'static str; 5] = [
+        Mode::Paper.name(),
+        Mode::Certified.name(),
+        Mode::Prm.name(),
+        Mode::Rrt.name(),
+        Mode::RrtConnect.name(),
+    ];
 
     /// The name used in requests.
     pub const fn name(self) -> &'static str {
         match self {
             Mode::Paper => "paper",
             Mode::Certified => "certified",
+            Mode::Prm => "prm",
+            Mode::Rrt => "rrt",
+            Mode::RrtConnect => "rrt_connect",
         }
+    }
+
+    /// Whether this is one of the baselines (PRM, RRT, RRT-Connect), whose result is a
+    /// polyline (a degree-1 spline) rather than a curve.
+    pub const fn is_baseline(self) -> bool {
+        matches!(self, Mode::Prm | Mode::Rrt | Mode::RrtConnect)
     }
 }
 
@@ -69,7 +93,7 @@ pub struct PlanRequest {
     pub subarea_samples: usize,
     /// Which planner runs.
     pub mode: Mode,
-    /// Most fit/check/prune rounds (paper mode).
+    /// Most fit/check/prune rounds (paper mode); most tree extensions (RRT, RRT-Connect).
     pub max_iterations: usize,
     /// Roadmap neighbours per node (certified mode).
     pub neighbours: usize,
