@@ -829,6 +829,27 @@ async function main() {
     await page.fill('#p-subarea', '0');
   });
 
+  await test('the PRM and RRT baselines are methods: they plan and animate their graph growing', async () => {
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
+    for (const [mode, words] of [['prm', /PRM, eq\. \(1\)/], ['rrt', /RRT, eq\. \(2\)/], ['rrt_connect', /RRT-Connect, eq\. \(2\)/]]) {
+      await page.selectOption('#p-mode', mode);
+      check(await page.isHidden('#p-degree'), `${mode}: the degree is shown though the method has none`);
+      const status = await planAndWait(page);
+      check(status === 'found', `${mode}: status ${status}: ${await page.textContent('#message')}`);
+      const max = Number(await page.getAttribute('#scrub', 'max'));
+      let grow = -1;
+      for (let i = 0; i <= max && grow < 0; i++) {
+        await page.locator('#scrub').fill(String(i));
+        if (words.test(await page.textContent('#caption'))) grow = i;
+      }
+      check(grow >= 0, `${mode}: no stage shows the graph growing`);
+      await page.locator('#scrub').fill(String(grow + 1));
+      await page.screenshot({ path: join(SHOTS, `bppt-desktop-${mode}.png`) });
+    }
+    await page.selectOption('#p-mode', 'paper');
+  });
+
   await test('a fly() trajectory drives the flight stage (synthetic circle, radius v/u)', async () => {
     const out = await page.evaluate(async () => {
       const { trajectoryFlight } = await import('./js/flight.js');

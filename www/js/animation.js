@@ -1,8 +1,10 @@
 //! The animation timeline: a plan's trace cut into stages named after the paper's steps, and
 //! the clock that plays, pauses and steps through them.
 
+import { method } from './methods.js';
+
 /** Length of a stage at speed 1, milliseconds. */
-export const STAGE_MS = { samples: 1800, classify: 900, subareas: 1000, roadmap: 1200, chain: 1400, shortcut: 900, fit: 900, check: 700, remove: 800, final: 1100, flight: 7000 };
+export const STAGE_MS = { samples: 1800, classify: 900, subareas: 1000, roadmap: 1200, grow: 3200, chain: 1400, shortcut: 900, fit: 900, check: 700, remove: 800, final: 1100, flight: 7000 };
 /** The step chips of the timeline, in order (`id` matches a stage's `step`). */
 export const STEP_CHIPS = [
   { id: '3', label: 'Step 3', hint: 'random positions' },
@@ -28,10 +30,17 @@ export function buildStages(result, request, flight) {
   const free = result.stats.free_samples;
   const M = request.subarea_samples || 0;
   const certified = request.mode === 'certified';
+  const baseline = method(request.mode).baseline;
   const stages = [];
   const add = (step, kind, caption, scene) => stages.push({ step, kind, caption, scene, ms: STAGE_MS[kind] });
   const samples = (count, classified, alpha = 1) => ({ count, classified, alpha });
   const background = { samples: samples(n, true, 0.35), subareas: t.subareas.length ? t.subareas : null, subareasAlpha: 0.35 };
+  const quiet = { samples: samples(n, true, 0.35) };
+  if (baseline === 'tree') {
+    addTreeStages(add, t, result, request, samples);
+    addFinalStages(add, t, result, request, quiet, flight);
+    return stages;
+  }
 
   add('3', 'samples', `<strong>Step 3</strong> · ${plural(n, 'random position')} drawn on the Δ = ${fmt(request.step, 2)} m grid over the area${M ? `, ${M} more in each sub-area` : ''}.`,
     (p) => ({ samples: samples(Math.ceil(p * n), false), subareas: t.subareas.length && p > 0.5 ? t.subareas : null }));
@@ -42,13 +51,13 @@ export function buildStages(result, request, flight) {
       () => ({ samples: samples(n, true), subareas: t.subareas }));
   }
   if (certified) addRoadmapStages(add, t, result, background);
+  else if (baseline === 'roadmap') addPrmStages(add, t, result, background);
   else {
     const crit = request.criterion === 'closer_of_two' ? 'eq. (4): of the two nearest forward positions, the one closer to the goal' : 'eq. (3): the nearest forward position';
     add('5', 'chain', `<strong>Step 5</strong> · a chain of ${plural(t.chain.length / 2 - 2, 'position')} from start to goal, each chosen by ${crit}.`,
       (p) => ({ ...background, chain: { points: t.chain, progress: p } }));
   }
-  const quiet = { samples: samples(n, true, 0.35) };
-  addFitStages(add, t, result, request, quiet, certified);
+  if (!baseline) addFitStages(add, t, result, request, quiet, certified);
   addFinalStages(add, t, result, request, quiet, flight);
   return stages;
 }
@@ -61,6 +70,31 @@ function addRoadmapStages(add, t, result, background) {
   if (t.shortcut.length) {
     add('5', 'shortcut', `<strong>Certified</strong> · the path shortened where a straight segment is clear (${plural(t.shortcut.length / 2, 'point')} left).`,
       (p) => ({ ...background, chain: { points: t.chain, alpha: 0.3 }, shortcut: { points: t.shortcut, progress: p } }));
+  }
+}
+
+/** PRM (eq. (1)): the roadmap's clear edges appear in build order, then the shortest path. */
+function addPrmStages(add, t, result, background) {
+  const edges = t.roadmap_edges.length / 4;
+  add('5', 'grow', `<strong>PRM, eq. (1)</strong> · each free position joined to every other within maxdistance whose straight line is clear: ${plural(edges, 'edge')} of ${plural(result.stats.roadmap_edges, 'pair')} tested.`,
+    (p) => ({ ...background, edges: { count: Math.ceil(p * edges) } }));
+  if (result.status === 'found') {
+    add('5', 'chain', `<strong>PRM query</strong> · the shortest path through the roadmap (Dijkstra): ${plural(t.chain.length / 2, 'point')}, a polyline.`,
+      (p) => ({ ...background, edges: { count: edges }, chain: { points: t.chain, progress: p } }));
+  }
+}
+
+/** RRT and RRT-Connect (eq. (2)): the tree grows branch by branch, then the path through it. */
+function addTreeStages(add, t, result, request, samples) {
+  const n = t.samples.length / 2;
+  const edges = t.roadmap_edges.length / 4;
+  const two = request.mode === 'rrt_connect';
+  const what = two ? 'Two trees, from the start and from the goal,' : 'A tree from the start';
+  add('5', 'grow', `<strong>${two ? 'RRT-Connect' : 'RRT'}, eq. (2)</strong> · ${what} grow toward ${plural(n, 'random position')} on the Δ grid, by steps of at most ε = Δ = ${fmt(request.step, 2)} m: ${plural(edges, 'branch', 'branches')}.`,
+    (p) => ({ samples: samples(Math.ceil(p * n), true, 0.25), edges: { count: Math.ceil(p * edges) } }));
+  if (result.status === 'found') {
+    add('5', 'chain', `<strong>${two ? 'RRT-Connect' : 'RRT'}</strong> · the path through the tree${two ? 's' : ''}, start to goal: ${plural(t.chain.length / 2, 'point')}, a jagged polyline.`,
+      (p) => ({ samples: samples(n, true, 0.2), edges: { count: edges }, chain: { points: t.chain, progress: p } }));
   }
 }
 

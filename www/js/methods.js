@@ -5,7 +5,8 @@
 /**
  * The methods of the core's `mode` parameter. `label` is the menu text, `short` the column
  * heading in comparisons, `help` one sentence under the menu, `uses` the parameters that mean
- * something for it (the others are hidden while it is chosen).
+ * something for it (the others are hidden while it is chosen); `baseline` ('roadmap' or
+ * 'tree') marks the methods whose result is a polyline, animated as their graph grows.
  */
 export const METHODS = [
   {
@@ -17,6 +18,21 @@ export const METHODS = [
     id: 'certified', label: 'Certified (roadmap, clear everywhere)', short: 'Certified',
     help: 'Shortest path over a roadmap of the same positions, then a fit proven clear everywhere, not only at the check points. Slower, more reliable.',
     uses: ['samples', 'step', 'degree', 'subarea_samples', 'margin', 'seed'],
+  },
+  {
+    id: 'prm', label: 'PRM baseline (roadmap, eq. 1)', short: 'PRM', baseline: 'roadmap',
+    help: 'The method B-PPT builds on (§1.1): every pair of free positions closer than maxdistance is joined when the straight line is clear, then the shortest path is taken. A polyline: clear, but its corners cannot be flown smoothly.',
+    uses: ['samples', 'step', 'subarea_samples', 'seed'],
+  },
+  {
+    id: 'rrt', label: 'RRT baseline (tree, eq. 2)', short: 'RRT', baseline: 'tree',
+    help: 'The other method B-PPT builds on (§1.2): a tree grows from the start toward random positions by steps of at most Δ until it reaches the goal. A jagged polyline.',
+    uses: ['step', 'seed'],
+  },
+  {
+    id: 'rrt_connect', label: 'RRT-Connect baseline (two trees)', short: 'RRT-Connect', baseline: 'tree',
+    help: 'Two trees, one from the start and one from the goal, grown toward each other by steps of at most Δ (Kuffner & LaValle). Usually far faster than one tree.',
+    uses: ['step', 'seed'],
   },
 ];
 

@@ -24,6 +24,7 @@ export const COLOURS = {
   dotOutline: '#0b1220',
   subarea: '#f5a524',
   roadmap: 'rgba(124, 58, 237, 0.16)',
+  tree: 'rgba(13, 148, 136, 0.55)',
   chain: '#7c3aed',
   shortcut: '#5b21b6',
   polygon: '#0f9aa8',
@@ -254,6 +255,21 @@ export class Renderer {
     ctx.stroke();
   }
 
+  /** The first `count` roadmap or tree edges of the trace, in the order they were made. */
+  drawEdges(ctx, count) {
+    const e = this.trace?.roadmap_edges;
+    if (!e) return;
+    const v = this.view;
+    ctx.strokeStyle = COLOURS.tree;
+    ctx.lineWidth = v.dpr;
+    ctx.beginPath();
+    for (let i = 0; i + 3 < Math.min(e.length, 4 * count); i += 4) {
+      ctx.moveTo(v.px(e[i]), v.py(e[i + 1]));
+      ctx.lineTo(v.px(e[i + 2]), v.py(e[i + 3]));
+    }
+    ctx.stroke();
+  }
+
   /**
    * Brings the sample layer to the first `count` positions, drawing only the new ones. Dots are
    * written straight into the layer's pixels: a path of two million rectangles takes seconds
@@ -340,6 +356,7 @@ export class Renderer {
       ctx.drawImage(this.roadmap, 0, 0);
       ctx.globalAlpha = 1;
     }
+    if (sc.edges) this.drawEdges(ctx, sc.edges.count);
     if (sc.chain) this.drawPolyline(ctx, sc.chain.points, { colour: COLOURS.chain, width: 2, progress: sc.chain.progress, alpha: sc.chain.alpha, dots: 2.5 });
     if (sc.shortcut) this.drawPolyline(ctx, sc.shortcut.points, { colour: COLOURS.shortcut, width: 2.5, progress: sc.shortcut.progress, dots: 3 });
     if (sc.fit) this.drawFit(ctx, sc.fit);
