@@ -6,10 +6,19 @@
 //!                    [--neighbours N] [--max-iterations N] [--trace] [--json]
 //!                    [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
 //! bppt bench [MAP.json ...] [--samples 100,1000,...] [--steps 0.5,5] [--mode M] [--budget-ms T]
+//! bppt experiment paper [--seeds N] [--threads T] [-o FILE.md] [--json FILE.json]
+//! bppt experiment compare [--seeds N] [--scenarios K] [--images K] [--ompl FILE] [-o FILE.md]
 //! ```
 //! Bad input exits with status 2 and one line on stderr naming the problem.
 
 use bppt::{Flight, FlightRequest, Map, Plan, PlanRequest, World, fly, plan};
+// The experiments spread their runs over threads (rayon): native only.
+#[cfg(not(target_arch = "wasm32"))]
+mod compare;
+#[cfg(not(target_arch = "wasm32"))]
+mod experiment;
+#[cfg(not(target_arch = "wasm32"))]
+mod figures;
 mod io_commands;
 
 use serde_json::{Value, json};
@@ -55,15 +64,25 @@ fn usage(command: Option<&str>) -> String {
         Some("bench") => BENCH_USAGE,
         Some("import") => io_commands::IMPORT_USAGE,
         Some("export") => io_commands::EXPORT_USAGE,
+        Some("experiment") => return format!("usage:\n{}\n{COMMON_USAGE}", experiment_usage()),
         _ => {
             return format!(
-                "usage:\n{PLAN_USAGE}\n{BENCH_USAGE}\n{}\n{}\n{COMMON_USAGE}",
+                "usage:\n{PLAN_USAGE}\n{BENCH_USAGE}\n{}\n{}\n{}\n{COMMON_USAGE}",
                 io_commands::IMPORT_USAGE,
-                io_commands::EXPORT_USAGE
+                io_commands::EXPORT_USAGE,
+                experiment_usage()
             );
         }
     };
     format!("usage:\n{one}\n{COMMON_USAGE}")
+}
+
+/// `bppt experiment`'s usage lines (none where it is not built).
+fn experiment_usage() -> String {
+    #[cfg(not(target_arch = "wasm32"))]
+    return experiment::usage();
+    #[cfg(target_arch = "wasm32")]
+    return String::new();
 }
 
 pub fn main() -> ExitCode {
@@ -94,6 +113,8 @@ fn run(args: Vec<String>) -> Result<(), String> {
         Some("bench") => cmd_bench(args),
         Some("import") => io_commands::cmd_import(args),
         Some("export") => io_commands::cmd_export(args),
+        #[cfg(not(target_arch = "wasm32"))]
+        Some("experiment") => experiment::cmd_experiment(args),
         Some("help") => {
             out!("{}", usage(args.next_positional().as_deref()));
             Ok(())

@@ -1,0 +1,412 @@
+//! `bppt experiment compare`: B-PPT (paper), the default mode and the PRM, RRT and RRT-Connect
+//! baselines on the paper maps and the real maps of `../shared/data`, with OMPL's planners
+//! beside them when `scripts/bench-ompl.sh` has measured them on the same maps, written as
+//! `docs/comparison.md`.
+//!
+//! `--export-cases FILE` writes the maps as rectangles (the same inflated obstacles the core
+//! checks) for the OMPL harness in `bench/ompl/`; `--ompl FILE` reads its results back.
+
+use super::Args;
+use bppt::io::import::{DroppedFileOptions, import_by_name, import_movingai, parse_scenarios};
+use bppt::{Map, Mode, PlanRequest, Status, World, plan};
+use rayon::prelude::*;
+use serde_json::Value;
+use std::fmt::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// `bppt experiment compare`'s usage lines.
+pub const COMPARE_USAGE: &str =
+    "  bppt experiment compare [--seeds N] [--scenarios K] [--images K] [--data DIR]
+                     [--threads T] [--export-cases FILE] [--ompl FILE.jsonl] [-o FILE.md]";
+
+/// The bppt methods compared.
+const MODES: [Mode; 5] = [
+    Mode::Paper,
+    Mode::Certified,
+    Mode::Prm,
+    Mode::Rrt,
+    Mode::RrtConnect,
+];
+
+/// Cell size of the Moving AI street grids, metres (the issue's 2 m).
+const STREET_CELL: f64 = 2.0;
+
+/// Pixel size of the motion-planning images, metres.
+const IMAGE_CELL: f64 = 1.0;
+
+/// The street cities and the image families of `../shared/data`.
+const CITIES: [&str; 3] = ["Berlin_1_256", "Boston_2_256", "Paris_0_256"];
+const FAMILIES: [&str; 4] = ["forest", "single_bugtrap", "alternating_gaps", "mazes"];
+
+/// One map to plan on.
+pub struct Case {
+    /// The table group ("paper area 1", "Berlin_1_256", "forest", ...).
+    pub group: String,
+    /// The case id, unique (`group/name`).
+    pub id: String,
+    /// The map.
+    pub map: Map,
+    /// The best known length, metres: the `.scen` optimum for street maps.
+    pub optimum: Option<f64>,
+}
+
+/// One run of one planner on one case.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    case: usize,
+    planner: String,
+    found: bool,
+    length: f64,
+    max_curvature: Option<f64>,
+    certified: bool,
+    ms: f64,
+    used: usize,
+}
+
+/// Parsed options.
+pub struct CompareOptions {
+    /// Seeds per case and planner.
+    pub seeds: u64,
+    /// Street scenarios per city.
+    pub scenarios: usize,
+    /// Images per family.
+    pub images: usize,
+    /// `../shared/data`.
+    pub data: PathBuf,
+    /// Write the cases for the OMPL harness here and stop.
+    pub export: Option<String>,
+    /// OMPL's results, JSON lines.
+    pub ompl: Option<String>,
+    /// The report.
+    pub out: String,
+}
+
+impl CompareOptions {
+    /// Reads the options of `bppt experiment compare` (`out`: the `-o` given, if any).
+    pub fn from_args(args: &mut Args, out: Option<String>) -> Result<Self, String> {
+        Ok(CompareOptions {
+            seeds: args
+                .value("--seeds", "a whole number of seeds")?
+                .unwrap_or(5),
+            scenarios: args.value("--scenarios", "a whole number")?.unwrap_or(5),
+            images: args.value("--images", "a whole number")?.unwrap_or(5),
+            data: args
+                .value::<String>("--data", "a folder")?
+                .map_or(PathBuf::from("../shared/data"), PathBuf::from),
+            export: args.value("--export-cases", "a file name")?,
+            ompl: args.value("--ompl", "a file name")?,
+            out: out.unwrap_or("docs/comparison.md".into()),
+        })
+    }
+}
+
+/// The paper maps, then what of `data` is present.
+pub fn cases(opts: &CompareOptions) -> Result<Vec<Case>, String> {
+    let mut out = Vec::new();
+    for area in [1, 2] {
+        out.push(Case {
+            group: format!("paper area {area}"),
+            id: format!("paper-area-{area}"),
+            map: super::load_map(&format!("maps/paper-area-{area}.json"))?,
+            optimum: None,
+        });
+    }
+    for city in CITIES {
+        let path = opts.data.join(format!("movingai-street/{city}.map"));
+        let (Ok(text), Ok(scen)) = (
+            std::fs::read_to_string(&path),
+            std::fs::read_to_string(path.with_extension("map.scen")),
+        ) else {
+            eprintln!("bppt: skipped {}: absent", path.display());
+            continue;
+        };
+        let scen = parse_scenarios(&scen).map_err(|e| format!("{city}.map.scen: {e}"))?;
+        let every = (scen.len() / opts.scenarios.max(1)).max(1);
+        for s in scen
+            .iter()
+            .skip(every / 2)
+            .step_by(every)
+            .take(opts.scenarios)
+        {
+            let map = import_movingai(&text, Some(s), STREET_CELL)
+                .map_err(|e| format!("{city} line {}: {e}", s.line))?;
+            out.push(Case {
+                group: city.into(),
+                id: format!("{city}/line-{}", s.line),
+                map,
+                optimum: Some(s.optimal * STREET_CELL),
+            });
+        }
+    }
+    for family in FAMILIES {
+        for i in 900..900 + opts.images {
+            let path = opts
+                .data
+                .join(format!("motion-planning-datasets/{family}/{i}.png"));
+            let Ok(bytes) = std::fs::read(&path) else {
+                eprintln!("bppt: skipped {}: absent", path.display());
+                continue;
+            };
+            let o = DroppedFileOptions {
+                cell: Some(IMAGE_CELL),
+                ..DroppedFileOptions::default()
+            };
+            let map = import_by_name("image.png", &bytes, &o)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            out.push(Case {
+                group: family.into(),
+                id: format!("{family}/{i}"),
+                map,
+                optimum: None,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The cases as text for the OMPL harness: per case its id, area, start, goal, clearance and
+/// the obstacle rectangles the core checks (blocking ones only).
+pub fn export_cases(cases: &[Case]) -> String {
+    let mut s = format!("cases {}\n", cases.len());
+    for c in cases {
+        let w = World::new(&c.map);
+        let a = w.area();
+        let rects = w.obstacles();
+        let _ = writeln!(
+            s,
+            "case {}\narea {} {} {} {}\nstart {} {}\ngoal {} {}\nclearance {}\nrects {}",
+            c.id,
+            a.x0,
+            a.y0,
+            a.x1,
+            a.y1,
+            c.map.start.x,
+            c.map.start.y,
+            c.map.goal.x,
+            c.map.goal.y,
+            w.clearance(),
+            rects.len()
+        );
+        for r in rects {
+            let _ = writeln!(s, "{} {} {} {}", r.x0, r.y0, r.x1, r.y1);
+        }
+    }
+    s
+}
+
+/// Runs every bppt method with seeds `1..=seeds` on every case, gathered in order.
+fn run_all(cases: &[Case], seeds: u64) -> Result<Vec<Outcome>, String> {
+    let tasks: Vec<(usize, Mode, u64)> = (0..cases.len())
+        .flat_map(|c| {
+            MODES
+                .into_iter()
+                .flat_map(move |m| (1..=seeds).map(move |s| (c, m, s)))
+        })
+        .collect();
+    tasks
+        .par_iter()
+        .map(|&(case, mode, seed)| {
+            let req = PlanRequest {
+                mode,
+                seed,
+                ..PlanRequest::default()
+            };
+            let t = Instant::now();
+            let p = plan(&cases[case].map, &req).map_err(|e| format!("{}: {e}", cases[case].id))?;
+            let ms = t.elapsed().as_secs_f64() * 1e3;
+            let found = p.status == Status::Found;
+            Ok(Outcome {
+                case,
+                planner: mode.name().into(),
+                found,
+                length: p.stats.length,
+                max_curvature: (found && !mode.is_baseline()).then_some(p.stats.max_curvature),
+                certified: found && p.stats.flyable,
+                ms,
+                used: p.stats.positions_used,
+            })
+        })
+        .collect()
+}
+
+/// OMPL's runs from the harness's JSON lines (`{"case", "planner", "seed", "found", "length",
+/// "ms", "vertices"}`), matched to the cases by id.
+fn read_ompl(path: &str, cases: &[Case]) -> Result<Vec<Outcome>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+    let mut out = Vec::new();
+    for (i, line) in text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+    {
+        let v: Value = serde_json::from_str(line).map_err(|e| format!("{path}:{}: {e}", i + 1))?;
+        let field = |k: &str| v.get(k).ok_or(format!("{path}:{}: no '{k}'", i + 1));
+        let id = field("case")?.as_str().unwrap_or_default();
+        let Some(case) = cases.iter().position(|c| c.id == id) else {
+            continue; // a case of another run (other --scenarios): not in this table
+        };
+        out.push(Outcome {
+            case,
+            planner: format!("ompl {}", field("planner")?.as_str().unwrap_or("?")),
+            found: field("found")?.as_bool().unwrap_or(false),
+            length: field("length")?.as_f64().unwrap_or(0.0),
+            max_curvature: None,
+            certified: false,
+            ms: field("ms")?.as_f64().unwrap_or(f64::NAN),
+            used: field("vertices")?.as_u64().unwrap_or(0) as usize,
+        });
+    }
+    Ok(out)
+}
+
+fn median(v: &mut [f64]) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    })
+}
+
+fn cell(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".into(), |x| format!("{x:.digits$}"))
+}
+
+/// The report's table: one row per group and planner.
+fn table(cases: &[Case], runs: &[Outcome]) -> String {
+    // Best known per case: the .scen optimum, else the shortest found by any planner here.
+    let best: Vec<f64> = (0..cases.len())
+        .map(|c| {
+            cases[c].optimum.unwrap_or_else(|| {
+                runs.iter()
+                    .filter(|r| r.case == c && r.found)
+                    .map(|r| r.length)
+                    .fold(f64::INFINITY, f64::min)
+            })
+        })
+        .collect();
+    let mut planners: Vec<String> = Vec::new();
+    for r in runs {
+        if !planners.contains(&r.planner) {
+            planners.push(r.planner.clone());
+        }
+    }
+    let mut groups: Vec<&str> = Vec::new();
+    for c in cases {
+        if !groups.contains(&c.group.as_str()) {
+            groups.push(&c.group);
+        }
+    }
+    let mut s = String::from(
+        "| maps | planner | found | length / best | max curvature 1/m | certified | plan ms | positions used |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for g in groups {
+        let n_cases = cases.iter().filter(|c| c.group == g).count();
+        for p in &planners {
+            let rs: Vec<&Outcome> = runs
+                .iter()
+                .filter(|r| cases[r.case].group == g && &r.planner == p)
+                .collect();
+            if rs.is_empty() {
+                continue;
+            }
+            let found: Vec<&&Outcome> = rs.iter().filter(|r| r.found).collect();
+            let mut ratio: Vec<f64> = found.iter().map(|r| r.length / best[r.case]).collect();
+            let mut kappa: Vec<f64> = found.iter().filter_map(|r| r.max_curvature).collect();
+            let mut ms: Vec<f64> = rs.iter().map(|r| r.ms).collect();
+            let mut used: Vec<f64> = found.iter().map(|r| r.used as f64).collect();
+            let certified = rs.iter().filter(|r| r.certified).count();
+            let _ = writeln!(
+                s,
+                "| {g} ({n_cases}) | {p} | {}/{} | {} | {} | {}/{} | {} | {} |",
+                found.len(),
+                rs.len(),
+                cell(median(&mut ratio), 3),
+                if found.is_empty() || !kappa.is_empty() {
+                    cell(median(&mut kappa), 3)
+                } else {
+                    "corners".into()
+                },
+                certified,
+                rs.len(),
+                cell(median(&mut ms), 2),
+                cell(median(&mut used), 0),
+            );
+        }
+    }
+    s
+}
+
+/// `bppt experiment compare`.
+pub fn experiment_compare(opts: &CompareOptions) -> Result<(), String> {
+    let cases = cases(opts)?;
+    if let Some(path) = &opts.export {
+        std::fs::write(path, export_cases(&cases))
+            .map_err(|e| format!("cannot write {path}: {e}"))?;
+        eprintln!("bppt: wrote {} cases to {path}", cases.len());
+        return Ok(());
+    }
+    let mut runs = run_all(&cases, opts.seeds)?;
+    if let Some(path) = &opts.ompl {
+        runs.extend(read_ompl(path, &cases)?);
+    }
+    let md = report(opts, &cases, &runs);
+    std::fs::write(&opts.out, md).map_err(|e| format!("cannot write {}: {e}", opts.out))?;
+    eprintln!("bppt: wrote {}", opts.out);
+    Ok(())
+}
+
+fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
+    let ompl = if opts.ompl.is_some() {
+        "OMPL's rows were measured in the same session on this machine by `scripts/bench-ompl.sh` \
+         (its C++ harness `bench/ompl/` plans on the same rectangles, with the same exact \
+         segment test, under a time budget per run; it reports plan time including the \
+         budget its anytime planners spend improving the path)."
+    } else {
+        "No OMPL rows: run `scripts/bench-ompl.sh` to measure OMPL's planners on the same maps."
+    };
+    format!(
+        "# B-PPT beside its peers\n\n\
+         Generated by `bppt experiment compare --seeds {} --scenarios {} --images {}{}` (do \
+         not edit by hand), {} build, on {} threads. Every bppt method runs with the \
+         default request (L = 200 positions, Δ = 5 m, degree 3, the default vehicle: 5 m/s, \
+         1 rad/s) on each map, seeds 1 to {}. {ompl}\n\n\
+         - **found**: runs that found a path, of all runs.\n\
+         - **length / best**: median path length over the best known: the Moving AI `.scen` \
+           optimum (8-connected grid, no corner cutting, times the 2 m cell) for the street \
+           maps, which an any-angle path can beat (ratios below 1); elsewhere the shortest path \
+           any planner in this table found on that map.\n\
+         - **max curvature**: median of the largest curvature of the found curves; the \
+           baselines return polylines (degree-1 splines), whose corners have no curvature \
+           bound: \"corners\".\n\
+         - **certified**: runs whose result is proven clear everywhere and within the \
+           vehicle's curvature bound (`stats.flyable`).\n\
+         - **plan ms**: median wall-clock time of one run (one core, the others busy beside it).\n\
+         - **positions used**: median control points (bppt) or path vertices (OMPL).\n\n\
+         The maps: `maps/paper-area-1.json`, `paper-area-2.json`; Moving AI street grids \
+         (`movingai-street`, 2 m cells, {} scenarios per city spread over the difficulty \
+         buckets); the motion-planning-datasets images (1 m per pixel, {} per family, corner \
+         to corner). The numbers in brackets count the maps.\n\n{}",
+        opts.seeds,
+        opts.scenarios,
+        opts.images,
+        opts.ompl
+            .as_ref()
+            .map_or(String::new(), |p| format!(" --ompl {p}")),
+        if cfg!(debug_assertions) {
+            "debug"
+        } else {
+            "release"
+        },
+        rayon::current_num_threads(),
+        opts.seeds,
+        opts.scenarios,
+        opts.images,
+        table(cases, runs)
+    )
+}

@@ -1,0 +1,502 @@
+//! `bppt experiment paper`: the paper's §4 experiments over many seeds, in the paper's mode
+//! and the default mode, on every core, written as `docs/paper-reproduction.md` with a figure
+//! of a typical run per experiment and the positions-needed-vs-generated plot.
+//!
+//! Runs are spread over threads with rayon and gathered in seed order, so every number but
+//! the plan times is the same with one thread or many.
+
+use super::compare::{COMPARE_USAGE, CompareOptions, experiment_compare};
+use super::figures::{Series, run_svg, scatter_svg};
+use super::{Args, load_map};
+use bppt::{Map, Mode, PlanRequest, Status, plan};
+use rayon::prelude::*;
+use serde_json::{Value, json};
+use std::fmt::Write;
+use std::path::Path;
+use std::time::Instant;
+
+/// `bppt experiment paper`'s usage line.
+const PAPER_USAGE: &str =
+    "  bppt experiment paper [--seeds N] [--threads T] [-o FILE.md] [--json FILE.json]";
+
+/// `bppt experiment`'s usage lines.
+pub fn usage() -> String {
+    format!("{PAPER_USAGE}\n{COMPARE_USAGE}")
+}
+
+/// One experiment of the paper's §4, with what the paper reports for its single run.
+struct Figure {
+    name: &'static str,
+    area: u8,
+    samples: usize,
+    step: f64,
+    subarea: usize,
+    /// "The algorithm needed N positions" (None: the paper reports a failure).
+    paper_needed: Option<usize>,
+}
+
+/// The paper's §4, figure by figure (Fig. 10 is area 2, where the paper's runs failed below a
+/// 10 m step; we run it at 5 m).
+const FIGURES: [Figure; 11] = [
+    fig("Fig. 4", 1, 200, 5.0, 0, Some(159)),
+    fig("Fig. 5", 1, 100, 5.0, 0, Some(77)),
+    fig("Fig. 6", 1, 70, 5.0, 0, Some(59)),
+    fig("Fig. 7", 1, 1000, 5.0, 0, Some(840)),
+    fig("Fig. 8", 1, 100, 0.5, 0, Some(79)),
+    fig("Fig. 9", 1, 1000, 0.5, 0, Some(815)),
+    fig("Fig. 10", 2, 200, 5.0, 0, None),
+    fig("Fig. 10 (0.5 m)", 2, 1000, 0.5, 0, None),
+    fig("Fig. 11", 2, 200, 10.0, 0, Some(165)),
+    fig("Fig. 12", 2, 1000, 10.0, 0, Some(840)),
+    fig("Fig. 13", 2, 200, 0.5, 200, Some(1250)),
+];
+
+const fn fig(
+    name: &'static str,
+    area: u8,
+    samples: usize,
+    step: f64,
+    subarea: usize,
+    paper_needed: Option<usize>,
+) -> Figure {
+    Figure {
+        name,
+        area,
+        samples,
+        step,
+        subarea,
+        paper_needed,
+    }
+}
+
+/// The paper's planning times, seconds, by positions generated (§4).
+const PAPER_TIMES: [(usize, f64); 3] = [(100, 1.0), (1000, 2.0), (2000, 3.0)];
+
+/// Positions generated in the sweep that answers the paper's correlation question.
+const SWEEP_SAMPLES: [usize; 7] = [50, 100, 200, 400, 700, 1000, 2000];
+
+/// The modes compared.
+const MODES: [Mode; 2] = [Mode::Paper, Mode::Certified];
+
+/// What one run gives.
+#[derive(Clone, Copy, Debug)]
+struct RunResult {
+    seed: u64,
+    found: bool,
+    samples: usize,
+    free: usize,
+    used: usize,
+    ms: f64,
+}
+
+/// Runs `request` for seeds `1..=seeds` in parallel, gathered in seed order.
+fn runs(map: &Map, request: &PlanRequest, seeds: u64) -> Result<Vec<RunResult>, String> {
+    (1..=seeds)
+        .into_par_iter()
+        .map(|seed| {
+            let req = PlanRequest {
+                seed,
+                ..request.clone()
+            };
+            let t = Instant::now();
+            let p = plan(map, &req).map_err(|e| e.to_string())?;
+            let ms = t.elapsed().as_secs_f64() * 1e3;
+            Ok(RunResult {
+                seed,
+                found: p.status == Status::Found,
+                samples: p.stats.samples,
+                free: p.stats.free_samples,
+                used: p.stats.positions_used,
+                ms,
+            })
+        })
+        .collect()
+}
+
+/// Median and quartiles (linear interpolation between order statistics).
+fn quartiles(values: &[f64]) -> Option<[f64; 3]> {
+    if values.is_empty() {
+        return None;
+    }
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let at = |q: f64| {
+        let x = q * (v.len() - 1) as f64;
+        let (i, f) = (x.floor() as usize, x.fract());
+        v[i] + (v[(i + 1).min(v.len() - 1)] - v[i]) * f
+    };
+    Some([at(0.25), at(0.5), at(0.75)])
+}
+
+/// Pearson's correlation of the pairs (None when either side is constant).
+pub fn pearson(pairs: &[(f64, f64)]) -> Option<f64> {
+    let n = pairs.len() as f64;
+    let (mx, my) = pairs
+        .iter()
+        .fold((0.0, 0.0), |a, p| (a.0 + p.0 / n, a.1 + p.1 / n));
+    let (mut sxy, mut sxx, mut syy) = (0.0, 0.0, 0.0);
+    for &(x, y) in pairs {
+        sxy += (x - mx) * (y - my);
+        sxx += (x - mx) * (x - mx);
+        syy += (y - my) * (y - my);
+    }
+    (sxx > 0.0 && syy > 0.0).then(|| sxy / (sxx * syy).sqrt())
+}
+
+/// The statistics of one figure in one mode.
+fn summary(results: &[RunResult]) -> Value {
+    let found: Vec<&RunResult> = results.iter().filter(|r| r.found).collect();
+    let q =
+        |f: &dyn Fn(&RunResult) -> f64| quartiles(&found.iter().map(|r| f(r)).collect::<Vec<_>>());
+    json!({
+        "runs": results.len(),
+        "found": found.len(),
+        "free_samples": q(&|r| r.free as f64),
+        "positions_used": q(&|r| r.used as f64),
+        "plan_ms": quartiles(&results.iter().map(|r| r.ms).collect::<Vec<_>>()),
+    })
+}
+
+/// The found run whose `positions_used` is nearest the median (ties: the lower seed).
+fn typical(results: &[RunResult]) -> Option<u64> {
+    let found: Vec<&RunResult> = results.iter().filter(|r| r.found).collect();
+    let med = quartiles(&found.iter().map(|r| r.used as f64).collect::<Vec<_>>())?[1];
+    found
+        .iter()
+        .min_by(|a, b| {
+            (a.used as f64 - med)
+                .abs()
+                .total_cmp(&(b.used as f64 - med).abs())
+                .then(a.seed.cmp(&b.seed))
+        })
+        .map(|r| r.seed)
+}
+
+/// The run drawn for a figure.
+struct Typical {
+    seed: u64,
+    file: String,
+    used: usize,
+    free: usize,
+}
+
+/// A figure's results in one mode.
+type ModeResult = (Mode, Value, Option<Typical>);
+
+/// Most seeds an experiment accepts.
+const MAX_SEEDS: u64 = 100_000;
+
+/// Parsed options of `bppt experiment paper`.
+struct Options {
+    seeds: u64,
+    out: String,
+    json: Option<String>,
+}
+
+/// `bppt experiment ...`.
+pub fn cmd_experiment(mut args: Args) -> Result<(), String> {
+    let threads: Option<usize> = args.value("--threads", "a whole number of threads")?;
+    let out: Option<String> = args.value("-o", "a file name")?;
+    let what = args.next_positional();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| format!("cannot start the threads: {e}"))?;
+    match what.as_deref() {
+        Some("paper") => {
+            let opts = Options {
+                seeds: args
+                    .value("--seeds", "a whole number of seeds")?
+                    .unwrap_or(100),
+                out: out.unwrap_or("docs/paper-reproduction.md".into()),
+                json: args.value("--json", "a file name")?,
+            };
+            args.finish()?;
+            check_seeds(opts.seeds)?;
+            pool.install(|| experiment_paper(&opts))
+        }
+        Some("compare") => {
+            let opts = CompareOptions::from_args(&mut args, out)?;
+            args.finish()?;
+            check_seeds(opts.seeds)?;
+            pool.install(|| experiment_compare(&opts))
+        }
+        Some(other) => Err(format!(
+            "unknown experiment '{other}' (known: paper, compare; see bppt experiment --help)"
+        )),
+        None => Err("bppt experiment needs an experiment name: paper or compare".into()),
+    }
+}
+
+fn check_seeds(seeds: u64) -> Result<(), String> {
+    if seeds == 0 || seeds > MAX_SEEDS {
+        return Err(format!("--seeds must be in 1..={MAX_SEEDS}, got {seeds}"));
+    }
+    Ok(())
+}
+
+fn paper_map(area: u8) -> Result<Map, String> {
+    load_map(&format!("maps/paper-area-{area}.json"))
+}
+
+fn experiment_paper(opts: &Options) -> Result<(), String> {
+    let maps = [paper_map(1)?, paper_map(2)?];
+    let out = Path::new(&opts.out);
+    let fig_dir = out.with_extension("");
+    std::fs::create_dir_all(&fig_dir)
+        .map_err(|e| format!("cannot create {}: {e}", fig_dir.display()))?;
+    let rel = fig_dir
+        .file_name()
+        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    let mut md = header(opts.seeds);
+    let mut records = Vec::new();
+    for f in &FIGURES {
+        let map = &maps[f.area as usize - 1];
+        let mut per_mode: Vec<ModeResult> = Vec::new();
+        for mode in MODES {
+            let req = request(f, mode);
+            let results = runs(map, &req, opts.seeds)?;
+            let seed = typical(&results);
+            if let (Some(seed), Mode::Paper) = (seed, mode) {
+                let traced = plan(
+                    map,
+                    &PlanRequest {
+                        seed,
+                        trace: true,
+                        ..req.clone()
+                    },
+                )
+                .map_err(|e| e.to_string())?;
+                let file = format!("{}.svg", slug(f.name));
+                write_file(&fig_dir.join(&file), &run_svg(map, &traced))?;
+                let shown = Typical {
+                    seed,
+                    file,
+                    used: traced.stats.positions_used,
+                    free: traced.stats.free_samples,
+                };
+                per_mode.push((mode, summary(&results), Some(shown)));
+            } else {
+                per_mode.push((mode, summary(&results), None));
+            }
+        }
+        write_figure(&mut md, f, &per_mode, &rel);
+        records.push(json!({
+            "figure": f.name, "area": f.area, "samples": f.samples, "step": f.step,
+            "subarea_samples": f.subarea, "paper_needed": f.paper_needed,
+            "modes": per_mode.iter().map(|(m, s, _)| json!({"mode": m.name(), "stats": s})).collect::<Vec<_>>(),
+        }));
+    }
+    let sweep = correlation(&maps[0], opts.seeds, &fig_dir, &rel, &mut md)?;
+    md.push_str(READING);
+    write_file(out, &md)?;
+    if let Some(path) = &opts.json {
+        let doc = json!({ "seeds": opts.seeds, "figures": records, "correlation": sweep });
+        write_file(
+            Path::new(path),
+            &serde_json::to_string_pretty(&doc).expect("json"),
+        )?;
+    }
+    eprintln!(
+        "bppt: wrote {} and its figures in {}",
+        out.display(),
+        fig_dir.display()
+    );
+    Ok(())
+}
+
+fn request(f: &Figure, mode: Mode) -> PlanRequest {
+    PlanRequest {
+        samples: f.samples,
+        step: f.step,
+        subarea_samples: f.subarea,
+        mode,
+        ..PlanRequest::default()
+    }
+}
+
+fn slug(name: &str) -> String {
+    let s: String = name
+        .to_lowercase()
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+        .collect();
+    s.split('-')
+        .filter(|p| !p.is_empty())
+        .collect::<Vec<_>>()
+        .join("-")
+}
+
+fn write_file(path: &Path, text: &str) -> Result<(), String> {
+    std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+fn header(seeds: u64) -> String {
+    format!(
+        "# The paper's experiments, reproduced\n\n\
+         Generated by `bppt experiment paper --seeds {seeds}` (do not edit by hand): each \
+         experiment of the paper's §4 on the reconstructed areas (`maps/paper-area-1.json`, \
+         `maps/paper-area-2.json`), seeds 1 to {seeds}, in the paper's mode (`paper`) and the \
+         default mode (`certified`). The paper reports one run per figure; we report how \
+         often a run finds a path and, over the runs that do, the median and quartiles \
+         `median [q1, q3]` of the two counts that can be meant by \"the positions the \
+         algorithm needed\" (see the last section): `free_samples`, the free positions of \
+         Step 4, and `positions_used`, the control points of the final curve. Plan times are \
+         wall-clock medians of one run ({} build, {} threads, each run on one of them, the \
+         machine shared with other work); every other number is the same on any number of \
+         threads.\n\n\
+         The paper's times: about {} s for 100 positions, {} s for 1000, {} s for 2000.\n\n",
+        if cfg!(debug_assertions) {
+            "debug"
+        } else {
+            "release"
+        },
+        rayon::current_num_threads(),
+        PAPER_TIMES[0].1,
+        PAPER_TIMES[1].1,
+        PAPER_TIMES[2].1
+    )
+}
+
+fn fmt_q(v: &Value) -> String {
+    match v.as_array() {
+        Some(a) if a.len() == 3 => format!(
+            "{:.0} [{:.0}, {:.0}]",
+            a[1].as_f64().unwrap_or(f64::NAN),
+            a[0].as_f64().unwrap_or(f64::NAN),
+            a[2].as_f64().unwrap_or(f64::NAN)
+        ),
+        _ => "–".into(),
+    }
+}
+
+fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str) {
+    let paper = match f.paper_needed {
+        Some(n) => format!("found, needed {n} positions"),
+        None => "failed".into(),
+    };
+    let m = if f.subarea > 0 {
+        format!(", M = {} per obstacle", f.subarea)
+    } else {
+        String::new()
+    };
+    let _ = writeln!(
+        md,
+        "## {}: area {}, L = {}, Δ = {} m{m}\n\nThe paper: {paper}.\n",
+        f.name, f.area, f.samples, f.step
+    );
+    md.push_str(
+        "| mode | found | free_samples | positions_used | plan ms |\n|---|---|---|---|---|\n",
+    );
+    for (mode, s, _) in per_mode {
+        let ms = s["plan_ms"]
+            .as_array()
+            .and_then(|a| a[1].as_f64())
+            .unwrap_or(f64::NAN);
+        let _ = writeln!(
+            md,
+            "| {} | {}/{} | {} | {} | {ms:.2} |",
+            mode.name(),
+            s["found"],
+            s["runs"],
+            fmt_q(&s["free_samples"]),
+            fmt_q(&s["positions_used"]),
+        );
+    }
+    md.push('\n');
+    for (mode, _, shown) in per_mode {
+        if let Some(t) = shown {
+            let _ = writeln!(
+                md,
+                "![{} in {} mode, seed {}: a typical run]({rel}/{})\n\n*{} in {} mode, seed {} \
+                 (the run whose `positions_used` is nearest the median): {} free positions \
+                 (blue; red: in a building), {} control points (teal), the curve (orange).*\n",
+                f.name,
+                mode.name(),
+                t.seed,
+                t.file,
+                f.name,
+                mode.name(),
+                t.seed,
+                t.free,
+                t.used
+            );
+        }
+    }
+}
+
+/// The sweep over positions generated (area 1, Δ = 5 m, paper mode) and its plot.
+fn correlation(
+    map: &Map,
+    seeds: u64,
+    dir: &Path,
+    rel: &str,
+    md: &mut String,
+) -> Result<Value, String> {
+    let mut free = Vec::new();
+    let mut used = Vec::new();
+    for &l in &SWEEP_SAMPLES {
+        let req = PlanRequest {
+            samples: l,
+            step: 5.0,
+            mode: Mode::Paper,
+            ..PlanRequest::default()
+        };
+        for r in runs(map, &req, seeds)?.iter().filter(|r| r.found) {
+            free.push((r.samples as f64, r.free as f64));
+            used.push((r.samples as f64, r.used as f64));
+        }
+    }
+    let (r_free, r_used) = (pearson(&free), pearson(&used));
+    let svg = scatter_svg(
+        "Positions needed against positions generated (area 1, Δ = 5 m, paper mode)",
+        "positions generated L",
+        "positions needed",
+        &[
+            Series {
+                label: "free_samples (Step 4)",
+                colour: "#2b7de9",
+                points: &free,
+            },
+            Series {
+                label: "positions_used (control points)",
+                colour: "#ff7a00",
+                points: &used,
+            },
+        ],
+    );
+    write_file(&dir.join("correlation.svg"), &svg)?;
+    let r = |v: Option<f64>| v.map_or("undefined".into(), |r| format!("{r:.3}"));
+    let _ = writeln!(
+        md,
+        "## Positions needed against positions generated\n\n\
+         The paper finds no easy correlation between the positions generated and the positions \
+         the algorithm needed. Over L = {:?} on area 1 at Δ = 5 m, seeds 1 to {seeds}, paper \
+         mode, {} found runs: Pearson's r between L and `free_samples` is {}, between L and \
+         `positions_used` is {}.\n\n![positions needed against positions generated]({rel}/correlation.svg)\n",
+        SWEEP_SAMPLES,
+        free.len(),
+        r(r_free),
+        r(r_used)
+    );
+    Ok(json!({ "runs": free.len(), "r_free_samples": r_free, "r_positions_used": r_used }))
+}
+
+const READING: &str = "## Where our reading of the paper differs, and why the numbers differ
+
+- **The maps are reconstructions.** The paper gives no coordinates; `maps/paper-area-1.json` and
+  `paper-area-2.json` are drawn from its Fig. 3 and Fig. 10, so the share of free area, and with
+  it every count, differs from the paper's.
+- **\"The algorithm needed N positions\".** The paper's counts are about 80 % of the positions
+  generated in every experiment, close to the free share of the area: they match
+  `free_samples` (Step 4) far better than the control points of the final curve
+  (`positions_used`), which are a few dozen. We report both (docs/paper-reading.md).
+- **Step 5 needs two rules the paper leaves implicit** (an unused candidate strictly closer to
+  the goal; the goal ends the chain once it is nearest), without which the chain of eq. (3)
+  does not reach the goal; and Step 8's removal is our reading of \"remove the checkpoints\"
+  (docs/paper-reading.md).
+- **One run against many.** The paper reports a single run per figure and says results are not
+  repeatable; the quartiles above show how far one run can be from the median.
+- **Plan times.** The paper's 1 to 3 s are for its own implementation and machine; ours are
+  milliseconds and grow with the positions drawn, as the paper's do.
+";

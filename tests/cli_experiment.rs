@@ -1,0 +1,242 @@
+//! `bppt experiment paper` with a few seeds: the report parses, covers every figure of the
+//! paper's §4 in both modes with its pictures, and every number but the times is the same on
+//! one thread and on two.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The figures of the paper's §4 the report must cover.
+const FIGURES: [&str; 11] = [
+    "Fig. 4",
+    "Fig. 5",
+    "Fig. 6",
+    "Fig. 7",
+    "Fig. 8",
+    "Fig. 9",
+    "Fig. 10",
+    "Fig. 10 (0.5 m)",
+    "Fig. 11",
+    "Fig. 12",
+    "Fig. 13",
+];
+
+const SEEDS: usize = 3;
+
+fn run(dir: &Path, threads: usize) -> (String, Value) {
+    let md = dir.join(format!("paper-{threads}.md"));
+    let js = dir.join(format!("paper-{threads}.json"));
+    let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["experiment", "paper", "--seeds", &SEEDS.to_string()])
+        .args(["--threads", &threads.to_string(), "-o"])
+        .arg(&md)
+        .arg("--json")
+        .arg(&js)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json = serde_json::from_str(&std::fs::read_to_string(js).unwrap()).unwrap();
+    (std::fs::read_to_string(md).unwrap(), json)
+}
+
+fn without_times(mut v: Value) -> Value {
+    for f in v["figures"].as_array_mut().unwrap() {
+        for m in f["modes"].as_array_mut().unwrap() {
+            m["stats"].as_object_mut().unwrap().remove("plan_ms");
+        }
+    }
+    v
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("bppt-experiment-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn the_paper_experiment_covers_every_figure_and_does_not_depend_on_threads() {
+    let dir = scratch("paper");
+    let (md, one) = run(&dir, 1);
+    let (_, two) = run(&dir, 2);
+    assert_eq!(
+        without_times(one.clone()),
+        without_times(two),
+        "1 thread vs 2"
+    );
+    let figures = one["figures"].as_array().unwrap();
+    assert_eq!(figures.len(), FIGURES.len());
+    for (f, name) in figures.iter().zip(FIGURES) {
+        assert_eq!(f["figure"], name);
+        let modes: Vec<&str> = f["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| m["mode"].as_str().unwrap())
+            .collect();
+        assert_eq!(modes, ["paper", "certified"], "{name}");
+        for m in f["modes"].as_array().unwrap() {
+            let s = &m["stats"];
+            assert_eq!(s["runs"], SEEDS, "{name}");
+            let found = s["found"].as_u64().unwrap() as usize;
+            assert!(found <= SEEDS);
+            // Quartiles are ordered; absent only when nothing was found.
+            match s["positions_used"].as_array() {
+                Some(q) => {
+                    let q: Vec<f64> = q.iter().map(|v| v.as_f64().unwrap()).collect();
+                    assert!(found > 0 && q[0] <= q[1] && q[1] <= q[2], "{name}: {q:?}");
+                }
+                None => assert_eq!(found, 0, "{name}"),
+            }
+        }
+        // The report has the figure's section, a table row per mode and the paper's number.
+        let section = md
+            .split(&format!("## {name}:"))
+            .nth(1)
+            .unwrap_or_else(|| panic!("no section for {name}"));
+        let section = section.split("\n## ").next().unwrap();
+        for mode in ["paper", "certified"] {
+            let row = section
+                .lines()
+                .find(|l| l.starts_with(&format!("| {mode} |")))
+                .unwrap_or_else(|| panic!("{name}: no {mode} row"));
+            let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+            assert_eq!(
+                cells[2],
+                format!(
+                    "{}/{SEEDS}",
+                    f["modes"][if mode == "paper" { 0 } else { 1 }]["stats"]["found"]
+                ),
+                "{name}"
+            );
+        }
+        match f["paper_needed"].as_u64() {
+            Some(n) => assert!(section.contains(&format!("needed {n} positions")), "{name}"),
+            None => assert!(section.contains("The paper: failed."), "{name}"),
+        }
+        // Every picture the report links exists and is an SVG document.
+        for link in section.split("](").skip(1) {
+            let file = link.split(')').next().unwrap();
+            let svg = std::fs::read_to_string(dir.join(file)).unwrap();
+            let doc = roxmltree::Document::parse(&svg).unwrap();
+            assert_eq!(doc.root_element().tag_name().name(), "svg");
+            assert!(
+                doc.descendants().any(|n| n.has_tag_name("circle")),
+                "{file}: no positions"
+            );
+        }
+    }
+    let r = &one["correlation"];
+    assert!(r["runs"].as_u64().unwrap() > 0);
+    let r_free = r["r_free_samples"].as_f64().unwrap();
+    assert!((-1.0..=1.0).contains(&r_free));
+    assert!(md.contains("correlation.svg") && dir.join("paper-1/correlation.svg").exists());
+    assert!(md.contains("## Where our reading of the paper differs"));
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn an_unknown_experiment_is_a_one_line_error() {
+    let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
+        .args(["experiment", "fig99"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("unknown experiment 'fig99'"), "{err}");
+}
+
+#[test]
+fn the_comparison_exports_the_maps_for_ompl_and_reads_its_results_back() {
+    let dir = scratch("compare");
+    let bppt = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args([
+                "experiment",
+                "compare",
+                "--seeds",
+                "1",
+                "--scenarios",
+                "1",
+                "--images",
+                "1",
+            ])
+            .args(["--data", "/nonexistent"]) // the paper maps only: the test must not need data
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let cases = dir.join("cases.txt");
+    bppt(&["--export-cases", cases.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&cases).unwrap();
+    assert!(
+        text.starts_with("cases 2\ncase paper-area-1\narea 0 0 200 150\n"),
+        "{text}"
+    );
+    // Rectangles as the map has them (no clearance on the paper maps).
+    assert!(text.contains("rects 6\n20 22 62 55\n"), "{text}");
+    // OMPL's lines (as the harness writes them) join the table beside bppt's planners.
+    let ompl = dir.join("ompl.jsonl");
+    std::fs::write(
+        &ompl,
+        "{\"case\":\"paper-area-1\",\"planner\":\"BITstar\",\"seed\":1,\"found\":true,\"length\":240.0,\"ms\":300.0,\"vertices\":20}\n\
+         {\"case\":\"elsewhere/1\",\"planner\":\"PRM\",\"seed\":1,\"found\":true,\"length\":1.0,\"ms\":1.0,\"vertices\":2}\n",
+    )
+    .unwrap();
+    let md = dir.join("comparison.md");
+    bppt(&["--ompl", ompl.to_str().unwrap(), "-o", md.to_str().unwrap()]);
+    let md = std::fs::read_to_string(md).unwrap();
+    let rows: Vec<Vec<&str>> = md
+        .lines()
+        .filter(|l| l.starts_with("| paper area"))
+        .map(|l| l.split('|').map(str::trim).collect())
+        .collect();
+    let planners: Vec<&str> = rows
+        .iter()
+        .filter(|r| r[1] == "paper area 1 (1)")
+        .map(|r| r[2])
+        .collect();
+    assert_eq!(
+        planners,
+        [
+            "paper",
+            "certified",
+            "prm",
+            "rrt",
+            "rrt_connect",
+            "ompl BITstar"
+        ]
+    );
+    for r in &rows {
+        let (found, all) = r[3].split_once('/').unwrap();
+        assert!(
+            found.parse::<u32>().unwrap() <= all.parse::<u32>().unwrap(),
+            "{r:?}"
+        );
+        if found != "0" {
+            // Length over the best found on the map: never below 1 without a known optimum.
+            assert!(r[4].parse::<f64>().unwrap() >= 1.0 - 1e-9, "{r:?}");
+        }
+    }
+    let bit = rows.iter().find(|r| r[2] == "ompl BITstar").unwrap();
+    assert_eq!(bit[5], "corners", "a polyline has no curvature bound");
+    assert_eq!(bit[6], "0/1", "a polyline is not certified");
+    let certified = rows
+        .iter()
+        .find(|r| r[1] == "paper area 1 (1)" && r[2] == "certified")
+        .unwrap();
+    assert_eq!(certified[6], "1/1", "the default mode is certified");
+    std::fs::remove_dir_all(dir).unwrap();
+}
