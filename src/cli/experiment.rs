@@ -466,6 +466,17 @@ fn correlation(
         ],
     );
     write_file(&dir.join("correlation.svg"), &svg)?;
+    let alone = scatter_svg(
+        "Control points of the final curve against positions generated (area 1, Δ = 5 m)",
+        "positions generated L",
+        "positions_used",
+        &[Series {
+            label: "positions_used (control points)",
+            colour: "#ff7a00",
+            points: &used,
+        }],
+    );
+    write_file(&dir.join("correlation-used.svg"), &alone)?;
     let r = |v: Option<f64>| v.map_or("undefined".into(), |r| format!("{r:.3}"));
     let _ = writeln!(
         md,
@@ -473,7 +484,8 @@ fn correlation(
          The paper finds no easy correlation between the positions generated and the positions \
          the algorithm needed. Over L = {:?} on area 1 at Δ = 5 m, seeds 1 to {seeds}, paper \
          mode, {} found runs: Pearson's r between L and `free_samples` is {}, between L and \
-         `positions_used` is {}.\n\n![positions needed against positions generated]({rel}/correlation.svg)\n",
+         `positions_used` is {}.\n\n![positions needed against positions generated]({rel}/correlation.svg)\n\n\
+         ![control points of the final curve against positions generated]({rel}/correlation-used.svg)\n",
         SWEEP_SAMPLES,
         free.len(),
         r(r_free),

@@ -8,6 +8,9 @@ use std::fmt::Write;
 /// Dot radius of a position, as a fraction of the map's longer side.
 const DOT_FRACTION: f64 = 0.003;
 
+/// Width of a run's picture, pixels (the map's metres are its user units).
+const FIGURE_WIDTH: f64 = 800.0;
+
 /// One run over the map: free positions (blue), rejected ones (red), the control polygon and
 /// its points (teal), and the curve (orange), as the paper draws its figures.
 pub fn run_svg(map: &Map, plan: &Plan) -> String {
@@ -57,7 +60,15 @@ pub fn run_svg(map: &Map, plan: &Plan) -> String {
             r * 1.2
         );
     }
-    insert_before_end(&base, &s)
+    let sized = base.replacen(
+        &format!(r#"width="{}" height="{}">"#, map.width, map.height),
+        &format!(
+            r#"width="{FIGURE_WIDTH}" height="{:.0}">"#,
+            FIGURE_WIDTH * map.height / map.width
+        ),
+        1,
+    );
+    insert_before_end(&sized, &s)
 }
 
 fn points(p: &[Point], height: f64) -> String {
