@@ -2,6 +2,7 @@
 
 use crate::curve::bspline::MAX_DEGREE;
 use crate::error::RequestError;
+use crate::limits::{MAX_STEPS_PER_SIDE, Num};
 use crate::names::parse_name;
 use crate::planner::roadmap::DEFAULT_NEIGHBOURS;
 use crate::planner::selection::Criterion;
@@ -117,7 +118,7 @@ pub const DEFAULT_SPEED: f64 = 5.0;
 pub const DEFAULT_TURN_RATE: f64 = 1.0;
 
 /// The fastest vehicle accepted, m/s.
-pub const MAX_SPEED: f64 = 1000.0;
+pub const MAX_SPEED: f64 = crate::limits::MAX_SPEED;
 
 /// The largest turn-rate limit accepted, rad/s.
 pub const MAX_TURN_RATE: f64 = 100.0;
@@ -149,7 +150,7 @@ impl PlanRequest {
         if !self.step.is_finite() || self.step < MIN_STEP {
             return err(
                 "step",
-                format!("must be a number >= {MIN_STEP} m, got {}", self.step),
+                format!("must be a number >= {MIN_STEP} m, got {}", Num(self.step)),
             );
         }
         if self.step > map.width.min(map.height) {
@@ -157,8 +158,21 @@ impl PlanRequest {
                 "step",
                 format!(
                     "must not exceed the area's shorter side ({} m), got {}",
-                    map.width.min(map.height),
-                    self.step
+                    Num(map.width.min(map.height)),
+                    Num(self.step)
+                ),
+            );
+        }
+        let side = map.width.max(map.height);
+        if side / self.step > MAX_STEPS_PER_SIDE {
+            return err(
+                "step",
+                format!(
+                    "{} m is too fine for a {} m area: {} steps along its longer side, over the limit of {}",
+                    Num(self.step),
+                    Num(side),
+                    Num((side / self.step).ceil()),
+                    Num(MAX_STEPS_PER_SIDE)
                 ),
             );
         }
@@ -177,8 +191,8 @@ impl PlanRequest {
                 "margin",
                 format!(
                     "must be a number of metres in [0, {}], got {}",
-                    map.width.max(map.height),
-                    self.margin
+                    Num(map.width.max(map.height)),
+                    Num(self.margin)
                 ),
             );
         }
@@ -187,7 +201,7 @@ impl PlanRequest {
                 "speed",
                 format!(
                     "must be a speed in (0, {MAX_SPEED}] m/s, got {}",
-                    self.speed
+                    Num(self.speed)
                 ),
             );
         }
@@ -199,7 +213,7 @@ impl PlanRequest {
                 "max_turn_rate",
                 format!(
                     "must be a turn rate in (0, {MAX_TURN_RATE}] rad/s, got {}",
-                    self.max_turn_rate
+                    Num(self.max_turn_rate)
                 ),
             );
         }
