@@ -7,6 +7,7 @@
 //! `MAP.png` next to `-o MAP.json` as the background, and `--labels` gives its footprints in
 //! the tile's projected CRS. Without `-o`, the map goes to stdout.
 
+use super::files::{self, background_bytes, read_bytes, read_text, write_file, write_stdout};
 use super::{Args, load_map, request_from};
 use bppt::io::export::{self, FenceOptions, MissionOptions, Waypoints};
 use bppt::io::import::imagery::{
@@ -31,7 +32,7 @@ pub const EXPORT_USAGE: &str =
                      [--tolerance M | --spacing M] [--speed M/S] [--max-turn-rate RAD/S]
                      [--vehicle multirotor|fixed_wing] [--end land|rtl|loiter]
                      [--yaw unchanged|heading] [--fence-vertices N] [--fence-reach M]
-                     [--home-altitude M] [--scale PX/M] [-o FILE]
+                     [--home-altitude M] [--scale PX/M] [--background IMAGE.png] [-o FILE]
                      [--allow-cut]   (export a curve that cuts an obstacle between check points)";
 
 /// `bppt import`: any supported file into a map in the project's format.
@@ -71,13 +72,10 @@ pub fn cmd_import(mut args: Args) -> Result<(), String> {
         map.width,
         map.height
     );
-    let text = map.to_json_string();
+    let text = map.to_json_string() + "\n";
     match out {
-        Some(o) => std::fs::write(&o, text + "\n").map_err(|e| format!("cannot write {o}: {e}")),
-        None => {
-            println!("{text}");
-            Ok(())
-        }
+        Some(o) => write_file(&o, text.as_bytes()),
+        None => write_stdout(text.as_bytes()),
     }
 }
 
@@ -217,8 +215,7 @@ fn import_geotiff(path: &str, opts: &ImportArgs, out: Option<&str>) -> Result<Ma
         STRETCH_HIGH_PERCENTILE,
     );
     let png = encode_gray_png(tile.width, tile.height, &pixels).map_err(|e| e.to_string())?;
-    std::fs::write(&image_path, &png)
-        .map_err(|e| format!("cannot write {}: {e}", image_path.display()))?;
+    files::write_file(&image_path.to_string_lossy(), &png)?;
     eprintln!("bppt: wrote {} ({} bytes)", image_path.display(), png.len());
     let (w, h) = (
         f64::from(tile.width) * tile.pixel.0,
@@ -249,77 +246,23 @@ fn import_geotiff(path: &str, opts: &ImportArgs, out: Option<&str>) -> Result<Ma
     Ok(map)
 }
 
-/// A single-band 16-bit GeoTIFF: samples and its north-west corner and pixel size.
-struct GeoTiff {
-    width: u32,
-    height: u32,
-    samples: Vec<u16>,
-    /// Projected coordinates of the top-left corner of the top-left pixel.
-    corner: (f64, f64),
-    /// Pixel size east and south, in CRS units.
-    pixel: (f64, f64),
-}
-
 /// The CLI is native; `wasm-pack test` still compiles it for wasm32, where the `tiff` crate
 /// (a native-only dependency) is absent.
 #[cfg(target_arch = "wasm32")]
-fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
+fn read_geotiff(path: &str) -> Result<import::GeoTiff, String> {
     Err(format!("{path}: GeoTIFF import needs the native bppt"))
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-fn read_geotiff(path: &str) -> Result<GeoTiff, String> {
-    /// TIFF tags of GeoTIFF georeferencing.
-    const TAG_MODEL_PIXEL_SCALE: u16 = 33550;
-    const TAG_MODEL_TIEPOINT: u16 = 33922;
-    const TAG_GEO_KEY_DIRECTORY: u16 = 34735;
-    /// GeoKey `ProjectedCSTypeGeoKey`: the EPSG code of a projected CRS.
-    const GEOKEY_PROJECTED_CS: u16 = 3072;
-    use tiff::decoder::{Decoder, DecodingResult};
-    use tiff::tags::Tag;
-    let err = |e: tiff::TiffError| format!("{path}: {e}");
-    let file = std::fs::File::open(path).map_err(|e| format!("cannot read {path}: {e}"))?;
-    let mut d = Decoder::new(std::io::BufReader::new(file)).map_err(err)?;
-    let (width, height) = d.dimensions().map_err(err)?;
-    let samples = match d.read_image().map_err(err)? {
-        DecodingResult::U16(v) if v.len() == (width * height) as usize => v,
-        DecodingResult::U8(v) if v.len() == (width * height) as usize => {
-            v.into_iter().map(|b| u16::from(b) << 8).collect()
-        }
-        _ => return Err(format!("{path}: expected one band of 8- or 16-bit samples")),
-    };
-    let scale = d
-        .get_tag_f64_vec(Tag::Unknown(TAG_MODEL_PIXEL_SCALE))
-        .map_err(|_| format!("{path}: no GeoTIFF ModelPixelScale tag"))?;
-    let tie = d
-        .get_tag_f64_vec(Tag::Unknown(TAG_MODEL_TIEPOINT))
-        .map_err(|_| format!("{path}: no GeoTIFF ModelTiepoint tag"))?;
-    if scale.len() < 2 || tie.len() < 6 {
-        return Err(format!("{path}: malformed GeoTIFF georeferencing tags"));
-    }
-    let keys = d
-        .get_tag_u16_vec(Tag::Unknown(TAG_GEO_KEY_DIRECTORY))
-        .unwrap_or_default();
-    if let Some(code) = keys
-        .chunks_exact(4)
-        .skip(1)
-        .find(|k| k[0] == GEOKEY_PROJECTED_CS)
-        .map(|k| k[3])
-    {
+fn read_geotiff(path: &str) -> Result<import::GeoTiff, String> {
+    let tile = import::read_geotiff(&read_bytes(path)?).map_err(|e| format!("{path}: {e}"))?;
+    if let Some(code) = tile.epsg {
         eprintln!(
-            "bppt: {path}: EPSG:{code}, {width} x {height} px at {} x {} units",
-            scale[0], scale[1]
+            "bppt: {path}: EPSG:{code}, {} x {} px at {} x {} units",
+            tile.width, tile.height, tile.pixel.0, tile.pixel.1
         );
     }
-    // The tie point maps raster (i, j) to (X, Y); the corner is raster (0, 0).
-    let corner = (tie[3] - tie[0] * scale[0], tie[4] + tie[1] * scale[1]);
-    Ok(GeoTiff {
-        width,
-        height,
-        samples,
-        corner,
-        pixel: (scale[0], scale[1]),
-    })
+    Ok(tile)
 }
 
 /// `bppt export`: plan on a map, then write the path (or the view) in another format.
@@ -333,6 +276,13 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
     let scale: f64 = args
         .value("--scale", "pixels per metre")?
         .unwrap_or(export::DEFAULT_PNG_SCALE);
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(format!(
+            "--scale must be a number of pixels per metre > 0, got {scale}"
+        ));
+    }
+    let background: Option<String> =
+        args.value("--background", "an image file to draw under the map")?;
     let allow_cut = args.flag("--allow-cut");
     let mut request = request_from(&mut args)?;
     args.finish()?;
@@ -389,6 +339,7 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
             &path,
             spline.map(|s| s.polyline(export::DRAW_SAMPLES)).as_deref(),
             scale,
+            background.as_deref(),
         )?,
         other => {
             return Err(format!(
@@ -397,17 +348,8 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
         }
     };
     match out {
-        Some(o) => std::fs::write(&o, bytes).map_err(|e| format!("cannot write {o}: {e}")),
-        None => {
-            use std::io::Write;
-            match std::io::stdout().write_all(&bytes) {
-                // A closed reader (`bppt export ... | head`) is not an error.
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-                    Err(format!("cannot write the output: {e}"))
-                }
-                _ => Ok(()),
-            }
-        }
+        Some(o) => write_file(&o, &bytes),
+        None => write_stdout(&bytes),
     }
 }
 
@@ -453,20 +395,15 @@ fn mission_options(args: &mut Args) -> Result<MissionOptions, String> {
     })
 }
 
-/// The view as PNG, with the map's background image when it can be read (a PNG next to the map).
+/// The view as PNG, with the background image (see [`background_bytes`]).
 fn render_png(
     map: &Map,
     map_path: &str,
     path: Option<&[Point]>,
     scale: f64,
+    given_background: Option<&str>,
 ) -> Result<Vec<u8>, String> {
-    let background = map.background.as_ref().and_then(|b| {
-        let file = Path::new(map_path)
-            .parent()
-            .unwrap_or(Path::new("."))
-            .join(&b.image);
-        std::fs::read(file).ok()
-    });
+    let background = background_bytes(map, map_path, given_background)?;
     export::map_png(map, path, background.as_deref(), scale).map_err(|e| e.to_string())
 }
 
@@ -480,12 +417,4 @@ fn file_stem(path: &str) -> String {
     Path::new(path)
         .file_stem()
         .map_or(String::new(), |s| s.to_string_lossy().into_owned())
-}
-
-fn read_text(path: &str) -> Result<String, String> {
-    std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))
-}
-
-fn read_bytes(path: &str) -> Result<Vec<u8>, String> {
-    std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))
 }

@@ -142,7 +142,8 @@ class Missions(unittest.TestCase):
         for case, files in self.each():
             with self.subTest(case=case[0]):
                 _, _, _, vehicle, speed, end, yaw, _, _ = case
-                path = os.path.join(ROOT, "target", f"mission-{case[0]}.waypoints")
+                os.makedirs(os.path.join(ROOT, "target", "missions"), exist_ok=True)
+                path = os.path.join(ROOT, "target", "missions", f"{case[0]}.waypoints")
                 with open(path, "w") as f:
                     f.write(files["wpl"])
                 loader = mavwp.MAVWPLoader()

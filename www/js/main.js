@@ -210,6 +210,8 @@ function applyResult(reply, snap) {
   app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError, map });
   document.getElementById('status').dataset.seed = String(request.seed);
+  // Which map the shown result is for (tests wait for it after picking a map).
+  document.getElementById('status').dataset.map = map.name || 'Untitled map';
   drawPlots(series);
   const stages = result.status.startsWith('invalid') ? [] : buildStages(result, request, flight);
   app.timeline.load(stages, false);
@@ -284,6 +286,9 @@ const IMPORTED_BY_CORE = /\.(geojson|map|png)$/i;
 
 async function importFile(file) {
   try {
+    // The core's limit, checked before the browser reads the file into memory.
+    const max = wasm.limits().maxInputBytes;
+    if (file.size > max) throw new Error(`the file is ${file.size} bytes, over the limit of ${max} bytes`);
     let map;
     const text = IMPORTED_BY_CORE.test(file.name) ? null : await file.text();
     if (text !== null && !/"type"\s*:\s*"(FeatureCollection|Feature)"/.test(text.slice(0, 4096))) {
@@ -493,7 +498,7 @@ function wireKeys() {
 async function initialScenario(list, loc) {
   if (loc.scenario) {
     try {
-      const s = await decodeScenario(loc.scenario);
+      const s = await decodeScenario(loc.scenario, wasm.limits().maxInputBytes);
       const { map, base, source } = await mapFromLink(wasm, s, list, fetchMap);
       return { params: s.params, map, base, source, shared: true };
     } catch (e) {
@@ -596,7 +601,7 @@ async function main() {
     onSelect: () => refreshChrome(),
     onCursor: (p) => { $('cursor-pos').textContent = p ? `x ${p[0].toFixed(1)} m, y ${p[1].toFixed(1)} m` : ''; },
   });
-  app.inspector = new Inspector(app.model);
+  app.inspector = new Inspector(app.model, (m) => wasm.validateMap(m));
   app.params = new ParamsPanel($('params'), {
     wasm, getMap: () => app.model.map, flyAvailable: FLY_AVAILABLE,
     onChange: () => { saveSoon(); replan({}, { delay: PARAM_DEBOUNCE_MS }); },

@@ -31,7 +31,7 @@ pub fn describe(m: &Mission, map: &Map, world: &World) -> Vec<String> {
         .iter()
         .fold((f64::INFINITY, 0.0f64), |(a, b), &r| (a.min(r), b.max(r)));
     out.push(format!(
-        "Follows {} waypoints within {:.2} m of the planned curve (chord error), accepting each within {lo:.1} to {hi:.1} m; turning at its {:.1} m turn radius it stays within {:.2} m of the curve.",
+        "Follows the curve through {} waypoints (start and goal included) within {:.2} m of it (chord error), accepting each within {lo:.1} to {hi:.1} m; turning at its {:.1} m turn radius it stays within {:.2} m of the curve.",
         m.path.len(),
         m.chord_error,
         o.turn_radius(),

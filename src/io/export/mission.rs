@@ -14,7 +14,7 @@ use crate::curve::bspline::{BSpline, CurvePoint};
 use crate::geometry::point::Point;
 use crate::io::geo::LocalFrame;
 use crate::names::parse_name;
-use crate::planner::request::{DEFAULT_SPEED, DEFAULT_TURN_RATE, MAX_SPEED, MAX_TURN_RATE};
+use crate::planner::request::{DEFAULT_SPEED, DEFAULT_TURN_RATE, MAX_TURN_RATE};
 use crate::world::collision::World;
 use crate::world::map::{GeoOrigin, Map};
 use serde::{Deserialize, Serialize};
@@ -199,12 +199,11 @@ impl MissionOptions {
 
     /// Checks every option: the one place export values are validated.
     pub fn validate(&self) -> Result<(), ExportError> {
-        if !(self.speed.is_finite() && self.speed > 0.0 && self.speed <= MAX_SPEED) {
-            return bad(
-                "speed",
-                format!("must be in (0, {MAX_SPEED}] m/s, got {}", self.speed),
-            );
-        }
+        let mission = |message| ExportError::BadOption {
+            option: "mission:",
+            message,
+        };
+        crate::limits::check_speed("speed", self.speed).map_err(mission)?;
         let u = self.max_turn_rate;
         if !(u.is_finite() && u > 0.0 && u <= MAX_TURN_RATE) {
             return bad(
@@ -215,14 +214,17 @@ impl MissionOptions {
         if let Some(a) = self.altitude {
             in_range("altitude", a, MIN_WAYPOINT_STEP, MAX_MISSION_ALTITUDE, "m")?;
         }
-        match self.waypoints {
-            Waypoints::Spacing(s) => {
-                in_range("spacing", s, MIN_WAYPOINT_STEP, MAX_WAYPOINT_STEP, "m")?
+        let (field, step) = match self.waypoints {
+            Waypoints::Spacing(s) => ("spacing", s),
+            Waypoints::Tolerance(t) => ("tolerance", t),
+        };
+        crate::limits::check_waypoint_step(field, step, 0.0).map_err(|message| {
+            ExportError::BadOption {
+                option: "waypoints:",
+                message,
             }
-            Waypoints::Tolerance(t) => {
-                in_range("tolerance", t, MIN_WAYPOINT_STEP, MAX_WAYPOINT_STEP, "m")?
-            }
-        }
+        })?;
+        in_range(field, step, MIN_WAYPOINT_STEP, MAX_WAYPOINT_STEP, "m")?;
         self.fence.validate()?;
         let (lo, hi) = HOME_ALTITUDE_RANGE;
         in_range("home_altitude", self.home_altitude, lo, hi, "m AMSL")

@@ -29,6 +29,7 @@ pub use waypoints::{
 
 use crate::curve::bspline::BSpline;
 use crate::io::geo::LocalFrame;
+use crate::limits;
 use crate::uav::flight::{FlightRequest, fly};
 use crate::world::collision::World;
 use crate::world::map::Map;
@@ -99,7 +100,7 @@ pub fn path_export(
     format: TextFormat,
     options: &MissionOptions,
 ) -> Result<PathExport, ExportError> {
-    options.validate()?;
+    check_options(spline, options)?;
     let frame = map.origin.map(LocalFrame::new);
     match (format, frame) {
         (TextFormat::Plan, Some(f)) => {
@@ -168,6 +169,21 @@ pub fn path_text(
     options: &MissionOptions,
 ) -> Result<String, ExportError> {
     path_export(map, spline, format, options).map(|e| e.text)
+}
+
+/// The options of an export within the shared [`crate::limits`] and their own ranges
+/// ([`MissionOptions::validate`]), and the waypoints a spacing gives on this curve.
+pub fn check_options(spline: &BSpline, options: &MissionOptions) -> Result<(), ExportError> {
+    options.validate()?;
+    if let Waypoints::Spacing(v) = options.waypoints {
+        limits::check_waypoint_step("spacing", v, spline.length()).map_err(|message| {
+            ExportError::BadOption {
+                option: "waypoints:",
+                message,
+            }
+        })?;
+    }
+    Ok(())
 }
 
 /// Why an export could not be made.

@@ -167,7 +167,10 @@ fn bad_options_are_named_and_missions_need_a_geo_referenced_map() {
         ..MissionOptions::default()
     };
     let e = build_mission(&map, &curve(), &o, "QGroundControl plan").unwrap_err();
-    assert_eq!(e.to_string(), "speed must be in (0, 1000] m/s, got -1");
+    assert_eq!(
+        e.to_string(),
+        "mission: speed must be a speed in (0, 1000] m/s, got -1"
+    );
     let o = MissionOptions {
         home_altitude: f64::NAN,
         ..MissionOptions::default()
