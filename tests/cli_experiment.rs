@@ -117,7 +117,7 @@ fn the_paper_experiment_covers_every_figure_and_does_not_depend_on_threads() {
         }
         match f["paper_needed"].as_u64() {
             Some(n) => assert!(section.contains(&format!("needed {n} positions")), "{name}"),
-            None => assert!(section.contains("The paper: failed."), "{name}"),
+            None => assert!(section.contains("The paper: failed ("), "{name}"),
         }
         // Every picture the report links exists and is an SVG document.
         for link in section.split("](").skip(1) {

@@ -151,6 +151,8 @@ fn summary(results: &[RunResult]) -> Value {
     json!({
         "runs": results.len(),
         "found": found.len(),
+        "samples": quartiles(&results.iter().map(|r| r.samples as f64).collect::<Vec<_>>()),
+        "free_share": quartiles(&results.iter().map(|r| r.free as f64 / r.samples.max(1) as f64).collect::<Vec<_>>()),
         "free_samples": q(&|r| r.free as f64),
         "positions_used": q(&|r| r.used as f64),
         "plan_ms": quartiles(&results.iter().map(|r| r.ms).collect::<Vec<_>>()),
@@ -371,9 +373,21 @@ fn fmt_q(v: &Value) -> String {
 }
 
 fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str) {
+    let generated = per_mode[0].1["samples"][1]
+        .as_f64()
+        .unwrap_or(f.samples as f64);
+    let share = per_mode[0].1["free_share"][1].as_f64().unwrap_or(f64::NAN);
     let paper = match f.paper_needed {
-        Some(n) => format!("found, needed {n} positions"),
-        None => "failed".into(),
+        Some(n) => format!(
+            "found, needed {n} positions ({:.0} % of the {generated:.0} generated; here {:.0} % \
+             of the positions drawn are free, median over all runs)",
+            100.0 * n as f64 / generated,
+            100.0 * share
+        ),
+        None => format!(
+            "failed (here {:.0} % of the positions drawn are free, median over all runs)",
+            100.0 * share
+        ),
     };
     let m = if f.subarea > 0 {
         format!(", M = {} per obstacle", f.subarea)
@@ -499,10 +513,15 @@ const READING: &str = "## Where our reading of the paper differs, and why the nu
 - **The maps are reconstructions.** The paper gives no coordinates; `maps/paper-area-1.json` and
   `paper-area-2.json` are drawn from its Fig. 3 and Fig. 10, so the share of free area, and with
   it every count, differs from the paper's.
-- **\"The algorithm needed N positions\".** The paper's counts are about 80 % of the positions
-  generated in every experiment, close to the free share of the area: they match
-  `free_samples` (Step 4) far better than the control points of the final curve
-  (`positions_used`), which are a few dozen. We report both (docs/paper-reading.md).
+- **\"The algorithm needed N positions\".** The paper's counts are 77 % to 84 % of the
+  positions generated in every experiment but Fig. 13, on both areas: they match the free
+  positions of Step 4 (`free_samples`) far better than the control points of the final curve
+  (`positions_used`), which are a few dozen; we report both (docs/paper-reading.md). On area 1
+  the free share of our reconstruction (about 70 %, the line under each figure's heading)
+  is near the paper's counts; on area 2 it is much lower (under 40 %), so either our area 2
+  has larger blocks than the paper's or the paper's count there is not the free positions:
+  the paper does not say. Fig. 13's 1250 of 3800 (200 in the area and 200 around each of the
+  18 blocks) fits neither reading exactly.
 - **Step 5 needs two rules the paper leaves implicit** (an unused candidate strictly closer to
   the goal; the goal ends the chain once it is nearest), without which the chain of eq. (3)
   does not reach the goal; and Step 8's removal is our reading of \"remove the checkpoints\"

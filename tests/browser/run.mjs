@@ -544,6 +544,14 @@ async function main() {
     check(/Paper/.test(table) && /Certified/.test(table) && /Length/.test(table), `table: ${table}`);
     await page.locator('#compare-out').scrollIntoViewIfNeeded();
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-compare.png') });
+    // A baseline is a method like the others: paper against RRT on the same map.
+    await page.selectOption('#cmp-mode', 'rrt');
+    await page.click('#btn-compare');
+    await page.waitForFunction(() => /RRT/.test(document.getElementById('compare-table').textContent) && document.getElementById('compare-out').dataset.done, null, { timeout: 30000 });
+    const vs = await page.textContent('#compare-table');
+    check(/Paper/.test(vs) && /RRT/.test(vs), `table: ${vs}`);
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-compare-rrt.png') });
+    await page.selectOption('#cmp-mode', 'certified');
   });
 
   await test('run many seeds in a worker: progress, success rate and distributions', async () => {
