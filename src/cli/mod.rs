@@ -21,6 +21,7 @@ mod compare;
 mod experiment;
 #[cfg(not(target_arch = "wasm32"))]
 mod figures;
+mod files;
 mod io_commands;
 mod scenarios;
 
@@ -196,7 +197,7 @@ impl Args {
 }
 
 fn load_map(path: &str) -> Result<Map, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+    let text = files::read_text(path)?;
     Map::from_json_str(&text).map_err(|e| format!("{path}: {e}"))
 }
 
@@ -433,7 +434,7 @@ fn cmd_bench_scenarios(mut args: Args, map_path: &str) -> Result<(), String> {
     // Every plan option applies (the seed, L, the vehicle, the mode...).
     let request = request_from(&mut args)?;
     args.finish()?;
-    let read = |p: &str| std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"));
+    let read = files::read_text;
     let map_text = read(map_path)?;
     let all = bppt::io::import::parse_scenarios(&read(&scen_path)?)
         .map_err(|e| format!("{scen_path}: {e}"))?;
