@@ -332,6 +332,9 @@ const REQUEST_VALUES: &[&str] = &[
     "\"closer_of_two\"",
     "18446744073709551615",
     "2000001",
+    "\"prm\"",
+    "\"rrt\"",
+    "\"rrt_connect\"",
 ];
 
 const REQUEST_FIELDS: &[&str] = &[
