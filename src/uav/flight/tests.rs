@@ -272,3 +272,34 @@ mod properties {
         }
     }
 }
+
+/// A fingerprint of every number of a flight's trajectory, bit for bit (FNV-1a over the bits).
+fn fingerprint(f: &Flight) -> u64 {
+    f.trajectory
+        .iter()
+        .flat_map(|s| s.to_array())
+        .fold(0xcbf2_9ce4_8422_2325, |h, v| {
+            (h ^ v.to_bits()).wrapping_mul(0x0100_0000_01b3)
+        })
+}
+
+#[test]
+fn fixed_flights_keep_their_numbers_bit_for_bit() {
+    // Pinned when the state moved from arrays to nalgebra vectors: the same RK4 sums in the
+    // same order give the same bits. A change here is a change of every flight.
+    let spline = half_circle(30.0);
+    let mut got = Vec::new();
+    for model in [FlightModel::Eq10, FlightModel::Eq9] {
+        let req = FlightRequest {
+            model,
+            max_turn_rate: Some(0.3),
+            ..FlightRequest::default()
+        };
+        let f = fly_from(&spline, &open_world(), &req, Pose::new(200.0, 165.0, 0.2)).unwrap();
+        got.push((f.trajectory.len(), fingerprint(&f)));
+    }
+    assert_eq!(
+        got,
+        vec![(201, 16_825_443_650_877_522_448), (204, 6_332_895_283_154_012_801)]
+    );
+}
