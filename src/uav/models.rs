@@ -1,11 +1,15 @@
 //! The UAV models of paper §3: the six-variable autopilot model (eq. 8), its constant-speed,
 //! constant-height reduction (eq. 9) and the path generator (eq. 10), each stepped by RK4.
 //!
+//! The states are nalgebra vectors when integrated (`Vector3` for eqs. 9 and 10, `Vector6` for
+//! eq. 8) and named fields everywhere else.
+//!
 //! Angles are radians, counter-clockwise from the x (east) axis; headings are not wrapped, so
 //! a flown heading is a continuous function of time.
 
 use crate::geometry::point::Point;
 use crate::uav::rk4::rk4_step;
+use nalgebra::{Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
 /// Standard gravity, m/s².
@@ -75,12 +79,14 @@ impl Pose {
         Point::new(self.x, self.y)
     }
 
-    const fn to_array(self) -> [f64; 3] {
-        [self.x, self.y, self.psi]
+    /// `[x, y, ψ]`, the state RK4 integrates.
+    pub fn to_vector(self) -> Vector3<f64> {
+        Vector3::new(self.x, self.y, self.psi)
     }
 
-    const fn from_array([x, y, psi]: [f64; 3]) -> Self {
-        Pose { x, y, psi }
+    /// The pose of the state `[x, y, ψ]`.
+    pub fn from_vector(v: &Vector3<f64>) -> Self {
+        Pose::new(v.x, v.y, v.z)
     }
 }
 
@@ -99,15 +105,15 @@ pub struct PathGenerator {
 
 impl PathGenerator {
     /// The right-hand side of eq. (10) under turn rate `u`.
-    pub fn rates(&self, pose: Pose, u: f64) -> [f64; 3] {
-        [self.speed * pose.psi.cos(), self.speed * pose.psi.sin(), u]
+    pub fn rates(&self, pose: Pose, u: f64) -> Vector3<f64> {
+        Vector3::new(self.speed * pose.psi.cos(), self.speed * pose.psi.sin(), u)
     }
 
     /// The pose `dt` later, `u` held over the step (RK4).
     pub fn step(&self, pose: Pose, u: f64, dt: f64) -> Pose {
-        Pose::from_array(rk4_step(
-            |y| self.rates(Pose::from_array(*y), u),
-            &pose.to_array(),
+        Pose::from_vector(&rk4_step(
+            |y| self.rates(Pose::from_vector(y), u),
+            &pose.to_vector(),
             dt,
         ))
     }
@@ -137,19 +143,19 @@ impl CourseModel {
     }
 
     /// The right-hand side of eq. (9) under course command `course`.
-    pub fn rates(&self, pose: Pose, course: f64) -> [f64; 3] {
-        [
+    pub fn rates(&self, pose: Pose, course: f64) -> Vector3<f64> {
+        Vector3::new(
             self.speed * pose.psi.cos(),
             self.speed * pose.psi.sin(),
             self.turn_rate(pose.psi, course),
-        ]
+        )
     }
 
     /// The pose `dt` later, `course` held over the step (RK4).
     pub fn step(&self, pose: Pose, course: f64, dt: f64) -> Pose {
-        Pose::from_array(rk4_step(
-            |y| self.rates(Pose::from_array(*y), course),
-            &pose.to_array(),
+        Pose::from_vector(&rk4_step(
+            |y| self.rates(Pose::from_vector(y), course),
+            &pose.to_vector(),
             dt,
         ))
     }
@@ -173,18 +179,20 @@ pub struct SixState {
 }
 
 impl SixState {
-    const fn to_array(self) -> [f64; 6] {
-        [self.x, self.y, self.psi, self.v, self.h, self.h_dot]
+    /// `[x, y, ψ, v, h, ḣ]`, the state RK4 integrates.
+    pub fn to_vector(self) -> Vector6<f64> {
+        Vector6::new(self.x, self.y, self.psi, self.v, self.h, self.h_dot)
     }
 
-    const fn from_array([x, y, psi, v, h, h_dot]: [f64; 6]) -> Self {
+    /// The state of the vector `[x, y, ψ, v, h, ḣ]`.
+    pub fn from_vector(s: &Vector6<f64>) -> Self {
         SixState {
-            x,
-            y,
-            psi,
-            v,
-            h,
-            h_dot,
+            x: s[0],
+            y: s[1],
+            psi: s[2],
+            v: s[3],
+            h: s[4],
+            h_dot: s[5],
         }
     }
 
@@ -223,23 +231,23 @@ pub struct SixStateModel {
 
 impl SixStateModel {
     /// The right-hand side of eq. (8), as `[z_x', z_y', ψ', v', ḣ, ḧ]`.
-    pub fn rates(&self, s: SixState, c: AutopilotCommand) -> [f64; 6] {
+    pub fn rates(&self, s: SixState, c: AutopilotCommand) -> Vector6<f64> {
         let g = &self.gains;
-        [
+        Vector6::new(
             s.v * s.psi.cos(),
             s.v * s.psi.sin(),
             g.alpha_psi * (c.course - s.psi),
             g.alpha_v * (c.speed - s.v),
             s.h_dot,
             -g.alpha_h_dot * s.h_dot + g.alpha_h * (c.height - s.h),
-        ]
+        )
     }
 
     /// The state `dt` later, the command held over the step (RK4).
     pub fn step(&self, s: SixState, c: AutopilotCommand, dt: f64) -> SixState {
-        SixState::from_array(rk4_step(
-            |y| self.rates(SixState::from_array(*y), c),
-            &s.to_array(),
+        SixState::from_vector(&rk4_step(
+            |y| self.rates(SixState::from_vector(y), c),
+            &s.to_vector(),
             dt,
         ))
     }
