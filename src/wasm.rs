@@ -73,12 +73,13 @@ pub fn plan(map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
     plan_to_js(&result, plan_ms)
 }
 
-/// Flies a planned spline with the UAV model of eq. (10) or eq. (9) (paper §3).
+/// Flies a planned spline with the UAV model of eq. (8), (9) or (10) (paper §3).
 ///
-/// `request` takes any of `speed, max_turn_rate, dt, model ('eq9' | 'eq10'), ...` (see
-/// `FlightRequest`). Returns the flight with `trajectory` as a flat `Float64Array` of rows
-/// `[t, x, y, psi, u]`, and `duration_s, max_cross_track, rms_cross_track, max_turn_rate,
-/// collision_free, reached_goal, timing, ...`.
+/// `request` takes any of `speed, max_turn_rate, dt, model ('eq8' | 'eq9' | 'eq10'),
+/// altitude, initial_speed, initial_altitude, ...` (see `FlightRequest`). Returns the flight
+/// with `trajectory` as a flat `Float64Array` of rows `[t, x, y, psi, u]` (eq. 8 adds `v, h`),
+/// `columns` (5 or 7), and `duration_s, max_cross_track, rms_cross_track, max_turn_rate,
+/// collision_free, reached_goal, timing, altitude (eq. 8), ...`.
 #[wasm_bindgen]
 pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
     let s = read_spline(spline)?;
@@ -89,12 +90,11 @@ pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, J
         crate::uav::flight::fly(&s, &world, &request).map_err(|e| JsError::new(&e.to_string()))?;
     let rows = std::mem::take(&mut flight.trajectory);
     let out = to_js(&flight)?;
-    let flat: Vec<f64> = rows.iter().flat_map(|r| r.to_array()).collect();
-    set(
-        &out.clone().into(),
-        "trajectory",
-        &Float64Array::from(flat.as_slice()),
-    )?;
+    let flat: Vec<f64> = rows.iter().flat_map(|r| r.row()).collect();
+    let columns = flat.len().checked_div(rows.len()).unwrap_or(5);
+    let obj: Object = out.clone().into();
+    set(&obj, "trajectory", &Float64Array::from(flat.as_slice()))?;
+    set(&obj, "columns", &JsValue::from(columns as u32))?;
     Ok(out)
 }
 

@@ -91,3 +91,43 @@ fn bad_flight_options_exit_2_naming_the_field() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("need --fly"));
 }
+
+#[test]
+fn fly_with_eq8_adds_speed_and_height_columns_at_the_map_altitude() {
+    let args = [
+        "plan",
+        "maps/paper-area-1.json",
+        "--samples",
+        "400",
+        "--fly",
+        "--model",
+        "eq8",
+    ];
+    let out = bppt(&[&args[..], &["--json"]].concat());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f = &v["flight"];
+    // paper-area-1 flies at 20 m: the climb starts 5 m below, at 0.8 of 10 m/s.
+    assert_eq!(
+        (f["model"].as_str(), f["altitude"].as_f64()),
+        (Some("eq8"), Some(20.0))
+    );
+    let traj = f["trajectory"].as_array().unwrap();
+    assert!(traj.iter().all(|s| s.as_array().unwrap().len() == 7));
+    assert_eq!(
+        (traj[0][5].as_f64(), traj[0][6].as_f64()),
+        (Some(8.0), Some(15.0))
+    );
+    let last = traj.last().unwrap();
+    assert!((last[5].as_f64().unwrap() - 10.0).abs() < 0.01, "{last:?}");
+    assert!((last[6].as_f64().unwrap() - 20.0).abs() < 0.01, "{last:?}");
+    let text = String::from_utf8(bppt(&args).stdout).unwrap();
+    assert!(
+        text.contains("  autopilot (eq8): speed 10.00 m/s and height 20.00 m"),
+        "{text}"
+    );
+}

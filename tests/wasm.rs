@@ -201,6 +201,36 @@ fn flying_the_fixed_plan_gives_a_flat_trajectory() {
 }
 
 #[wasm_bindgen_test]
+fn eq8_flight_has_seven_columns_with_speed_and_height() {
+    let result = bppt::wasm::plan(map(), request(""))
+        .map_err(JsValue::from)
+        .unwrap();
+    let req = JSON::parse(r#"{"speed": 4, "model": "eq8"}"#).unwrap();
+    let flight = bppt::wasm::fly(get(&result, "spline"), map(), req)
+        .map_err(JsValue::from)
+        .unwrap();
+    let traj: Float64Array = get(&flight, "trajectory").dyn_into().unwrap();
+    let rows = traj.to_vec();
+    assert_eq!(num(&flight, "columns"), 7.0);
+    assert!(rows.len() > 70 && rows.len().is_multiple_of(7));
+    // paper-area-1 flies at 20 m: from 0.8 v^c and 5 m below, towards v^c and h^c.
+    assert_eq!(
+        (num(&flight, "altitude"), rows[5], rows[6]),
+        (20.0, 3.2, 15.0)
+    );
+    let last = &rows[rows.len() - 7..];
+    assert!(
+        (last[5] - 4.0).abs() < 0.01 && (last[6] - 20.0).abs() < 0.01,
+        "{last:?}"
+    );
+    let eq9 = JSON::parse(r#"{"speed": 4, "model": "eq9"}"#).unwrap();
+    let nine = bppt::wasm::fly(get(&result, "spline"), map(), eq9)
+        .map_err(JsValue::from)
+        .unwrap();
+    assert_eq!(num(&nine, "columns"), 5.0);
+}
+
+#[wasm_bindgen_test]
 fn a_dropped_grid_file_imports_and_a_bad_one_throws() {
     let grid = "type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n";
     let map = bppt::wasm::import_file(

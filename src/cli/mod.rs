@@ -4,7 +4,7 @@
 //! bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion NAME]
 //!                    [--subarea-samples M] [--mode paper|certified] [--neighbours N]
 //!                    [--max-iterations N] [--trace] [--json]
-//!                    [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]
+//!                    [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq8|eq9|eq10]]
 //! bppt bench [MAP.json ...] [--samples 100,1000,...] [--steps 0.5,5] [--mode M] [--budget-ms T]
 //! ```
 //! Bad input exits with status 2 and one line on stderr naming the problem.
@@ -38,7 +38,7 @@ const PLAN_USAGE: &str = "  bppt plan MAP.json [--samples L] [--step D] [--seed 
                      [--criterion nearest|closer_of_two] [--subarea-samples M]
                      [--mode paper|certified] [--neighbours N] [--margin M] [--max-iterations N]
                      [--trace] [--json]
-                     [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq9|eq10]]";
+                     [--fly [--speed V] [--max-turn-rate U] [--dt DT] [--model eq8|eq9|eq10]]";
 
 /// `bppt bench`'s usage lines.
 const BENCH_USAGE: &str =
@@ -461,6 +461,15 @@ fn print_flight(flight: Option<&Flight>) {
         f.rms_cross_track,
         f.max_turn_rate
     );
+    if let (Some(h_c), Some(last)) = (f.altitude, f.trajectory.last()) {
+        let sh = last.speed_height.unwrap_or_default();
+        out!(
+            "  autopilot (eq8): speed {:.2} m/s and height {:.2} m at the end (commanded {} m/s, {h_c} m)",
+            sh.v,
+            sh.h,
+            f.speed
+        );
+    }
     let t = &f.timing;
     if !t.feasible {
         out!(

@@ -1,4 +1,4 @@
-//! A simulated flight of the planned curve: the eq. (9) or eq. (10) UAV under the guidance of
+//! A simulated flight of the planned curve: the eq. (8), (9) or (10) UAV under the guidance of
 //! [`crate::uav::guidance`], integrated by RK4 at a fixed `dt`, and what it shows (cross-track
 //! error, turn rate used, collisions of the flown trajectory, reaching the goal).
 //!
@@ -17,205 +17,22 @@
 
 use crate::curve::bspline::BSpline;
 use crate::geometry::point::Point;
-use crate::names::parse_name;
-use crate::uav::guidance::{
-    DEFAULT_HEADING_GAIN, DEFAULT_LOOKAHEAD_TIME, FollowGains, Tracker, turn_rate_command,
-};
+use crate::uav::guidance::{FollowGains, Tracker, turn_rate_command};
 use crate::uav::models::{
-    AutopilotGains, CourseModel, DEFAULT_BANK_ANGLE_DEG, PathGenerator, Pose,
-    bank_limited_turn_rate,
+    AutopilotCommand, CourseModel, PathGenerator, Pose, SixState, SixStateModel,
 };
-use crate::uav::timing::{ArcLengthTable, DEFAULT_TIMING_SPACING, PathTiming, timing_from_table};
+use crate::uav::timing::{ArcLengthTable, PathTiming, timing_from_table};
 use crate::world::collision::World;
-use serde::{Deserialize, Serialize};
-use std::fmt;
-use std::str::FromStr;
+use serde::Serialize;
 
-/// Default speed `v^c`, m/s.
-pub const DEFAULT_SPEED: f64 = 10.0;
-
-/// Default integration and guidance step, seconds.
-pub const DEFAULT_DT: f64 = 0.05;
-
-/// Default distance to the goal that counts as arrival, metres.
-pub const DEFAULT_GOAL_TOLERANCE: f64 = 1.0;
-
-/// Default step budget.
-pub const DEFAULT_MAX_STEPS: usize = 100_000;
-
-/// The largest step budget accepted (the trajectory keeps every step).
-pub const MAX_STEPS: usize = 2_000_000;
-
-/// The largest `dt` accepted, seconds.
-pub const MAX_DT: f64 = 1.0;
-
-/// Most arc-length table points a flight may need (`length / timing_spacing`).
-pub const MAX_TABLE_POINTS: f64 = 2_000_000.0;
+mod request;
+pub use request::*;
 
 /// Fraction of the domain probed for the start heading where `s'(t0) = 0`.
 const START_PROBE: f64 = 1e-6;
 
 /// The closest-point search reaches this many steps of travel (`v dt`) along the curve.
 const TRACKER_REACH_STEPS: f64 = 3.0;
-
-/// Which model flies.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FlightModel {
-    /// Eq. (9): the guidance sends a course command `ψ^c`.
-    Eq9,
-    /// Eq. (10): the guidance sets the turn rate `u`.
-    #[default]
-    Eq10,
-}
-
-impl FlightModel {
-    /// The names accepted on the command line and in requests.
-    pub const NAMES: [&'static str; 2] = [FlightModel::Eq9.name(), FlightModel::Eq10.name()];
-
-    /// The name used in requests.
-    pub const fn name(self) -> &'static str {
-        match self {
-            FlightModel::Eq9 => "eq9",
-            FlightModel::Eq10 => "eq10",
-        }
-    }
-}
-
-impl FromStr for FlightModel {
-    type Err = String;
-
-    fn from_str(s: &str) -> Result<Self, String> {
-        parse_name("model", s, &FlightModel::NAMES)
-    }
-}
-
-/// The parameters of one flight.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct FlightRequest {
-    /// The constant speed `v^c`, m/s.
-    pub speed: f64,
-    /// The turn-rate limit `u_max`, rad/s; `None` for a 30° bank at `speed`.
-    pub max_turn_rate: Option<f64>,
-    /// The integration and guidance step, seconds.
-    pub dt: f64,
-    /// Which model flies.
-    pub model: FlightModel,
-    /// The constants `α_*` (eq. 9 uses `α_ψ`).
-    pub gains: AutopilotGains,
-    /// The lookahead time `T` of the line-of-sight correction (`L = v T`), seconds.
-    pub lookahead_time: f64,
-    /// The heading-error gain `k`, 1/s.
-    pub heading_gain: f64,
-    /// Distance to the goal that counts as arrival, metres.
-    pub goal_tolerance: f64,
-    /// The step budget.
-    pub max_steps: usize,
-    /// Arc-length spacing of the closest-point table and the feasibility check, metres.
-    pub timing_spacing: f64,
-    /// Feed forward the curvature half a step ahead of the closest point.
-    pub feed_forward_ahead: bool,
-}
-
-impl Default for FlightRequest {
-    fn default() -> Self {
-        FlightRequest {
-            speed: DEFAULT_SPEED,
-            max_turn_rate: None,
-            dt: DEFAULT_DT,
-            model: FlightModel::default(),
-            gains: AutopilotGains::DEFAULT,
-            lookahead_time: DEFAULT_LOOKAHEAD_TIME,
-            heading_gain: DEFAULT_HEADING_GAIN,
-            goal_tolerance: DEFAULT_GOAL_TOLERANCE,
-            max_steps: DEFAULT_MAX_STEPS,
-            timing_spacing: DEFAULT_TIMING_SPACING,
-            feed_forward_ahead: true,
-        }
-    }
-}
-
-/// A flight parameter out of range, naming the parameter and the value: the planner's
-/// request error, so both read the same.
-pub type FlightRequestError = crate::error::RequestError;
-
-/// Why [`fly`] could not run.
-#[derive(Clone, Debug, PartialEq)]
-pub enum FlightError {
-    /// A parameter is out of range.
-    Request(FlightRequestError),
-    /// The curve cannot be flown (malformed, or of zero length), in words.
-    Curve(String),
-}
-
-impl fmt::Display for FlightError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            FlightError::Request(e) => e.fmt(f),
-            FlightError::Curve(m) => write!(f, "curve {m}"),
-        }
-    }
-}
-
-impl std::error::Error for FlightError {}
-
-impl From<FlightRequestError> for FlightError {
-    fn from(e: FlightRequestError) -> Self {
-        FlightError::Request(e)
-    }
-}
-
-impl FlightRequest {
-    /// The turn-rate limit in force: `max_turn_rate`, or `g tan(30°) / v`.
-    pub fn turn_rate_limit(&self) -> f64 {
-        self.max_turn_rate.unwrap_or_else(|| {
-            bank_limited_turn_rate(self.speed, DEFAULT_BANK_ANGLE_DEG.to_radians())
-        })
-    }
-
-    /// Checks every parameter.
-    pub fn validate(&self) -> Result<(), FlightRequestError> {
-        positive("speed", self.speed, "m/s")?;
-        if let Some(u) = self.max_turn_rate {
-            positive("max_turn_rate", u, "rad/s")?;
-        }
-        positive("dt", self.dt, "s")?;
-        if self.dt > MAX_DT {
-            return Err(FlightRequestError {
-                field: "dt",
-                message: format!("must be at most {MAX_DT} s, got {}", self.dt),
-            });
-        }
-        let g = &self.gains;
-        positive("gains.alpha_psi", g.alpha_psi, "1/s")?;
-        positive("gains.alpha_v", g.alpha_v, "1/s")?;
-        positive("gains.alpha_h", g.alpha_h, "1/s²")?;
-        positive("gains.alpha_h_dot", g.alpha_h_dot, "1/s")?;
-        positive("lookahead_time", self.lookahead_time, "s")?;
-        positive("heading_gain", self.heading_gain, "1/s")?;
-        positive("goal_tolerance", self.goal_tolerance, "m")?;
-        positive("timing_spacing", self.timing_spacing, "m")?;
-        if !(1..=MAX_STEPS).contains(&self.max_steps) {
-            return Err(FlightRequestError {
-                field: "max_steps",
-                message: format!("must be in 1..={MAX_STEPS}, got {}", self.max_steps),
-            });
-        }
-        Ok(())
-    }
-}
-
-fn positive(field: &'static str, value: f64, unit: &str) -> Result<(), FlightRequestError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(FlightRequestError {
-            field,
-            message: format!("must be > 0 {unit}, got {value}"),
-        })
-    }
-}
 
 /// How a flight ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -229,7 +46,17 @@ pub enum FlightEnd {
     StepBudget,
 }
 
-/// One step of a flown trajectory. Serializes as `[t, x, y, psi, u]`, the JSON contract.
+/// The speed and height of an eq. (8) flight at one step (eqs. 9 and 10 hold them constant).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SpeedHeight {
+    /// Speed `v`, m/s.
+    pub v: f64,
+    /// Height `h`, metres.
+    pub h: f64,
+}
+
+/// One step of a flown trajectory. Serializes as `[t, x, y, psi, u]`, the JSON contract, and
+/// for eq. (8) as `[t, x, y, psi, u, v, h]`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TrajectorySample {
     /// Time, seconds.
@@ -242,6 +69,8 @@ pub struct TrajectorySample {
     pub psi: f64,
     /// The turn rate commanded from here, rad/s (for eq. 9, `α_ψ (ψ^c - ψ)`).
     pub u: f64,
+    /// Speed and height, for eq. (8).
+    pub speed_height: Option<SpeedHeight>,
 }
 
 impl TrajectorySample {
@@ -254,11 +83,20 @@ impl TrajectorySample {
     pub fn to_array(self) -> [f64; 5] {
         [self.t, self.x, self.y, self.psi, self.u]
     }
+
+    /// The row as serialized: `[t, x, y, psi, u]`, then `v, h` for eq. (8).
+    pub fn row(self) -> Vec<f64> {
+        let mut row = self.to_array().to_vec();
+        if let Some(SpeedHeight { v, h }) = self.speed_height {
+            row.extend([v, h]);
+        }
+        row
+    }
 }
 
 impl Serialize for TrajectorySample {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        self.to_array().serialize(s)
+        self.row().serialize(s)
     }
 }
 
@@ -273,7 +111,10 @@ pub struct Flight {
     pub turn_rate_limit: f64,
     /// The step, seconds.
     pub dt: f64,
-    /// Every step, serialized as `[t, x, y, ψ, u]` rows.
+    /// Eq. (8): the commanded height `h^c`, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub altitude: Option<f64>,
+    /// Every step, serialized as `[t, x, y, ψ, u]` rows (`[t, x, y, ψ, u, v, h]` for eq. 8).
     pub trajectory: Vec<TrajectorySample>,
     /// Flight time, seconds.
     pub duration_s: f64,
@@ -346,7 +187,7 @@ fn fly_checked(spline: &BSpline, world: &World, request: &FlightRequest, start: 
     let table = ArcLengthTable::new(spline, &d.d1, request.timing_spacing);
     let timing = timing_from_table(spline, &d, &table, request.speed, request.turn_rate_limit());
     let mut tracker = Tracker::new(spline, &d, &table);
-    let mut sim = Simulation::new(request, start);
+    let mut sim = Simulation::new(request, start, world.altitude());
     let goal = spline.eval(spline.domain().1);
     let end = sim.run(&mut tracker, goal, table.length);
     sim.finish(world, goal, end, timing)
@@ -373,23 +214,40 @@ fn validate_curve(spline: &BSpline, spacing: f64) -> Result<(), FlightError> {
 struct Simulation<'r> {
     request: &'r FlightRequest,
     gains: FollowGains,
-    pose: Pose,
+    /// The full state; eqs. (9) and (10) keep `v = v^c` and `h = h^c` in it.
+    state: SixState,
+    /// The commanded height `h^c`.
+    altitude: f64,
     time: f64,
     trajectory: Vec<TrajectorySample>,
     cross_track: Vec<f64>,
 }
 
 impl<'r> Simulation<'r> {
-    fn new(request: &'r FlightRequest, start: Pose) -> Self {
+    fn new(request: &'r FlightRequest, start: Pose, map_altitude: Option<f64>) -> Self {
         let gains = FollowGains {
             lookahead: request.lookahead_time * request.speed,
             heading_gain: request.heading_gain,
             max_turn_rate: request.turn_rate_limit(),
         };
+        let altitude = request.commanded_altitude(map_altitude);
+        let (v, h) = match request.model {
+            FlightModel::Eq8 => request.initial_speed_height(altitude),
+            FlightModel::Eq9 | FlightModel::Eq10 => (request.speed, altitude),
+        };
+        let state = SixState {
+            x: start.x,
+            y: start.y,
+            psi: start.psi,
+            v,
+            h,
+            h_dot: 0.0,
+        };
         Simulation {
             request,
             gains,
-            pose: start,
+            state,
+            altitude,
             time: 0.0,
             trajectory: Vec::new(),
             cross_track: Vec::new(),
@@ -400,71 +258,100 @@ impl<'r> Simulation<'r> {
     fn run(&mut self, tracker: &mut Tracker, goal: Point, length: f64) -> FlightEnd {
         let req = self.request;
         let travel = req.speed * req.dt;
-        let reach = travel * TRACKER_REACH_STEPS;
+        // An eq. (8) flight may start faster than v^c: the search reaches the faster step.
+        let reach = travel.max(self.state.v * req.dt) * TRACKER_REACH_STEPS;
         let mut steps = 0;
         loop {
-            let mut cp = tracker.project(self.pose.position(), reach);
+            let pose = self.state.pose();
+            let mut cp = tracker.project(pose.position(), reach);
             if req.feed_forward_ahead {
                 // The held command acts over the whole step: feed forward the curvature at its
                 // middle, not at its start.
                 cp.curvature = tracker.curvature_at(cp.s + 0.5 * travel);
             }
-            let u = turn_rate_command(&cp, self.pose.psi, req.speed, &self.gains);
+            // Eqs. (9) and (10) fly at v = v^c; eq. (8) feeds forward its own speed.
+            let u = turn_rate_command(&cp, pose.psi, self.state.v, &self.gains);
             let (rate, next) = self.advance(u);
             self.trajectory.push(TrajectorySample {
                 t: self.time,
-                x: self.pose.x,
-                y: self.pose.y,
-                psi: self.pose.psi,
+                x: pose.x,
+                y: pose.y,
+                psi: pose.psi,
                 u: rate,
+                speed_height: (req.model == FlightModel::Eq8).then_some(SpeedHeight {
+                    v: self.state.v,
+                    h: self.state.h,
+                }),
             });
             self.cross_track.push(cp.cross_track);
-            let to_goal = self.pose.position().distance(goal);
+            let to_goal = pose.position().distance(goal);
             let near_end = length - cp.s <= req.goal_tolerance + travel;
             if near_end && to_goal <= req.goal_tolerance {
                 return FlightEnd::ReachedGoal;
             }
-            if cp.s >= length
-                && to_goal > req.goal_tolerance
-                && past_end(self.pose, goal, cp.heading)
-            {
+            if cp.s >= length && to_goal > req.goal_tolerance && past_end(pose, goal, cp.heading) {
                 return FlightEnd::PassedGoal;
             }
             if steps == req.max_steps {
                 return FlightEnd::StepBudget;
             }
-            self.pose = next;
+            self.state = next;
             steps += 1;
             // From the step count, not summed: no drift over long flights.
             self.time = steps as f64 * req.dt;
         }
     }
 
-    /// The turn rate applied now and the pose one step later, for the chosen model.
-    fn advance(&self, u: f64) -> (f64, Pose) {
+    /// The turn rate applied now and the state one step later, for the chosen model.
+    fn advance(&self, u: f64) -> (f64, SixState) {
         let req = self.request;
+        let pose = self.state.pose();
+        let with_pose = |p: Pose| SixState {
+            x: p.x,
+            y: p.y,
+            psi: p.psi,
+            ..self.state
+        };
         match req.model {
             FlightModel::Eq10 => (
                 u,
-                PathGenerator { speed: req.speed }.step(self.pose, u, req.dt),
+                with_pose(PathGenerator { speed: req.speed }.step(pose, u, req.dt)),
             ),
             FlightModel::Eq9 => {
-                // Eq. (9): the course command that turns the heading by u dt over the step,
-                // ψ^c = ψ + u dt / (1 - e^(-α_ψ dt)). The rate α_ψ (ψ^c - ψ) is largest at the
-                // start of the step and decays, so clipping it there to u_max bounds |ψ'|.
                 let m = CourseModel {
                     speed: req.speed,
                     alpha_psi: req.gains.alpha_psi,
                 };
-                let lead = u * req.dt / -(-m.alpha_psi * req.dt).exp_m1();
-                let limit = self.gains.max_turn_rate / m.alpha_psi;
-                let course = self.pose.psi + lead.clamp(-limit, limit);
+                let course = self.course_command(u);
                 (
-                    m.turn_rate(self.pose.psi, course),
-                    m.step(self.pose, course, req.dt),
+                    m.turn_rate(pose.psi, course),
+                    with_pose(m.step(pose, course, req.dt)),
+                )
+            }
+            FlightModel::Eq8 => {
+                // Eq. (8): the same course command; the autopilot holds v^c and h^c.
+                let command = AutopilotCommand {
+                    course: self.course_command(u),
+                    speed: req.speed,
+                    height: self.altitude,
+                };
+                let m = SixStateModel { gains: req.gains };
+                (
+                    req.gains.alpha_psi * (command.course - pose.psi),
+                    m.step(self.state, command, req.dt),
                 )
             }
         }
+    }
+
+    /// Eqs. (8) and (9): the course command that turns the heading by `u dt` over the step,
+    /// `ψ^c = ψ + u dt / (1 - e^(-α_ψ dt))`. The rate `α_ψ (ψ^c - ψ)` is largest at the start
+    /// of the step and decays, so clipping it there to `u_max` bounds `|ψ'|`.
+    fn course_command(&self, u: f64) -> f64 {
+        let (alpha, dt) = (self.request.gains.alpha_psi, self.request.dt);
+        let lead = u * dt / -(-alpha * dt).exp_m1();
+        let limit = self.gains.max_turn_rate / alpha;
+        self.state.psi + lead.clamp(-limit, limit)
     }
 
     fn finish(self, world: &World, goal: Point, end: FlightEnd, timing: PathTiming) -> Flight {
@@ -481,6 +368,7 @@ impl<'r> Simulation<'r> {
         Flight {
             model: self.request.model,
             speed: self.request.speed,
+            altitude: (self.request.model == FlightModel::Eq8).then_some(self.altitude),
             turn_rate_limit: self.gains.max_turn_rate,
             dt: self.request.dt,
             duration_s: self.time,
@@ -495,7 +383,7 @@ impl<'r> Simulation<'r> {
             collision_at,
             reached_goal: end == FlightEnd::ReachedGoal,
             end,
-            final_distance_to_goal: self.pose.position().distance(goal),
+            final_distance_to_goal: self.state.pose().position().distance(goal),
             trajectory: self.trajectory,
             timing,
         }

@@ -8,7 +8,7 @@ pub mod rk4;
 pub mod timing;
 
 pub use flight::{
-    Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError,
+    Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError, SpeedHeight,
     TrajectorySample, fly, fly_from,
 };
 pub use models::{AutopilotGains, CourseModel, PathGenerator, Pose, SixStateModel};

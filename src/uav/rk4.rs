@@ -45,7 +45,8 @@ mod tests {
     #[test]
     fn exponential_growth_error_shrinks_with_order_four() {
         let exact = 1f64.exp();
-        let err = |n| (integrate(|y: &Vector1<f64>| *y, Vector1::new(1.0), 1.0, n)[0] - exact).abs();
+        let err =
+            |n| (integrate(|y: &Vector1<f64>| *y, Vector1::new(1.0), 1.0, n)[0] - exact).abs();
         for n in [16, 32, 64] {
             let ratio = err(n) / err(2 * n);
             assert!((ratio - 16.0).abs() < 0.5, "n={n}: ratio {ratio}");

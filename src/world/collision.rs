@@ -17,6 +17,8 @@ const GRID_CELLS_LONG_SIDE: f64 = 128.0;
 pub struct World {
     area: Rect,
     clearance: f64,
+    /// The map's flight altitude.
+    altitude: Option<f64>,
     /// Footprints of the obstacles that block the flight altitude.
     rects: Vec<Rect>,
     /// For each entry of `rects`, its index in `map.obstacles`.
@@ -51,6 +53,7 @@ impl World {
         World {
             area,
             clearance: map.clearance,
+            altitude: map.altitude,
             rects,
             source,
             grid,
@@ -65,6 +68,11 @@ impl World {
     /// The clearance every obstacle is inflated by.
     pub fn clearance(&self) -> f64 {
         self.clearance
+    }
+
+    /// The map's flight altitude, metres (`None`: every obstacle blocks).
+    pub fn altitude(&self) -> Option<f64> {
+        self.altitude
     }
 
     /// Footprints of the obstacles that block the flight altitude.

@@ -17,7 +17,10 @@ pub fn trajectory_csv(rows: &[TrajectorySample], origin: Option<GeoOrigin>) -> S
     } else {
         "t,x,y,psi,u\n"
     });
-    for &TrajectorySample { t, x, y, psi, u } in rows {
+    for &TrajectorySample {
+        t, x, y, psi, u, ..
+    } in rows
+    {
         let _ = write!(out, "{t:.3},{x:.3},{y:.3},{psi:.6},{u:.6}");
         if let Some(f) = &frame {
             let g = f.to_geo(Point::new(x, y));
@@ -45,7 +48,14 @@ mod tests {
 
     #[test]
     fn csv_parses_back_with_and_without_geo_columns() {
-        let row = |t, x, y, psi, u| TrajectorySample { t, x, y, psi, u };
+        let row = |t, x, y, psi, u| TrajectorySample {
+            t,
+            x,
+            y,
+            psi,
+            u,
+            speed_height: None,
+        };
         let rows = [row(0.0, 1.0, 2.0, 0.5, -0.1), row(0.5, 3.0, 4.0, 0.6, 0.0)];
         let (h, r) = parse(&trajectory_csv(&rows, None));
         assert_eq!(h, ["t", "x", "y", "psi", "u"]);

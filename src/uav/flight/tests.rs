@@ -1,6 +1,7 @@
 //! Tests of `flight.rs`.
 
 use super::*;
+use crate::uav::models::AutopilotGains;
 use crate::world::map::Map;
 use std::f64::consts::PI;
 
@@ -300,6 +301,192 @@ fn fixed_flights_keep_their_numbers_bit_for_bit() {
     }
     assert_eq!(
         got,
-        vec![(201, 16_825_443_650_877_522_448), (204, 6_332_895_283_154_012_801)]
+        vec![
+            (201, 16_825_443_650_877_522_448),
+            (204, 6_332_895_283_154_012_801)
+        ]
     );
+}
+
+fn eq8(altitude: Option<f64>) -> FlightRequest {
+    FlightRequest {
+        model: FlightModel::Eq8,
+        altitude,
+        ..FlightRequest::default()
+    }
+}
+
+fn speed_height(s: &TrajectorySample) -> SpeedHeight {
+    s.speed_height.expect("eq. (8) rows carry speed and height")
+}
+
+#[test]
+fn eq8_on_a_straight_curve_speeds_up_and_climbs_as_its_closed_forms() {
+    // From 0.8 v^c = 8 m/s and h^c - 5 m at rest, with α_v = 1 and the critically damped
+    // height loop (α_ḣ = 2, α_h = 1): v = 10 - 2 e^(-t), h = h^c - 5 (1 + t) e^(-t), and on
+    // the line x = x0 + ∫v = x0 + 10 t - 2 (1 - e^(-t)).
+    let f = fly(&straight(), &open_world(), &eq8(Some(40.0))).unwrap();
+    assert!(f.reached_goal && f.collision_free, "{:?}", f.end);
+    assert_eq!(f.altitude, Some(40.0));
+    for s in &f.trajectory {
+        let (t, sh) = (s.t, speed_height(s));
+        let e = (-t).exp();
+        assert!((sh.v - (10.0 - 2.0 * e)).abs() < 1e-7, "t={t}: v {}", sh.v);
+        // RK4 at dt = 0.05 s: the height, a second-order response, is off by < 1e-6 m.
+        assert!((sh.h - (40.0 - 5.0 * (1.0 + t) * e)).abs() < 1e-6, "t={t}");
+        assert!(
+            (s.x - (20.0 + 10.0 * t - 2.0 * (1.0 - e))).abs() < 1e-6,
+            "t={t}"
+        );
+        assert!((s.y - 50.0).abs() < 1e-9 && s.psi.abs() < 1e-12);
+    }
+    // Arrival 1 m short of the goal, at x = 319: 10 t - 2 = 299 once e^(-t) is gone, so
+    // t = 30.1 s, 0.2 s later than at a constant 10 m/s (within one step of 0.05 s).
+    assert!(
+        (f.duration_s - 30.1).abs() <= 0.05 + 1e-9,
+        "{}",
+        f.duration_s
+    );
+}
+
+#[test]
+fn eq8_underdamped_height_overshoots_as_the_second_order_response() {
+    // α_h = 4, α_ḣ = 2: ω = 2, ζ = 0.5, so from rest 5 m low
+    // h = h^c - 5 e^(-t) (cos(√3 t) + sin(√3 t) / √3), which overshoots h^c.
+    let mut req = eq8(Some(20.0));
+    req.gains.alpha_h = 4.0;
+    let f = fly(&straight(), &open_world(), &req).unwrap();
+    let w = 3f64.sqrt();
+    for s in &f.trajectory {
+        let t = s.t;
+        let h = 20.0 - 5.0 * (-t).exp() * ((w * t).cos() + (w * t).sin() / w);
+        assert!(
+            (speed_height(s).h - h).abs() < 1e-5,
+            "t={t}: {}",
+            speed_height(s).h - h
+        );
+    }
+    let peak = f
+        .trajectory
+        .iter()
+        .map(|s| speed_height(s).h)
+        .fold(0.0, f64::max);
+    // The first peak at t = π/√3: 20 + 5 e^(-π/√3).
+    assert!((peak - (20.0 + 5.0 * (-std::f64::consts::PI / w).exp())).abs() < 1e-3);
+}
+
+#[test]
+fn eq8_takes_the_map_altitude_and_the_requested_start() {
+    let mut map = Map::new(400.0, 400.0, Point::new(1.0, 1.0), Point::new(2.0, 2.0));
+    map.altitude = Some(25.0);
+    let f = fly(&straight(), &World::new(&map), &eq8(None)).unwrap();
+    assert_eq!(f.altitude, Some(25.0));
+    assert_eq!(
+        speed_height(&f.trajectory[0]),
+        SpeedHeight { v: 8.0, h: 20.0 }
+    );
+    let f = fly(&straight(), &open_world(), &eq8(None)).unwrap();
+    assert_eq!(f.altitude, Some(DEFAULT_ALTITUDE));
+    let req = FlightRequest {
+        initial_speed: Some(12.0),
+        initial_altitude: Some(31.0),
+        ..eq8(Some(30.0))
+    };
+    let f = fly(&straight(), &open_world(), &req).unwrap();
+    let last = speed_height(f.trajectory.last().unwrap());
+    assert_eq!(
+        speed_height(&f.trajectory[0]),
+        SpeedHeight { v: 12.0, h: 31.0 }
+    );
+    assert!(
+        (last.v - 10.0).abs() < 1e-6 && (last.h - 30.0).abs() < 1e-6,
+        "{last:?}"
+    );
+}
+
+#[test]
+fn eq8_at_the_commanded_speed_and_height_flies_eq9_exactly() {
+    let spline = half_circle(30.0);
+    let start = Pose::new(200.0, 165.0, 0.2);
+    let at_command = FlightRequest {
+        initial_speed: Some(10.0),
+        initial_altitude: Some(30.0),
+        max_turn_rate: Some(0.3),
+        ..eq8(Some(30.0))
+    };
+    let nine = FlightRequest {
+        model: FlightModel::Eq9,
+        ..at_command.clone()
+    };
+    let a = fly_from(&spline, &open_world(), &at_command, start).unwrap();
+    let b = fly_from(&spline, &open_world(), &nine, start).unwrap();
+    let rows = |f: &Flight| {
+        f.trajectory
+            .iter()
+            .map(|s| s.to_array())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(rows(&a), rows(&b));
+    assert!(
+        a.trajectory
+            .iter()
+            .all(|s| speed_height(s) == SpeedHeight { v: 10.0, h: 30.0 })
+    );
+}
+
+#[test]
+fn eq8_follows_an_arc_within_the_turn_limit() {
+    let spline = half_circle(60.0);
+    let f = fly(&spline, &open_world(), &eq8(None)).unwrap();
+    assert!(f.reached_goal && f.collision_free, "{:?}", f.end);
+    assert!(f.max_turn_rate <= f.turn_rate_limit + 1e-12);
+    assert!(tail_cross_track(&f, &spline, 5.0) < 1e-2);
+}
+
+#[test]
+fn eq8_rows_have_seven_columns_and_eq9_rows_keep_five() {
+    let json = |req: &FlightRequest| {
+        let f = fly(&straight(), &open_world(), req).unwrap();
+        serde_json::to_value(&f).unwrap()
+    };
+    let e8 = json(&eq8(None));
+    let e9 = json(&FlightRequest {
+        model: FlightModel::Eq9,
+        ..FlightRequest::default()
+    });
+    assert_eq!(e8["trajectory"][0].as_array().unwrap().len(), 7);
+    assert_eq!(e8["altitude"], 30.0);
+    assert_eq!(e9["trajectory"][0].as_array().unwrap().len(), 5);
+    assert!(e9.get("altitude").is_none());
+}
+
+#[test]
+fn eq8_options_are_checked() {
+    let w = open_world();
+    let err = |req: FlightRequest| fly(&straight(), &w, &req).unwrap_err().to_string();
+    assert_eq!(
+        err(FlightRequest {
+            initial_speed: Some(0.0),
+            ..eq8(None)
+        }),
+        "initial_speed must be > 0 m/s, got 0"
+    );
+    assert_eq!(
+        err(eq8(Some(f64::NAN))),
+        "altitude must be a finite height >= 0 m, got NaN"
+    );
+    assert_eq!(
+        err(FlightRequest {
+            initial_altitude: Some(-3.0),
+            ..eq8(None)
+        }),
+        "initial_altitude must be a finite height >= 0 m, got -3"
+    );
+    let r: FlightRequest =
+        serde_json::from_str(r#"{"model": "eq8", "altitude": 12, "initial_speed": 3}"#).unwrap();
+    assert_eq!(
+        (r.model, r.altitude, r.initial_speed),
+        (FlightModel::Eq8, Some(12.0), Some(3.0))
+    );
+    assert_eq!("eq8".parse::<FlightModel>(), Ok(FlightModel::Eq8));
 }
