@@ -88,6 +88,20 @@ async function canvasHash(page) {
   });
 }
 
+/** Canvas pixels within a few levels of the colour `rgb` (a ring's colour, drawn nowhere else). */
+async function colourCount(page, rgb) {
+  return page.evaluate(([r, g, b]) => {
+    const c = document.getElementById('map-canvas');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - r) + Math.abs(d[i + 1] - g) + Math.abs(d[i + 2] - b) < 12) n++;
+    return n;
+  }, rgb);
+}
+
+/** The colour of the ring that marks a turn too tight (renderer.js COLOURS.tight, #b45309). */
+const TIGHT_RGB = [0xb4, 0x53, 0x09];
+
 async function planAndWait(page) {
   await page.evaluate(() => { delete document.getElementById('status').dataset.status; });
   await page.click('#btn-plan');
@@ -152,9 +166,20 @@ async function writePhotoFixtures(page, dir) {
   await writeFile(join(dir, 'photo-map.json'), JSON.stringify(map));
 }
 
+/** A narrow L corridor (8 m wide, east then north): at 20 m/s and 1 rad/s (turn radius 20 m)
+ *  no curve through it is flyable. */
+const L_CORRIDOR = {
+  version: 1, name: 'Fixture: narrow L corridor', width: 60, height: 60, start: [4, 9], goal: [48, 56],
+  obstacles: [{ x: 0, y: 0, w: 60, h: 5 }, { x: 0, y: 13, w: 44, h: 47 }, { x: 52, y: 5, w: 8, h: 55 }],
+};
+
 async function main() {
   const tmp = await mkdtemp(join(tmpdir(), 'bppt-browser-'));
-  const server = await startServer({ mounts: { '/fixtures/': tmp }, manifestExtra: [{ file: '../fixtures/photo-map.json', name: 'Fixture: map with a photo' }] });
+  await writeFile(join(tmp, 'l-corridor.json'), JSON.stringify(L_CORRIDOR));
+  const server = await startServer({
+    mounts: { '/fixtures/': tmp },
+    manifestExtra: [{ file: '../fixtures/photo-map.json', name: 'Fixture: map with a photo' }, { file: '../fixtures/l-corridor.json', name: L_CORRIDOR.name }],
+  });
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: ARGS });
   const context = await browser.newContext({ viewport: DESKTOP, acceptDownloads: true });
   const page = await openPage(context, server.url, 'desktop');
@@ -166,6 +191,44 @@ async function main() {
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
     check(await buildings(page) === 7, 'paper area 1 should have 7 buildings');
+  });
+
+  await test('the default is the flyable certified mode at 5 m/s and 1 rad/s, and its plan is flyable', async () => {
+    check((await page.inputValue('#p-mode')) === 'certified', `the default mode is ${await page.inputValue('#p-mode')}`);
+    const first = await page.evaluate(() => document.getElementById('p-mode').options[0].textContent);
+    check(/^Flyable \(default/.test(first), `the first method is "${first}"`);
+    check(await page.inputValue('#p-speed') === '5' && await page.inputValue('#p-turn') === '1', 'the vehicle defaults are not 5 m/s and 1 rad/s');
+    check(await settled(page) === 'found', 'the default plan is not found');
+    check(/Flyable at this speed\s*yes/.test(await page.textContent('#stats')), `the default plan is not flyable: ${await page.textContent('#stats')}`);
+    check(/turn radius ≥ 5\.0 m/.test(await page.textContent('#stats')), 'the curvature bound is not shown as a 5 m turn radius');
+  });
+
+  await test('every collection map is found and flyable with the page defaults (certified, 5 m/s, 1 rad/s)', async () => {
+    const out = await page.evaluate(async () => {
+      const wasm = await import('./pkg/bppt.js');
+      const { DEFAULT_PARAMS, requestFrom } = await import('./js/methods.js');
+      const { loadManifest, fetchMap } = await import('./js/maps.js');
+      const list = (await loadManifest()).filter((m) => !m.file.startsWith('../'));
+      const rows = [];
+      for (const m of list) {
+        const { map } = await fetchMap(wasm, m.file);
+        const r = wasm.plan(map, requestFrom(DEFAULT_PARAMS, false));
+        rows.push({ file: m.file, status: r.status, flyable: r.stats.flyable, bound: r.stats.curvature_bound, kappa: r.stats.max_curvature });
+      }
+      return rows;
+    });
+    check(out.length >= 4, `only ${out.length} collection maps`);
+    const bad = out.filter((r) => r.status !== 'found' || r.flyable !== true || !(r.kappa <= r.bound * 1.001));
+    check(bad.length === 0, `not found or not flyable: ${JSON.stringify(bad)}`);
+    check(out.every((r) => Math.abs(r.bound - 0.2) < 1e-12), 'the request did not carry 1 rad/s over 5 m/s');
+  });
+
+  // The tests below were written for the paper's method: they choose it (the choice persists).
+  await test('the paper method is one choice away', async () => {
+    await page.selectOption('#p-mode', 'paper');
+    check(/greedy chain/.test(await page.textContent('#p-mode-help')), 'the paper method is not explained');
+    check(await settled(page) === 'found', 'the paper method did not plan');
+    check(!/Roadmap/.test(await page.textContent('#stats')), 'the paper result shows roadmap numbers');
   });
 
   await test('every control has an accessible name', async () => {
@@ -360,20 +423,30 @@ async function main() {
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-no-path.png') });
   });
 
-  await test('a curve that cuts a corner between check points is flagged with where', async () => {
+  await test('a paper curve that cuts a corner between check points is flagged with where, and its exports are held back', async () => {
     // The paper's point check misses some corner cuts: find a seed whose found curve has one.
     let msg = '';
-    for (let seed = 1; seed <= 60 && !/cuts an obstacle/.test(msg); seed++) {
+    for (let seed = 1; seed <= 60 && !/cuts a building/.test(msg); seed++) {
       await page.fill('#p-seed', String(seed));
       const status = await planAndWait(page);
       msg = status === 'found' ? await page.textContent('#message') : '';
     }
-    check(/the curve cuts an obstacle between check points near \(\d+(\.\d+)?, \d+(\.\d+)?\)/.test(msg), `no seed in 1..60 gave a flagged corner cut; message: ${msg}`);
-    check(/no/.test(await page.textContent('#stats')), 'the stats do not say the curve is not clear');
+    check(/This curve cuts a building near \(\d+(\.\d+)?, \d+(\.\d+)?\), between two check points/.test(msg), `no seed in 1..60 gave a flagged corner cut; message: ${msg}`);
+    check(/cuts a building/.test(await page.textContent('#status')) && /status-bad/.test(await page.getAttribute('#status', 'class')), 'the status line does not say the curve cuts a building, in red');
+    check(/Clear between checks\s*no, cuts a building near/.test(await page.textContent('#stats')), 'the stats do not say the curve is not clear');
     const max = Number(await page.getAttribute('#scrub', 'max'));
     await page.locator('#scrub').fill(String(max - 1));
     check(/cuts a building between them/.test(await page.textContent('#caption')), 'the Step 9 caption does not warn');
+    // Held back: the path exports for flying are off until "Export anyway"; pictures stay on.
+    check(await page.isVisible('#path-export-held'), 'no reason shown for holding the exports back');
+    check(/Held back: this curve cuts a building near/.test(await page.textContent('#path-export-held')), 'the held-back reason does not say where');
+    check(await page.isDisabled('#path-export button[data-format="geojson"]') && await page.isDisabled('#path-export button[data-format="csv"]'), 'GeoJSON or CSV export is enabled for a curve that cuts a building');
+    check(!(await page.isDisabled('#path-export button[data-format="svg"]')), 'the SVG picture is held back too');
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-corner-cut.png') });
+    await page.click('#btn-export-anyway');
+    check(!(await page.isDisabled('#path-export button[data-format="geojson"]')) && !(await page.isVisible('#path-export-held')), '"Export anyway" did not enable the exports');
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#path-export button[data-format="geojson"]')]);
+    check(/-path\.geojson$/.test(dl.suggestedFilename()), `the confirmed export is ${dl.suggestedFilename()}`);
     await page.click('#btn-undo');
     await page.waitForFunction(() => /8 buildings/.test(document.getElementById('map-size').textContent));
   });
@@ -906,15 +979,17 @@ async function main() {
     check(/<svg[\s\S]*<\/svg>\s*$/.test(await readFile(svgFile, 'utf8')), 'the SVG export is not an SVG document');
   });
 
-  await test('the real eq. (10) flight: too fast is explained with a speed to try; slow enough flies clear', async () => {
+  await test('the real eq. (10) flight of a paper curve: too fast is explained with a speed to try; slow enough flies clear', async () => {
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
-    await page.selectOption('#p-mode', 'certified');
+    // The paper's method knows nothing of the turn limit, so its curve can be too tight to fly.
+    await page.selectOption('#p-mode', 'paper');
     await page.fill('#p-samples', '400');
     await page.fill('#p-step', '5');
     await page.fill('#p-seed', '3');
     await page.fill('#p-speed', '10');
-    check(await planAndWait(page) === 'found', 'certified plan on paper area 1 not found');
+    await page.fill('#p-turn', '0.5');
+    check(await planAndWait(page) === 'found', 'paper plan on paper area 1 not found');
     let msg = await page.textContent('#message');
     check(/too tight for the UAV at 10\.0 m\/s/.test(msg), `no too-tight explanation at 10 m/s: ${msg}`);
     const speed = Number(/at most ([0-9.]+) m\/s/.exec(msg)?.[1]);
@@ -928,8 +1003,73 @@ async function main() {
     await page.locator('#scrub').fill(String(max));
     await page.waitForTimeout(300);
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-flight.png') });
-    await page.selectOption('#p-mode', 'paper');
-    await page.fill('#p-speed', '10');
+    await page.fill('#p-speed', '5');
+    await page.fill('#p-turn', '1');
+  });
+
+  await test('not flyable, shown plainly: a narrow L corridor at 20 m/s says where and how fast, and "fly at" flies it', async () => {
+    const fc = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(fc, server.url, 'not-flyable');
+    await p.selectOption('#map-select', '../fixtures/l-corridor.json');
+    await p.waitForFunction(() => /L corridor/.test(document.getElementById('map-name').textContent));
+    await settled(p);
+    const plain = await canvasHash(p);
+    const maxStage = Number(await p.getAttribute('#scrub', 'max'));
+    await p.locator('#scrub').fill(String(maxStage));
+    check(await colourCount(p, TIGHT_RGB) === 0, 'a tight ring is drawn at the flyable default speed');
+    await p.fill('#p-speed', '20');
+    await p.waitForFunction(() => document.getElementById('status').dataset.status === 'not_flyable', null, { timeout: 30000 });
+    const status = await p.textContent('#status');
+    check(/Not flyable at 20\.0 m\/s/.test(status), `status line: ${status}`);
+    const msg = await p.textContent('#message');
+    check(/Not flyable at 20\.0 m\/s with a turn rate of 1\.00 rad\/s: too tight near \(\d+\.\d, \d+\.\d\)/.test(msg), `no where in: ${msg}`);
+    check(/turn radius \d+(\.\d)? m/.test(msg), `no how tight in: ${msg}`);
+    const stats = await p.textContent('#stats');
+    const v = Number(/Highest flyable speed\s*([0-9.]+) m\/s/.exec(stats)?.[1]);
+    check(v > 0 && v < 20, `no highest flyable speed in the stats: ${stats}`);
+    const button = await p.textContent('#btn-fly-at');
+    const offered = Number(/Fly at ([0-9.]+) m\/s/.exec(button)?.[1]);
+    check(offered > 0 && offered <= v && v - offered < 0.1 + 1e-9, `the button offers ${offered} m/s for a highest speed of ${v}`);
+    // The map shows the slower curve and the ring at stats.tight_at on the final stage.
+    const max = Number(await p.getAttribute('#scrub', 'max'));
+    await p.locator('#scrub').fill(String(max));
+    check(/Not flyable/.test(await p.textContent('#caption')), `the last stage is: ${await p.textContent('#caption')}`);
+    await p.waitForTimeout(100);
+    const ring = await colourCount(p, TIGHT_RGB);
+    check(ring > 100, `no ring at stats.tight_at (${ring} pixels of its colour)`);
+    check(await canvasHash(p) !== plain, 'the canvas did not change');
+    await p.screenshot({ path: join(SHOTS, 'bppt-desktop-not-flyable.png') });
+    await p.click('#btn-fly-at');
+    check(Number(await p.inputValue('#p-speed')) === offered, '"Fly at" did not set the speed');
+    await p.waitForFunction(() => document.getElementById('status').dataset.status && document.getElementById('status').dataset.status !== 'not_flyable' && !/Replanning/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
+    check(await settled(p) === 'found', `at ${offered} m/s: ${await p.textContent('#status')}`);
+    check(/Flyable at this speed\s*yes/.test(await p.textContent('#stats')), 'the plan at the offered speed is not flyable');
+    await fc.close();
+  });
+
+  await test('eq. (8) in the flight panel: speed and height plotted over time, converging to their commands', async () => {
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
+    await page.selectOption('#p-mode', 'certified');
+    await page.selectOption('#p-model', 'eq8');
+    check(await settled(page) === 'found', 'no plan to fly');
+    await page.waitForSelector('#plot-speed-fig:not([hidden])');
+    check(await page.isVisible('#plot-alt-fig'), 'no height plot');
+    const stats = await page.textContent('#stats');
+    // 0.8 of 5 m/s and 5 m below paper area 1's 20 m, brought to 5 m/s and 20 m.
+    const sp = /Speed start → end\s*4\.00 → ([0-9.]+) m\/s \(commanded 5\.0\)/.exec(stats);
+    const ht = /Height start → end\s*15\.0 → ([0-9.]+) m \(commanded 20\.0\)/.exec(stats);
+    check(sp && Math.abs(Number(sp[1]) - 5) < 0.05, `speed row: ${stats}`);
+    check(ht && Math.abs(Number(ht[1]) - 20) < 0.05, `height row: ${stats}`);
+    check(/eq\. \(8\)/.test(stats), 'the flight row does not name eq. (8)');
+    const max = Number(await page.getAttribute('#scrub', 'max'));
+    await page.locator('#scrub').fill(String(max));
+    check(/eq\. \(8\) trajectory/.test(await page.textContent('#caption')), `flight caption: ${await page.textContent('#caption')}`);
+    await page.locator('#plot-alt-fig').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: join(SHOTS, 'bppt-desktop-eq8.png'), fullPage: true });
+    await page.selectOption('#p-model', 'eq10');
+    await settled(page);
+    check(!(await page.isVisible('#plot-speed-fig')), 'the speed plot stays for eq. (10)');
   });
 
   await test('no console errors and no page errors', async () => {

@@ -98,25 +98,36 @@ function addFitStages(add, t, result, request, background, certified) {
   });
 }
 
+/** Not flyable at the request's speed: the slower curve it returned, its tight place ringed. */
+function addTightStage(add, t, result, request, background) {
+  const s = result.stats;
+  if (result.status !== 'not_flyable' || t.curve.length < 4) return;
+  const slower = s.flyable_speed > 0 ? `the curve drawn flies at up to ${fmt(s.flyable_speed, 2)} m/s` : 'no slower speed helps';
+  const tight = s.tight_at ? { at: s.tight_at, label: `too tight at ${fmt(request.speed)} m/s` } : null;
+  add('9', 'final', `<strong>Not flyable</strong> · at ${fmt(request.speed)} m/s and ${fmt(request.max_turn_rate, 2)} rad/s the UAV cannot turn tightly enough near the ring; ${slower}.`,
+    () => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, tight }));
+}
+
 function addFinalStages(add, t, result, request, background, flight) {
   const s = result.stats;
+  addTightStage(add, t, result, request, background);
   if (result.status !== 'found' || t.curve.length < 4) return;
   const clear = s.continuous_clear
     ? 'clear everywhere, not only at the check points'
-    : `<span class="warn-text">clear at the check points but it cuts a building between them</span>`;
+    : `<span class="bad-text">clear at the check points but it cuts a building between them (red ring)</span>`;
   const crash = crashPoint(flight);
   add('9', 'final', `<strong>Step 9</strong> · the curve: ${fmt(s.length)} m long, ${plural(s.check_points, 'check point')} clear; ${clear}.`,
-    (p) => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, cornerCut: s.corner_cut_at && p > 0.3 ? s.corner_cut_at : null, crash }));
+    (p) => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, cornerCut: s.corner_cut_at ?? null, crash }));
   if (flight) {
     const what = flight.kind === 'trajectory'
-      ? `the eq. (10) trajectory at ${fmt(flight.speed)} m/s, turn rate limited to ${fmt(flight.maxTurnRate, 2)} rad/s; largest cross-track error ${fmt(flight.maxCrossTrack, 2)} m`
+      ? `the eq. (${(flight.model || 'eq10').slice(2)}) trajectory at ${fmt(flight.speed)} m/s${flight.model === 'eq8' ? ' (the autopilot brings speed and height to their commands, plotted beside)' : ''}, turn rate limited to ${fmt(flight.maxTurnRate, 2)} rad/s; largest cross-track error ${fmt(flight.maxCrossTrack, 2)} m`
       : `curve at constant speed ${fmt(flight.speed)} m/s, heading along the tangent (UAV dynamics not simulated)`;
     const hit = crash ? `; <span class="bad-text">the flown track (blue, dashed) hits a building at t = ${fmt(crash.t)} s (red cross)</span>` : '';
     add('fly', 'flight', `<strong>Flight</strong> · ${what}${hit}.`,
       (p) => {
         const st = flight.at(p);
         const label = `t = ${fmt(st.t)} s of ${fmt(flight.duration)} s · ${fmt(flight.speed)} m/s`;
-        return { samples: { ...background.samples, alpha: 0.12 }, curve: { points: t.curve, width: 3 }, trail: flight.trail(p), uav: st, clock: st.t, clockLabel: label, crash };
+        return { samples: { ...background.samples, alpha: 0.12 }, curve: { points: t.curve, width: 3 }, cornerCut: s.corner_cut_at ?? null, trail: flight.trail(p), uav: st, clock: st.t, clockLabel: label, crash };
       });
   }
 }

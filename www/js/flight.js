@@ -1,10 +1,12 @@
-//! The "UAV flying" stage: the eq. (10) trajectory when the core offers `fly`, otherwise a point
+//! The "UAV flying" stage: the eq. (8), (9) or (10) trajectory when the core offers `fly`, otherwise a point
 //! moving along the curve at constant speed with its heading taken from the curve's tangent.
 
 /** Samples per path for the constant-speed stand-in. */
 export const FLIGHT_SAMPLES = 800;
-/** Values per trajectory row: `t, x, y, psi, u`. */
+/** Values per trajectory row: `t, x, y, psi, u` (eq. 8 adds `v, h`; `fly` says `columns`). */
 export const TRAJECTORY_STRIDE = 5;
+/** Columns of an eq. (8) row: `t, x, y, psi, u, v, h`. */
+export const EQ8_STRIDE = 7;
 
 /** Constant speed along the spline: equally spaced points by arc length, heading from neighbours. */
 export function constantSpeedFlight(wasm, spline, length, speed) {
@@ -34,20 +36,23 @@ export function constantSpeedFlight(wasm, spline, length, speed) {
   };
 }
 
-/** The trajectory from `fly` (flat rows `t, x, y, psi, u`). */
+/** The trajectory from `fly` (flat rows `t, x, y, psi, u`, then `v, h` for eq. 8). */
 export function trajectoryFlight(out, speed, maxTurnRate) {
   const tr = out.trajectory;
-  const rows = tr.length / TRAJECTORY_STRIDE;
-  const duration = out.duration_s ?? tr[(rows - 1) * TRAJECTORY_STRIDE];
+  const stride = out.columns ?? TRAJECTORY_STRIDE;
+  const rows = tr.length / stride;
+  const duration = out.duration_s ?? tr[(rows - 1) * stride];
   const xy = new Float64Array(rows * 2);
-  for (let i = 0; i < rows; i++) { xy[2 * i] = tr[i * TRAJECTORY_STRIDE + 1]; xy[2 * i + 1] = tr[i * TRAJECTORY_STRIDE + 2]; }
+  for (let i = 0; i < rows; i++) { xy[2 * i] = tr[i * stride + 1]; xy[2 * i + 1] = tr[i * stride + 2]; }
   const rowAt = (time) => {
     let lo = 0, hi = rows - 1;
-    while (hi - lo > 1) { const mid = (lo + hi) >> 1; if (tr[mid * TRAJECTORY_STRIDE] <= time) lo = mid; else hi = mid; }
+    while (hi - lo > 1) { const mid = (lo + hi) >> 1; if (tr[mid * stride] <= time) lo = mid; else hi = mid; }
     return lo;
   };
   return {
     kind: 'trajectory',
+    model: out.model ?? 'eq10',
+    altitude: out.altitude ?? null,
     speed,
     maxTurnRate,
     duration,
@@ -64,10 +69,10 @@ export function trajectoryFlight(out, speed, maxTurnRate) {
     at(p) {
       const time = Math.min(1, Math.max(0, p)) * duration;
       const i = rowAt(time), j = Math.min(rows - 1, i + 1);
-      const t0 = tr[i * TRAJECTORY_STRIDE], t1 = tr[j * TRAJECTORY_STRIDE];
+      const t0 = tr[i * stride], t1 = tr[j * stride];
       const r = t1 > t0 ? (time - t0) / (t1 - t0) : 0;
-      const lerp = (k) => tr[i * TRAJECTORY_STRIDE + k] + r * (tr[j * TRAJECTORY_STRIDE + k] - tr[i * TRAJECTORY_STRIDE + k]);
-      return { x: lerp(1), y: lerp(2), psi: tr[(r < 0.5 ? i : j) * TRAJECTORY_STRIDE + 3], t: time };
+      const lerp = (k) => tr[i * stride + k] + r * (tr[j * stride + k] - tr[i * stride + k]);
+      return { x: lerp(1), y: lerp(2), psi: tr[(r < 0.5 ? i : j) * stride + 3], t: time };
     },
     trail(p) {
       const i = rowAt(Math.min(1, Math.max(0, p)) * duration);
@@ -77,11 +82,22 @@ export function trajectoryFlight(out, speed, maxTurnRate) {
     turnRate() {
       const ts = new Float64Array(rows), us = new Float64Array(rows), psis = new Float64Array(rows);
       for (let i = 0; i < rows; i++) {
-        ts[i] = tr[i * TRAJECTORY_STRIDE];
-        psis[i] = tr[i * TRAJECTORY_STRIDE + 3];
-        us[i] = tr[i * TRAJECTORY_STRIDE + 4];
+        ts[i] = tr[i * stride];
+        psis[i] = tr[i * stride + 3];
+        us[i] = tr[i * stride + 4];
       }
       return { ts, us, psis };
+    },
+    /** Eq. (8): time, speed and height columns with their commands, for the plots; else null. */
+    speedHeight() {
+      if (stride !== EQ8_STRIDE) return null;
+      const ts = new Float64Array(rows), vs = new Float64Array(rows), hs = new Float64Array(rows);
+      for (let i = 0; i < rows; i++) {
+        ts[i] = tr[i * EQ8_STRIDE];
+        vs[i] = tr[i * EQ8_STRIDE + 5];
+        hs[i] = tr[i * EQ8_STRIDE + 6];
+      }
+      return { ts, vs, hs, speed, altitude: out.altitude };
     },
   };
 }

@@ -204,6 +204,8 @@ function applyResult(reply, snap) {
   const series = {};
   if (result.status === 'found') series.curvature = curvatureSeries(wasm, result.spline);
   if (flight?.turnRate) series.turn = flight.turnRate();
+  const autopilot = flight?.speedHeight?.();
+  if (autopilot) series.autopilot = autopilot;
   app.run = { result, request, flight, series, marked: false, map, params, stale: false };
   refreshPathExport();
   app.renderer.setTrace(result.trace || null, request.step);
@@ -308,23 +310,44 @@ const PATH_EXPORTS = {
   svg: { ext: 'svg', type: 'image/svg+xml' },
 };
 
+/** Exports that carry the path for flying (pictures of it are always allowed). */
+const PATH_DATA_FORMATS = new Set(['plan', 'wpl', 'geojson', 'csv']);
+
+/** A curve that cuts a building is exported for flying only once the user confirms. */
+function exportHeld(run) {
+  return !run.result.stats.continuous_clear && !run.exportAnyway;
+}
+
 function refreshPathExport() {
   const box = $('path-export');
   const found = app.run?.result?.status === 'found';
   box.hidden = !found || app.embed;
   if (!found) return;
   const geo = Boolean(app.run.map?.origin);
+  const held = exportHeld(app.run);
+  const at = app.run.result.stats.corner_cut_at;
+  $('path-export-held').hidden = !held;
+  if (held) $('path-export-held-text').textContent = `Held back: this curve cuts a building${at ? ` near (${at[0].toFixed(1)}, ${at[1].toFixed(1)})` : ''}, so a UAV flying the exported path would hit it.`;
   // A stale path is not exported: its replacement is milliseconds away.
-  for (const b of box.querySelectorAll('button')) b.disabled = app.run.stale || (!geo && (b.dataset.format === 'plan' || b.dataset.format === 'wpl'));
+  for (const b of box.querySelectorAll('button[data-format]')) {
+    b.disabled = app.run.stale || (held && PATH_DATA_FORMATS.has(b.dataset.format)) || (!geo && (b.dataset.format === 'plan' || b.dataset.format === 'wpl'));
+  }
   $('path-export-note').textContent = geo
     ? 'Waypoints every 10 m along the curve, at the map\'s flight altitude.'
     : 'Missions need a geo-referenced map (an "origin"); GeoJSON is then in local metres.';
 }
 
 function wirePathExport() {
+  $('btn-export-anyway').onclick = () => {
+    if (!app.run) return;
+    app.run.exportAnyway = true;
+    refreshPathExport();
+    notify('Path exports are on for this curve, although it cuts a building: check the exported path before flying it.', 'info');
+  };
   $('path-export').addEventListener('click', (e) => {
     const format = e.target?.dataset?.format;
     if (!format || !app.run?.result?.spline || app.run.stale) return;
+    if (exportHeld(app.run) && PATH_DATA_FORMATS.has(format)) return;
     if (format === 'png') {
       // The view as it is on screen (photo, buildings, the stage shown), as drawn by the page.
       $('map-canvas').toBlob((blob) => {
@@ -435,6 +458,11 @@ function wireButtons() {
     if (app.run) { app.run = null; app.timeline.clear(); app.renderer.setTrace(null); refreshPathExport(); requestDraw(); }
   };
   $('params').addEventListener('submit', (e) => { e.preventDefault(); planAndShow(); });
+  // "Fly at X m/s" of a not-flyable result sets the speed; the plan follows.
+  $('message').addEventListener('click', (e) => {
+    const speed = e.target?.closest?.('#btn-fly-at')?.dataset.speed;
+    if (speed) app.params.setValue('speed', speed);
+  });
   $('btn-draw').onclick = () => setDrawMode(!app.editor.enabled);
   $('btn-play').onclick = () => app.timeline.toggle();
   $('btn-next').onclick = () => app.timeline.next();

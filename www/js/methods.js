@@ -3,20 +3,20 @@
 //! method (PRM, RRT) or a new parameter (the vehicle's limits) is added here, once.
 
 /**
- * The methods of the core's `mode` parameter. `label` is the menu text, `short` the column
- * heading in comparisons, `help` one sentence under the menu, `uses` the parameters that mean
- * something for it (the others are hidden while it is chosen).
+ * The methods of the core's `mode` parameter; the first is the default. `label` is the menu
+ * text, `short` the column heading in comparisons, `help` one sentence under the menu, `uses`
+ * the parameters that mean something for it (the others are hidden while it is chosen).
  */
 export const METHODS = [
   {
-    id: 'paper', label: 'Paper (Steps 1–9 as published)', short: 'Paper',
-    help: 'The method as published: greedy chain, then fit, check at Δ and remove control points. Fast; can fail or cut a corner between check points.',
-    uses: ['samples', 'step', 'degree', 'subarea_samples', 'criterion', 'seed'],
+    id: 'certified', label: 'Flyable (default: certified clear, within the turn limit)', short: 'Certified',
+    help: 'Shortest path over a roadmap of the same positions and the building corners, then a fit proven clear everywhere and proven within the UAV\'s turn limit (curvature ≤ turn rate / speed). The speed and turn rate below shape the path.',
+    uses: ['samples', 'step', 'degree', 'subarea_samples', 'margin', 'seed'],
   },
   {
-    id: 'certified', label: 'Certified (roadmap, clear everywhere)', short: 'Certified',
-    help: 'Shortest path over a roadmap of the same positions, then a fit proven clear everywhere, not only at the check points. Slower, more reliable.',
-    uses: ['samples', 'step', 'degree', 'subarea_samples', 'margin', 'seed'],
+    id: 'paper', label: 'Paper (Steps 1–9 as published)', short: 'Paper',
+    help: 'The method as published: greedy chain, then fit, check at Δ and remove control points. Fast; can fail or cut a corner between check points, and knows nothing of the UAV\'s turn limit.',
+    uses: ['samples', 'step', 'degree', 'subarea_samples', 'criterion', 'seed'],
   },
 ];
 
@@ -28,10 +28,11 @@ export function method(id) {
 /**
  * Every parameter: `key` is the request or flight key, `id` the input of the parameters panel,
  * `kind` how it parses (`choice`, `int`, `number`, `positive`), `label` its name in messages
- * and tables, `flight` true for the UAV's (they go to `fly`, not `plan`).
+ * and tables, `vehicle` true for the UAV's limits (they go to `plan`, which keeps the curve
+ * within them, and to `fly`), `flight` true for those that go to `fly` only.
  */
 export const PARAMS = [
-  { key: 'mode', id: 'p-mode', kind: 'choice', label: 'Method', default: 'paper' },
+  { key: 'mode', id: 'p-mode', kind: 'choice', label: 'Method', default: 'certified' },
   { key: 'samples', id: 'p-samples', kind: 'int', label: 'L', default: 200 },
   { key: 'step', id: 'p-step', kind: 'number', label: 'Δ', unit: 'm', default: 5 },
   { key: 'degree', id: 'p-degree', kind: 'int', label: 'degree', default: 3 },
@@ -39,13 +40,22 @@ export const PARAMS = [
   { key: 'criterion', id: 'p-criterion', kind: 'choice', label: 'Selection', default: 'nearest' },
   { key: 'margin', id: 'p-margin', kind: 'number', label: 'margin', unit: 'm', default: 2 },
   { key: 'seed', id: 'p-seed', kind: 'int', label: 'seed', default: 1 },
-  { key: 'speed', id: 'p-speed', kind: 'positive', label: 'speed', unit: 'm/s', default: 10, flight: true },
-  { key: 'max_turn_rate', id: 'p-turn', kind: 'positive', label: 'turn rate', unit: 'rad/s', default: 0.5, flight: true },
+  // 5 m/s and 1 rad/s (turn radius 5 m) make every map of the collection flyable.
+  { key: 'speed', id: 'p-speed', kind: 'positive', label: 'speed', unit: 'm/s', default: 5, vehicle: true },
+  { key: 'max_turn_rate', id: 'p-turn', kind: 'positive', label: 'turn rate', unit: 'rad/s', default: 1, vehicle: true },
+  { key: 'model', id: 'p-model', kind: 'choice', label: 'UAV model', default: 'eq10', flight: true },
+];
+
+/** The UAV models the flight offers (the core's `FlightRequest.model`). */
+export const FLIGHT_MODELS = [
+  { id: 'eq10', label: 'Eq. (10): path generator, turn rate commanded' },
+  { id: 'eq9', label: 'Eq. (9): course autopilot, constant speed and height' },
+  { id: 'eq8', label: 'Eq. (8): six variables, autopilot holds speed and height' },
 ];
 
 /** Defaults of a new scenario. */
 export const DEFAULT_PARAMS = Object.fromEntries(PARAMS.map((p) => [p.key, p.default]));
-/** The keys that go to the planner (the rest are for the flight). */
+/** The keys that go to the planner (the rest are for the flight only). */
 export const REQUEST_KEYS = PARAMS.filter((p) => !p.flight).map((p) => p.key);
 
 /** Seeds the "New seed" button draws lie in 1..NEW_SEED_MAX: short enough to read out in class. */

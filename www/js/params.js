@@ -1,7 +1,7 @@
 //! The parameters panel: reads and checks L, Δ, degree, criterion, seed, M, mode and the UAV's
 //! limits; invalid values are refused at the input (message beside the field, Plan disabled).
 
-import { METHODS, PARAMS, DEFAULT_PARAMS, REQUEST_KEYS, method, requestFrom } from './methods.js';
+import { METHODS, FLIGHT_MODELS, PARAMS, DEFAULT_PARAMS, REQUEST_KEYS, method, requestFrom } from './methods.js';
 
 export { DEFAULT_PARAMS, REQUEST_KEYS };
 /** Largest seed JavaScript holds exactly. */
@@ -41,7 +41,11 @@ export class ParamsPanel {
     const mode = this.el('mode');
     mode.innerHTML = '';
     for (const m of METHODS) mode.add(new Option(m.label, m.id));
-    document.getElementById('turn-field').hidden = !flyAvailable;
+    const model = this.el('model');
+    model.innerHTML = '';
+    for (const m of FLIGHT_MODELS) model.add(new Option(m.label, m.id));
+    // Without the core's `fly` the flight is drawn along the curve: no model to choose.
+    document.getElementById('model-field').hidden = !flyAvailable;
     form.addEventListener('input', () => this.changed());
     form.addEventListener('change', () => this.changed());
   }
@@ -87,7 +91,7 @@ export class ParamsPanel {
   /** The flight options for `fly`, when the core has it. */
   flight() {
     const v = this.values();
-    return { speed: v.speed, max_turn_rate: v.max_turn_rate };
+    return { speed: v.speed, max_turn_rate: v.max_turn_rate, model: v.model };
   }
 
   showError(key, text) {
@@ -105,13 +109,12 @@ export class ParamsPanel {
     document.getElementById('p-mode-help').textContent = m.help;
     // Parameters the chosen method does not read are hidden, so nobody tunes a dead knob.
     for (const p of PARAMS) {
-      if (p.flight || p.key === 'mode') continue;
+      if (p.flight || p.vehicle || p.key === 'mode') continue;
       const box = this.el(p.key).closest('.field');
       if (box) box.hidden = !m.uses.includes(p.key);
     }
     let ok = true;
     for (const [key, spec] of Object.entries(FIELDS)) {
-      if (key === 'max_turn_rate' && !this.flyAvailable) continue;
       const r = parseField(spec, this.el(key).value);
       this.showError(key, r.error);
       if (r.error) ok = false;

@@ -1,4 +1,5 @@
-//! Small line plots for the result panel (curvature along the path, turn rate over time).
+//! Small line plots for the result panel (curvature along the path, turn rate over time, the
+//! eq. 8 speed and height over time).
 
 /** Plot padding in CSS pixels: left, right, top, bottom. */
 export const PLOT_PAD = [38, 8, 8, 18];
@@ -20,11 +21,27 @@ function label(v) {
   return v.toPrecision(2);
 }
 
+/** A data-range plot (`fromZero: false`) leaves this share of the range above and below. */
+const RANGE_PAD = 0.08;
+
+/** The y range: from 0 (or the lowest negative value) to the highest, or around the data and
+ *  `reference` when `fromZero` is false (a 15 m to 20 m climb fills the plot). */
+function yRange(ys, fromZero, reference) {
+  let lo = Infinity, hi = -Infinity;
+  for (const y of ys) if (Number.isFinite(y)) { lo = Math.min(lo, y); hi = Math.max(hi, y); }
+  if (Number.isFinite(reference)) { lo = Math.min(lo, reference); hi = Math.max(hi, reference); }
+  if (!Number.isFinite(lo)) return [0, 0];
+  if (fromZero) return [Math.min(0, lo), Math.max(0, hi)];
+  const pad = (hi - lo || Math.abs(hi) || 1) * RANGE_PAD;
+  return [lo - pad, hi + pad];
+}
+
 /**
  * Draws `ys` against `xs` (typed arrays) into `canvas`, with y from `yMin` (0 unless negative
- * values) and an optional vertical `marker` at x.
+ * values, or around the data when `fromZero` is false), an optional vertical `marker` at x
+ * and an optional dashed horizontal `reference` at y (a commanded value).
  */
-export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fill = true } = {}) {
+export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fill = true, fromZero = true, reference = null } = {}) {
   const dpr = Math.min(window.devicePixelRatio || 1, 2);
   const cssW = canvas.clientWidth || 300, cssH = canvas.clientHeight || 120;
   if (canvas.width !== Math.round(cssW * dpr)) canvas.width = Math.round(cssW * dpr);
@@ -34,11 +51,9 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
   ctx.clearRect(0, 0, cssW, cssH);
   const [pl, pr, pt, pb] = PLOT_PAD;
   const w = cssW - pl - pr, h = cssH - pt - pb;
-  let xMax = 0, yMax = 0, yMin = 0;
-  for (let i = 0; i < xs.length; i++) {
-    if (Number.isFinite(ys[i])) { yMax = Math.max(yMax, ys[i]); yMin = Math.min(yMin, ys[i]); }
-    xMax = Math.max(xMax, xs[i]);
-  }
+  let xMax = 0;
+  for (let i = 0; i < xs.length; i++) xMax = Math.max(xMax, xs[i]);
+  const [yMin, yMax] = yRange(ys, fromZero, reference);
   const span = yMax - yMin || 1;
   const X = (x) => pl + (x / (xMax || 1)) * w;
   const Y = (y) => pt + h - ((y - yMin) / span) * h;
@@ -48,7 +63,7 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
   ctx.lineWidth = 1;
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
-  const yTicks = yMin < 0 ? [yMin, 0, yMax] : niceTicks(yMax);
+  const yTicks = !fromZero ? [yMin + (yMax - yMin) * RANGE_PAD, yMax - (yMax - yMin) * RANGE_PAD] : yMin < 0 ? [yMin, 0, yMax] : niceTicks(yMax);
   for (const v of yTicks) {
     ctx.beginPath(); ctx.moveTo(pl, Y(v)); ctx.lineTo(pl + w, Y(v)); ctx.stroke();
     ctx.fillText(label(v), pl - 4, Y(v));
@@ -56,6 +71,12 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
   for (const v of niceTicks(xMax, 4)) ctx.fillText(label(v), X(v), pt + h + 4);
+  if (Number.isFinite(reference)) {
+    ctx.strokeStyle = '#5d6778';
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath(); ctx.moveTo(pl, Y(reference)); ctx.lineTo(pl + w, Y(reference)); ctx.stroke();
+    ctx.setLineDash([]);
+  }
   ctx.beginPath();
   for (let i = 0; i < xs.length; i++) {
     const y = Number.isFinite(ys[i]) ? ys[i] : 0;
@@ -64,7 +85,7 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
   ctx.strokeStyle = colour;
   ctx.lineWidth = 1.6;
   ctx.stroke();
-  if (fill && yMin >= 0) {
+  if (fill && fromZero && yMin >= 0) {
     ctx.lineTo(X(xs[xs.length - 1]), Y(0));
     ctx.lineTo(X(xs[0]), Y(0));
     ctx.closePath();

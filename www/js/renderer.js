@@ -37,10 +37,13 @@ export const COLOURS = {
   selection: '#1f5fbf',
   draft: 'rgba(31, 95, 191, 0.25)',
   cornerCut: '#b3261e',
+  tight: '#b45309',
 };
 
 /** Marker radius for start and goal, CSS pixels (also the editor's grab radius). */
 export const MARKER_RADIUS = 10;
+/** Radius of the rings that mark a cut corner or a turn too tight, CSS pixels. */
+export const RING_RADIUS = 14;
 /** Resize-handle half size, CSS pixels. */
 export const HANDLE_SIZE = 5;
 
@@ -345,6 +348,7 @@ export class Renderer {
     if (sc.fit) this.drawFit(ctx, sc.fit);
     if (sc.curve) this.drawPolyline(ctx, sc.curve.points, { colour: COLOURS.curve, width: sc.curve.width ?? 3.5, progress: sc.curve.progress, halo: true });
     if (sc.cornerCut) this.drawCornerCut(ctx, sc.cornerCut);
+    if (sc.tight) this.drawTight(ctx, sc.tight);
     if (sc.trail) this.drawPolyline(ctx, sc.trail, { colour: COLOURS.track, width: 2.5, dash: [7, 4], halo: true });
     if (sc.crash) this.drawCrash(ctx, sc.crash);
     if (sc.clockLabel) this.drawClock(ctx, sc.clockLabel);
@@ -482,13 +486,36 @@ export class Renderer {
     ctx.fillText(text, tx, ty);
   }
 
+  /** Where a paper-mode curve cuts a building between check points: a red ring, labelled. */
   drawCornerCut(ctx, [x, y]) {
+    this.drawRing(ctx, [x, y], COLOURS.cornerCut, 'cuts a building here');
+  }
+
+  /** Where a plan is too tight for the UAV's speed: an amber ring, labelled. */
+  drawTight(ctx, { at, label }) {
+    this.drawRing(ctx, at, COLOURS.tight, label);
+  }
+
+  /** A ring with a white halo and a label on a light box beside it (kept inside the canvas). */
+  drawRing(ctx, [x, y], colour, text) {
     const v = this.view;
-    ctx.strokeStyle = COLOURS.cornerCut;
-    ctx.lineWidth = 2.5 * v.dpr;
-    ctx.beginPath();
-    ctx.arc(v.px(x), v.py(y), 12 * v.dpr, 0, Math.PI * 2);
-    ctx.stroke();
+    const cx = v.px(x), cy = v.py(y), r = RING_RADIUS * v.dpr;
+    ctx.lineWidth = 5 * v.dpr;
+    ctx.strokeStyle = '#fff';
+    ctx.beginPath(); ctx.arc(cx, cy, r, 0, Math.PI * 2); ctx.stroke();
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = 3 * v.dpr;
+    ctx.beginPath(); ctx.arc(cx, cy, r, 0, Math.PI * 2); ctx.stroke();
+    ctx.font = `700 ${12 * v.dpr}px system-ui, sans-serif`;
+    const tw = ctx.measureText(text).width;
+    const right = cx + r + 6 * v.dpr + tw + 6 * v.dpr <= v.pixelWidth;
+    const tx = right ? cx + r + 6 * v.dpr : Math.max(6 * v.dpr, cx - r - 6 * v.dpr - tw);
+    const ty = Math.min(Math.max(cy + 4 * v.dpr, 16 * v.dpr), v.pixelHeight - 6 * v.dpr);
+    ctx.fillStyle = 'rgba(255,255,255,0.92)';
+    ctx.fillRect(tx - 4 * v.dpr, ty - 13 * v.dpr, tw + 8 * v.dpr, 18 * v.dpr);
+    ctx.fillStyle = colour;
+    ctx.textBaseline = 'alphabetic';
+    ctx.fillText(text, tx, ty);
   }
 
   drawMarker(ctx, [x, y], colour, letter, active) {

@@ -31,8 +31,18 @@ function setStats(rows) {
 }
 
 function hidePlots() {
-  for (const id of ['plot-curv-fig', 'plot-turn-fig', 'plot-heading-fig']) document.getElementById(id).hidden = true;
+  for (const id of ['plot-curv-fig', 'plot-turn-fig', 'plot-heading-fig', 'plot-speed-fig', 'plot-alt-fig']) document.getElementById(id).hidden = true;
 }
+
+/** The speed the "fly at" button sets: the highest flyable speed rounded down, so it stays
+ *  flyable (to 0.1 m/s, or 0.01 m/s below 1 m/s). */
+export function flyAtSpeed(v) {
+  const scale = v >= 1 ? 10 : 100;
+  return Math.max(1 / scale, Math.floor(v * scale) / scale);
+}
+
+/** Names of the flight models in the result panel. */
+const MODEL_NAMES = { eq8: 'eq. (8)', eq9: 'eq. (9)', eq10: 'eq. (10)' };
 
 export function showIdle(text = 'Not planned yet') {
   setStatus(text, 'idle');
@@ -79,19 +89,32 @@ function failureMessage(result, map) {
   return `<p><strong>No path found with these settings.</strong></p>${reason}<p>Things to try, one at a time:</p><ul>${NO_PATH_ADVICE.map((a) => `<li>${a}</li>`).join('')}</ul>`;
 }
 
-const STATUS_TEXT = { found: 'Path found', no_path: 'No path found', invalid_start: 'Start inside an obstacle', invalid_goal: 'Goal inside an obstacle' };
+const STATUS_TEXT = { found: 'Path found', no_path: 'No path found', invalid_start: 'Start inside an obstacle', invalid_goal: 'Goal inside an obstacle', not_flyable: 'Not flyable' };
+
+/** Too tight for the UAV: where, how tight, the highest flyable speed and a button to fly it. */
+function notFlyableMessage(result, request, map) {
+  const s = result.stats;
+  const head = `<p><strong>Not flyable at ${fmt(request.speed, 1)} m/s with a turn rate of ${fmt(request.max_turn_rate, 2)} rad/s</strong>${s.tight_at ? `: too tight near ${xy(s.tight_at)} (ringed on the map)` : ''}.</p>`;
+  const reason = result.reason ? `<p>${esc(sentence(humanize(result.reason, map)))}</p>` : '';
+  if (!(s.flyable_speed > 0)) return `${head}${reason}<p>No slower speed helps here: move the start or the goal into the open, or raise the turn rate.</p>`;
+  const v = flyAtSpeed(s.flyable_speed);
+  return `${head}${reason}<p>The curve drawn is the one it can fly, at up to ${fmt(s.flyable_speed, 2)} m/s. <button type="button" id="btn-fly-at" data-speed="${v}">Fly at ${v} m/s</button></p>`;
+}
 
 /** Shows a plan's result; `extra` carries the flight, the fly error and the request. */
 export function showResult(result, { request, flight, flyError, map }) {
   const s = result.stats;
   const found = result.status === 'found';
-  const warn = found && !s.continuous_clear;
-  setStatus(`${STATUS_TEXT[result.status] || result.status}${found ? ` · ${fmt(s.length, 1)} m` : ''}`, found ? (warn ? 'warn' : 'found') : 'bad');
+  const cut = found && !s.continuous_clear;
+  const tight = result.status === 'not_flyable';
+  const statusText = `${STATUS_TEXT[result.status] || result.status}${found ? ` · ${fmt(s.length, 1)} m` : ''}${cut ? ' · cuts a building' : ''}${tight ? ` at ${fmt(request.speed, 1)} m/s` : ''}`;
+  setStatus(statusText, found && !cut ? 'found' : tight ? 'warn' : 'bad');
   document.getElementById('status').dataset.status = result.status;
-  if (!found) setMessage(failureMessage(result, map));
-  else if (warn) {
+  if (tight) setMessage(notFlyableMessage(result, request, map), 'warn');
+  else if (!found) setMessage(failureMessage(result, map));
+  else if (cut) {
     const at = s.corner_cut_at ? ` near ${xy(s.corner_cut_at)}` : '';
-    setMessage(`<p><strong>Warning:</strong> the curve cuts an obstacle between check points${at} (circled on the map).</p><p>Try a smaller Δ, or the certified mode, which checks the whole curve.</p>`, 'warn');
+    setMessage(`<p><strong>This curve cuts a building</strong>${at}, between two check points (the red ring on the map). A UAV flying it would hit the building.</p><p>The paper's Step 7 checks only points Δ apart. Try a smaller Δ, or the flyable mode, which proves the whole curve clear. The path exports are held back until you confirm.</p>`);
   } else if (flyError) setMessage(`<p>The flight could not be simulated: ${esc(flyError)}. The animation shows the curve at constant speed instead.</p>`, 'warn');
   else if (flight?.kind === 'trajectory' && (!flight.feasible || !flight.collisionFree)) setMessage(flightMessage(flight, s.max_curvature), 'warn');
   else setMessage('');
@@ -103,18 +126,34 @@ export function showResult(result, { request, flight, flyError, map }) {
     ['Iterations', s.iterations.toLocaleString('en')],
     ['Control points removed', s.removed.toLocaleString('en')],
   ];
-  if (request.mode === 'certified') rows.push(['Roadmap edges tested', s.roadmap_edges.toLocaleString('en')], ['Sharp corners', s.sharp_corners]);
+  if (request.mode === 'certified') {
+    rows.push(['Roadmap positions', (s.roadmap_nodes ?? 0).toLocaleString('en')], ['Roadmap edges tested', s.roadmap_edges.toLocaleString('en')],
+      ['Densification rounds', s.densify_rounds ?? 0], ['Sharp corners', s.sharp_corners], ['Margin kept', `${fmt(s.margin_used, 2)} m`],
+      ['Curvature bound u / v', `${fmt(s.curvature_bound, 4)} 1/m (turn radius ≥ ${s.curvature_bound > 0 ? fmt(1 / s.curvature_bound, 1) : '–'} m)`],
+      ['Flyable at this speed', s.flyable ? 'yes' : '<span class="bad-text">no</span>']);
+  }
+  if (tight) {
+    if (s.tight_at) rows.push(['Too tight near', xy(s.tight_at)]);
+    rows.push(['Highest flyable speed', s.flyable_speed > 0 ? `<span data-stat="flyable-speed">${fmt(s.flyable_speed, 2)}</span> m/s` : 'none']);
+    if (s.length > 0) rows.push(['Length of the slower curve', `${fmt(s.length, 1)} m`]);
+  }
   if (found) {
     rows.push(['Length', `${fmt(s.length, 1)} m`], ['Max curvature', `${fmt(s.max_curvature, 4)} 1/m`],
       ['Min turn radius', s.max_curvature > 0 ? `${fmt(1 / s.max_curvature, 1)} m` : '∞'],
       ['Check points', s.check_points.toLocaleString('en')],
-      ['Clear between checks', s.continuous_clear ? 'yes' : '<span class="bad-text">no</span>']);
-    if (flight) rows.push(['Flight time', `${fmt(flight.duration, 1)} s at ${fmt(flight.speed, 1)} m/s`]);
+      ['Clear between checks', s.continuous_clear ? 'yes' : `<span class="bad-text">no, cuts a building${s.corner_cut_at ? ` near ${xy(s.corner_cut_at)}` : ''}</span>`]);
+    if (flight) rows.push(['Flight time', `${fmt(flight.duration, 1)} s at ${fmt(flight.speed, 1)} m/s${flight.model ? `, ${MODEL_NAMES[flight.model] || flight.model}` : ''}`]);
     if (flight?.kind === 'trajectory') {
       rows.push(['Flown clear of buildings', flight.collisionFree ? 'yes' : `<span class="bad-text">no, at t = ${fmt(flight.collisionAt, 1)} s</span>`],
         ['Max cross-track error', `${fmt(flight.maxCrossTrack, 2)} m`],
         ['Turn rate used / limit', `${fmt(flight.maxTurnRateUsed, 2)} / ${fmt(flight.turnRateLimit, 2)} rad/s`],
         ['Curve flyable at this speed', flight.feasible ? 'yes' : `<span class="bad-text">no, ${flight.tightSections} tight section${flight.tightSections === 1 ? '' : 's'}</span>`]);
+      const sh = flight.speedHeight?.();
+      if (sh) {
+        const n = sh.ts.length - 1;
+        rows.push(['Speed start → end', `${fmt(sh.vs[0], 2)} → ${fmt(sh.vs[n], 2)} m/s (commanded ${fmt(sh.speed, 1)})`],
+          ['Height start → end', `${fmt(sh.hs[0], 1)} → ${fmt(sh.hs[n], 2)} m (commanded ${fmt(sh.altitude, 1)})`]);
+      }
     }
   }
   rows.push(['Plan time', `${fmt(s.plan_ms, 1)} ms`]);
@@ -168,5 +207,12 @@ export function drawPlots(series, marker = null) {
     linePlot(document.getElementById('plot-heading'), series.turn.ts, series.turn.psis, { colour: '#111827', marker: marker?.t ?? null, fill: false });
     document.getElementById('plot-turn-fig').hidden = false;
     linePlot(document.getElementById('plot-turn'), series.turn.ts, series.turn.us, { colour: '#1f5fbf', marker: marker?.t ?? null, fill: false });
+  }
+  if (series.autopilot) {
+    const a = series.autopilot;
+    document.getElementById('plot-speed-fig').hidden = false;
+    linePlot(document.getElementById('plot-speed'), a.ts, a.vs, { colour: '#0f7b4f', marker: marker?.t ?? null, fill: false, fromZero: false, reference: a.speed });
+    document.getElementById('plot-alt-fig').hidden = false;
+    linePlot(document.getElementById('plot-alt'), a.ts, a.hs, { colour: '#7b3fbf', marker: marker?.t ?? null, fill: false, fromZero: false, reference: a.altitude });
   }
 }

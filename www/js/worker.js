@@ -1,5 +1,5 @@
 //! The planning worker: runs the wasm core off the main thread so the page never freezes.
-//! Messages in: `{id, kind: 'plan', map, request, flight: {speed, max_turn_rate} | null}` or
+//! Messages in: `{id, kind: 'plan', map, request, flight: {speed, max_turn_rate, model} | null}` or
 //! `{id, kind: 'batch', map, request, first, count}` (one plan per seed, no trace).
 //! Messages out: `{id, ok: true, result, trajectory?, flyError?}`, for a batch
 //! `{id, progress: {done, runs}}` slices then `{id, ok: true, done}`; or `{id, ok: false, error}`.
@@ -23,7 +23,7 @@ function buffers(result) {
 function runFly(result, map, flight) {
   if (!flight || result.status !== 'found' || typeof wasm.fly !== 'function') return {};
   try {
-    return { trajectory: wasm.fly(result.spline, map, { speed: flight.speed, max_turn_rate: flight.max_turn_rate }) };
+    return { trajectory: wasm.fly(result.spline, map, { speed: flight.speed, max_turn_rate: flight.max_turn_rate, model: flight.model }) };
   } catch (e) {
     return { flyError: String(e?.message ?? e) };
   }
