@@ -88,15 +88,18 @@ async function canvasHash(page) {
   });
 }
 
-/** Canvas pixels within a few levels of the colour `rgb` (a ring's colour, drawn nowhere else). */
-async function colourCount(page, rgb) {
-  return page.evaluate(([r, g, b]) => {
+/** Canvas pixels within a few levels of the colour `rgb` (a ring's colour, drawn nowhere else);
+ *  with `atLeast`, waits (up to 5 s) until there are that many. */
+async function colourCount(page, rgb, atLeast = 0) {
+  const count = ([r, g, b, least]) => {
     const c = document.getElementById('map-canvas');
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     let n = 0;
     for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - r) + Math.abs(d[i + 1] - g) + Math.abs(d[i + 2] - b) < 12) n++;
-    return n;
-  }, rgb);
+    return n >= least ? n : 0;
+  };
+  if (atLeast > 0) await page.waitForFunction(count, [...rgb, atLeast], { timeout: 5000 }).catch(() => {});
+  return page.evaluate(count, [...rgb, 0]);
 }
 
 /** The colour of the ring that marks a turn too tight (renderer.js COLOURS.tight, #b45309). */
@@ -481,8 +484,9 @@ async function main() {
     await page.fill('#p-seed', '1');
     await settled(page);
     await page.selectOption('#map-select', 'paper-area-1.json');
-    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
-    check(await settled(page) === 'found', 'picking a map from the collection did not plan it');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent) && /7 buildings/.test(document.getElementById('map-size').textContent));
+    const picked = await settled(page);
+    check(picked === 'found', `picking a map from the collection did not plan it: ${picked}, ${await page.textContent('#status')}`);
     const first = await page.textContent('#status');
     await page.fill('#p-seed', '7');
     await page.waitForFunction(() => document.getElementById('status').dataset.seed === '7');
@@ -580,14 +584,21 @@ async function main() {
     check(await page.isVisible('#explain'), 'no explanation');
     check(/Step 3: random positions/.test(await page.textContent('#explain')), 'the explanation is not about Step 3');
     const seen = new Set();
-    for (let i = 0; i <= max; i++) {
-      await page.locator('#scrub').fill(String(i));
-      const h = await page.textContent('#explain h3');
-      seen.add(h.split(':')[0]);
-      if (/Step 5/.test(h)) check(/eq\. \(3\)/.test(await page.textContent('#explain')), 'Step 5 lacks eq. (3)');
-      if (/Step 6/.test(h)) check(/Clamped B-spline/.test(await page.textContent('#explain')), 'Step 6 lacks the clamped B-spline');
+    const all = ['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'];
+    // A late replan of an earlier test reloads the stages mid-walk: walk again once it lands.
+    for (let attempt = 0; attempt < 3 && !all.every((x) => seen.has(x)); attempt++) {
+      await settled(page);
+      const stages = Number(await page.getAttribute('#scrub', 'max'));
+      seen.clear();
+      for (let i = 0; i <= stages; i++) {
+        await page.locator('#scrub').fill(String(i));
+        const h = await page.textContent('#explain h3');
+        seen.add(h.split(':')[0]);
+        if (/Step 5/.test(h)) check(/eq\. \(3\)/.test(await page.textContent('#explain')), 'Step 5 lacks eq. (3)');
+        if (/Step 6/.test(h)) check(/Clamped B-spline/.test(await page.textContent('#explain')), 'Step 6 lacks the clamped B-spline');
+      }
     }
-    check(['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'].every((x) => seen.has(x)), `explained: ${[...seen].join(', ')}`);
+    check(all.every((x) => seen.has(x)), `explained: ${[...seen].join(', ')}`);
     await page.locator('#scrub').fill(String(max - 1));
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-explain.png') });
     await page.click('#btn-explain');
@@ -984,9 +995,9 @@ async function main() {
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
     // The paper's method knows nothing of the turn limit, so its curve can be too tight to fly.
     await page.selectOption('#p-mode', 'paper');
-    await page.fill('#p-samples', '400');
+    await page.fill('#p-samples', '200');
     await page.fill('#p-step', '5');
-    await page.fill('#p-seed', '3');
+    await page.fill('#p-seed', '1');
     await page.fill('#p-speed', '10');
     await page.fill('#p-turn', '0.5');
     check(await planAndWait(page) === 'found', 'paper plan on paper area 1 not found');
@@ -1019,6 +1030,7 @@ async function main() {
     check(await colourCount(p, TIGHT_RGB) === 0, 'a tight ring is drawn at the flyable default speed');
     await p.fill('#p-speed', '20');
     await p.waitForFunction(() => document.getElementById('status').dataset.status === 'not_flyable', null, { timeout: 30000 });
+    check(await settled(p) === 'not_flyable', 'the settled plan at 20 m/s is not not_flyable');
     const status = await p.textContent('#status');
     check(/Not flyable at 20\.0 m\/s/.test(status), `status line: ${status}`);
     const msg = await p.textContent('#message');
@@ -1034,11 +1046,10 @@ async function main() {
     const max = Number(await p.getAttribute('#scrub', 'max'));
     await p.locator('#scrub').fill(String(max));
     check(/Not flyable/.test(await p.textContent('#caption')), `the last stage is: ${await p.textContent('#caption')}`);
-    await p.waitForTimeout(100);
-    const ring = await colourCount(p, TIGHT_RGB);
-    check(ring > 100, `no ring at stats.tight_at (${ring} pixels of its colour)`);
-    check(await canvasHash(p) !== plain, 'the canvas did not change');
+    const ring = await colourCount(p, TIGHT_RGB, 100);
     await p.screenshot({ path: join(SHOTS, 'bppt-desktop-not-flyable.png') });
+    check(ring > 100, `no ring at stats.tight_at (${ring} pixels of its colour; ${await p.textContent('#caption')})`);
+    check(await canvasHash(p) !== plain, 'the canvas did not change');
     await p.click('#btn-fly-at');
     check(Number(await p.inputValue('#p-speed')) === offered, '"Fly at" did not set the speed');
     await p.waitForFunction(() => document.getElementById('status').dataset.status && document.getElementById('status').dataset.status !== 'not_flyable' && !/Replanning/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
@@ -1051,6 +1062,8 @@ async function main() {
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
     await page.selectOption('#p-mode', 'certified');
+    await page.fill('#p-speed', '5');
+    await page.fill('#p-turn', '1');
     await page.selectOption('#p-model', 'eq8');
     check(await settled(page) === 'found', 'no plan to fly');
     await page.waitForSelector('#plot-speed-fig:not([hidden])');
