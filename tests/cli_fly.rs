@@ -141,10 +141,10 @@ fn fly_with_eq8_adds_speed_and_height_columns_at_the_map_altitude() {
     assert!(traj.iter().all(|s| s.as_array().unwrap().len() == 7));
     assert_eq!(
         (traj[0][5].as_f64(), traj[0][6].as_f64()),
-        (Some(8.0), Some(15.0))
+        (Some(4.0), Some(15.0))
     );
     let last = traj.last().unwrap();
-    assert!((last[5].as_f64().unwrap() - 10.0).abs() < 0.01, "{last:?}");
+    assert!((last[5].as_f64().unwrap() - 5.0).abs() < 0.01, "{last:?}");
     assert!((last[6].as_f64().unwrap() - 20.0).abs() < 0.01, "{last:?}");
     let text = String::from_utf8(bppt(&args).stdout).unwrap();
     assert!(
