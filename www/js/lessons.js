@@ -74,7 +74,7 @@ export const STEP_LESSONS = {
   },
   fly: {
     title: 'Flight: the UAV follows the curve',
-    text: 'The paper\'s §3 flies the path with a simple UAV model at constant speed and height: the position moves along the heading ψ at speed v, and the heading turns at the commanded rate u, which is limited. Where the curve turns tighter than the UAV can (κ v > u), the UAV flies wide; the page shows the flown track beside the curve and marks a collision of the track if there is one. A slower speed or a gentler curve fixes it.',
+    text: 'The paper\'s §3 flies the path with a simple UAV model at constant speed and height: the position moves along the heading ψ at speed v, and the heading turns at the commanded rate u, which is limited. Where the curve turns tighter than the UAV can (κ v > u), the UAV flies wide; the page shows the flown track beside the curve and marks a collision of the track if there is one. A slower speed or a gentler curve fixes it. The UAV model menu also offers eq. (9), an autopilot that turns the heading towards a course command, and eq. (8), the paper\'s six-variable model, whose autopilot also brings the speed and the height to their commands (v̇ = α<sub>v</sub> (v<sup>c</sup> − v), ḧ = −α<sub>ḣ</sub> ḣ + α<sub>h</sub> (h<sup>c</sup> − h)): it starts at 0.8 v<sup>c</sup> and 5 m low, and the speed and height plots show both settle.',
     eq: 'eq. (10): ẋ = v cos ψ, ẏ = v sin ψ, ψ̇ = u, with |u| ≤ u<sub>max</sub>',
     terms: ['curvature'],
   },

@@ -9,7 +9,7 @@
  */
 export const METHODS = [
   {
-    id: 'certified', label: 'Flyable (default: certified clear, within the turn limit)', short: 'Certified',
+    id: 'certified', label: 'Flyable (default, certified)', short: 'Certified',
     help: 'Shortest path over a roadmap of the same positions and the building corners, then a fit proven clear everywhere and proven within the UAV\'s turn limit (curvature ≤ turn rate / speed). The speed and turn rate below shape the path.',
     uses: ['samples', 'step', 'degree', 'subarea_samples', 'margin', 'seed'],
   },
@@ -48,9 +48,9 @@ export const PARAMS = [
 
 /** The UAV models the flight offers (the core's `FlightRequest.model`). */
 export const FLIGHT_MODELS = [
-  { id: 'eq10', label: 'Eq. (10): path generator, turn rate commanded' },
-  { id: 'eq9', label: 'Eq. (9): course autopilot, constant speed and height' },
-  { id: 'eq8', label: 'Eq. (8): six variables, autopilot holds speed and height' },
+  { id: 'eq10', label: 'Eq. (10): path generator' },
+  { id: 'eq9', label: 'Eq. (9): course autopilot' },
+  { id: 'eq8', label: 'Eq. (8): + speed and height' },
 ];
 
 /** Defaults of a new scenario. */

@@ -30,10 +30,10 @@ function yRange(ys, fromZero, reference) {
   let lo = Infinity, hi = -Infinity;
   for (const y of ys) if (Number.isFinite(y)) { lo = Math.min(lo, y); hi = Math.max(hi, y); }
   if (Number.isFinite(reference)) { lo = Math.min(lo, reference); hi = Math.max(hi, reference); }
-  if (!Number.isFinite(lo)) return [0, 0];
-  if (fromZero) return [Math.min(0, lo), Math.max(0, hi)];
+  if (!Number.isFinite(lo)) return [0, 0, 0, 0];
+  if (fromZero) return [Math.min(0, lo), Math.max(0, hi), lo, hi];
   const pad = (hi - lo || Math.abs(hi) || 1) * RANGE_PAD;
-  return [lo - pad, hi + pad];
+  return [lo - pad, hi + pad, lo, hi];
 }
 
 /**
@@ -53,7 +53,7 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
   const w = cssW - pl - pr, h = cssH - pt - pb;
   let xMax = 0;
   for (let i = 0; i < xs.length; i++) xMax = Math.max(xMax, xs[i]);
-  const [yMin, yMax] = yRange(ys, fromZero, reference);
+  const [yMin, yMax, yLo, yHi] = yRange(ys, fromZero, reference);
   const span = yMax - yMin || 1;
   const X = (x) => pl + (x / (xMax || 1)) * w;
   const Y = (y) => pt + h - ((y - yMin) / span) * h;
@@ -63,7 +63,8 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
   ctx.lineWidth = 1;
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
-  const yTicks = !fromZero ? [yMin + (yMax - yMin) * RANGE_PAD, yMax - (yMax - yMin) * RANGE_PAD] : yMin < 0 ? [yMin, 0, yMax] : niceTicks(yMax);
+  // Around the data, the ticks are its lowest and highest values (4 → 5 m/s reads as such).
+  const yTicks = !fromZero ? [yLo, yHi] : yMin < 0 ? [yMin, 0, yMax] : niceTicks(yMax);
   for (const v of yTicks) {
     ctx.beginPath(); ctx.moveTo(pl, Y(v)); ctx.lineTo(pl + w, Y(v)); ctx.stroke();
     ctx.fillText(label(v), pl - 4, Y(v));

@@ -488,7 +488,7 @@ export class Renderer {
 
   /** Where a paper-mode curve cuts a building between check points: a red ring, labelled. */
   drawCornerCut(ctx, [x, y]) {
-    this.drawRing(ctx, [x, y], COLOURS.cornerCut, 'cuts a building here');
+    this.drawRing(ctx, [x, y], COLOURS.cornerCut, 'cuts a building here', true);
   }
 
   /** Where a plan is too tight for the UAV's speed: an amber ring, labelled. */
@@ -496,8 +496,9 @@ export class Renderer {
     this.drawRing(ctx, at, COLOURS.tight, label);
   }
 
-  /** A ring with a white halo and a label on a light box beside it (kept inside the canvas). */
-  drawRing(ctx, [x, y], colour, text) {
+  /** A ring with a white halo and a label on a light box beside it, or under it with `below`
+   *  (kept inside the canvas). */
+  drawRing(ctx, [x, y], colour, text, below = false) {
     const v = this.view;
     const cx = v.px(x), cy = v.py(y), r = RING_RADIUS * v.dpr;
     ctx.lineWidth = 5 * v.dpr;
@@ -509,8 +510,9 @@ export class Renderer {
     ctx.font = `700 ${12 * v.dpr}px system-ui, sans-serif`;
     const tw = ctx.measureText(text).width;
     const right = cx + r + 6 * v.dpr + tw + 6 * v.dpr <= v.pixelWidth;
-    const tx = right ? cx + r + 6 * v.dpr : Math.max(6 * v.dpr, cx - r - 6 * v.dpr - tw);
-    const ty = Math.min(Math.max(cy + 4 * v.dpr, 16 * v.dpr), v.pixelHeight - 6 * v.dpr);
+    const side = right ? cx + r + 6 * v.dpr : Math.max(6 * v.dpr, cx - r - 6 * v.dpr - tw);
+    const tx = below ? Math.min(Math.max(6 * v.dpr, cx - tw / 2), v.pixelWidth - tw - 6 * v.dpr) : side;
+    const ty = Math.min(Math.max(cy + (below ? r + 17 : 4) * v.dpr, 16 * v.dpr), v.pixelHeight - 6 * v.dpr);
     ctx.fillStyle = 'rgba(255,255,255,0.92)';
     ctx.fillRect(tx - 4 * v.dpr, ty - 13 * v.dpr, tw + 8 * v.dpr, 18 * v.dpr);
     ctx.fillStyle = colour;
