@@ -2,16 +2,25 @@
 //!
 //! ```text
 //! bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion NAME]
-//!                    [--subarea-samples M] [--mode certified|paper] [--neighbours N]
-//!                    [--max-iterations N] [--speed V] [--max-turn-rate U] [--trace] [--json]
-//!                    [--fly [--dt DT] [--model eq8|eq9|eq10]]
+//!                    [--subarea-samples M] [--mode certified|paper|prm|rrt|rrt_connect]
+//!                    [--neighbours N] [--max-iterations N] [--speed V] [--max-turn-rate U]
+//!                    [--trace] [--json] [--fly [--dt DT] [--model eq8|eq9|eq10]]
 //! bppt bench [MAP.json ...] [--samples 100,1000,...] [--steps 0.5,5] [--mode M] [--budget-ms T]
 //! bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N] [--speed V]
 //!                    [--max-turn-rate U] [--mode M]
+//! bppt experiment paper [--seeds N] [--threads T] [-o FILE.md] [--json FILE.json]
+//! bppt experiment compare [--seeds N] [--scenarios K] [--images K] [--ompl FILE] [-o FILE.md]
 //! ```
 //! Bad input exits with status 2 and one line on stderr naming the problem.
 
 use bppt::{Flight, FlightRequest, Map, Plan, PlanRequest, World, fly, plan};
+// The experiments spread their runs over threads (rayon): native only.
+#[cfg(not(target_arch = "wasm32"))]
+mod compare;
+#[cfg(not(target_arch = "wasm32"))]
+mod experiment;
+#[cfg(not(target_arch = "wasm32"))]
+mod figures;
 mod io_commands;
 mod scenarios;
 
@@ -39,16 +48,15 @@ fn emit(line: &str) {
 /// `bppt plan`'s usage lines.
 const PLAN_USAGE: &str = "  bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K]
                      [--criterion nearest|closer_of_two] [--subarea-samples M]
-                     [--mode certified|paper] [--neighbours N] [--margin M] [--max-iterations N]
-                     [--speed V] [--max-turn-rate U]   (the vehicle: shapes the plan)
+                     [--mode certified|paper|prm|rrt|rrt_connect] [--neighbours N] [--margin M]
+                     [--max-iterations N] [--speed V] [--max-turn-rate U]   (the vehicle: shapes the plan)
                      [--trace] [--json] [--fly [--dt DT] [--model eq8|eq9|eq10]]";
 
 /// `bppt bench`'s usage lines.
 const BENCH_USAGE: &str =
     "  bppt bench [MAP.json ...] [--samples 100,1000,10000,100000] [--steps 0.5,5]
-                     [--mode certified|paper] [--budget-ms T]
-  bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N]
-                     [--speed V] [--max-turn-rate U] [--mode certified|paper]";
+                     [--mode certified|paper|prm|rrt|rrt_connect] [--budget-ms T]
+  bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N] [plan options]";
 
 /// Every command accepts `--help` (`-h`) and `--version` (`-V`).
 const COMMON_USAGE: &str = "  bppt [COMMAND] --help | --version";
@@ -60,15 +68,25 @@ fn usage(command: Option<&str>) -> String {
         Some("bench") => BENCH_USAGE,
         Some("import") => io_commands::IMPORT_USAGE,
         Some("export") => io_commands::EXPORT_USAGE,
+        Some("experiment") => return format!("usage:\n{}\n{COMMON_USAGE}", experiment_usage()),
         _ => {
             return format!(
-                "usage:\n{PLAN_USAGE}\n{BENCH_USAGE}\n{}\n{}\n{COMMON_USAGE}",
+                "usage:\n{PLAN_USAGE}\n{BENCH_USAGE}\n{}\n{}\n{}\n{COMMON_USAGE}",
                 io_commands::IMPORT_USAGE,
-                io_commands::EXPORT_USAGE
+                io_commands::EXPORT_USAGE,
+                experiment_usage()
             );
         }
     };
     format!("usage:\n{one}\n{COMMON_USAGE}")
+}
+
+/// `bppt experiment`'s usage lines (none where it is not built).
+fn experiment_usage() -> String {
+    #[cfg(not(target_arch = "wasm32"))]
+    return experiment::usage();
+    #[cfg(target_arch = "wasm32")]
+    return String::new();
 }
 
 pub fn main() -> ExitCode {
@@ -99,6 +117,8 @@ fn run(args: Vec<String>) -> Result<(), String> {
         Some("bench") => cmd_bench(args),
         Some("import") => io_commands::cmd_import(args),
         Some("export") => io_commands::cmd_export(args),
+        #[cfg(not(target_arch = "wasm32"))]
+        Some("experiment") => experiment::cmd_experiment(args),
         Some("help") => {
             out!("{}", usage(args.next_positional().as_deref()));
             Ok(())
@@ -355,7 +375,7 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
         "# ratio: median / median of the smallest L on the same map and step; L log L ratio for reference"
     );
     out!(
-        "{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7}",
+        "{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7} {:>8}",
         "map",
         "step",
         "L",
@@ -363,7 +383,8 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
         "median_ms",
         "ratio",
         "LlogL",
-        "found"
+        "found",
+        "flyable"
     );
     for path in &maps {
         let map = load_map(path)?;
@@ -373,7 +394,7 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
         for &step in &steps {
             let mut base: Option<(usize, f64)> = None;
             for &l in &samples {
-                let (median, runs, found) = bench_case(
+                let (median, runs, found, flyable) = bench_case(
                     &map,
                     PlanRequest {
                         samples: l,
@@ -386,10 +407,11 @@ fn cmd_bench(mut args: Args) -> Result<(), String> {
                 let (l0, m0) = *base.get_or_insert((l, median));
                 let nlogn = |n: usize| (n.max(2) as f64) * (n.max(2) as f64).ln();
                 out!(
-                    "{name:<28} {step:>6} {l:>8} {runs:>6} {median:>11.4} {:>9.2} {:>9.2} {:>6.0}%",
+                    "{name:<28} {step:>6} {l:>8} {runs:>6} {median:>11.4} {:>9.2} {:>9.2} {:>6.0}% {:>7.0}%",
                     median / m0,
                     nlogn(l) / nlogn(l0),
-                    100.0 * found as f64 / runs as f64
+                    100.0 * found as f64 / runs as f64,
+                    100.0 * flyable as f64 / runs as f64
                 );
             }
         }
@@ -408,15 +430,8 @@ fn cmd_bench_scenarios(mut args: Args, map_path: &str) -> Result<(), String> {
     let count: usize = args
         .value("--count", "a number of scenarios")?
         .unwrap_or(20);
-    let d = PlanRequest::default();
-    let request = PlanRequest {
-        speed: args.value("--speed", "a speed in m/s")?.unwrap_or(d.speed),
-        max_turn_rate: args
-            .value("--max-turn-rate", "a turn rate in rad/s")?
-            .unwrap_or(d.max_turn_rate),
-        mode: args.value("--mode", "a mode name")?.unwrap_or(d.mode),
-        ..d
-    };
+    // Every plan option applies (the seed, L, the vehicle, the mode...).
+    let request = request_from(&mut args)?;
     args.finish()?;
     let read = |p: &str| std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"));
     let map_text = read(map_path)?;
@@ -444,14 +459,16 @@ fn cmd_bench_scenarios(mut args: Args, map_path: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Runs one case with seeds 1, 2, ... until the time budget is spent (3 to 200 runs).
+/// Runs one case with seeds 1, 2, ... until the time budget is spent (3 to 200 runs):
+/// the median time, the runs, how many found a path and how many of those are flyable (clear
+/// everywhere and within the vehicle's curvature bound).
 fn bench_case(
     map: &Map,
     request: PlanRequest,
     budget_ms: f64,
-) -> Result<(f64, usize, usize), String> {
+) -> Result<(f64, usize, usize, usize), String> {
     let mut times = Vec::new();
-    let mut found = 0;
+    let (mut found, mut flyable) = (0, 0);
     let all = Instant::now();
     while times.len() < 3 || (times.len() < 200 && all.elapsed().as_secs_f64() * 1e3 < budget_ms) {
         let req = PlanRequest {
@@ -462,6 +479,7 @@ fn bench_case(
         let p = plan(map, &req).map_err(|e| e.to_string())?;
         times.push(t.elapsed().as_secs_f64() * 1e3);
         found += usize::from(p.status == bppt::Status::Found);
+        flyable += usize::from(p.status == bppt::Status::Found && p.stats.flyable);
     }
     times.sort_by(f64::total_cmp);
     let n = times.len();
@@ -470,7 +488,7 @@ fn bench_case(
     } else {
         0.5 * (times[n / 2 - 1] + times[n / 2])
     };
-    Ok((median, n, found))
+    Ok((median, n, found, flyable))
 }
 
 /// `--fly` and its options, validated; `None` without `--fly`. The vehicle (speed and turn

@@ -484,9 +484,13 @@ async function main() {
     await page.fill('#p-seed', '1');
     await settled(page);
     await page.selectOption('#map-select', 'paper-area-1.json');
-    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent) && /7 buildings/.test(document.getElementById('map-size').textContent));
-    const picked = await settled(page);
-    check(picked === 'found', `picking a map from the collection did not plan it: ${picked}, ${await page.textContent('#status')}`);
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
+    // The result shown must be the new map's, not the one before it.
+    await page.waitForFunction(() => {
+      const s = document.getElementById('status');
+      return s.dataset.map === document.getElementById('map-name').textContent.trim() && s.dataset.status;
+    });
+    check(await settled(page) === 'found', 'picking a map from the collection did not plan it');
     const first = await page.textContent('#status');
     await page.fill('#p-seed', '7');
     await page.waitForFunction(() => document.getElementById('status').dataset.seed === '7');
@@ -575,30 +579,31 @@ async function main() {
   });
 
   await test('explanations: each step is explained one click from the caption', async () => {
-    // Let a late replan of the earlier tests land before the stages are read.
-    await page.waitForTimeout(600);
-    await settled(page);
-    const max = Number(await page.getAttribute('#scrub', 'max'));
-    await page.locator('#scrub').fill('0');
-    await page.click('#btn-explain');
-    check(await page.isVisible('#explain'), 'no explanation');
-    check(/Step 3: random positions/.test(await page.textContent('#explain')), 'the explanation is not about Step 3');
-    const seen = new Set();
-    const all = ['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'];
-    // A late replan of an earlier test reloads the stages mid-walk: walk again once it lands.
-    for (let attempt = 0; attempt < 3 && !all.every((x) => seen.has(x)); attempt++) {
+    // The paper's method has every step; a late replan of an earlier test may still land
+    // (a stage list that changes under the scrub), so the walk is retried on a settled page.
+    await page.selectOption('#p-mode', 'paper');
+    let seen = new Set();
+    for (let attempt = 0; attempt < 3; attempt++) {
+      await page.waitForTimeout(600);
       await settled(page);
-      const stages = Number(await page.getAttribute('#scrub', 'max'));
-      seen.clear();
-      for (let i = 0; i <= stages; i++) {
+      const max = Number(await page.getAttribute('#scrub', 'max'));
+      await page.locator('#scrub').fill('0');
+      if (!(await page.isVisible('#explain'))) await page.click('#btn-explain');
+      check(await page.isVisible('#explain'), 'no explanation');
+      check(/Step 3: random positions/.test(await page.textContent('#explain')), 'the explanation is not about Step 3');
+      seen = new Set();
+      for (let i = 0; i <= max; i++) {
         await page.locator('#scrub').fill(String(i));
         const h = await page.textContent('#explain h3');
         seen.add(h.split(':')[0]);
         if (/Step 5/.test(h)) check(/eq\. \(3\)/.test(await page.textContent('#explain')), 'Step 5 lacks eq. (3)');
         if (/Step 6/.test(h)) check(/Clamped B-spline/.test(await page.textContent('#explain')), 'Step 6 lacks the clamped B-spline');
       }
+      const stable = Number(await page.getAttribute('#scrub', 'max')) === max;
+      if (stable && ['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'].every((x) => seen.has(x))) break;
     }
-    check(all.every((x) => seen.has(x)), `explained: ${[...seen].join(', ')}`);
+    check(['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'].every((x) => seen.has(x)), `explained: ${[...seen].join(', ')}`);
+    const max = Number(await page.getAttribute('#scrub', 'max'));
     await page.locator('#scrub').fill(String(max - 1));
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-explain.png') });
     await page.click('#btn-explain');
@@ -911,6 +916,27 @@ async function main() {
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-certified.png') });
     await page.selectOption('#p-mode', 'paper');
     await page.fill('#p-subarea', '0');
+  });
+
+  await test('the PRM and RRT baselines are methods: they plan and animate their graph growing', async () => {
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
+    for (const [mode, words] of [['prm', /PRM, eq\. \(1\)/], ['rrt', /RRT, eq\. \(2\)/], ['rrt_connect', /RRT-Connect, eq\. \(2\)/]]) {
+      await page.selectOption('#p-mode', mode);
+      check(await page.isHidden('#p-degree'), `${mode}: the degree is shown though the method has none`);
+      const status = await planAndWait(page);
+      check(status === 'found', `${mode}: status ${status}: ${await page.textContent('#message')}`);
+      const max = Number(await page.getAttribute('#scrub', 'max'));
+      let grow = -1;
+      for (let i = 0; i <= max && grow < 0; i++) {
+        await page.locator('#scrub').fill(String(i));
+        if (words.test(await page.textContent('#caption'))) grow = i;
+      }
+      check(grow >= 0, `${mode}: no stage shows the graph growing`);
+      await page.locator('#scrub').fill(String(grow + 1));
+      await page.screenshot({ path: join(SHOTS, `bppt-desktop-${mode}.png`) });
+    }
+    await page.selectOption('#p-mode', 'paper');
   });
 
   await test('a fly() trajectory drives the flight stage (synthetic circle, radius v/u)', async () => {
