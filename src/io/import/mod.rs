@@ -7,6 +7,7 @@
 
 pub mod cover;
 pub mod geojson;
+pub mod geotiff;
 pub mod imagery;
 pub mod movingai;
 pub mod occupancy;
@@ -20,6 +21,9 @@ use std::str::FromStr;
 
 pub use cover::{CellRect, Grid};
 pub use geojson::{GeoJsonOptions, ProjectedExtent, import_geojson};
+pub use geotiff::GeoTiff;
+#[cfg(not(target_arch = "wasm32"))]
+pub use geotiff::read_geotiff;
 pub use movingai::{Scenario, import_movingai, parse_movingai_map, parse_scenarios};
 pub use occupancy::{OccupancyOptions, import_occupancy_png};
 
@@ -193,6 +197,12 @@ pub fn import_by_name(
     let ext = name
         .rsplit_once('.')
         .map_or(String::new(), |(_, e)| e.to_ascii_lowercase());
+    crate::limits::check_input_bytes(&format!("'{name}'"), bytes.len() as u64).map_err(|e| {
+        ImportError::BadOption {
+            option: "file",
+            message: e.to_string(),
+        }
+    })?;
     let cell = options.cell.unwrap_or(DEFAULT_CELL);
     let text = || {
         std::str::from_utf8(bytes).map_err(|e| ImportError::BadOption {
@@ -244,7 +254,10 @@ pub fn check_cell(cell: f64) -> Result<f64, ImportError> {
     } else {
         Err(ImportError::BadOption {
             option: "cell",
-            message: format!("must be a size > 0 in metres, got {cell}"),
+            message: format!(
+                "must be a size > 0 in metres, got {}",
+                crate::limits::Num(cell)
+            ),
         })
     }
 }
@@ -260,6 +273,45 @@ pub fn place_start_goal(map: &mut Map) -> Result<(), ImportError> {
         free_near(map, Point::new(area.x0, area.y0)).ok_or(ImportError::NoFreeSpace("start"))?;
     map.goal =
         free_near(map, Point::new(area.x1, area.y1)).ok_or(ImportError::NoFreeSpace("goal"))?;
+    Ok(())
+}
+
+/// Start and goal of a map made from `grid` (cells `cell` metres square): as
+/// [`place_start_goal`] where its coarse search finds room, else the centres of the free
+/// cells nearest the south-west and north-east corners, preferring cells whose eight
+/// neighbours are free too. Any grid with a free cell gets both, however thin its free
+/// space (a 150 x 1 strip, a checkerboard, 4-pixel stripes).
+pub fn place_start_goal_on_grid(map: &mut Map, grid: &Grid, cell: f64) -> Result<(), ImportError> {
+    if place_start_goal(map).is_ok() {
+        return Ok(());
+    }
+    let (w, h) = (grid.width, grid.height);
+    let free = |c: usize, r: usize| !grid.blocked(c, r);
+    let roomy = |c: usize, r: usize| {
+        (r.saturating_sub(1)..=(r + 1).min(h - 1))
+            .all(|rr| (c.saturating_sub(1)..=(c + 1).min(w - 1)).all(|cc| free(cc, rr)))
+    };
+    let nearest = |key: &dyn Fn(usize, usize) -> usize| {
+        let mut best: [Option<(usize, usize, usize)>; 2] = [None, None]; // [roomy, any]
+        for r in 0..h {
+            for c in (0..w).filter(|&c| free(c, r)) {
+                let k = key(c, r);
+                let slot = usize::from(!roomy(c, r));
+                for b in best.iter_mut().skip(slot) {
+                    if b.is_none_or(|b| k < b.0) {
+                        *b = Some((k, c, r));
+                    }
+                }
+            }
+        }
+        best[0]
+            .or(best[1])
+            .map(|(_, c, r)| Point::new((c as f64 + 0.5) * cell, (r as f64 + 0.5) * cell))
+    };
+    map.start = nearest(&|c, r| c * c + r * r).ok_or(ImportError::NoFreeSpace("start"))?;
+    let (far_c, far_r) = (w - 1, h - 1);
+    map.goal = nearest(&|c, r| (far_c - c).pow(2) + (far_r - r).pow(2))
+        .ok_or(ImportError::NoFreeSpace("goal"))?;
     Ok(())
 }
 
