@@ -4,7 +4,7 @@
 //! bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion NAME]
 //!                    [--subarea-samples M] [--mode certified|paper|prm|rrt|rrt_connect]
 //!                    [--neighbours N] [--max-iterations N] [--speed V] [--max-turn-rate U]
-//!                    [--trace] [--json] [--fly [--dt DT] [--model eq9|eq10]]
+//!                    [--trace] [--json] [--fly [--dt DT] [--model eq8|eq9|eq10]]
 //! bppt bench [MAP.json ...] [--samples 100,1000,...] [--steps 0.5,5] [--mode M] [--budget-ms T]
 //! bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N] [--speed V]
 //!                    [--max-turn-rate U] [--mode M]
@@ -51,7 +51,7 @@ const PLAN_USAGE: &str = "  bppt plan MAP.json [--samples L] [--step D] [--seed 
                      [--criterion nearest|closer_of_two] [--subarea-samples M]
                      [--mode certified|paper|prm|rrt|rrt_connect] [--neighbours N] [--margin M]
                      [--max-iterations N] [--speed V] [--max-turn-rate U]   (the vehicle: shapes the plan)
-                     [--trace] [--json] [--fly [--dt DT] [--model eq9|eq10]]";
+                     [--trace] [--json] [--fly [--dt DT] [--model eq8|eq9|eq10]]";
 
 /// `bppt bench`'s usage lines.
 const BENCH_USAGE: &str =
@@ -559,6 +559,15 @@ fn print_flight(flight: Option<&Flight>) {
         f.rms_cross_track,
         f.max_turn_rate
     );
+    if let (Some(h_c), Some(last)) = (f.altitude, f.trajectory.last()) {
+        let sh = last.speed_height.unwrap_or_default();
+        out!(
+            "  autopilot (eq8): speed {:.2} m/s and height {:.2} m at the end (commanded {} m/s, {h_c} m)",
+            sh.v,
+            sh.h,
+            f.speed
+        );
+    }
     let t = &f.timing;
     if !t.feasible {
         out!(
