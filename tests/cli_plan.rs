@@ -111,3 +111,28 @@ fn bad_input_exits_2_with_one_line_naming_the_problem() {
         assert!(out.stdout.is_empty());
     }
 }
+
+/// Regression: `--max-turn-rate NaN` was blamed on a missing `--fly` (NaN is not equal to
+/// itself, so the flight options looked changed); the vehicle is named with its limits.
+#[test]
+fn a_bad_vehicle_is_named_with_its_limits() {
+    for extra in [&[][..], &["--fly"][..]] {
+        let out = bppt(
+            &[
+                &["plan", "maps/paper-area-1.json", "--max-turn-rate", "NaN"][..],
+                extra,
+            ]
+            .concat(),
+        );
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains("max_turn_rate must be a turn rate in (0, 100] rad/s, got NaN"),
+            "{err}"
+        );
+    }
+    let out = bppt(&["plan", "maps/paper-area-1.json", "--speed", "-3"]);
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("speed must be a speed in (0, 1000] m/s")
+    );
+}

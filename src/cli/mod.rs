@@ -503,20 +503,22 @@ fn flight_request_from(
         max_turn_rate: Some(plan.max_turn_rate),
         ..FlightRequest::default()
     };
-    let r = FlightRequest {
-        dt: args
-            .value("--dt", "a time step in seconds")?
-            .unwrap_or(d.dt),
-        model: args.value("--model", "a model name")?.unwrap_or(d.model),
-        ..d
-    };
+    let dt = args.value("--dt", "a time step in seconds")?;
+    let model = args.value("--model", "a model name")?;
     if !args.flag("--fly") {
-        return if r == d {
+        return if dt.is_none() && model.is_none() {
             Ok(None)
         } else {
             Err("--dt and --model need --fly".into())
         };
     }
+    let r = FlightRequest {
+        dt: dt.unwrap_or(d.dt),
+        model: model.unwrap_or(d.model),
+        ..d
+    };
+    // The vehicle is checked with the plan request, which names it as the user gave it.
+    plan.validate_vehicle().map_err(|e| e.to_string())?;
     r.validate().map_err(|e| e.to_string())?;
     Ok(Some(r))
 }

@@ -144,6 +144,34 @@ impl Default for PlanRequest {
 }
 
 impl PlanRequest {
+    /// Checks the vehicle: `speed` in `(0, MAX_SPEED]` m/s and `max_turn_rate` in
+    /// `(0, MAX_TURN_RATE]` rad/s.
+    pub fn validate_vehicle(&self) -> Result<(), RequestError> {
+        let err = |field, message: String| Err(RequestError { field, message });
+        if !self.speed.is_finite() || self.speed <= 0.0 || self.speed > MAX_SPEED {
+            return err(
+                "speed",
+                format!(
+                    "must be a speed in (0, {MAX_SPEED}] m/s, got {}",
+                    Num(self.speed)
+                ),
+            );
+        }
+        if !self.max_turn_rate.is_finite()
+            || self.max_turn_rate <= 0.0
+            || self.max_turn_rate > MAX_TURN_RATE
+        {
+            return err(
+                "max_turn_rate",
+                format!(
+                    "must be a turn rate in (0, {MAX_TURN_RATE}] rad/s, got {}",
+                    Num(self.max_turn_rate)
+                ),
+            );
+        }
+        Ok(())
+    }
+
     /// Checks every parameter against `map` (the total sample count depends on its obstacles).
     pub fn validate(&self, map: &Map) -> Result<(), RequestError> {
         let err = |field, message: String| Err(RequestError { field, message });
@@ -196,27 +224,7 @@ impl PlanRequest {
                 ),
             );
         }
-        if !self.speed.is_finite() || self.speed <= 0.0 || self.speed > MAX_SPEED {
-            return err(
-                "speed",
-                format!(
-                    "must be a speed in (0, {MAX_SPEED}] m/s, got {}",
-                    Num(self.speed)
-                ),
-            );
-        }
-        if !self.max_turn_rate.is_finite()
-            || self.max_turn_rate <= 0.0
-            || self.max_turn_rate > MAX_TURN_RATE
-        {
-            return err(
-                "max_turn_rate",
-                format!(
-                    "must be a turn rate in (0, {MAX_TURN_RATE}] rad/s, got {}",
-                    Num(self.max_turn_rate)
-                ),
-            );
-        }
+        self.validate_vehicle()?;
         if !(1..=64).contains(&self.neighbours) {
             return err(
                 "neighbours",
