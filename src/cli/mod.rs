@@ -4,7 +4,7 @@
 //! bppt plan MAP.json [--samples L] [--step D] [--seed S] [--degree K] [--criterion NAME]
 //!                    [--subarea-samples M] [--mode certified|paper|prm|rrt|rrt_connect]
 //!                    [--neighbours N] [--max-iterations N] [--speed V] [--max-turn-rate U]
-//!                    [--trace] [--json] [--fly [--dt DT] [--model eq9|eq10]]
+//!                    [--trace] [--json] [--fly [--dt DT] [--model eq8|eq9|eq10]]
 //! bppt bench [MAP.json ...] [--samples 100,1000,...] [--steps 0.5,5] [--mode M] [--budget-ms T]
 //! bppt bench --scenarios MAP.map --scen FILE.scen [--cell M] [--count N] [--speed V]
 //!                    [--max-turn-rate U] [--mode M]
@@ -51,7 +51,7 @@ const PLAN_USAGE: &str = "  bppt plan MAP.json [--samples L] [--step D] [--seed 
                      [--criterion nearest|closer_of_two] [--subarea-samples M]
                      [--mode certified|paper|prm|rrt|rrt_connect] [--neighbours N] [--margin M]
                      [--max-iterations N] [--speed V] [--max-turn-rate U]   (the vehicle: shapes the plan)
-                     [--trace] [--json] [--fly [--dt DT] [--model eq9|eq10]]";
+                     [--trace] [--json] [--fly [--dt DT] [--model eq8|eq9|eq10]]";
 
 /// `bppt bench`'s usage lines.
 const BENCH_USAGE: &str =
@@ -503,20 +503,22 @@ fn flight_request_from(
         max_turn_rate: Some(plan.max_turn_rate),
         ..FlightRequest::default()
     };
-    let r = FlightRequest {
-        dt: args
-            .value("--dt", "a time step in seconds")?
-            .unwrap_or(d.dt),
-        model: args.value("--model", "a model name")?.unwrap_or(d.model),
-        ..d
-    };
+    let dt = args.value("--dt", "a time step in seconds")?;
+    let model = args.value("--model", "a model name")?;
     if !args.flag("--fly") {
-        return if r == d {
+        return if dt.is_none() && model.is_none() {
             Ok(None)
         } else {
             Err("--dt and --model need --fly".into())
         };
     }
+    let r = FlightRequest {
+        dt: dt.unwrap_or(d.dt),
+        model: model.unwrap_or(d.model),
+        ..d
+    };
+    // The vehicle is checked with the plan request, which names it as the user gave it.
+    plan.validate_vehicle().map_err(|e| e.to_string())?;
     r.validate().map_err(|e| e.to_string())?;
     Ok(Some(r))
 }
@@ -559,6 +561,15 @@ fn print_flight(flight: Option<&Flight>) {
         f.rms_cross_track,
         f.max_turn_rate
     );
+    if let (Some(h_c), Some(last)) = (f.altitude, f.trajectory.last()) {
+        let sh = last.speed_height.unwrap_or_default();
+        out!(
+            "  autopilot (eq8): speed {:.2} m/s and height {:.2} m at the end (commanded {} m/s, {h_c} m)",
+            sh.v,
+            sh.h,
+            f.speed
+        );
+    }
     let t = &f.timing;
     if !t.feasible {
         out!(

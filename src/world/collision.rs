@@ -28,6 +28,8 @@ fn grid_item_budget(n: usize) -> u64 {
 pub struct World {
     area: Rect,
     clearance: f64,
+    /// The map's flight altitude.
+    altitude: Option<f64>,
     /// Footprints of the obstacles that block the flight altitude.
     rects: Vec<Rect>,
     /// For each entry of `rects`, its index in `map.obstacles`.
@@ -62,6 +64,7 @@ impl World {
         World {
             area,
             clearance: map.clearance,
+            altitude: map.altitude,
             rects,
             source,
             grid,
@@ -76,6 +79,11 @@ impl World {
     /// The clearance every obstacle is inflated by.
     pub fn clearance(&self) -> f64 {
         self.clearance
+    }
+
+    /// The map's flight altitude, metres (`None`: every obstacle blocks).
+    pub fn altitude(&self) -> Option<f64> {
+        self.altitude
     }
 
     /// Footprints of the obstacles that block the flight altitude.

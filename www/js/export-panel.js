@@ -70,7 +70,8 @@ export class ExportPanel {
     const run = this.current();
     const geo = Boolean(run?.map?.origin);
     for (const b of this.box.querySelectorAll('button')) {
-      b.disabled = !run || run.stale || (!geo && MISSION_FORMATS.has(b.dataset.format));
+      b.disabled = !run || run.stale || (!geo && MISSION_FORMATS.has(b.dataset.format))
+        || Boolean(this.held?.(b.dataset.format));
     }
     this.notes.replaceChildren();
     if (!run || run.stale) return;

@@ -205,6 +205,8 @@ function applyResult(reply, snap) {
   const series = {};
   if (result.status === 'found') series.curvature = curvatureSeries(wasm, result.spline);
   if (flight?.turnRate) series.turn = flight.turnRate();
+  const autopilot = flight?.speedHeight?.();
+  if (autopilot) series.autopilot = autopilot;
   app.run = { result, request, flight, series, marked: false, map, params, stale: false };
   refreshPathExport();
   app.renderer.setTrace(result.trace || null, request.step);
@@ -305,9 +307,24 @@ async function importFile(file) {
   }
 }
 
-/** The export panel follows the last plan: shown for a found one, its buttons off while stale. */
+/** Exports that carry the path for flying (pictures of it are always allowed). */
+const PATH_DATA_FORMATS = new Set(['plan', 'wpl', 'geojson', 'csv']);
+
+/** A curve that cuts a building is exported for flying only once the user confirms. */
+function exportHeld(run) {
+  return Boolean(run && run.result.status === 'found' && !run.result.stats.continuous_clear && !run.exportAnyway);
+}
+
+/** The export panel follows the last plan: shown for a found one, its buttons off while stale,
+ *  its flying formats held back while the curve cuts a building. */
 function refreshPathExport() {
   app.exportPanel?.refresh(app.run?.result?.status === 'found', app.embed);
+  const held = exportHeld(app.run);
+  $('path-export-held').hidden = !held;
+  if (held) {
+    const at = app.run.result.stats.corner_cut_at;
+    $('path-export-held-text').textContent = `Held back: this curve cuts a building${at ? ` near (${at[0].toFixed(1)}, ${at[1].toFixed(1)})` : ''}, so a UAV flying the exported path would hit it.`;
+  }
 }
 
 function wirePathExport() {
@@ -320,6 +337,13 @@ function wirePathExport() {
     else notify('Could not export the view as PNG.', 'bad');
   }, 'image/png');
   app.exportPanel = new ExportPanel(wasm, current, () => app.params.flight?.(), exportView);
+  app.exportPanel.held = (format) => exportHeld(app.run) && PATH_DATA_FORMATS.has(format);
+  $('btn-export-anyway').onclick = () => {
+    if (!app.run) return;
+    app.run.exportAnyway = true;
+    refreshPathExport();
+    notify('Path exports are on for this curve, although it cuts a building: check the exported path before flying it.', 'info');
+  };
 }
 
 async function loadPhoto(file) {
@@ -413,6 +437,11 @@ function wireButtons() {
     if (app.run) { app.run = null; app.timeline.clear(); app.renderer.setTrace(null); refreshPathExport(); requestDraw(); }
   };
   $('params').addEventListener('submit', (e) => { e.preventDefault(); planAndShow(); });
+  // "Fly at X m/s" of a not-flyable result sets the speed; the plan follows.
+  $('message').addEventListener('click', (e) => {
+    const speed = e.target?.closest?.('#btn-fly-at')?.dataset.speed;
+    if (speed) app.params.setValue('speed', speed);
+  });
   $('btn-draw').onclick = () => setDrawMode(!app.editor.enabled);
   $('btn-play').onclick = () => app.timeline.toggle();
   $('btn-next').onclick = () => app.timeline.next();
