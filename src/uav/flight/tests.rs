@@ -339,10 +339,10 @@ fn eq8_on_a_straight_curve_speeds_up_and_climbs_as_its_closed_forms() {
         );
         assert!((s.y - 50.0).abs() < 1e-9 && s.psi.abs() < 1e-12);
     }
-    // Arrival 1 m short of the goal, at x = 319: 10 t - 2 = 299 once e^(-t) is gone, so
-    // t = 30.1 s, 0.2 s later than at a constant 10 m/s (within one step of 0.05 s).
+    // The flight ends at the goal (a last, partial step), x = 320: 10 t - 2 = 300 once
+    // e^(-t) is gone, so t = 30.2 s, 0.2 s later than at a constant 10 m/s.
     assert!(
-        (f.duration_s - 30.1).abs() <= 0.05 + 1e-9,
+        (f.duration_s - 30.2).abs() <= 1e-6,
         "{}",
         f.duration_s
     );
