@@ -341,11 +341,7 @@ fn eq8_on_a_straight_curve_speeds_up_and_climbs_as_its_closed_forms() {
     }
     // The flight ends at the goal (a last, partial step), x = 320: 10 t - 2 = 300 once
     // e^(-t) is gone, so t = 30.2 s, 0.2 s later than at a constant 10 m/s.
-    assert!(
-        (f.duration_s - 30.2).abs() <= 1e-6,
-        "{}",
-        f.duration_s
-    );
+    assert!((f.duration_s - 30.2).abs() <= 1e-6, "{}", f.duration_s);
 }
 
 #[test]
