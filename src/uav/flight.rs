@@ -11,8 +11,8 @@
 //! let line = BSpline::clamped_uniform(vec![map.start, map.goal], 3).unwrap();
 //! let flight = fly(&line, &World::new(&map), &FlightRequest::default()).unwrap();
 //! assert!(flight.reached_goal && flight.collision_free && flight.timing.feasible);
-//! // 90 m at 10 m/s, ending within `goal_tolerance` (1 m) of the goal.
-//! assert!(flight.duration_s > 8.85 && flight.duration_s < 9.0);
+//! // 90 m at 10 m/s, ending at the goal (the last step is a partial one).
+//! assert!((flight.duration_s - 9.0).abs() < 0.01 && flight.final_distance_to_goal < 0.01);
 //! ```
 
 use crate::curve::bspline::BSpline;
