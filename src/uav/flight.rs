@@ -11,8 +11,8 @@
 //! let line = BSpline::clamped_uniform(vec![map.start, map.goal], 3).unwrap();
 //! let flight = fly(&line, &World::new(&map), &FlightRequest::default()).unwrap();
 //! assert!(flight.reached_goal && flight.collision_free && flight.timing.feasible);
-//! // 90 m at 10 m/s, ending at the goal (the last step is a partial one).
-//! assert!((flight.duration_s - 9.0).abs() < 0.01 && flight.final_distance_to_goal < 0.01);
+//! // 90 m at the default 5 m/s (the planner's), ending at the goal (a last, partial step).
+//! assert!((flight.duration_s - 18.0).abs() < 0.01 && flight.final_distance_to_goal < 0.01);
 //! ```
 
 use crate::curve::bspline::BSpline;

@@ -9,8 +9,10 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
 
-/// Default speed `v^c`, m/s.
-pub const DEFAULT_SPEED: f64 = 10.0;
+/// Default speed `v^c`, m/s: the planner's default vehicle speed
+/// (`planner::request::DEFAULT_SPEED`), so a plan, its flight, its export and the page agree
+/// (a test holds the two equal; uav/ does not import the planner).
+pub const DEFAULT_SPEED: f64 = 5.0;
 
 /// Default integration and guidance step, seconds.
 pub const DEFAULT_DT: f64 = 0.05;

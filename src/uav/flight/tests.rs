@@ -293,7 +293,7 @@ fn fixed_flights_keep_their_numbers_bit_for_bit() {
         let req = FlightRequest {
             model,
             max_turn_rate: Some(0.3),
-            ..FlightRequest::default()
+            ..ten()
         };
         let f = fly_from(&spline, &open_world(), &req, Pose::new(200.0, 165.0, 0.2)).unwrap();
         got.push((f.trajectory.len(), fingerprint(&f)));
@@ -311,7 +311,7 @@ fn eq8(altitude: Option<f64>) -> FlightRequest {
     FlightRequest {
         model: FlightModel::Eq8,
         altitude,
-        ..FlightRequest::default()
+        ..ten()
     }
 }
 
@@ -484,4 +484,12 @@ fn eq8_options_are_checked() {
         (FlightModel::Eq8, Some(12.0), Some(3.0))
     );
     assert_eq!("eq8".parse::<FlightModel>(), Ok(FlightModel::Eq8));
+}
+
+#[test]
+fn the_flight_defaults_to_the_planners_vehicle_speed() {
+    assert_eq!(
+        FlightRequest::default().speed,
+        crate::planner::request::DEFAULT_SPEED
+    );
 }
