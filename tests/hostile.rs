@@ -314,7 +314,7 @@ fn item6_export_refuses_bad_speeds_and_spacings() {
     for speed in ["0", "NaN", "1e308", "-3", "inf"] {
         refused(
             &["export", s(&map), "--format", "plan", "--speed", speed],
-            "cruise speed must be a speed in (0, 1000] m/s",
+            "speed must be a speed in (0, 1000] m/s",
         );
     }
     for spacing in ["0", "-5", "NaN", "1e-300"] {
