@@ -500,11 +500,13 @@ async function main() {
     await settled(page);
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
-    // The result shown must be the new map's, not the one before it.
+    // The result shown must be the new map's, not the one before it (the same map may have
+    // been shown before, so wait for the found result itself; a failure times out below).
     await page.waitForFunction(() => {
       const s = document.getElementById('status');
-      return s.dataset.map === document.getElementById('map-name').textContent.trim() && s.dataset.status;
-    });
+      return s.dataset.map === document.getElementById('map-name').textContent.trim()
+        && s.dataset.status === 'found' && !/Replanning/.test(s.textContent);
+    }, null, { timeout: 20000 }).catch(() => {});
     check(await settled(page) === 'found', 'picking a map from the collection did not plan it');
     const first = await page.textContent('#status');
     await page.fill('#p-seed', '7');
