@@ -242,3 +242,52 @@ fn a_goal_beside_a_wall_is_flown_without_touching_it() {
     let map = import_movingai(&text, Some(s), 2.0).unwrap();
     assert_flyable(&map, &PlanRequest::default(), "Paris line 434");
 }
+
+/// A goal tucked beside a building's corner just off a narrow street (Berlin line 858 in
+/// small): the roadmap's polygon turns at the corner, too close to the goal for an arc of the
+/// turn radius; the heading search swings wide into the pocket beside it instead.
+#[test]
+fn a_goal_tucked_beside_a_corner_is_reached_by_the_heading_search() {
+    // A street 4 m wide along the top; the goal 1 m east of the west block's corner, 1.5 m
+    // below the street, with a pocket 12.5 m wide to its east.
+    let mut m = Map::new(80.0, 60.0, Point::new(5.0, 58.0), Point::new(49.0, 54.5));
+    m.obstacles.push(Obstacle::new(0.0, 0.0, 48.0, 56.0)); // west block
+    m.obstacles.push(Obstacle::new(48.0, 0.0, 12.5, 35.0)); // the pocket's floor
+    m.obstacles.push(Obstacle::new(60.5, 0.0, 19.5, 56.0)); // east block
+    let req = PlanRequest::default();
+    let p = plan(&m, &req).unwrap();
+    assert!(
+        p.stats.heading_expansions > 0,
+        "{:?} {:?}",
+        p.status,
+        p.reason
+    );
+    assert_flyable(&m, &req, "pocket");
+}
+
+/// The city scenario lines whose roadmap polygon could not be filleted at 5 m/s and 1 rad/s
+/// (Berlin's goal beside a corner, jogs between blocks): flown, near the grid optimum.
+#[test]
+fn city_lines_the_roadmap_could_not_turn_are_flown() {
+    for (city, lines) in [
+        ("Berlin_1_256", &[858, 874, 889][..]),
+        ("Paris_0_256", &[973][..]),
+    ] {
+        let Some(map_path) = data(&format!("movingai-street/{city}.map")) else {
+            return;
+        };
+        let text = std::fs::read_to_string(&map_path).unwrap();
+        let scen =
+            parse_scenarios(&std::fs::read_to_string(format!("{map_path}.scen")).unwrap()).unwrap();
+        for &line in lines {
+            let s = scen.iter().find(|s| s.line == line).unwrap();
+            let map = import_movingai(&text, Some(s), 2.0).unwrap();
+            let len = assert_flyable(&map, &PlanRequest::default(), &format!("{city} {line}"));
+            let ratio = len / (s.optimal * 2.0);
+            assert!(
+                ratio < 1.10,
+                "{city} line {line}: {ratio} of the octile optimum"
+            );
+        }
+    }
+}

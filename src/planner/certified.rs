@@ -61,6 +61,7 @@ impl Run<'_> {
         self.stats.margin_used = found.margin;
         self.stats.roadmap_edges = found.edges_tested;
         self.stats.roadmap_nodes = found.nodes;
+        self.stats.heading_expansions = found.heading_expansions;
         self.stats.densify_rounds = found.densify_rounds;
         self.stats.removed = found.path.len() - found.short.len();
         if let Some(t) = &mut self.trace {

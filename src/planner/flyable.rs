@@ -278,7 +278,7 @@ fn overfull_edge(poly: &[Point], radius: f64) -> Option<usize> {
             }
         })
         .collect();
-    (0..n - 1).find(|&e| t[e] + t[e + 1] > poly[e].distance(poly[e + 1]) * (1.0 - 1e-9))
+    (0..n - 1).find(|&e| t[e] + t[e + 1] > poly[e].distance(poly[e + 1]) * (1.0 + 1e-9))
 }
 
 /// Makes edge `e` roomier: merges its two corners into one at the crossing of their outer
@@ -528,7 +528,12 @@ fn straight_points(
     );
     let need = so * no as f64 + si * ni as f64;
     if need >= len {
-        let m = no + ni;
+        // Too short for both lead-ins: points at about the arcs' spacing (a uniform spline
+        // bends where its control points bunch up), evenly spread.
+        let spacing = so.max(si);
+        let m = ((len / spacing).round() as usize)
+            .saturating_sub(1)
+            .min(no + ni);
         out.extend((1..=m).map(|j| from + dir * (len * j as f64 / (m + 1) as f64)));
         return;
     }

@@ -16,7 +16,8 @@
 //!   gives the same result on every target.
 
 use crate::geometry::point::Point;
-use crate::planner::flyable::{FlyableFit, TooTight, fit_flyable};
+use crate::planner::flyable::{FlyableFit, RADIUS_SAFETY, TooTight, fit_flyable};
+use crate::planner::hybrid::{CHORD_TURN, heading_search};
 use crate::planner::neighbours::PointGrid;
 use crate::planner::roadmap::{RoadmapSearch, shortcut, shortest_path};
 use crate::planner::sampling::grid_positions;
@@ -36,6 +37,10 @@ const CORNER_OFFSET: f64 = 0.1;
 /// A margin that leaves room for a right-angle turn of radius `R` at an obstacle corner is
 /// about `0.3 R` (the arc passes `R (√2 - 1)` inside the corner, `√2` times the margin away).
 const TURN_MARGIN_PER_RADIUS: f64 = 0.35;
+
+/// The heading search's moves keep this much more (metres) than the proof world's clearance,
+/// beyond their chords' sagitta: the spline follows the arcs to millimetres, not exactly.
+const HEADING_SKIN: f64 = 0.05;
 
 /// The stream index of densification round `r` (kept apart from the request's own stream).
 const DENSIFY_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
@@ -84,6 +89,8 @@ pub struct Found {
     pub nodes: usize,
     /// Densification rounds run.
     pub densify_rounds: usize,
+    /// Poses the heading search expanded (0: the roadmap's path was flown).
+    pub heading_expansions: usize,
 }
 
 impl Search<'_> {
@@ -106,6 +113,15 @@ impl Search<'_> {
         if best.is_none() {
             // No margin gave a path: densify where the roadmap is least constrained.
             best = self.attempt(0.0, true, &mut edges_tested);
+        }
+        if let Some(b) = best.as_ref().filter(|b| b.fit.is_err())
+            && let Some(mut found) = self.turning()
+        {
+            // A path exists but its polygon cannot be filleted: search over the heading.
+            found.edges_tested = edges_tested;
+            found.nodes = b.nodes;
+            found.densify_rounds = b.densify_rounds;
+            return Some(found);
         }
         best.map(|mut b| {
             b.edges_tested = edges_tested;
@@ -186,6 +202,41 @@ impl Search<'_> {
         }
     }
 
+    /// The heading search ([`crate::planner::hybrid`]) with arcs of the fit's radius, in the
+    /// proof world grown by the search's chords' sagitta and a skin, then the flyable fit of
+    /// its polygon (whose fillets are the search's arcs).
+    fn turning(&self) -> Option<Found> {
+        let radius = RADIUS_SAFETY / self.kappa_max;
+        let mut m = self.map.clone();
+        m.clearance =
+            self.proof_world.clearance() + HEADING_SKIN + radius * CHORD_TURN.powi(2) / 8.0;
+        let grown = World::new(&m);
+        let world = if grown.point_free(self.map.start) && grown.point_free(self.map.goal) {
+            &grown
+        } else {
+            self.proof_world
+        };
+        let found = heading_search(world, self.map.start, self.map.goal, radius)?;
+        let fit = fit_flyable(
+            &found.polygon,
+            self.degree,
+            self.kappa_max,
+            self.proof_world,
+            self.world,
+        );
+        fit.is_ok().then(|| Found {
+            path: found.polygon.clone(),
+            short: found.polygon,
+            fit,
+            margin: 0.0,
+            edges_tested: 0,
+            edges: Vec::new(),
+            nodes: 0,
+            densify_rounds: 0,
+            heading_expansions: found.expansions,
+        })
+    }
+
     fn fly(
         &self,
         grid: &PointGrid,
@@ -218,6 +269,7 @@ impl Search<'_> {
             edges,
             nodes: pts.len(),
             densify_rounds: rounds,
+            heading_expansions: 0,
         }
     }
 }

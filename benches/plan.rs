@@ -1,0 +1,64 @@
+//! Plan time of the default (certified, flyable) mode: the page's maps and, when
+//! `../shared/data/movingai-street` is present, Moving AI city scenarios at 2 m cells.
+//!
+//! `cargo bench --bench plan` (criterion prints medians; compare runs of the same session).
+
+// `criterion_group!` defines an undocumented function.
+#![allow(missing_docs)]
+
+use bppt::io::import::movingai::{import_movingai, parse_scenarios};
+use bppt::{Map, PlanRequest, plan};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use std::path::Path;
+
+/// Scenario lines per city: spread over the difficulty buckets.
+const PER_CITY: usize = 6;
+
+fn page_maps() -> Vec<(String, Map)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+    ["atlanta", "paper-area-1", "paper-area-2", "helsinki"]
+        .iter()
+        .filter_map(|name| {
+            let text = std::fs::read_to_string(dir.join(format!("{name}.json"))).ok()?;
+            Some((name.to_string(), Map::from_json_str(&text).ok()?))
+        })
+        .collect()
+}
+
+fn city_maps() -> Vec<(String, Map)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/movingai-street");
+    let mut out = Vec::new();
+    for city in ["Berlin_1_256", "Boston_2_256", "Paris_0_256"] {
+        let (Ok(map), Ok(scen)) = (
+            std::fs::read_to_string(dir.join(format!("{city}.map"))),
+            std::fs::read_to_string(dir.join(format!("{city}.map.scen"))),
+        ) else {
+            continue;
+        };
+        let Ok(all) = parse_scenarios(&scen) else {
+            continue;
+        };
+        for k in 0..PER_CITY {
+            let s = &all[(k * all.len() + all.len() / 2) / PER_CITY];
+            if let Ok(m) = import_movingai(&map, Some(s), 2.0) {
+                out.push((format!("{city}:{}", s.line), m));
+            }
+        }
+    }
+    out
+}
+
+fn bench_plans(c: &mut Criterion) {
+    let request = PlanRequest::default();
+    let mut group = c.benchmark_group("plan");
+    group.sample_size(20);
+    for (name, map) in page_maps().into_iter().chain(city_maps()) {
+        group.bench_with_input(BenchmarkId::from_parameter(name), &map, |b, m| {
+            b.iter(|| plan(m, &request))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_plans);
+criterion_main!(benches);
