@@ -149,7 +149,7 @@ fn an_unknown_experiment_is_a_one_line_error() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.contains("unknown experiment 'fig99'"), "{err}");
+    assert!(err.contains("unrecognized subcommand 'fig99'"), "{err}");
 }
 
 #[test]

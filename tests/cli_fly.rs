@@ -110,7 +110,11 @@ fn bad_flight_options_exit_2_naming_the_field() {
     );
     let out = bppt(&["plan", "maps/paper-area-1.json", "--dt", "0.1"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("need --fly"));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("required arguments were not provided: --fly") && err.lines().count() == 1,
+        "{err}"
+    );
 }
 
 #[test]

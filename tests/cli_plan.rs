@@ -87,7 +87,7 @@ fn bad_input_exits_2_with_one_line_naming_the_problem() {
         ),
         (
             &["plan", "maps/paper-area-1.json", "--samples", "many"],
-            "--samples expects a whole number of positions, got 'many'",
+            "invalid value 'many' for '--samples <L>'",
         ),
         (
             &["plan", "maps/paper-area-1.json", "--degree", "9"],

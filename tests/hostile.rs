@@ -441,16 +441,31 @@ fn item8_errors_name_the_problem_shortly() {
 /// Item 9: `--help` and `--version` on every command.
 #[test]
 fn item9_help_and_version_work_everywhere() {
-    for cmd in [&[][..], &["plan"], &["bench"], &["import"], &["export"]] {
+    let commands: [&[&str]; 7] = [
+        &[],
+        &["plan"],
+        &["bench"],
+        &["import"],
+        &["export"],
+        &["experiment", "paper"],
+        &["experiment", "compare"],
+    ];
+    for cmd in commands {
         for flag in ["--help", "-h", "--version"] {
             let mut args = cmd.to_vec();
             args.push(flag);
             let (code, out, err) = bppt(&args);
             assert_eq!(code, 0, "{args:?}: {err}");
-            assert!(
-                out.contains("usage") || out.contains("bppt 0"),
-                "{args:?}: {out}"
-            );
+            if flag == "--version" {
+                assert_eq!(
+                    out,
+                    format!("bppt {}\n", env!("CARGO_PKG_VERSION")),
+                    "{args:?}"
+                );
+            } else {
+                let usage = format!("Usage: bppt {}", cmd.join(" "));
+                assert!(out.contains(usage.trim_end()), "{args:?}: {out}");
+            }
         }
     }
 }

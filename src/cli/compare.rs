@@ -6,19 +6,15 @@
 //! `--export-cases FILE` writes the maps as rectangles (the same inflated obstacles the core
 //! checks) for the OMPL harness in `bench/ompl/`; `--ompl FILE` reads its results back.
 
-use super::Args;
+use super::experiment::{Threads, seeds_parser};
 use bppt::io::import::{DroppedFileOptions, import_by_name, import_movingai, parse_scenarios};
 use bppt::{Map, Mode, PlanRequest, Status, World, plan};
+use clap::Args;
 use rayon::prelude::*;
 use serde_json::Value;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::time::Instant;
-
-/// `bppt experiment compare`'s usage lines.
-pub const COMPARE_USAGE: &str =
-    "  bppt experiment compare [--seeds N] [--scenarios K] [--images K] [--data DIR]
-                     [--threads T] [--export-cases FILE] [--ompl FILE.jsonl] [-o FILE.md]";
 
 /// The bppt methods compared.
 const MODES: [Mode; 5] = [
@@ -64,41 +60,37 @@ pub struct Outcome {
     used: usize,
 }
 
-/// Parsed options.
+/// `bppt experiment compare`'s options.
+#[derive(Args, Debug)]
 pub struct CompareOptions {
-    /// Seeds per case and planner.
+    /// Seeds per case and planner
+    #[arg(long, value_name = "N", default_value_t = 5, value_parser = seeds_parser())]
     pub seeds: u64,
-    /// Street scenarios per city.
+    /// Street scenarios per city
+    #[arg(long, value_name = "K", default_value_t = 5)]
     pub scenarios: usize,
-    /// Images per family.
+    /// Images per family
+    #[arg(long, value_name = "K", default_value_t = 5)]
     pub images: usize,
-    /// `../shared/data`.
+    /// The folder of the real maps (Moving AI streets, motion-planning images)
+    #[arg(long, value_name = "DIR", default_value = "../shared/data")]
     pub data: PathBuf,
-    /// Write the cases for the OMPL harness here and stop.
+    /// Write the cases for the OMPL harness here and stop
+    #[arg(long = "export-cases", value_name = "FILE")]
     pub export: Option<String>,
-    /// OMPL's results, JSON lines.
+    /// OMPL's results, JSON lines (from scripts/bench-ompl.sh)
+    #[arg(long, value_name = "FILE.jsonl")]
     pub ompl: Option<String>,
-    /// The report.
+    /// The report
+    #[arg(
+        short = 'o',
+        value_name = "FILE.md",
+        default_value = "docs/comparison.md"
+    )]
     pub out: String,
-}
-
-impl CompareOptions {
-    /// Reads the options of `bppt experiment compare` (`out`: the `-o` given, if any).
-    pub fn from_args(args: &mut Args, out: Option<String>) -> Result<Self, String> {
-        Ok(CompareOptions {
-            seeds: args
-                .value("--seeds", "a whole number of seeds")?
-                .unwrap_or(5),
-            scenarios: args.value("--scenarios", "a whole number")?.unwrap_or(5),
-            images: args.value("--images", "a whole number")?.unwrap_or(5),
-            data: args
-                .value::<String>("--data", "a folder")?
-                .map_or(PathBuf::from("../shared/data"), PathBuf::from),
-            export: args.value("--export-cases", "a file name")?,
-            ompl: args.value("--ompl", "a file name")?,
-            out: out.unwrap_or("docs/comparison.md".into()),
-        })
-    }
+    /// The threads.
+    #[command(flatten)]
+    pub threads: Threads,
 }
 
 /// The paper maps, then what of `data` is present.

@@ -5,24 +5,16 @@
 //! Runs are spread over threads with rayon and gathered in seed order, so every number but
 //! the plan times is the same with one thread or many.
 
-use super::compare::{COMPARE_USAGE, CompareOptions, experiment_compare};
+use super::compare::{CompareOptions, experiment_compare};
 use super::figures::{Series, run_svg, scatter_svg};
-use super::{Args, load_map};
+use super::load_map;
 use bppt::{Map, Mode, PlanRequest, Status, plan};
+use clap::{Args, Subcommand};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 use std::fmt::Write;
 use std::path::Path;
 use std::time::Instant;
-
-/// `bppt experiment paper`'s usage line.
-const PAPER_USAGE: &str =
-    "  bppt experiment paper [--seeds N] [--threads T] [-o FILE.md] [--json FILE.json]";
-
-/// `bppt experiment`'s usage lines.
-pub fn usage() -> String {
-    format!("{PAPER_USAGE}\n{COMPARE_USAGE}")
-}
 
 /// One experiment of the paper's §4, with what the paper reports for its single run.
 struct Figure {
@@ -188,53 +180,72 @@ type ModeResult = (Mode, Value, Option<Typical>);
 /// Most seeds an experiment accepts.
 const MAX_SEEDS: u64 = 100_000;
 
-/// Parsed options of `bppt experiment paper`.
+/// `bppt experiment`'s options.
+#[derive(Args, Debug)]
+pub struct ExperimentArgs {
+    #[command(subcommand)]
+    which: Experiment,
+}
+
+/// The experiments.
+#[derive(Subcommand, Debug)]
+enum Experiment {
+    /// The paper's §4 over many seeds in the paper's and the default mode
+    Paper(Options),
+    /// Every planner on the paper maps and the real maps of ../shared/data
+    Compare(CompareOptions),
+}
+
+/// How many threads run an experiment.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct Threads {
+    /// Threads to spread the runs over (0: one per core)
+    #[arg(long, value_name = "T", default_value_t = 0)]
+    threads: usize,
+}
+
+impl Threads {
+    /// Runs `f` on that many threads.
+    pub fn install<T: Send>(self, f: impl FnOnce() -> T + Send) -> Result<T, String> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(self.threads)
+            .build()
+            .map_err(|e| format!("cannot start the threads: {e}"))?;
+        Ok(pool.install(f))
+    }
+}
+
+/// The seeds of an experiment, `1..=seeds`.
+pub fn seeds_parser() -> clap::builder::RangedU64ValueParser<u64> {
+    clap::value_parser!(u64).range(1..=MAX_SEEDS)
+}
+
+/// `bppt experiment paper`'s options.
+#[derive(Args, Debug)]
 struct Options {
+    /// Seeds per configuration and mode
+    #[arg(long, value_name = "N", default_value_t = 100, value_parser = seeds_parser())]
     seeds: u64,
+    /// The report
+    #[arg(
+        short = 'o',
+        value_name = "FILE.md",
+        default_value = "docs/paper-reproduction.md"
+    )]
     out: String,
+    /// Also write the numbers as JSON here
+    #[arg(long, value_name = "FILE.json")]
     json: Option<String>,
+    #[command(flatten)]
+    threads: Threads,
 }
 
 /// `bppt experiment ...`.
-pub fn cmd_experiment(mut args: Args) -> Result<(), String> {
-    let threads: Option<usize> = args.value("--threads", "a whole number of threads")?;
-    let out: Option<String> = args.value("-o", "a file name")?;
-    let what = args.next_positional();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .map_err(|e| format!("cannot start the threads: {e}"))?;
-    match what.as_deref() {
-        Some("paper") => {
-            let opts = Options {
-                seeds: args
-                    .value("--seeds", "a whole number of seeds")?
-                    .unwrap_or(100),
-                out: out.unwrap_or("docs/paper-reproduction.md".into()),
-                json: args.value("--json", "a file name")?,
-            };
-            args.finish()?;
-            check_seeds(opts.seeds)?;
-            pool.install(|| experiment_paper(&opts))
-        }
-        Some("compare") => {
-            let opts = CompareOptions::from_args(&mut args, out)?;
-            args.finish()?;
-            check_seeds(opts.seeds)?;
-            pool.install(|| experiment_compare(&opts))
-        }
-        Some(other) => Err(format!(
-            "unknown experiment '{other}' (known: paper, compare; see bppt experiment --help)"
-        )),
-        None => Err("bppt experiment needs an experiment name: paper or compare".into()),
+pub fn cmd_experiment(args: ExperimentArgs) -> Result<(), String> {
+    match args.which {
+        Experiment::Paper(opts) => opts.threads.install(|| experiment_paper(&opts))?,
+        Experiment::Compare(opts) => opts.threads.install(|| experiment_compare(&opts))?,
     }
-}
-
-fn check_seeds(seeds: u64) -> Result<(), String> {
-    if seeds == 0 || seeds > MAX_SEEDS {
-        return Err(format!("--seeds must be in 1..={MAX_SEEDS}, got {seeds}"));
-    }
-    Ok(())
 }
 
 fn paper_map(area: u8) -> Result<Map, String> {

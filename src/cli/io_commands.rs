@@ -8,64 +8,100 @@
 //! the tile's projected CRS. Without `-o`, the map goes to stdout.
 
 use super::files::{self, background_bytes, read_bytes, read_text, write_file, write_stdout};
-use super::{Args, load_map, request_from};
+use super::load_map;
+use super::options::{self, PlanOptions, Sampling, VehicleOptions};
 use bppt::io::export::{self, FenceOptions, MissionOptions, Waypoints};
+use bppt::io::export::{MissionEnd, Vehicle, Yaw};
 use bppt::io::import::imagery::{
     STRETCH_HIGH_PERCENTILE, STRETCH_LOW_PERCENTILE, encode_gray_png, stretch_to_u8,
 };
 use bppt::io::import::{self, Cover, GeoJsonOptions, OccupancyOptions, ProjectedExtent};
 use bppt::world::map::{Background, GeoOrigin};
 use bppt::{Map, Point, plan};
+use clap::{Args, ValueEnum};
 use std::path::{Path, PathBuf};
 
-/// `bppt import`'s usage lines.
-pub const IMPORT_USAGE: &str =
-    "  bppt import FILE.geojson|FILE.map|FILE.png|FILE.tif [--origin LAT,LON] [--cell M]
-                     [--cover bbox|cells] [--scen FILE.scen --line N] [--start X,Y --goal X,Y]
-                     [--labels FOOTPRINTS.geojson] [--extent WEST,SOUTH,WIDTH,HEIGHT]
-                     [--threshold 0..255] [--name TEXT] [--attribution TEXT] [--altitude M]
-                     [--clearance M] [-o MAP.json]";
-
-/// `bppt export`'s usage lines.
-pub const EXPORT_USAGE: &str =
-    "  bppt export MAP.json --format geojson|plan|wpl|csv|svg|png [plan options]
-                     [--tolerance M | --spacing M] [--speed M/S] [--max-turn-rate RAD/S]
-                     [--vehicle multirotor|fixed_wing] [--end land|rtl|loiter]
-                     [--yaw unchanged|heading] [--fence-vertices N] [--fence-reach M]
-                     [--home-altitude M] [--scale PX/M] [--background IMAGE.png] [-o FILE]
-                     [--allow-cut]   (export a curve that cuts an obstacle between check points)";
+/// `bppt import`'s options.
+#[derive(Args, Debug)]
+pub struct ImportArgs {
+    /// The file: .geojson (footprints), .map (Moving AI grid), .png (occupancy) or .tif (GeoTIFF)
+    #[arg(value_name = "FILE")]
+    file: String,
+    /// Write the map here (default: stdout)
+    #[arg(short = 'o', value_name = "MAP.json")]
+    out: Option<String>,
+    /// The geographic origin of the map's (0, 0), degrees
+    #[arg(long, value_name = "LAT,LON", value_parser = options::origin, allow_hyphen_values = true)]
+    origin: Option<GeoOrigin>,
+    /// Cell size, metres (grids, images, --cover cells)
+    #[arg(long, value_name = "M", default_value_t = import::DEFAULT_CELL, allow_hyphen_values = true)]
+    cell: f64,
+    /// How a footprint becomes rectangles: bbox or cells
+    #[arg(long, value_name = "COVER", default_value = "bbox")]
+    cover: Cover,
+    /// The start, metres (with --goal)
+    #[arg(long, value_name = "X,Y", value_parser = options::point, requires = "goal", allow_hyphen_values = true)]
+    start: Option<Point>,
+    /// The goal, metres (with --start)
+    #[arg(long, value_name = "X,Y", value_parser = options::point, requires = "start", allow_hyphen_values = true)]
+    goal: Option<Point>,
+    /// A .tif's footprints, GeoJSON in the tile's projected CRS
+    #[arg(long, value_name = "FOOTPRINTS.geojson")]
+    labels: Option<String>,
+    /// The map area in the data's projected units
+    #[arg(long, value_name = "WEST,SOUTH,WIDTH,HEIGHT", value_parser = options::extent, allow_hyphen_values = true)]
+    extent: Option<ProjectedExtent>,
+    /// A .map's scenario file (with --line)
+    #[arg(long, value_name = "FILE.scen", requires = "line")]
+    scen: Option<String>,
+    /// The line of --scen as an editor shows it (from 1; line 1 is `version 1`)
+    #[arg(long, value_name = "N", requires = "scen")]
+    line: Option<usize>,
+    /// A .png's luminance below which pixels are obstacles, 0..255
+    #[arg(long, value_name = "0..255")]
+    threshold: Option<u8>,
+    /// The map's name (default: the file's stem)
+    #[arg(long, value_name = "TEXT")]
+    name: Option<String>,
+    /// A credit line for the data
+    #[arg(long, value_name = "TEXT")]
+    attribution: Option<String>,
+    /// The flight altitude, metres
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    altitude: Option<f64>,
+    /// The clearance kept from obstacles, metres
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    clearance: Option<f64>,
+}
 
 /// `bppt import`: any supported file into a map in the project's format.
-pub fn cmd_import(mut args: Args) -> Result<(), String> {
-    let out: Option<String> = args.value("-o", "an output MAP.json")?;
-    let path = args.next_positional().ok_or("import needs a FILE")?;
-    let opts = ImportArgs::read(&mut args)?;
-    let ext = extension(&path);
+pub fn cmd_import(args: ImportArgs) -> Result<(), String> {
+    let path = &args.file;
+    let ext = extension(path);
+    args.only_for(&ext)?;
+    let cell = args.cell;
     let mut map = match ext.as_str() {
-        "geojson" | "json" => import::import_geojson(&read_text(&path)?, &opts.geojson())
+        "geojson" | "json" => import::import_geojson(&read_text(path)?, &args.geojson())
             .map_err(|e| format!("{path}: {e}"))?,
-        "map" => import_movingai_file(&path, &mut args, opts.cell.unwrap_or(import::DEFAULT_CELL))?,
+        "map" => import_movingai_file(path, &args, cell)?,
         "png" => {
-            let threshold = args.value(
-                "--threshold",
-                "a luminance 0..255 below which pixels are obstacles",
-            )?;
             let o = OccupancyOptions {
-                cell: opts.cell.unwrap_or(import::DEFAULT_CELL),
-                threshold: threshold.unwrap_or(import::occupancy::DEFAULT_DARK_THRESHOLD),
+                cell,
+                threshold: args
+                    .threshold
+                    .unwrap_or(import::occupancy::DEFAULT_DARK_THRESHOLD),
             };
-            import::import_occupancy_png(&read_bytes(&path)?, &o)
+            import::import_occupancy_png(&read_bytes(path)?, &o)
                 .map_err(|e| format!("{path}: {e}"))?
         }
-        "tif" | "tiff" => import_geotiff(&path, &opts, out.as_deref())?,
+        "tif" | "tiff" => import_geotiff(path, &args)?,
         _ => {
             return Err(format!(
                 "{path}: cannot tell the format from the extension '.{ext}' (use .geojson, .map, .png or .tif)"
             ));
         }
     };
-    args.finish()?;
-    opts.apply(&mut map, &path)?;
+    args.apply(&mut map)?;
     eprintln!(
         "bppt: {path}: {} obstacles over {} x {} m",
         map.obstacles.len(),
@@ -73,72 +109,46 @@ pub fn cmd_import(mut args: Args) -> Result<(), String> {
         map.height
     );
     let text = map.to_json_string() + "\n";
-    match out {
-        Some(o) => write_file(&o, text.as_bytes()),
+    match &args.out {
+        Some(o) => write_file(o, text.as_bytes()),
         None => write_stdout(text.as_bytes()),
     }
 }
 
-/// The options every importer shares.
-struct ImportArgs {
-    origin: Option<GeoOrigin>,
-    cell: Option<f64>,
-    cover: Cover,
-    start: Option<Point>,
-    goal: Option<Point>,
-    labels: Option<String>,
-    extent: Option<ProjectedExtent>,
-    name: Option<String>,
-    attribution: Option<String>,
-    altitude: Option<f64>,
-    clearance: Option<f64>,
-}
-
 impl ImportArgs {
-    fn read(args: &mut Args) -> Result<Self, String> {
-        let origin = args
-            .list::<f64>("--origin", "LAT,LON in degrees")?
-            .map(|v| pair(&v, "--origin"))
-            .transpose()?;
-        Ok(ImportArgs {
-            origin: origin.map(|(lat, lon)| GeoOrigin::new(lat, lon)),
-            cell: args.value("--cell", "a cell size in metres")?,
-            cover: args.value("--cover", "bbox or cells")?.unwrap_or_default(),
-            start: args
-                .list::<f64>("--start", "X,Y in metres")?
-                .map(|v| pair(&v, "--start").map(|(x, y)| Point::new(x, y)))
-                .transpose()?,
-            goal: args
-                .list::<f64>("--goal", "X,Y in metres")?
-                .map(|v| pair(&v, "--goal").map(|(x, y)| Point::new(x, y)))
-                .transpose()?,
-            labels: args.value("--labels", "a GeoJSON file of footprints")?,
-            extent: args
-                .list::<f64>(
-                    "--extent",
-                    "WEST,SOUTH,WIDTH,HEIGHT in the data's projected units",
-                )?
-                .map(|v| extent(&v))
-                .transpose()?,
-            name: args.value("--name", "a map name")?,
-            attribution: args.value("--attribution", "a credit line")?,
-            altitude: args.value("--altitude", "a flight altitude in metres")?,
-            clearance: args.value("--clearance", "a clearance in metres")?,
-        })
+    /// Refuses the options of one format given for a file of another.
+    fn only_for(&self, ext: &str) -> Result<(), String> {
+        let given = |o: bool, name: &str, exts: &[&str], what: &str| {
+            if o && !exts.contains(&ext) {
+                Err(format!(
+                    "{name} applies to {what} only, not to '{}'",
+                    self.file
+                ))
+            } else {
+                Ok(())
+            }
+        };
+        given(
+            self.threshold.is_some(),
+            "--threshold",
+            &["png"],
+            "a .png image",
+        )?;
+        given(self.scen.is_some(), "--scen", &["map"], "a .map grid")
     }
 
     fn geojson(&self) -> GeoJsonOptions {
         GeoJsonOptions {
             origin: self.origin,
             cover: self.cover,
-            cell: self.cell.unwrap_or(import::DEFAULT_CELL),
+            cell: self.cell,
             extent: self.extent,
         }
     }
 
     /// Name, endpoints and flight settings given on the command line, then a final check.
-    fn apply(&self, map: &mut Map, path: &str) -> Result<(), String> {
-        map.name = self.name.clone().unwrap_or_else(|| file_stem(path));
+    fn apply(&self, map: &mut Map) -> Result<(), String> {
+        map.name = self.name.clone().unwrap_or_else(|| file_stem(&self.file));
         if self.attribution.is_some() {
             map.attribution.clone_from(&self.attribution);
         }
@@ -147,65 +157,35 @@ impl ImportArgs {
         }
         map.altitude = self.altitude.or(map.altitude);
         map.clearance = self.clearance.unwrap_or(map.clearance);
-        match (self.start, self.goal) {
-            (Some(s), Some(g)) => (map.start, map.goal) = (s, g),
-            (None, None) => {}
-            _ => return Err("give both --start and --goal, or neither".into()),
+        if let (Some(s), Some(g)) = (self.start, self.goal) {
+            (map.start, map.goal) = (s, g);
         }
         map.validate().map_err(|e| e.to_string())
     }
 }
 
-fn pair(v: &[f64], name: &str) -> Result<(f64, f64), String> {
-    match v {
-        [a, b] => Ok((*a, *b)),
-        _ => Err(format!(
-            "{name} expects two numbers separated by a comma, got {}",
-            v.len()
-        )),
-    }
-}
-
-fn extent(v: &[f64]) -> Result<ProjectedExtent, String> {
-    match *v {
-        [west, south, width, height] => Ok(ProjectedExtent {
-            west,
-            south,
-            width,
-            height,
-        }),
-        _ => Err(format!(
-            "--extent expects WEST,SOUTH,WIDTH,HEIGHT, got {} numbers",
-            v.len()
-        )),
-    }
-}
-
-fn import_movingai_file(path: &str, args: &mut Args, cell: f64) -> Result<Map, String> {
+fn import_movingai_file(path: &str, args: &ImportArgs, cell: f64) -> Result<Map, String> {
     let text = read_text(path)?;
-    let scen_path: Option<String> = args.value("--scen", "a .scen file")?;
-    let line: Option<usize> = args.value("--line", "a line number of the .scen file (from 1)")?;
-    let scenario = match (&scen_path, line) {
+    let scenario = match (&args.scen, args.line) {
         (Some(sp), Some(n)) => {
             let all = import::parse_scenarios(&read_text(sp)?).map_err(|e| format!("{sp}: {e}"))?;
             let s = all.into_iter().find(|s| s.line == n);
             Some(s.ok_or_else(|| format!("{sp}: line {n} is not a scenario line"))?)
         }
-        (None, None) => None,
-        _ => return Err("give both --scen FILE and --line N, or neither".into()),
+        _ => None, // clap asks for both or neither
     };
     import::import_movingai(&text, scenario.as_ref(), cell).map_err(|e| format!("{path}: {e}"))
 }
 
 /// A 16-bit GeoTIFF tile as a stretched 8-bit PNG background, with `--labels` footprints
 /// (in the tile's projected CRS) as obstacles. The PNG is written next to the map.
-fn import_geotiff(path: &str, opts: &ImportArgs, out: Option<&str>) -> Result<Map, String> {
+fn import_geotiff(path: &str, opts: &ImportArgs) -> Result<Map, String> {
     let labels = opts
         .labels
         .as_deref()
         .ok_or("a .tif import needs --labels FOOTPRINTS.geojson for the obstacles")?;
     let tile = read_geotiff(path)?;
-    let image_path = match out {
+    let image_path = match &opts.out {
         Some(o) => Path::new(o).with_extension("png"),
         None => PathBuf::from(format!("{}.png", file_stem(path))),
     };
@@ -246,14 +226,6 @@ fn import_geotiff(path: &str, opts: &ImportArgs, out: Option<&str>) -> Result<Ma
     Ok(map)
 }
 
-/// The CLI is native; `wasm-pack test` still compiles it for wasm32, where the `tiff` crate
-/// (a native-only dependency) is absent.
-#[cfg(target_arch = "wasm32")]
-fn read_geotiff(path: &str) -> Result<import::GeoTiff, String> {
-    Err(format!("{path}: GeoTIFF import needs the native bppt"))
-}
-
-#[cfg(not(target_arch = "wasm32"))]
 fn read_geotiff(path: &str) -> Result<import::GeoTiff, String> {
     let tile = import::read_geotiff(&read_bytes(path)?).map_err(|e| format!("{path}: {e}"))?;
     if let Some(code) = tile.epsg {
@@ -265,31 +237,127 @@ fn read_geotiff(path: &str) -> Result<import::GeoTiff, String> {
     Ok(tile)
 }
 
+/// What `bppt export` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Geojson,
+    Plan,
+    Wpl,
+    Csv,
+    Svg,
+    Png,
+}
+
+/// `bppt export`'s options.
+#[derive(Args, Debug)]
+pub struct ExportArgs {
+    /// The map (the project's JSON format)
+    #[arg(value_name = "MAP.json")]
+    map: String,
+    /// The path as a GeoJSON LineString, a QGroundControl mission (plan, wpl), the flown
+    /// trajectory (csv), or the map with the path (svg, png)
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    format: Format,
+    /// Write here (default: stdout)
+    #[arg(short = 'o', value_name = "FILE")]
+    out: Option<String>,
+    /// Export a curve that cuts an obstacle between check points (the paper mode can give one)
+    #[arg(long)]
+    allow_cut: bool,
+    /// PNG pixels per metre
+    #[arg(long, value_name = "PX/M", default_value_t = export::DEFAULT_PNG_SCALE, allow_hyphen_values = true)]
+    scale: f64,
+    /// An image file to draw under the map (PNG)
+    #[arg(long, value_name = "IMAGE.png")]
+    background: Option<String>,
+    #[command(flatten)]
+    mission: MissionArgs,
+    #[command(flatten)]
+    sampling: Sampling,
+    #[command(flatten)]
+    plan: PlanOptions,
+    // The vehicle the curve is planned for and the mission flies.
+    #[command(flatten)]
+    vehicle: VehicleOptions,
+}
+
+/// The mission options of `bppt export` (defaults: [`MissionOptions::default`]).
+#[derive(Args, Debug)]
+#[command(next_help_heading = "Mission")]
+struct MissionArgs {
+    /// Waypoints every M metres of arc length
+    #[arg(
+        long,
+        value_name = "M",
+        conflicts_with = "tolerance",
+        allow_hyphen_values = true
+    )]
+    spacing: Option<f64>,
+    /// Waypoints as few as keep every chord within M metres of the curve (the default)
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    tolerance: Option<f64>,
+    /// multirotor or fixed_wing
+    #[arg(long, value_name = "VEHICLE", default_value = MissionOptions::default().vehicle.name())]
+    vehicle: Vehicle,
+    /// How the mission ends: land, rtl or loiter
+    #[arg(long, value_name = "END", default_value = MissionOptions::default().end.name())]
+    end: MissionEnd,
+    /// unchanged or heading
+    #[arg(long, value_name = "YAW", default_value = MissionOptions::default().yaw.name())]
+    yaw: Yaw,
+    /// Most vertices of the geofence (0: no fence)
+    #[arg(long, value_name = "N", default_value_t = MissionOptions::default().fence.max_vertices)]
+    fence_vertices: usize,
+    /// How far the fence reaches past the path, metres
+    #[arg(long, value_name = "M", default_value_t = MissionOptions::default().fence.reach, allow_hyphen_values = true)]
+    fence_reach: f64,
+    /// The home position's altitude, metres above mean sea level
+    #[arg(long, value_name = "M", default_value_t = MissionOptions::default().home_altitude, allow_hyphen_values = true)]
+    home_altitude: f64,
+}
+
+impl MissionArgs {
+    /// The mission flown by `vehicle`.
+    fn options(&self, vehicle: &VehicleOptions) -> MissionOptions {
+        let d = MissionOptions::default();
+        let waypoints = match (self.spacing, self.tolerance) {
+            (Some(s), _) => Waypoints::Spacing(s),
+            (None, Some(t)) => Waypoints::Tolerance(t),
+            (None, None) => d.waypoints,
+        };
+        MissionOptions {
+            speed: vehicle.speed,
+            max_turn_rate: vehicle.max_turn_rate,
+            vehicle: self.vehicle,
+            end: self.end,
+            yaw: self.yaw,
+            waypoints,
+            fence: FenceOptions {
+                max_vertices: self.fence_vertices,
+                reach: self.fence_reach,
+            },
+            home_altitude: self.home_altitude,
+            ..d
+        }
+    }
+}
+
 /// `bppt export`: plan on a map, then write the path (or the view) in another format.
-pub fn cmd_export(mut args: Args) -> Result<(), String> {
-    let out: Option<String> = args.value("-o", "an output file")?;
-    let path = args.next_positional().ok_or("export needs a MAP.json")?;
-    let format: String = args
-        .value("--format", "geojson, plan, wpl, csv, svg or png")?
-        .ok_or("export needs --format")?;
-    let mission = mission_options(&mut args)?;
-    let scale: f64 = args
-        .value("--scale", "pixels per metre")?
-        .unwrap_or(export::DEFAULT_PNG_SCALE);
+pub fn cmd_export(args: ExportArgs) -> Result<(), String> {
+    let scale = args.scale;
     if !(scale.is_finite() && scale > 0.0) {
         return Err(format!(
             "--scale must be a number of pixels per metre > 0, got {scale}"
         ));
     }
-    let background: Option<String> =
-        args.value("--background", "an image file to draw under the map")?;
-    let allow_cut = args.flag("--allow-cut");
-    let mut request = request_from(&mut args)?;
-    args.finish()?;
+    let mission = args.mission.options(&args.vehicle);
     mission.validate().map_err(|e| e.to_string())?;
     // The curve is planned for the vehicle that will fly it.
-    (request.speed, request.max_turn_rate) = (mission.speed, mission.max_turn_rate);
-    let map = load_map(&path)?;
+    let request = args
+        .plan
+        .request(args.sampling.samples, args.sampling.step, &args.vehicle);
+    let path = &args.map;
+    let map = load_map(path)?;
     let result = plan(&map, &request).map_err(|e| e.to_string())?;
     let spline = result.spline.as_ref();
     let need = || {
@@ -306,7 +374,7 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
             )
         })?;
         match result.stats.corner_cut_at {
-            Some(p) if !allow_cut => Err(format!(
+            Some(p) if !args.allow_cut => Err(format!(
                 "{path}: the curve cuts an obstacle near [{:.2}, {:.2}] between its check points \
                  ({} mode): refusing to export a path that hits a building; use --mode certified, \
                  or --allow-cut to export it anyway",
@@ -317,82 +385,35 @@ pub fn cmd_export(mut args: Args) -> Result<(), String> {
             _ => Ok(s),
         }
     };
-    let bytes: Vec<u8> = match format.as_str() {
-        "geojson" | "plan" | "wpl" | "csv" => {
-            let text_format: export::TextFormat = format
-                .parse()
-                .map_err(|e: export::ExportError| e.to_string())?;
-            let e = export::path_export(&map, need()?, text_format, &mission)
-                .map_err(|e| e.to_string())?;
+    let drawn = || spline.map(|s| s.polyline(export::DRAW_SAMPLES));
+    let text_format = match args.format {
+        Format::Geojson => Some(export::TextFormat::GeoJson),
+        Format::Plan => Some(export::TextFormat::Plan),
+        Format::Wpl => Some(export::TextFormat::Wpl),
+        Format::Csv => Some(export::TextFormat::Csv),
+        Format::Svg | Format::Png => None,
+    };
+    let bytes: Vec<u8> = match (text_format, args.format) {
+        (Some(f), _) => {
+            let e = export::path_export(&map, need()?, f, &mission).map_err(|e| e.to_string())?;
             for note in &e.notes {
                 eprintln!("bppt: {note}");
             }
             e.text.into_bytes()
         }
-        "svg" => export::map_svg(
+        (None, Format::Svg) => export::map_svg(&map, drawn().as_deref()).into_bytes(),
+        (None, _) => render_png(
             &map,
-            spline.map(|s| s.polyline(export::DRAW_SAMPLES)).as_deref(),
-        )
-        .into_bytes(),
-        "png" => render_png(
-            &map,
-            &path,
-            spline.map(|s| s.polyline(export::DRAW_SAMPLES)).as_deref(),
+            path,
+            drawn().as_deref(),
             scale,
-            background.as_deref(),
+            args.background.as_deref(),
         )?,
-        other => {
-            return Err(format!(
-                "--format must be geojson, plan, wpl, csv, svg or png, got '{other}'"
-            ));
-        }
     };
-    match out {
-        Some(o) => write_file(&o, &bytes),
+    match &args.out {
+        Some(o) => write_file(o, &bytes),
         None => write_stdout(&bytes),
     }
-}
-
-/// The vehicle and mission options of `bppt export` (defaults: the planner's vehicle).
-fn mission_options(args: &mut Args) -> Result<MissionOptions, String> {
-    let d = MissionOptions::default();
-    let spacing: Option<f64> = args.value("--spacing", "a waypoint spacing in metres")?;
-    let tolerance: Option<f64> = args.value("--tolerance", "a chord error in metres")?;
-    let waypoints = match (spacing, tolerance) {
-        (Some(_), Some(_)) => return Err("give --spacing or --tolerance, not both".into()),
-        (Some(s), None) => Waypoints::Spacing(s),
-        (None, Some(t)) => Waypoints::Tolerance(t),
-        (None, None) => d.waypoints,
-    };
-    Ok(MissionOptions {
-        speed: args.value("--speed", "a speed in m/s")?.unwrap_or(d.speed),
-        max_turn_rate: args
-            .value("--max-turn-rate", "a turn rate in rad/s")?
-            .unwrap_or(d.max_turn_rate),
-        vehicle: args
-            .value("--vehicle", "multirotor or fixed_wing")?
-            .unwrap_or(d.vehicle),
-        end: args.value("--end", "land, rtl or loiter")?.unwrap_or(d.end),
-        yaw: args
-            .value("--yaw", "unchanged or heading")?
-            .unwrap_or(d.yaw),
-        waypoints,
-        fence: FenceOptions {
-            max_vertices: args
-                .value(
-                    "--fence-vertices",
-                    "a whole number of vertices (0: no fence)",
-                )?
-                .unwrap_or(d.fence.max_vertices),
-            reach: args
-                .value("--fence-reach", "a distance in metres")?
-                .unwrap_or(d.fence.reach),
-        },
-        home_altitude: args
-            .value("--home-altitude", "metres above mean sea level")?
-            .unwrap_or(d.home_altitude),
-        ..d
-    })
 }
 
 /// The view as PNG, with the background image (see [`background_bytes`]).

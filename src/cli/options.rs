@@ -1,0 +1,141 @@
+//! The options several commands share, each declared once: what the planner is asked
+//! (`plan`, `bench`, `bench --scenarios`, `export`), the vehicle, and the parsers of the
+//! comma-separated values (`X,Y`, `LAT,LON`, `WEST,SOUTH,WIDTH,HEIGHT`).
+//!
+//! Defaults come from the core (`PlanRequest::default()`), so the help shows the numbers the
+//! planner uses and no default is written twice.
+
+use bppt::io::import::ProjectedExtent;
+use bppt::world::map::GeoOrigin;
+use bppt::{Criterion, Mode, PlanRequest, Point};
+use clap::Args;
+
+/// The planner's defaults, for the help and the unset options.
+fn d() -> PlanRequest {
+    PlanRequest::default()
+}
+
+/// `L` and `Δ` of one plan (`bench` takes lists of them instead).
+#[derive(Args, Clone, Debug)]
+#[command(next_help_heading = "Plan options")]
+pub struct Sampling {
+    /// L: random positions drawn over the whole area (Step 3)
+    #[arg(long, value_name = "L", default_value_t = d().samples)]
+    pub samples: usize,
+    /// Δ, metres: the grid the positions are drawn on and the check spacing
+    #[arg(long, value_name = "D", default_value_t = d().step, allow_hyphen_values = true)]
+    pub step: f64,
+}
+
+/// What the planner is asked beyond `L`, `Δ` and the vehicle.
+#[derive(Args, Clone, Debug)]
+#[command(next_help_heading = "Plan options")]
+pub struct PlanOptions {
+    /// The seed of every random draw
+    #[arg(long, value_name = "S", default_value_t = d().seed)]
+    pub seed: u64,
+    /// k: the spline degree, 1 to 7
+    #[arg(long, value_name = "K", default_value_t = d().degree)]
+    pub degree: usize,
+    /// Step 5's criterion: nearest (eq. 3) or closer_of_two (eq. 4)
+    #[arg(long, value_name = "NAME", default_value = d().criterion.name())]
+    pub criterion: Criterion,
+    /// M: extra positions around each obstacle (the paper's §4 sub-areas)
+    #[arg(long, value_name = "M", default_value_t = d().subarea_samples)]
+    pub subarea_samples: usize,
+    /// The planner: certified, paper, prm, rrt or rrt_connect
+    #[arg(long, value_name = "MODE", default_value = d().mode.name())]
+    pub mode: Mode,
+    /// Roadmap neighbours per position (certified mode)
+    #[arg(long, value_name = "N", default_value_t = d().neighbours)]
+    pub neighbours: usize,
+    /// Distance first kept from buildings, metres (certified mode; gives way where narrower)
+    #[arg(long, value_name = "M", default_value_t = d().margin, allow_hyphen_values = true)]
+    pub margin: f64,
+    /// Most fit/check/prune rounds (paper mode), most tree extensions (RRT, RRT-Connect)
+    #[arg(long, value_name = "N", default_value_t = d().max_iterations)]
+    pub max_iterations: usize,
+}
+
+/// The vehicle a plan is shaped for and flown by (eq. 10).
+#[derive(Args, Clone, Debug)]
+#[command(next_help_heading = "Vehicle")]
+pub struct VehicleOptions {
+    /// The constant speed v, m/s
+    #[arg(long, value_name = "V", default_value_t = d().speed, allow_hyphen_values = true)]
+    pub speed: f64,
+    /// The largest turn rate u_max, rad/s (the curvature bound is u_max / v)
+    #[arg(long, value_name = "U", default_value_t = d().max_turn_rate, allow_hyphen_values = true)]
+    pub max_turn_rate: f64,
+}
+
+impl PlanOptions {
+    /// The request of `L` positions at step `Δ` for `vehicle` (no trace).
+    pub fn request(&self, samples: usize, step: f64, vehicle: &VehicleOptions) -> PlanRequest {
+        PlanRequest {
+            samples,
+            step,
+            seed: self.seed,
+            degree: self.degree,
+            criterion: self.criterion,
+            subarea_samples: self.subarea_samples,
+            mode: self.mode,
+            max_iterations: self.max_iterations,
+            neighbours: self.neighbours,
+            margin: self.margin,
+            speed: vehicle.speed,
+            max_turn_rate: vehicle.max_turn_rate,
+            trace: false,
+        }
+    }
+}
+
+/// `N` numbers separated by commas (`what` names them in the error).
+fn numbers<const N: usize>(s: &str, what: &str) -> Result<[f64; N], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let wrong = || format!("expects {what}, got '{s}'");
+    if parts.len() != N {
+        return Err(wrong());
+    }
+    let mut out = [0.0; N];
+    for (o, p) in out.iter_mut().zip(parts) {
+        *o = p.parse().map_err(|_| wrong())?;
+    }
+    Ok(out)
+}
+
+/// `X,Y` in metres.
+pub fn point(s: &str) -> Result<Point, String> {
+    numbers(s, "X,Y in metres").map(|[x, y]| Point::new(x, y))
+}
+
+/// `LAT,LON` in degrees.
+pub fn origin(s: &str) -> Result<GeoOrigin, String> {
+    numbers(s, "LAT,LON in degrees").map(|[lat, lon]| GeoOrigin::new(lat, lon))
+}
+
+/// `WEST,SOUTH,WIDTH,HEIGHT` in the data's projected units.
+pub fn extent(s: &str) -> Result<ProjectedExtent, String> {
+    numbers(s, "WEST,SOUTH,WIDTH,HEIGHT").map(|[west, south, width, height]| ProjectedExtent {
+        west,
+        south,
+        width,
+        height,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn comma_separated_values_need_their_count_of_numbers() {
+        assert_eq!(point("1.5, -2"), Ok(Point::new(1.5, -2.0)));
+        assert_eq!(
+            point("1,2,3"),
+            Err("expects X,Y in metres, got '1,2,3'".into())
+        );
+        assert!(origin("60.1,x").unwrap_err().contains("LAT,LON"));
+        assert_eq!(extent("0,1,2,3").map(|e| e.height), Ok(3.0));
+    }
+}
