@@ -9,7 +9,7 @@
 
 use super::files::{self, background_bytes, read_bytes, read_text, write_file, write_stdout};
 use super::load_map;
-use super::options::{self, PlanOptions, Sampling, VehicleOptions};
+use super::options::{self, RequestOptions, VehicleOptions};
 use bppt::io::export::{self, FenceOptions, MissionOptions, Waypoints};
 use bppt::io::export::{MissionEnd, Vehicle, Yaw};
 use bppt::io::import::imagery::{
@@ -272,13 +272,9 @@ pub struct ExportArgs {
     background: Option<String>,
     #[command(flatten)]
     mission: MissionArgs,
+    /// The request; its vehicle is the one the mission flies.
     #[command(flatten)]
-    sampling: Sampling,
-    #[command(flatten)]
-    plan: PlanOptions,
-    // The vehicle the curve is planned for and the mission flies.
-    #[command(flatten)]
-    vehicle: VehicleOptions,
+    request: RequestOptions,
 }
 
 /// The mission options of `bppt export` (defaults: [`MissionOptions::default`]).
@@ -350,12 +346,10 @@ pub fn cmd_export(args: ExportArgs) -> Result<(), String> {
             "--scale must be a number of pixels per metre > 0, got {scale}"
         ));
     }
-    let mission = args.mission.options(&args.vehicle);
+    let mission = args.mission.options(&args.request.vehicle);
     mission.validate().map_err(|e| e.to_string())?;
     // The curve is planned for the vehicle that will fly it.
-    let request = args
-        .plan
-        .request(args.sampling.samples, args.sampling.step, &args.vehicle);
+    let request = args.request.request();
     let path = &args.map;
     let map = load_map(path)?;
     let result = plan(&map, &request).map_err(|e| e.to_string())?;

@@ -26,7 +26,7 @@ mod io_commands;
 mod options;
 mod scenarios;
 
-use options::{PlanOptions, Sampling, VehicleOptions};
+use options::RequestOptions;
 use serde_json::{Value, json};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -77,11 +77,7 @@ struct PlanArgs {
     #[arg(value_name = "MAP.json")]
     map: String,
     #[command(flatten)]
-    sampling: Sampling,
-    #[command(flatten)]
-    plan: PlanOptions,
-    #[command(flatten)]
-    vehicle: VehicleOptions,
+    request: RequestOptions,
     /// Record what the planner explored (`trace` in the JSON)
     #[arg(long, help_heading = "Output")]
     trace: bool,
@@ -194,9 +190,7 @@ fn load_map(path: &str) -> Result<Map, String> {
 fn cmd_plan(args: PlanArgs) -> Result<(), String> {
     let request = PlanRequest {
         trace: args.trace,
-        ..args
-            .plan
-            .request(args.sampling.samples, args.sampling.step, &args.vehicle)
+        ..args.request.request()
     };
     let flight_request = flight_request_from(&args.fly, &request)?;
     let path = args.map;

@@ -69,6 +69,25 @@ pub struct VehicleOptions {
     pub max_turn_rate: f64,
 }
 
+/// Every option of one plan request: `L`, `Δ`, the planner's and the vehicle's.
+#[derive(Args, Clone, Debug)]
+pub struct RequestOptions {
+    #[command(flatten)]
+    pub sampling: Sampling,
+    #[command(flatten)]
+    pub plan: PlanOptions,
+    #[command(flatten)]
+    pub vehicle: VehicleOptions,
+}
+
+impl RequestOptions {
+    /// The request (no trace).
+    pub fn request(&self) -> PlanRequest {
+        let s = &self.sampling;
+        self.plan.request(s.samples, s.step, &self.vehicle)
+    }
+}
+
 impl PlanOptions {
     /// The request of `L` positions at step `Δ` for `vehicle` (no trace).
     pub fn request(&self, samples: usize, step: f64, vehicle: &VehicleOptions) -> PlanRequest {
