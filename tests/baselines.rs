@@ -7,7 +7,7 @@ mod common;
 
 use bppt::{FlightRequest, Map, Mode, Obstacle, PlanRequest, Point, Status, World, fly, plan};
 use common::independent::{dense_hits, free};
-use rand::{RngExt, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 const BASELINES: [Mode; 3] = [Mode::Prm, Mode::Rrt, Mode::RrtConnect];
@@ -16,26 +16,7 @@ const BASELINES: [Mode; 3] = [Mode::Prm, Mode::Rrt, Mode::RrtConnect];
 const DENSE: f64 = 0.05;
 
 fn paper_map(n: u8) -> Map {
-    let path = format!("{}/maps/paper-area-{n}.json", env!("CARGO_MANIFEST_DIR"));
-    Map::from_json_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-fn random_map(rng: &mut ChaCha8Rng) -> Map {
-    let (w, h) = (rng.random_range(60.0..200.0), rng.random_range(60.0..200.0));
-    let mut m = Map::new(w, h, Point::new(3.0, 3.0), Point::new(w - 3.0, h - 3.0));
-    for _ in 0..rng.random_range(0..20) {
-        let (ow, oh) = (rng.random_range(2.0..40.0), rng.random_range(2.0..40.0));
-        let o = Obstacle::new(
-            rng.random_range(0.0..w - ow),
-            rng.random_range(0.0..h - oh),
-            ow,
-            oh,
-        );
-        if o.rect().distance_to_point(m.start) > 1.0 && o.rect().distance_to_point(m.goal) > 1.0 {
-            m.obstacles.push(o);
-        }
-    }
-    m
+    common::shipped_map(&format!("paper-area-{n}.json"))
 }
 
 /// Asserts what every found baseline path must hold; returns whether it was found.
@@ -105,7 +86,7 @@ fn every_baseline_path_on_random_maps_is_clear() {
     let mut rng = ChaCha8Rng::seed_from_u64(12);
     let mut found = [0; 3];
     for i in 0..25 {
-        let map = random_map(&mut rng);
+        let map = common::random_map(&mut rng, 60.0..200.0, 0..20);
         for (k, mode) in BASELINES.into_iter().enumerate() {
             let req = PlanRequest {
                 mode,

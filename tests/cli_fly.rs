@@ -1,14 +1,9 @@
 //! `bppt plan --fly`: the flight block of the JSON contract and the bad-input exits.
 
-use serde_json::Value;
-use std::process::Command;
+mod common;
 
-fn bppt(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bppt"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::cli::run as bppt;
+use serde_json::Value;
 
 #[test]
 fn plan_json_with_fly_has_the_flight_block() {

@@ -1,27 +1,20 @@
 //! `bppt import` and `bppt export` end to end on a small grid written to a temporary folder.
 
+mod common;
+
 use std::path::PathBuf;
-use std::process::Command;
 
 const GRID: &str = "type octile\nheight 8\nwidth 12\nmap\n............\n............\n...@@@@.....\n...@@@@.....\n...@@@@.....\n...@@@@.....\n............\n............\n";
 const SCEN: &str = "version 1\n0\tg.map\t12\t8\t0\t7\t11\t0\t12.5\n";
 
 fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("bppt-cli-io-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::cli::temp_dir("cli-io", name)
 }
 
+/// (succeeded, stdout, stderr) of `bppt ARGS`.
 fn bppt(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let (code, out, err) = common::cli::run_text(args);
+    (code == 0, out, err)
 }
 
 #[test]

@@ -2,17 +2,9 @@
 
 mod common;
 
+use common::cli::run as bppt;
 use common::independent;
 use serde_json::Value;
-use std::process::Command;
-
-fn bppt(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bppt"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap()
-}
 
 #[test]
 fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
@@ -76,8 +68,7 @@ fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
 
 #[test]
 fn bad_input_exits_2_with_one_line_naming_the_problem() {
-    let dir = std::env::temp_dir().join(format!("bppt-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::cli::temp_dir("cli", "plan");
     let bad = dir.join("bad.json");
     std::fs::write(&bad, r#"{"version": 1, "width": 200, "height": 150, "start": [1, 1], "goal": [9, 9], "obstacles": [{"x": 5, "y": 5, "w": -2, "h": 3}]}"#).unwrap();
     let cases: [(&[&str], &str); 4] = [

@@ -10,7 +10,7 @@ mod common;
 use bppt::io::import::{DroppedFileOptions, import_by_name, import_movingai, parse_scenarios};
 use bppt::{FlightRequest, Map, Obstacle, PlanRequest, Point, Status, World, fly, plan};
 use common::independent::{dense, eval, free};
-use rand::{RngExt, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 /// The flown trajectory stays this close to the curve (the target).
@@ -77,30 +77,12 @@ fn assert_flyable(map: &Map, req: &PlanRequest, what: &str) -> f64 {
     p.stats.length
 }
 
-fn random_map(rng: &mut ChaCha8Rng) -> Map {
-    let (w, h) = (rng.random_range(80.0..300.0), rng.random_range(80.0..300.0));
-    let mut m = Map::new(w, h, Point::new(3.0, 3.0), Point::new(w - 3.0, h - 3.0));
-    for _ in 0..rng.random_range(0..25) {
-        let (ow, oh) = (rng.random_range(2.0..40.0), rng.random_range(2.0..40.0));
-        let o = Obstacle::new(
-            rng.random_range(0.0..w - ow),
-            rng.random_range(0.0..h - oh),
-            ow,
-            oh,
-        );
-        if o.rect().distance_to_point(m.start) > 1.0 && o.rect().distance_to_point(m.goal) > 1.0 {
-            m.obstacles.push(o);
-        }
-    }
-    m
-}
-
 #[test]
 fn every_found_curve_on_random_maps_is_clear_within_the_bound_and_flown() {
     let mut rng = ChaCha8Rng::seed_from_u64(2026);
     let (mut found, mut tight, mut none) = (0, 0, 0);
     for i in 0..60 {
-        let map = random_map(&mut rng);
+        let map = common::random_map(&mut rng, 80.0..300.0, 0..25);
         let req = PlanRequest {
             seed: i,
             ..PlanRequest::default()

@@ -7,23 +7,12 @@ use bppt::io::import::imagery::encode_gray_png;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("bppt-hostile-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+mod common;
 
-/// Runs `bppt` and returns (exit code, stdout, stderr).
-fn bppt(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+use common::cli::run_text as bppt;
+
+fn temp_dir(name: &str) -> PathBuf {
+    common::cli::temp_dir("hostile", name)
 }
 
 /// Exit 2 with one line on stderr that contains `needle`.

@@ -4,7 +4,10 @@
 use bppt::io::export::{self, MissionOptions, Waypoints};
 use bppt::io::import::{self, Cover, GeoJsonOptions, Grid, OccupancyOptions, ProjectedExtent};
 use bppt::{Map, Mode, PlanRequest, Status, World, plan};
+use common::shipped_map;
 use std::path::{Path, PathBuf};
+
+mod common;
 
 fn data_dir(sub: &str) -> Option<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -19,14 +22,6 @@ fn data_dir(sub: &str) -> Option<PathBuf> {
         );
         None
     }
-}
-
-fn shipped(name: &str) -> Map {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("maps")
-        .join(name);
-    Map::from_json_str(&std::fs::read_to_string(&path).unwrap())
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// Every blocked cell is covered by exactly one obstacle and every free cell by none.
@@ -143,7 +138,7 @@ fn atlanta_footprints_import_in_utm_with_the_tile_extent() {
     );
     assert_eq!(
         map.obstacles,
-        shipped("atlanta.json").obstacles,
+        shipped_map("atlanta.json").obstacles,
         "maps/atlanta.json is up to date"
     );
 }
@@ -243,7 +238,7 @@ fn occupancy_images_cover_exactly_their_dark_pixels() {
 
 #[test]
 fn shipped_real_maps_load_with_attribution_and_images() {
-    let atlanta = shipped("atlanta.json");
+    let atlanta = shipped_map("atlanta.json");
     assert!(
         atlanta
             .attribution
@@ -270,7 +265,7 @@ fn shipped_real_maps_load_with_attribution_and_images() {
     ));
     let info = decoder.read_info().unwrap();
     assert_eq!((info.info().width, info.info().height), (900, 900));
-    let helsinki = shipped("helsinki.json");
+    let helsinki = shipped_map("helsinki.json");
     assert!(
         helsinki
             .attribution
@@ -283,7 +278,7 @@ fn shipped_real_maps_load_with_attribution_and_images() {
 
 #[test]
 fn the_atlanta_map_exports_a_mission_ending_at_the_goal() {
-    let map = shipped("atlanta.json");
+    let map = shipped_map("atlanta.json");
     let result = plan(
         &map,
         &PlanRequest {

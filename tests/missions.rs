@@ -2,19 +2,17 @@
 //! the curve (checked densely), every chord clear, the fence within budget, clockwise and
 //! holding each kept footprint, and the exported flight ending at the goal.
 
+mod common;
+
 use bppt::io::export::fence::outline::{contains, signed_area2};
 use bppt::io::export::waypoints::{chord_error, waypoints_along};
 use bppt::io::export::{MissionOptions, Waypoints, build_mission};
-use bppt::{FlightRequest, Map, PlanRequest, Status, World, fly, plan};
-
-fn shipped(name: &str) -> Map {
-    Map::from_json_str(&std::fs::read_to_string(format!("maps/{name}")).unwrap()).unwrap()
-}
+use bppt::{FlightRequest, PlanRequest, Status, World, fly, plan};
 
 #[test]
 fn city_missions_keep_their_tolerance_their_clearance_and_their_fence_budget() {
     for name in ["atlanta.json", "helsinki.json"] {
-        let map = shipped(name);
+        let map = common::shipped_map(name);
         let p = plan(&map, &PlanRequest::default()).unwrap();
         assert_eq!(p.status, Status::Found, "{name}");
         let spline = p.spline.unwrap();

@@ -22,3 +22,40 @@ impl FixedRun {
 }
 
 pub mod independent;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+
+use bppt::{Map, Obstacle, Point};
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+use std::ops::Range;
+
+/// A map shipped in `maps/` (panics naming the file when it does not load).
+pub fn shipped_map(name: &str) -> Map {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("maps")
+        .join(name);
+    Map::from_json_str(&std::fs::read_to_string(&path).unwrap())
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// A random map: each side drawn from `side` metres, up to `obstacles` random rectangles of
+/// 2 to 40 m, none within 1 m of the start (3, 3) or the goal (3 m from the far corner).
+pub fn random_map(rng: &mut ChaCha8Rng, side: Range<f64>, obstacles: Range<i32>) -> Map {
+    let (w, h) = (rng.random_range(side.clone()), rng.random_range(side));
+    let mut m = Map::new(w, h, Point::new(3.0, 3.0), Point::new(w - 3.0, h - 3.0));
+    for _ in 0..rng.random_range(obstacles) {
+        let (ow, oh) = (rng.random_range(2.0..40.0), rng.random_range(2.0..40.0));
+        let o = Obstacle::new(
+            rng.random_range(0.0..w - ow),
+            rng.random_range(0.0..h - oh),
+            ow,
+            oh,
+        );
+        if o.rect().distance_to_point(m.start) > 1.0 && o.rect().distance_to_point(m.goal) > 1.0 {
+            m.obstacles.push(o);
+        }
+    }
+    m
+}
