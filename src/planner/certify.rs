@@ -6,9 +6,9 @@
 //! control points either lies on one polygon edge (a segment already tested clear) or inside
 //! the corner triangle `(V - (k-1) r u_in, V, V + (k-1) r u_out)`. By the convex-hull property
 //! the curve lies in the union of those sets, so the curve is clear once every corner
-//! triangle is: a corner whose triangle is not clear has its `r` shrunk (Step 8, refine) until
-//! it is (by bisection, to the largest clear radius), or until `r` falls below [`MIN_CORNER_RADIUS`], when the corner becomes sharp
-//! (`r = 0`: the curve passes through `V`).
+//! triangle is. So the radii are chosen before the one fit: a corner whose triangle is not
+//! clear has its `r` bisected down to the largest clear radius (Step 8, refine), and below
+//! [`MIN_CORNER_RADIUS`] it becomes sharp (`r = 0`: the curve passes through `V`).
 
 use crate::curve::bspline::BSpline;
 use crate::geometry::point::{Point, Vec2};
@@ -20,67 +20,58 @@ pub const MIN_CORNER_RADIUS: f64 = 1e-3;
 /// Bisection steps for a blocked corner's radius (to 1/4096 of its first radius).
 const BISECTION_STEPS: usize = 12;
 
-/// A certified fit and how it was reached.
+/// A certified fit: the curve, and what the corners gave up to be clear.
 #[derive(Clone, Debug)]
 pub struct CertifiedFit {
     /// The curve.
     pub spline: BSpline,
-    /// Rounds of corner shrinking needed (1 when the first fit was clear).
-    pub rounds: usize,
-    /// Per round, the polygon vertices whose corner was shrunk.
-    pub shrunk: Vec<Vec<Point>>,
-    /// Corners that had to be made sharp.
+    /// Corners whose triangle was blocked at the first radius, so it was bisected.
+    pub shrunk_corners: usize,
+    /// Corners that are sharp (`r = 0`: every corner at degree 1, else where even
+    /// [`MIN_CORNER_RADIUS`] was blocked).
     pub sharp_corners: usize,
 }
 
-/// Fits the certified curve of `degree` to a polygon whose every edge is clear in `world`.
+/// Fits the certified curve of `degree` to a polygon whose every edge is clear in `world`:
+/// one fit, its corner radii chosen first (Step 6, and Step 8's refine per blocked corner).
 pub fn fit_certified(
     polygon: &[Point],
     degree: usize,
     world: &World,
 ) -> Result<CertifiedFit, crate::curve::bspline::SplineError> {
-    let m = polygon.len();
-    let corners = m.saturating_sub(2);
     let reach = degree.saturating_sub(1) as f64;
-    let mut radius: Vec<f64> = (1..m.saturating_sub(1))
-        .map(|i| {
-            if reach == 0.0 {
-                0.0
-            } else {
-                edge_len(polygon, i - 1).min(edge_len(polygon, i)) / (2.0 * reach)
-            }
-        })
+    let corners: Vec<(f64, bool)> = (1..polygon.len().saturating_sub(1))
+        .map(|i| corner_radius(polygon, i, reach, world))
         .collect();
-    // Step 8, refine: a blocked corner gets the largest clear radius below its first one. The
-    // corner triangle grows with the radius (the smaller is inside the larger), so whether it
-    // is clear is monotone in the radius and bisection finds the boundary.
-    let free =
-        |c: usize, r: f64| world.convex_polygon_free(&corner_triangle(polygon, c + 1, reach * r));
-    let blocked: Vec<usize> = (0..corners)
-        .filter(|&c| radius[c] > 0.0 && !free(c, radius[c]))
-        .collect();
-    for &c in &blocked {
-        let (mut lo, mut hi) = (0.0, radius[c]);
-        for _ in 0..BISECTION_STEPS {
-            let mid = 0.5 * (lo + hi);
-            if free(c, mid) { lo = mid } else { hi = mid }
-        }
-        radius[c] = if lo < MIN_CORNER_RADIUS { 0.0 } else { lo };
-    }
-    let rounds = if blocked.is_empty() { 1 } else { 2 };
-    let shrunk = if blocked.is_empty() {
-        Vec::new()
-    } else {
-        vec![blocked.iter().map(|&c| polygon[c + 1]).collect()]
-    };
-    let sharp_corners = radius.iter().filter(|&&r| r == 0.0).count();
+    let radius: Vec<f64> = corners.iter().map(|&(r, _)| r).collect();
     let control = control_points(polygon, &radius, degree);
     Ok(CertifiedFit {
         spline: BSpline::clamped_uniform(control, degree)?,
-        rounds,
-        shrunk,
-        sharp_corners,
+        shrunk_corners: corners.iter().filter(|&&(_, shrunk)| shrunk).count(),
+        sharp_corners: radius.iter().filter(|&&r| r == 0.0).count(),
     })
+}
+
+/// The radius of corner `i` (a polygon vertex) and whether it was shrunk. First half the
+/// shorter of its edges over `reach`, so neighbouring corners never overlap; Step 8, refine:
+/// a blocked corner gets the largest clear radius below that. The corner triangle grows with
+/// the radius (the smaller is inside the larger), so whether it is clear is monotone in the
+/// radius and bisection finds the boundary; below [`MIN_CORNER_RADIUS`] the corner is sharp.
+fn corner_radius(polygon: &[Point], i: usize, reach: f64, world: &World) -> (f64, bool) {
+    if reach == 0.0 {
+        return (0.0, false);
+    }
+    let first = edge_len(polygon, i - 1).min(edge_len(polygon, i)) / (2.0 * reach);
+    let free = |r: f64| world.convex_polygon_free(&corner_triangle(polygon, i, reach * r));
+    if first <= 0.0 || free(first) {
+        return (first, false);
+    }
+    let (mut lo, mut hi) = (0.0, first);
+    for _ in 0..BISECTION_STEPS {
+        let mid = 0.5 * (lo + hi);
+        if free(mid) { lo = mid } else { hi = mid }
+    }
+    (if lo < MIN_CORNER_RADIUS { 0.0 } else { lo }, true)
 }
 
 fn edge_len(p: &[Point], i: usize) -> f64 {
@@ -156,7 +147,7 @@ mod tests {
             assert!(fit.spline.eval(0.0).distance(poly[0]) < 1e-12);
             assert!(fit.spline.eval(1.0).distance(poly[3]) < 1e-12);
             if k > 1 {
-                assert!(fit.rounds > 1, "degree {k} needed shrinking");
+                assert!(fit.shrunk_corners > 0, "degree {k} needed shrinking");
             }
         }
     }
@@ -171,8 +162,7 @@ mod tests {
             Point::new(100.0, 100.0),
         ];
         let fit = fit_certified(&poly, 3, &w).unwrap();
-        assert_eq!(fit.rounds, 1);
-        assert_eq!(fit.sharp_corners, 0);
+        assert_eq!((fit.shrunk_corners, fit.sharp_corners), (0, 0));
         assert_eq!(fit.spline.control_points().len(), 2 + 5);
     }
 }
