@@ -17,11 +17,12 @@
 
 use crate::curve::bspline::BSpline;
 use crate::geometry::point::{Point, Vec2};
+use crate::uav::flight_curve::FlightCurve;
 use crate::uav::guidance::{FollowGains, Tracker, turn_rate_command};
 use crate::uav::models::{
     AutopilotCommand, CourseModel, PathGenerator, Pose, SixState, SixStateModel,
 };
-use crate::uav::timing::{ArcLengthTable, PathTiming, timing_from_table};
+use crate::uav::timing::{PathTiming, timing_of};
 use crate::world::collision::World;
 use serde::Serialize;
 
@@ -150,9 +151,10 @@ pub fn fly(
 ) -> Result<Flight, FlightError> {
     request.validate()?;
     validate_curve(spline, request.timing_spacing)?;
+    let curve = FlightCurve::new(spline, request.timing_spacing);
     let (t0, t1) = spline.domain();
     let start = spline.eval(t0);
-    let tangent = spline.derivative().eval(t0);
+    let tangent = curve.d1(t0);
     // A curve that starts at rest (repeated first control points) heads towards its next point.
     let dir = if tangent.length() > 0.0 {
         tangent
@@ -160,7 +162,7 @@ pub fn fly(
         spline.eval(t0 + START_PROBE * (t1 - t0)) - start
     };
     Ok(fly_checked(
-        spline,
+        &curve,
         world,
         request,
         Pose::new(start.x, start.y, dir.y.atan2(dir.x)),
@@ -181,18 +183,17 @@ pub fn fly_from(
             "start pose must be finite, got {start:?}"
         )));
     }
-    Ok(fly_checked(spline, world, request, start))
+    let curve = FlightCurve::new(spline, request.timing_spacing);
+    Ok(fly_checked(&curve, world, request, start))
 }
 
-/// The flight, request and curve already validated.
-fn fly_checked(spline: &BSpline, world: &World, request: &FlightRequest, start: Pose) -> Flight {
-    let d = spline.derivatives();
-    let table = ArcLengthTable::new(spline, &d.d1, request.timing_spacing);
-    let timing = timing_from_table(spline, &d, &table, request.speed, request.turn_rate_limit());
-    let mut tracker = Tracker::new(spline, &d, &table);
+/// The flight of a curve prepared once (request and curve already validated).
+fn fly_checked(curve: &FlightCurve, world: &World, request: &FlightRequest, start: Pose) -> Flight {
+    let timing = timing_of(curve, request.speed, request.turn_rate_limit());
+    let mut tracker = Tracker::new(curve);
     let mut sim = Simulation::new(request, start, world.altitude());
-    let goal = spline.eval(spline.domain().1);
-    let end = sim.run(&mut tracker, goal, table.length);
+    let goal = curve.point(curve.spline().domain().1);
+    let end = sim.run(curve, &mut tracker, goal);
     sim.finish(world, goal, end, timing)
 }
 
@@ -258,8 +259,9 @@ impl<'r> Simulation<'r> {
     }
 
     /// Steps until the goal, the end of the curve, or the budget.
-    fn run(&mut self, tracker: &mut Tracker, goal: Point, length: f64) -> FlightEnd {
+    fn run(&mut self, curve: &FlightCurve, tracker: &mut Tracker, goal: Point) -> FlightEnd {
         let req = self.request;
+        let length = curve.length();
         let travel = req.speed * req.dt;
         // An eq. (8) flight may start faster than v^c: the search reaches the faster step.
         let reach = travel.max(self.state.v * req.dt) * TRACKER_REACH_STEPS;
@@ -270,7 +272,7 @@ impl<'r> Simulation<'r> {
             if req.feed_forward_ahead {
                 // The held command acts over the whole step: feed forward the curvature at its
                 // middle, not at its start.
-                cp.curvature = tracker.curvature_at(cp.s + 0.5 * travel);
+                cp.curvature = curve.curvature_at_arc(cp.s + 0.5 * travel);
             }
             // Eqs. (9) and (10) fly at v = v^c; eq. (8) feeds forward its own speed.
             let u = turn_rate_command(&cp, pose.psi, self.state.v, &self.gains);

@@ -19,9 +19,9 @@
 //! cross-track error goes to zero on any curve. On the curve (`e = 0`, `ψ̃ = 0`) the
 //! feed-forward is `κ v`, the turn rate of the timing law.
 
-use crate::curve::bspline::{BSpline, Derivatives, signed_curvature};
+use crate::curve::bspline::signed_curvature;
 use crate::geometry::point::{Point, Vec2};
-use crate::uav::timing::ArcLengthTable;
+use crate::uav::flight_curve::FlightCurve;
 
 /// Default lookahead time: `L = v T`, seconds.
 pub const DEFAULT_LOOKAHEAD_TIME: f64 = 1.0;
@@ -64,32 +64,21 @@ pub struct ClosestPoint {
 /// closest point; the guidance then still steers it back to the tracked part of the curve.
 #[derive(Clone, Debug)]
 pub struct Tracker<'a> {
-    spline: &'a BSpline,
-    derivatives: &'a Derivatives,
-    table: &'a ArcLengthTable,
+    curve: &'a FlightCurve<'a>,
     segment: usize,
 }
 
 impl<'a> Tracker<'a> {
     /// A tracker at the start of the curve.
-    pub fn new(
-        spline: &'a BSpline,
-        derivatives: &'a Derivatives,
-        table: &'a ArcLengthTable,
-    ) -> Self {
-        Tracker {
-            spline,
-            derivatives,
-            table,
-            segment: 0,
-        }
+    pub fn new(curve: &'a FlightCurve<'a>) -> Self {
+        Tracker { curve, segment: 0 }
     }
 
     /// The closest point to `p` within about `reach` metres of arc from the last one.
     pub fn project(&mut self, p: Point, reach: f64) -> ClosestPoint {
         let (segment, fraction) = self.nearest_segment(p, reach);
         self.segment = segment;
-        let table = self.table;
+        let table = self.curve.table();
         let s = table.s_at(segment) + fraction * (table.s_at(segment + 1) - table.s_at(segment));
         let lo = table.points[segment.saturating_sub(1)].t;
         let hi = table.points[(segment + 2).min(table.points.len() - 1)].t;
@@ -97,16 +86,11 @@ impl<'a> Tracker<'a> {
         self.geometry(p, t, s, segment)
     }
 
-    /// The signed curvature at arc length `s` (clamped to the curve).
-    pub fn curvature_at(&self, s: f64) -> f64 {
-        let t = self.table.t_at(s.clamp(0.0, self.table.length));
-        signed_curvature(self.derivatives.d1.eval(t), self.derivatives.d2.eval(t))
-    }
-
     /// The table segment nearest `p` among those within reach, and the fraction along it.
     fn nearest_segment(&self, p: Point, reach: f64) -> (usize, f64) {
-        let pts = &self.table.points;
-        let w = (reach / self.table.spacing).ceil() as usize + SEARCH_MARGIN_SEGMENTS;
+        let table = self.curve.table();
+        let pts = &table.points;
+        let w = (reach / table.spacing).ceil() as usize + SEARCH_MARGIN_SEGMENTS;
         let first = self.segment.saturating_sub(w);
         let last = (self.segment + w).min(pts.len() - 2);
         let mut best = (self.segment, 0.0, f64::INFINITY);
@@ -124,9 +108,8 @@ impl<'a> Tracker<'a> {
     /// Newton steps on `g(t) = (s(t) - p)·s'(t) = 0`, kept in `[lo, hi]`.
     fn refine(&self, p: Point, mut t: f64, lo: f64, hi: f64) -> f64 {
         for _ in 0..PROJECTION_NEWTON_STEPS {
-            let c = self.spline.eval(t) - p;
-            let d1 = self.derivatives.d1.eval(t);
-            let d2 = self.derivatives.d2.eval(t);
+            let c = self.curve.point(t) - p;
+            let (d1, d2) = (self.curve.d1(t), self.curve.d2(t));
             let slope = d1.length_squared() + c.dot(d2);
             if slope <= 0.0 || !slope.is_finite() {
                 break;
@@ -137,11 +120,11 @@ impl<'a> Tracker<'a> {
     }
 
     fn geometry(&self, p: Point, t: f64, s: f64, segment: usize) -> ClosestPoint {
-        let point = self.spline.eval(t);
-        let d1 = self.derivatives.d1.eval(t);
-        let d2 = self.derivatives.d2.eval(t);
+        let point = self.curve.point(t);
+        let (d1, d2) = (self.curve.d1(t), self.curve.d2(t));
         // Where the parametrisation stops (a sharp corner) the table chord gives the direction.
-        let chord = self.table.points[segment + 1].point - self.table.points[segment].point;
+        let pts = &self.curve.table().points;
+        let chord = pts[segment + 1].point - pts[segment].point;
         let dir = if d1.length() > 1e-9 { d1 } else { chord };
         let tangent = if dir.length() > 0.0 {
             dir * (1.0 / dir.length())
@@ -202,6 +185,7 @@ pub fn wrap_angle(a: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::curve::bspline::BSpline;
     use std::f64::consts::PI;
 
     #[test]
@@ -223,9 +207,8 @@ mod tests {
         let spline =
             BSpline::clamped_uniform(vec![Point::new(0.0, 0.0), Point::new(100.0, 0.0)], 3)
                 .unwrap();
-        let d = spline.derivatives();
-        let table = ArcLengthTable::new(&spline, &d.d1, 0.5);
-        let mut tr = Tracker::new(&spline, &d, &table);
+        let curve = FlightCurve::new(&spline, 0.5);
+        let mut tr = Tracker::new(&curve);
         for i in 0..100 {
             let p = Point::new(i as f64 + 0.3, -2.0);
             let cp = tr.project(p, 2.0);
@@ -245,15 +228,14 @@ mod tests {
             Point::new(r * a.cos(), r * a.sin())
         });
         let spline = BSpline::clamped_uniform(pts.collect(), 3).unwrap();
-        let d = spline.derivatives();
-        let table = ArcLengthTable::new(&spline, &d.d1, 0.5);
-        let mut tr = Tracker::new(&spline, &d, &table);
+        let curve = FlightCurve::new(&spline, 0.5);
+        let mut tr = Tracker::new(&curve);
         for i in 0..=60 {
             let a = 0.2 + 2.7 * i as f64 / 60.0;
             let p = Point::new(0.8 * r * a.cos(), 0.8 * r * a.sin());
             let cp = tr.project(p, 5.0);
             // The residual (p - c) is normal to the curve, and the vehicle is left of it.
-            let tangent = d.d1.eval(cp.t);
+            let tangent = curve.d1(cp.t);
             assert!(
                 (p - cp.point).dot(tangent).abs() < 1e-8 * tangent.length(),
                 "a={a}"

@@ -2,6 +2,7 @@
 //! law of a curve, path-following guidance and the simulated flight.
 
 pub mod flight;
+pub mod flight_curve;
 pub mod guidance;
 pub mod models;
 pub mod rk4;

@@ -12,102 +12,13 @@
 //! turn rate ψ' = κ v,   feasible where |κ(s)| <= u_max / v
 //! ```
 
-use crate::curve::bspline::{BSpline, CurvePoint, Derivatives, signed_curvature};
-use crate::curve::derivative::DerivativeCurve;
+use crate::curve::bspline::{BSpline, signed_curvature};
 use crate::geometry::point::Point;
+use crate::uav::flight_curve::{FlightCurve, MIN_PARAMETRIC_SPEED};
 use serde::Serialize;
 
 /// Default arc-length spacing of the timing table and of the feasibility check, metres.
 pub const DEFAULT_TIMING_SPACING: f64 = 0.5;
-
-/// Parametric speeds `|s'(t)|` below this are treated as a stop of the parametrisation (a
-/// sharp corner), where the parameter rate is not finite.
-const MIN_PARAMETRIC_SPEED: f64 = 1e-12;
-
-/// Points of a curve at equal arc length, the table behind `t(s)`.
-///
-/// Invariant: `points[i]` lies at arc length `i * spacing` (the last one at `length`), at
-/// least two points.
-#[derive(Clone, Debug)]
-pub struct ArcLengthTable {
-    /// The spacing, metres.
-    pub spacing: f64,
-    /// The arc length of the curve, metres.
-    pub length: f64,
-    /// The table points.
-    pub points: Vec<CurvePoint>,
-    /// `|s'(t)|` at each table point.
-    pub parametric_speeds: Vec<f64>,
-}
-
-impl ArcLengthTable {
-    /// The table of `spline` at `spacing` metres (`d1` is its derivative).
-    pub fn new(spline: &BSpline, d1: &DerivativeCurve, spacing: f64) -> Self {
-        // Both ends are always in: `points_at_spacing` returns at least two points.
-        let points = spline.points_at_spacing(spacing);
-        let length = spline.length();
-        let parametric_speeds = points.iter().map(|p| d1.eval(p.t).length()).collect();
-        ArcLengthTable {
-            spacing,
-            length,
-            points,
-            parametric_speeds,
-        }
-    }
-
-    /// The arc length at table point `i`.
-    pub fn s_at(&self, i: usize) -> f64 {
-        if i + 1 >= self.points.len() {
-            self.length
-        } else {
-            self.spacing * i as f64
-        }
-    }
-
-    /// The table segment `[i, i + 1]` holding arc length `s` (clamped to the curve).
-    pub fn segment_of(&self, s: f64) -> usize {
-        let last = self.points.len() - 2;
-        if s <= 0.0 {
-            0
-        } else {
-            ((s / self.spacing) as usize).min(last)
-        }
-    }
-
-    /// The parameter `t(s)` at arc length `s`: cubic Hermite in the table, with the exact
-    /// slopes `dt/ds = 1 / |s'(t)|` at the ends of each segment.
-    pub fn t_at(&self, s: f64) -> f64 {
-        let i = self.segment_of(s);
-        let (s0, s1) = (self.s_at(i), self.s_at(i + 1));
-        let (t0, t1) = (self.points[i].t, self.points[i + 1].t);
-        let h = s1 - s0;
-        if h <= 0.0 {
-            return t0;
-        }
-        let secant = (t1 - t0) / h;
-        let slope = |speed: f64| {
-            if speed > MIN_PARAMETRIC_SPEED && 1.0 / speed < HERMITE_SLOPE_LIMIT * secant {
-                1.0 / speed
-            } else {
-                secant
-            }
-        };
-        let (m0, m1) = (
-            slope(self.parametric_speeds[i]),
-            slope(self.parametric_speeds[i + 1]),
-        );
-        let u = ((s - s0) / h).clamp(0.0, 1.0);
-        let (u2, u3) = (u * u, u * u * u);
-        (2.0 * u3 - 3.0 * u2 + 1.0) * t0
-            + (u3 - 2.0 * u2 + u) * h * m0
-            + (-2.0 * u3 + 3.0 * u2) * t1
-            + (u3 - u2) * h * m1
-    }
-}
-
-/// Hermite end slopes larger than this multiple of the secant slope (near a stop of the
-/// parametrisation) fall back to the secant, which keeps `t(s)` monotone there.
-const HERMITE_SLOPE_LIMIT: f64 = 3.0;
 
 /// The timing law at one table point.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -162,31 +73,25 @@ pub struct PathTiming {
     pub feasible: bool,
     /// Where the curve is too tight, in order.
     pub tight_sections: Vec<TightSection>,
-    /// The timing law at every table point (spacing [`ArcLengthTable::spacing`]).
+    /// The timing law at every table point (spacing `timing_spacing`, see
+    /// [`crate::uav::flight_curve::ArcLengthTable`]).
     pub profile: Vec<TimingSample>,
 }
 
 /// The timing law of `spline` flown at `speed` with turn rate limit `max_turn_rate`, sampled
 /// every `spacing` metres of arc length.
 pub fn timing_law(spline: &BSpline, speed: f64, max_turn_rate: f64, spacing: f64) -> PathTiming {
-    let d = spline.derivatives();
-    let table = ArcLengthTable::new(spline, &d.d1, spacing);
-    timing_from_table(spline, &d, &table, speed, max_turn_rate)
+    timing_of(&FlightCurve::new(spline, spacing), speed, max_turn_rate)
 }
 
-/// [`timing_law`] on a table already built.
-pub fn timing_from_table(
-    spline: &BSpline,
-    d: &Derivatives,
-    table: &ArcLengthTable,
-    speed: f64,
-    max_turn_rate: f64,
-) -> PathTiming {
+/// [`timing_law`] of a curve already prepared, at its table points.
+pub fn timing_of(curve: &FlightCurve, speed: f64, max_turn_rate: f64) -> PathTiming {
+    let table = curve.table();
     let profile: Vec<TimingSample> = (0..table.points.len())
-        .map(|i| sample(d, table, i, speed))
+        .map(|i| sample(curve, i, speed))
         .collect();
     let curvature_limit = max_turn_rate / speed;
-    let tight_sections = tight_sections(spline, &profile, curvature_limit);
+    let tight_sections = tight_sections(curve, &profile, curvature_limit);
     PathTiming {
         speed,
         max_turn_rate,
@@ -203,9 +108,10 @@ pub fn timing_from_table(
     }
 }
 
-fn sample(d: &Derivatives, table: &ArcLengthTable, i: usize, v: f64) -> TimingSample {
+fn sample(curve: &FlightCurve, i: usize, v: f64) -> TimingSample {
+    let table = curve.table();
     let t = table.points[i].t;
-    let (d1, d2) = (d.d1.eval(t), d.d2.eval(t));
+    let (d1, d2) = (curve.d1(t), curve.d2(t));
     let speed = d1.length();
     let moving = speed > MIN_PARAMETRIC_SPEED;
     let curvature = signed_curvature(d1, d2);
@@ -223,7 +129,7 @@ fn sample(d: &Derivatives, table: &ArcLengthTable, i: usize, v: f64) -> TimingSa
 }
 
 /// The runs of consecutive samples over `limit`, merged into sections.
-fn tight_sections(spline: &BSpline, profile: &[TimingSample], limit: f64) -> Vec<TightSection> {
+fn tight_sections(curve: &FlightCurve, profile: &[TimingSample], limit: f64) -> Vec<TightSection> {
     let mut out: Vec<TightSection> = Vec::new();
     let mut open = false;
     for p in profile {
@@ -237,14 +143,14 @@ fn tight_sections(spline: &BSpline, profile: &[TimingSample], limit: f64) -> Vec
                 sec.s_end = p.s;
                 if k > sec.max_curvature {
                     sec.max_curvature = k;
-                    sec.at = spline.eval(p.t);
+                    sec.at = curve.point(p.t);
                 }
             }
             _ => out.push(TightSection {
                 s_start: p.s,
                 s_end: p.s,
                 max_curvature: k,
-                at: spline.eval(p.t),
+                at: curve.point(p.t),
             }),
         }
         open = true;
@@ -263,27 +169,6 @@ mod tests {
             Point::new(radius * a.sin(), radius * (1.0 - a.cos()))
         });
         BSpline::clamped_uniform(pts.collect(), 3).unwrap()
-    }
-
-    #[test]
-    fn straight_line_reparametrised_by_arc_length() {
-        // Unevenly spaced collinear control points: the parametrisation is far from uniform,
-        // yet s(t(s)) must be the point at distance s along the line.
-        let pts = [0.0, 0.1, 0.9, 1.0].map(|f| Point::new(60.0 * f, 80.0 * f));
-        let spline = BSpline::clamped_uniform(pts.to_vec(), 3).unwrap();
-        let d = spline.derivatives();
-        // Near t = 0 the inverse t(s) has a singularity about 1 m away, so the table must be
-        // finer than that: 0.25 m gives about 1e-5 m.
-        let table = ArcLengthTable::new(&spline, &d.d1, 0.25);
-        assert!((table.length - 100.0).abs() < 1e-9);
-        for i in 0..=137 {
-            let s = 100.0 * i as f64 / 137.0;
-            let p = spline.eval(table.t_at(s));
-            assert!(
-                p.distance(Point::new(0.6 * s, 0.8 * s)) < 2e-5,
-                "s={s}: {p:?}"
-            );
-        }
     }
 
     #[test]
