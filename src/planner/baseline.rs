@@ -26,13 +26,8 @@ impl Run<'_> {
         let found = roadmap(&nodes, area, radius, |a, b| world.segment_free(a, b));
         self.stats.roadmap_nodes = nodes.len();
         self.stats.roadmap_edges = found.tested;
-        if let Some(t) = &mut self.trace {
-            t.roadmap_edges = found
-                .edges
-                .iter()
-                .map(|&(i, j)| [nodes[i as usize], nodes[j as usize]])
-                .collect();
-        }
+        let edge = |&(i, j): &(u32, u32)| [nodes[i as usize], nodes[j as usize]];
+        self.rec.roadmap(&mut found.edges.iter().map(edge));
         if found.path.is_empty() {
             return Ok(self.no_path(&format!(
                 "the roadmap of {} positions joined within {radius:.1} m (eq. (1)) does not \
@@ -54,7 +49,7 @@ impl Run<'_> {
             step: req.step,
             budget: req.max_iterations,
             seed: req.seed,
-            record: self.trace.is_some(),
+            record: self.rec.is_recording(),
         };
         let found = match req.mode {
             Mode::RrtConnect => problem.rrt_connect(),
@@ -65,11 +60,8 @@ impl Run<'_> {
         self.stats.iterations = found.iterations;
         self.stats.roadmap_nodes = found.nodes;
         self.stats.roadmap_edges = found.tested;
-        if let Some(t) = &mut self.trace {
-            t.samples = found.targets.iter().map(|t| t.0).collect();
-            t.free = found.targets.iter().map(|t| t.1).collect();
-            t.roadmap_edges = found.edges;
-        }
+        self.rec.positions(&mut found.targets.iter().copied());
+        self.rec.roadmap(&mut found.edges.iter().copied());
         if found.path.is_empty() {
             return Ok(self.no_path(&format!(
                 "the tree did not reach the goal in {} iterations of at most {} m: try more \
@@ -87,12 +79,10 @@ impl Run<'_> {
         }
         self.stats.positions_used = path.len();
         self.stats.selected = path.len().saturating_sub(2);
-        if let Some(t) = &mut self.trace {
-            t.chain = path.clone();
-        }
+        self.rec.selected(&path);
         let spline = BSpline::clamped_uniform(path.clone(), 1).expect("two or more finite points");
+        self.rec.fitted(&spline, &path);
         self.stats.check_points = check_at_spacing(&spline, self.world, self.request.step).checked;
-        self.record_fit(&spline, &path, Vec::new(), Vec::new());
         self.finish(Status::Found, Some(spline), None)
     }
 }

@@ -48,7 +48,7 @@ impl Run<'_> {
             kappa_max: req.max_turn_rate / req.speed,
             step: req.step,
             seed: req.seed,
-            record: self.trace.is_some(),
+            record: self.rec.is_recording(),
         };
         let Some(found) = search.run() else {
             return Ok(self.no_path(&format!(
@@ -63,11 +63,9 @@ impl Run<'_> {
         self.stats.roadmap_nodes = found.nodes;
         self.stats.densify_rounds = found.densify_rounds;
         self.stats.removed = found.path.len() - found.short.len();
-        if let Some(t) = &mut self.trace {
-            t.roadmap_edges = found.edges.clone();
-            t.chain = found.path.clone();
-            t.shortcut = found.short.clone();
-        }
+        self.rec.roadmap(&mut found.edges.iter().copied());
+        self.rec.selected(&found.path);
+        self.rec.shortcut(&found.short);
         if req.degree < 2 {
             // A polyline has corners, so no curvature bound holds: the clear polygon's fit.
             let fit = fit_certified(&found.short, req.degree, self.world)
@@ -88,8 +86,7 @@ impl Run<'_> {
 
     fn finish_fit(mut self, spline: BSpline, status: Status, reason: Option<String>) -> Plan {
         self.stats.check_points = check_at_spacing(&spline, self.world, self.request.step).checked;
-        let control = spline.control_points().to_vec();
-        self.record_fit(&spline, &control, Vec::new(), Vec::new());
+        self.rec.fitted(&spline, spline.control_points());
         self.finish(status, Some(spline), reason)
     }
 

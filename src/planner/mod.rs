@@ -27,6 +27,7 @@ pub mod neighbours;
 pub mod outcome;
 pub mod paper;
 pub mod prm;
+pub mod recorder;
 pub mod request;
 pub mod roadmap;
 pub mod rrt;
@@ -45,8 +46,9 @@ pub use request::{
 use crate::curve::bspline::BSpline;
 use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified};
 use crate::geometry::point::Point;
-use crate::planner::sampling::{SampleOrigin, grid_positions, subarea};
-use crate::planner::trace::{FitTrace, Trace};
+use crate::planner::recorder::{NoTrace, Recorder};
+use crate::planner::sampling::{grid_positions, subarea};
+use crate::planner::trace::Trace;
 use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
 use crate::world::collision::World;
 use crate::world::map::Map;
@@ -64,7 +66,13 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
     map.validate()?;
     request.validate(map)?;
     let world = World::new(map);
-    let mut run = Run {
+    let (mut trace, mut no_trace) = (Trace::default(), NoTrace);
+    let rec: &mut dyn Recorder = if request.trace {
+        &mut trace
+    } else {
+        &mut no_trace
+    };
+    let run = Run {
         map,
         world: &world,
         request,
@@ -72,33 +80,35 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
             curvature_bound: request.max_turn_rate / request.speed,
             ..Stats::default()
         },
-        trace: request.trace.then(Trace::default),
+        rec,
     };
+    run.steps()
+}
 
-    // Step 2: start and goal must be free.
-    if !world.point_free(map.start) {
-        return Ok(run.finish(
-            Status::InvalidStart,
-            None,
-            Some(blocked_reason("start", map.start, map, &world)),
-        ));
-    }
-    if !world.point_free(map.goal) {
-        return Ok(run.finish(
-            Status::InvalidGoal,
-            None,
-            Some(blocked_reason("goal", map.goal, map, &world)),
-        ));
-    }
-    if matches!(request.mode, Mode::Rrt | Mode::RrtConnect) {
-        return run.tree(); // draws its own positions, as many as it grows toward
-    }
-    let free = run.sample();
-    match request.mode {
-        Mode::Paper => run.paper(free),
-        Mode::Certified => run.certified(free),
-        Mode::Prm => run.prm(free),
-        Mode::Rrt | Mode::RrtConnect => unreachable!("handled above"),
+impl Run<'_> {
+    /// Steps 2 to 9 in the request's mode.
+    fn steps(mut self) -> Result<Plan, PlanError> {
+        let (map, world, request) = (self.map, self.world, self.request);
+
+        // Step 2: start and goal must be free.
+        if !world.point_free(map.start) {
+            let reason = blocked_reason("start", map.start, map, world);
+            return Ok(self.finish(Status::InvalidStart, None, Some(reason)));
+        }
+        if !world.point_free(map.goal) {
+            let reason = blocked_reason("goal", map.goal, map, world);
+            return Ok(self.finish(Status::InvalidGoal, None, Some(reason)));
+        }
+        if matches!(request.mode, Mode::Rrt | Mode::RrtConnect) {
+            return self.tree(); // draws its own positions, as many as it grows toward
+        }
+        let free = self.sample();
+        match request.mode {
+            Mode::Paper => self.paper(free),
+            Mode::Certified => self.certified(free),
+            Mode::Prm => self.prm(free),
+            Mode::Rrt | Mode::RrtConnect => unreachable!("handled above"),
+        }
     }
 }
 
@@ -128,12 +138,13 @@ fn blocked_reason(what: &str, p: Point, map: &Map, world: &World) -> String {
     }
 }
 
+/// One run's state: what it plans on, what it counts, and who hears of its steps.
 struct Run<'a> {
     map: &'a Map,
     world: &'a World,
     request: &'a PlanRequest,
     stats: Stats,
-    trace: Option<Trace>,
+    rec: &'a mut dyn Recorder,
 }
 
 impl Run<'_> {
@@ -144,26 +155,15 @@ impl Run<'_> {
         let area = self.world.area();
         let mut positions = Vec::new();
         grid_positions(&mut rng, area, req.step, req.samples, &mut positions);
-        let mut origins = Vec::new();
         if req.subarea_samples > 0 {
             // §4 (Fig. 13): M more positions around each obstacle.
-            let mut areas = Vec::new();
             for (i, &r) in self.world.obstacles().iter().enumerate() {
                 if let Some(sub) = subarea(r, self.world.clearance(), req.step, area) {
                     let before = positions.len();
                     grid_positions(&mut rng, sub, req.step, req.subarea_samples, &mut positions);
-                    if self.trace.is_some() {
-                        origins.resize(before, SampleOrigin::Area);
-                        origins.resize(
-                            positions.len(),
-                            SampleOrigin::SubArea(self.world.source_index(i)),
-                        );
-                        areas.push(sub);
-                    }
+                    let obstacle = self.world.source_index(i);
+                    self.rec.subarea(obstacle, sub, before..positions.len());
                 }
-            }
-            if let Some(t) = &mut self.trace {
-                t.subareas = areas;
             }
         }
         let flags: Vec<bool> = positions
@@ -178,32 +178,9 @@ impl Run<'_> {
             .collect();
         self.stats.samples = positions.len();
         self.stats.free_samples = free.len();
-        if let Some(t) = &mut self.trace {
-            if !origins.is_empty() {
-                origins.resize(positions.len(), SampleOrigin::Area);
-            }
-            t.sample_origin = origins;
-            t.samples = positions;
-            t.free = flags;
-        }
+        self.rec
+            .positions(&mut positions.iter().copied().zip(flags.iter().copied()));
         free
-    }
-
-    fn record_fit(
-        &mut self,
-        spline: &BSpline,
-        polygon: &[Point],
-        removed: Vec<usize>,
-        hits: Vec<Point>,
-    ) {
-        if let Some(t) = &mut self.trace {
-            t.fits.push(FitTrace {
-                control_points: polygon.to_vec(),
-                removed,
-                hits,
-                curve: drawing_polyline(spline),
-            });
-        }
     }
 
     fn no_path(self, reason: &str) -> Plan {
@@ -219,16 +196,14 @@ impl Run<'_> {
             self.stats.flyable = self.stats.continuous_clear
                 && !polyline_corner(s)
                 && self.stats.max_curvature <= self.stats.curvature_bound * (1.0 + CURVATURE_SLACK);
-            if let Some(t) = &mut self.trace {
-                t.curve = drawing_polyline(s);
-            }
+            self.rec.found(s);
         }
         Plan {
             status,
             reason,
             spline,
             stats: self.stats,
-            trace: self.trace,
+            trace: self.rec.take(),
         }
     }
 }
@@ -257,12 +232,6 @@ fn polyline_corner(spline: &BSpline) -> bool {
                 && lb > 0.0
                 && (a.cross(b).abs() > STRAIGHT_TOLERANCE * la * lb || a.dot(b) < 0.0)
         })
-}
-
-/// A polyline for drawing a curve: 12 points per span.
-fn drawing_polyline(spline: &BSpline) -> Vec<Point> {
-    let spans = spline.spans().count().max(1);
-    spline.polyline((spans * 12).clamp(2, 20_000))
 }
 
 #[cfg(test)]

@@ -23,9 +23,7 @@ impl Run<'_> {
             .chain(chain.iter().map(|&i| grid.points()[i]))
             .chain(std::iter::once(goal))
             .collect();
-        if let Some(t) = &mut self.trace {
-            t.chain = polygon.clone();
-        }
+        self.rec.selected(&polygon);
         // Each polygon vertex keeps an id, so that a span's check result can be reused while
         // the k + 1 control points it depends on (and its place among the clamped end spans)
         // stay the same: a uniform B-spline's span is fixed by its control points alone.
@@ -36,6 +34,7 @@ impl Run<'_> {
             let spline = BSpline::clamped_uniform(polygon.clone(), k)
                 .expect("degree validated, points finite");
             self.stats.iterations += 1;
+            self.rec.fitted(&spline, &polygon);
             // Step 7: check it, span by span, then at spacing Δ along the whole curve.
             let mut hits = self.span_checks(&spline, &ids, &mut cache);
             if hits.is_empty() {
@@ -45,17 +44,12 @@ impl Run<'_> {
             }
             if hits.is_empty() {
                 self.stats.positions_used = polygon.len();
-                self.record_fit(&spline, &polygon, Vec::new(), Vec::new());
                 return Ok(self.finish(Status::Found, Some(spline), None));
             }
+            self.rec.hits(&mut hits.iter().map(|h| h.point));
             // Step 8: remove the control points that carry a colliding point.
             let removed = removals(&spline, &polygon, &hits);
-            self.record_fit(
-                &spline,
-                &polygon,
-                removed.clone(),
-                hits.iter().map(|h| h.point).collect(),
-            );
+            self.rec.pruned(&removed);
             if removed.is_empty() {
                 return Ok(self.no_path(
                     "the curve still hits an obstacle after every removable control point was removed: \

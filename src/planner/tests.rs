@@ -244,3 +244,34 @@ fn subarea_positions_lie_around_obstacles() {
             .all(|&o| o == SampleOrigin::Area)
     );
 }
+
+#[test]
+fn no_mode_depends_on_whether_a_trace_is_recorded() {
+    let m = map_with_block();
+    for mode in [
+        Mode::Paper,
+        Mode::Certified,
+        Mode::Prm,
+        Mode::Rrt,
+        Mode::RrtConnect,
+    ] {
+        let req = PlanRequest {
+            samples: 300,
+            seed: 3,
+            subarea_samples: 20,
+            mode,
+            ..PlanRequest::default()
+        };
+        let a = plan(&m, &req).unwrap();
+        let b = plan(&m, &PlanRequest { trace: true, ..req }).unwrap();
+        assert!(a.trace.is_none(), "{mode:?}");
+        assert_eq!(
+            (a.status, &a.spline, &a.stats, &a.reason),
+            (b.status, &b.spline, &b.stats, &b.reason),
+            "{mode:?}"
+        );
+        let t = b.trace.unwrap();
+        assert_eq!(t.samples.len(), t.free.len(), "{mode:?}");
+        assert_eq!(t.curve.is_empty(), b.spline.is_none(), "{mode:?}");
+    }
+}

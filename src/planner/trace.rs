@@ -1,7 +1,7 @@
 //! What a run did, step by step, for the page's animation and for teaching.
 //!
-//! Recorded only when [`crate::PlanRequest::trace`] is set; a run without it allocates none
-//! of this.
+//! Recorded only when [`crate::PlanRequest::trace`] is set, by the run's
+//! [`crate::planner::recorder::Recorder`]; a run without it allocates none of this.
 
 use crate::geometry::point::Point;
 use crate::geometry::rect::Rect;
@@ -38,7 +38,7 @@ pub struct FitTrace {
     pub control_points: Vec<Point>,
     /// Indices into `control_points` removed after this fit (Step 8).
     pub removed: Vec<usize>,
-    /// Check points in collision (Step 7); in certified mode, the corners shrunk.
+    /// Check points in collision (Step 7).
     pub hits: Vec<Point>,
     /// The fitted curve as a polyline.
     pub curve: Vec<Point>,
