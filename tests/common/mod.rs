@@ -23,7 +23,6 @@ impl FixedRun {
 
 pub mod independent;
 
-#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 
 use bppt::{Map, Obstacle, Point};
