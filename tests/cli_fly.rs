@@ -1,14 +1,9 @@
 //! `bppt plan --fly`: the flight block of the JSON contract and the bad-input exits.
 
-use serde_json::Value;
-use std::process::Command;
+mod common;
 
-fn bppt(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bppt"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::cli::run as bppt;
+use serde_json::Value;
 
 #[test]
 fn plan_json_with_fly_has_the_flight_block() {
@@ -110,7 +105,11 @@ fn bad_flight_options_exit_2_naming_the_field() {
     );
     let out = bppt(&["plan", "maps/paper-area-1.json", "--dt", "0.1"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("need --fly"));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("required arguments were not provided: --fly") && err.lines().count() == 1,
+        "{err}"
+    );
 }
 
 #[test]
