@@ -60,5 +60,16 @@ fn bench_plans(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_plans);
+fn bench_parse(c: &mut Criterion) {
+    // The page sends its map with every plan: reading it is part of every replan.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/helsinki.json");
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return;
+    };
+    c.bench_function("read map/helsinki", |b| {
+        b.iter(|| Map::from_json_str(&text))
+    });
+}
+
+criterion_group!(benches, bench_plans, bench_parse);
 criterion_main!(benches);

@@ -276,10 +276,35 @@ pub fn points_at_spacing(spline: JsValue, step: f64) -> Result<Float64Array, JsE
     Ok(flat(&pts))
 }
 
+/// A map object (or its JSON text), read through `JSON.stringify` and serde_json: for a city
+/// of thousands of obstacles several times faster than serde-wasm-bindgen's walk over the
+/// object's properties, which the page pays on every replan while a building is dragged.
 fn read_map(map: JsValue) -> Result<Map, JsError> {
+    let text = match map.as_string() {
+        Some(text) => text,
+        None => js_sys::JSON::stringify(&map)
+            .ok()
+            .and_then(|t| t.as_string())
+            .ok_or_else(|| JsError::new("map: expected a map object or its JSON text"))?,
+    };
+    if let Some(map) = LAST_MAP.with_borrow(|last| {
+        last.as_ref()
+            .filter(|(t, _)| *t == text)
+            .map(|(_, m)| m.clone())
+    }) {
+        return Ok(map);
+    }
     let value: serde_json::Value =
-        serde_wasm_bindgen::from_value(map).map_err(|e| JsError::new(&format!("map: {e}")))?;
-    Map::from_value(&value).map_err(|e| JsError::new(&e.to_string()))
+        serde_json::from_str(&text).map_err(|e| JsError::new(&format!("map: {e}")))?;
+    let map = Map::from_value(&value).map_err(|e| JsError::new(&e.to_string()))?;
+    LAST_MAP.set(Some((text, map.clone())));
+    Ok(map)
+}
+
+thread_local! {
+    /// The last map read and its JSON text: the page's worker plans and then flies the same
+    /// map, and reads it once.
+    static LAST_MAP: std::cell::RefCell<Option<(String, Map)>> = const { std::cell::RefCell::new(None) };
 }
 
 fn read_request(request: JsValue) -> Result<PlanRequest, JsError> {

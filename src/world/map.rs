@@ -283,7 +283,10 @@ impl Map {
             Some(Value::Array(items)) => items
                 .iter()
                 .enumerate()
-                .map(|(i, v)| read_obstacle(v, &format!("obstacles[{i}]")))
+                .map(|(i, v)| {
+                    well_formed_obstacle(v)
+                        .map_or_else(|| read_obstacle(v, &format!("obstacles[{i}]")), Ok)
+                })
                 .collect::<Result<_, _>>()?,
             Some(_) => {
                 return Err(MapError::WrongType {
@@ -349,7 +352,9 @@ impl Map {
         }
         finite_non_negative("clearance", self.clearance)?;
         for (i, o) in self.obstacles.iter().enumerate() {
-            o.validate(&format!("obstacles[{i}]"))?;
+            if !o.is_valid() {
+                o.validate(&format!("obstacles[{i}]"))?;
+            }
         }
         if let Some(b) = &self.background {
             finite("background.x", b.x)?;
@@ -392,6 +397,18 @@ impl Obstacle {
         Rect::from_origin_size(self.x, self.y, self.w, self.h)
     }
 
+    /// Whether [`Obstacle::validate`] passes (without naming anything: the check of every
+    /// plan, cheap for maps of thousands of obstacles).
+    fn is_valid(&self) -> bool {
+        self.x.is_finite()
+            && self.y.is_finite()
+            && self.w.is_finite()
+            && self.w > 0.0
+            && self.h.is_finite()
+            && self.h > 0.0
+            && self.height.is_none_or(|h| h.is_finite() && h >= 0.0)
+    }
+
     fn validate(&self, at: &str) -> Result<(), MapError> {
         finite(&format!("{at}.x"), self.x)?;
         finite(&format!("{at}.y"), self.y)?;
@@ -428,6 +445,36 @@ const BACKGROUND_KEYS: [&str; 5] = ["image", "x", "y", "width", "height"];
 
 /// The keys of an origin.
 const ORIGIN_KEYS: [&str; 3] = ["lat", "lon", "rotation"];
+
+/// The obstacle `v` when it is well formed (only known keys, numbers where numbers go), read
+/// without naming anything: the path of every plan the page sends. `None` sends it to
+/// [`read_obstacle`], which says what is wrong.
+fn well_formed_obstacle(v: &Value) -> Option<Obstacle> {
+    let Value::Object(o) = v else {
+        return None;
+    };
+    if !o.keys().all(|k| OBSTACLE_KEYS.contains(&k.as_str())) {
+        return None;
+    }
+    let number = |k: &str| o.get(k).and_then(Value::as_f64);
+    let height = match o.get("height") {
+        None | Some(Value::Null) => None,
+        Some(h) => Some(h.as_f64()?),
+    };
+    let label = match o.get("label") {
+        None | Some(Value::Null) => None,
+        Some(Value::String(s)) => Some(s.clone()),
+        Some(_) => return None,
+    };
+    Some(Obstacle {
+        x: number("x")?,
+        y: number("y")?,
+        w: number("w")?,
+        h: number("h")?,
+        height,
+        label,
+    })
+}
 
 fn read_obstacle(v: &Value, at: &str) -> Result<Obstacle, MapError> {
     let o = Fields::object(v, at)?;

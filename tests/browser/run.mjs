@@ -186,9 +186,11 @@ async function writePhotoFixtures(page, dir) {
 
 /** A narrow L corridor (8 m wide, east then north): at 20 m/s and 1 rad/s (turn radius 20 m)
  *  no curve through it is flyable. */
+// Arms 4 m wide: at 20 m/s and 1 rad/s (a 21 m turn) no curve turns the corner (an 8 m wide L
+// is flown at 20 m/s by an S-bend the heading search finds); at 10 m/s it is flown.
 const L_CORRIDOR = {
-  version: 1, name: 'Fixture: narrow L corridor', width: 60, height: 60, start: [4, 9], goal: [48, 56],
-  obstacles: [{ x: 0, y: 0, w: 60, h: 5 }, { x: 0, y: 13, w: 44, h: 47 }, { x: 52, y: 5, w: 8, h: 55 }],
+  version: 1, name: 'Fixture: narrow L corridor', width: 60, height: 60, start: [4, 7], goal: [50, 56],
+  obstacles: [{ x: 0, y: 0, w: 60, h: 5 }, { x: 0, y: 9, w: 48, h: 51 }, { x: 52, y: 5, w: 8, h: 55 }],
 };
 
 async function main() {

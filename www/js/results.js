@@ -129,6 +129,7 @@ export function showResult(result, { request, flight, flyError, map }) {
   if (request.mode === 'certified') {
     rows.push(['Roadmap positions', (s.roadmap_nodes ?? 0).toLocaleString('en')], ['Roadmap edges tested', s.roadmap_edges.toLocaleString('en')],
       ['Densification rounds', s.densify_rounds ?? 0], ['Sharp corners', s.sharp_corners], ['Margin kept', `${fmt(s.margin_used, 2)} m`],
+      ['Heading search', s.heading_expansions > 0 ? `${s.heading_expansions.toLocaleString('en')} poses (the roadmap's corners could not be turned)` : 'not needed'],
       ['Curvature bound u / v', `${fmt(s.curvature_bound, 4)} 1/m (turn radius ≥ ${s.curvature_bound > 0 ? fmt(1 / s.curvature_bound, 1) : '–'} m)`],
       ['Flyable at this speed', s.flyable ? 'yes' : '<span class="bad-text">no</span>']);
   }

@@ -1,0 +1,54 @@
+// Plan time of the default mode in WebAssembly (Node's V8, the engine of Chromium) beside the
+// native build, on every map of the page's collection, in the same run: medians of N plans.
+//
+//   node scripts/bench-wasm.mjs [--runs N]     (after scripts/build-wasm.sh and cargo build --release)
+import { readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { dirname, join } from 'node:path';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const args = process.argv.slice(2);
+const runsAt = args.indexOf('--runs');
+const runs = runsAt >= 0 ? Number(args[runsAt + 1]) : 15;
+if (!Number.isInteger(runs) || runs < 1) {
+  console.error(`bench-wasm: --runs must be a positive integer, not '${args[runsAt + 1]}'`);
+  process.exit(2);
+}
+const pkg = await import(join(root, 'www/pkg/bppt.js'));
+pkg.initSync({ module: readFileSync(join(root, 'www/pkg/bppt_bg.wasm')) });
+const native = join(root, 'target/release/bppt');
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+
+const index = JSON.parse(readFileSync(join(root, 'maps/index.json'), 'utf8'));
+console.log(`| map | obstacles | status | wasm plan ms | wasm call ms | native plan ms | wasm / native |`);
+console.log(`|---|---|---|---|---|---|---|`);
+for (const entry of index) {
+  const file = join(root, 'maps', entry.file);
+  const map = pkg.parseMap(readFileSync(file, 'utf8'));
+  const inner = [];
+  const outer = [];
+  let status = '';
+  pkg.plan(map, {}); // warm-up
+  for (let i = 0; i < runs; i++) {
+    const t0 = performance.now();
+    const r = pkg.plan(map, {});
+    outer.push(performance.now() - t0);
+    inner.push(r.stats.plan_ms);
+    status = r.status;
+  }
+  const nat = [];
+  for (let i = 0; i < runs; i++) {
+    const out = JSON.parse(execFileSync(native, ['plan', file, '--json'], { encoding: 'utf8' }));
+    nat.push(out.stats.plan_ms);
+  }
+  const w = median(inner);
+  const n = median(nat);
+  console.log(
+    `| ${entry.file} | ${map.obstacles.length} | ${status} | ${w.toFixed(2)} | ${median(outer).toFixed(2)} | ${n.toFixed(2)} | ${(w / n).toFixed(2)} |`,
+  );
+}
