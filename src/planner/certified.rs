@@ -8,7 +8,7 @@ use crate::geometry::point::Point;
 use crate::planner::certify::fit_certified;
 use crate::planner::flyable::{TooTight, fit_flyable};
 use crate::planner::outcome::{Plan, PlanError, Status};
-use crate::planner::search::{DENSIFY_BUDGET, Search};
+use crate::planner::search::{self, DENSIFY_BUDGET, Search};
 use crate::world::check::check_at_spacing;
 use crate::world::collision::World;
 use crate::world::map::Map;
@@ -24,18 +24,26 @@ pub const FLIGHT_SKIN: f64 = 0.05;
 
 /// The world the certified curve is proven in: the map's obstacles grown by [`FLIGHT_SKIN`],
 /// unless that would swallow the start or the goal.
-fn skin_world(map: &Map) -> Option<World> {
-    let mut m = map.clone();
-    m.clearance += FLIGHT_SKIN;
-    let w = World::new(&m);
+fn skin_world(map: &Map, world: &World) -> Option<World> {
+    let w = world.grown(map.clearance + FLIGHT_SKIN);
     (w.point_free(map.start) && w.point_free(map.goal)).then_some(w)
 }
+
+/// The widest clearance the certified search asks of the map's obstacles (its margins, the
+/// flight skin, the heading search's), for the world whose grid serves them all.
+pub(super) fn grid_reach(map: &Map, request: &crate::PlanRequest) -> f64 {
+    let turn_margin = search::turn_margin(request.max_turn_rate / request.speed);
+    map.clearance + request.margin.max(turn_margin).max(HEADING_REACH) + FLIGHT_SKIN
+}
+
+/// The heading search keeps a little more than the flight skin (see [`search`]).
+const HEADING_REACH: f64 = 0.25;
 
 impl Run<'_> {
     /// The certified mode: roadmap, shortcut, flyable fit.
     pub(super) fn certified(mut self, free: Vec<Point>) -> Result<Plan, PlanError> {
         let req = self.request;
-        let skin = skin_world(self.map);
+        let skin = skin_world(self.map, self.world);
         let proof_world = skin.as_ref().unwrap_or(self.world);
         let search = Search {
             map: self.map,

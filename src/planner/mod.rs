@@ -66,7 +66,11 @@ const CURVATURE_SLACK: f64 = 1e-9;
 pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
     map.validate()?;
     request.validate(map)?;
-    let world = World::new(map);
+    let world = match request.mode {
+        // The certified search asks for the same obstacles at wider clearances: one grid.
+        Mode::Certified => World::with_reach(map, certified::grid_reach(map, request)),
+        _ => World::new(map),
+    };
     let (mut trace, mut no_trace) = (Trace::default(), NoTrace);
     let rec: &mut dyn Recorder = if request.trace {
         &mut trace

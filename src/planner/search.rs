@@ -131,7 +131,7 @@ impl Search<'_> {
 
     /// The margins tried, widest first, ending with none.
     fn margins(&self) -> Vec<f64> {
-        let turn = TURN_MARGIN_PER_RADIUS / self.kappa_max;
+        let turn = turn_margin(self.kappa_max);
         let mut out = vec![self.margin];
         if turn > self.margin {
             out.push(turn);
@@ -149,11 +149,7 @@ impl Search<'_> {
     /// One margin: roadmap (densified while it has no path, when `densify`), shortcut,
     /// flyable fit.
     fn attempt(&self, margin: f64, densify: bool, edges_tested: &mut usize) -> Option<Found> {
-        let wide = (margin > 0.0).then(|| {
-            let mut m = self.map.clone();
-            m.clearance += margin;
-            World::new(&m)
-        });
+        let wide = (margin > 0.0).then(|| self.world.grown(self.world.clearance() + margin));
         let path_world = wide.as_ref().unwrap_or(self.world);
         let mut nodes = vec![self.map.start, self.map.goal];
         nodes.extend(
@@ -207,10 +203,9 @@ impl Search<'_> {
     /// its polygon (whose fillets are the search's arcs).
     fn turning(&self) -> Option<Found> {
         let radius = RADIUS_SAFETY / self.kappa_max;
-        let mut m = self.map.clone();
-        m.clearance =
-            self.proof_world.clearance() + HEADING_SKIN + radius * CHORD_TURN.powi(2) / 8.0;
-        let grown = World::new(&m);
+        let grown = self
+            .world
+            .grown(self.proof_world.clearance() + HEADING_SKIN + radius * CHORD_TURN.powi(2) / 8.0);
         let world = if grown.point_free(self.map.start) && grown.point_free(self.map.goal) {
             &grown
         } else {
@@ -272,6 +267,11 @@ impl Search<'_> {
             heading_expansions: 0,
         }
     }
+}
+
+/// The margin that leaves room for the turns of a vehicle with curvature bound `kappa_max`.
+pub fn turn_margin(kappa_max: f64) -> f64 {
+    TURN_MARGIN_PER_RADIUS / kappa_max
 }
 
 /// An edge from the start or to the goal (`end`): clear in `world`, and keeping the margin

@@ -5,6 +5,7 @@
 use crate::geometry::point::Point;
 use crate::geometry::rect::Rect;
 use crate::world::map::Map;
+use std::sync::Arc;
 
 /// Grid cells along the longer side of the area, at most.
 const GRID_CELLS_LONG_SIDE: f64 = 128.0;
@@ -30,11 +31,13 @@ pub struct World {
     clearance: f64,
     /// The map's flight altitude.
     altitude: Option<f64>,
-    /// Footprints of the obstacles that block the flight altitude.
-    rects: Vec<Rect>,
+    /// Footprints of the obstacles that block the flight altitude (shared by grown worlds).
+    rects: Arc<[Rect]>,
     /// For each entry of `rects`, its index in `map.obstacles`.
-    source: Vec<usize>,
-    grid: ObstacleGrid,
+    source: Arc<[usize]>,
+    /// The obstacle lists, built for a clearance of at least `clearance` (shared by the
+    /// grown worlds whose clearance it covers).
+    grid: Arc<ObstacleGrid>,
 }
 
 /// Obstacle indices per grid cell, in compressed rows.
@@ -46,11 +49,19 @@ struct ObstacleGrid {
     /// `items[start[c]..start[c + 1]]` are the obstacles whose inflated box meets cell `c`.
     start: Vec<usize>,
     items: Vec<u32>,
+    /// The clearance the lists were built for: they hold every obstacle within it of a cell.
+    reach: f64,
 }
 
 impl World {
     /// Builds the world of a validated map.
     pub fn new(map: &Map) -> World {
+        World::with_reach(map, map.clearance)
+    }
+
+    /// Builds the world of a validated map whose obstacle lists also serve the grown worlds
+    /// ([`World::grown`]) of clearance up to `reach`, so that they are built once.
+    pub fn with_reach(map: &Map, reach: f64) -> World {
         let altitude = map.altitude.unwrap_or(0.0);
         let (source, rects): (Vec<usize>, Vec<Rect>) = map
             .obstacles
@@ -60,14 +71,31 @@ impl World {
             .map(|(i, o)| (i, o.rect()))
             .unzip();
         let area = map.area();
-        let grid = ObstacleGrid::new(area, &rects, map.clearance);
+        let grid = ObstacleGrid::new(area, &rects, reach.max(map.clearance));
         World {
             area,
             clearance: map.clearance,
             altitude: map.altitude,
-            rects,
-            source,
+            rects: rects.into(),
+            source: source.into(),
+            grid: Arc::new(grid),
+        }
+    }
+
+    /// The same obstacles kept `clearance` away (the map's clearance replaced): the obstacle
+    /// lists are shared when they were built for at least that clearance, else built anew.
+    pub fn grown(&self, clearance: f64) -> World {
+        let grid = if clearance <= self.grid.reach {
+            Arc::clone(&self.grid)
+        } else {
+            Arc::new(ObstacleGrid::new(self.area, &self.rects, clearance))
+        };
+        World {
+            clearance,
+            rects: Arc::clone(&self.rects),
+            source: Arc::clone(&self.source),
             grid,
+            ..*self
         }
     }
 
@@ -242,7 +270,10 @@ impl ObstacleGrid {
                 .map(|&(x0, y0, x1, y1)| ((x1 - x0 + 1) * (y1 - y0 + 1)) as u64)
                 .sum();
             if total <= budget || cells_long_side <= 1.0 {
-                return grid.filled(&ranges, total as usize);
+                return ObstacleGrid {
+                    reach: clearance,
+                    ..grid.filled(&ranges, total as usize)
+                };
             }
             cells_long_side = (cells_long_side / 2.0).floor();
         }
@@ -258,6 +289,7 @@ impl ObstacleGrid {
             ny,
             start: vec![0; nx * ny + 1],
             items: Vec::new(),
+            reach: 0.0,
         }
     }
 
@@ -449,6 +481,52 @@ mod tests {
                 .iter()
                 .all(|r| r.distance_to_segment(a, b) > 1.0);
             assert_eq!(w.segment_free(a, b), brute, "{a:?} {b:?}");
+        }
+    }
+
+    /// A grown world answers as a world built at its clearance, whether it shares the
+    /// obstacle lists (built for a wider reach) or builds its own.
+    #[test]
+    fn grown_worlds_answer_as_built_ones() {
+        let mut m = Map::new(100.0, 80.0, Point::new(1.0, 1.0), Point::new(99.0, 79.0));
+        for k in 0..30 {
+            let f = k as f64;
+            m.obstacles.push(Obstacle::new(
+                (f * 37.0) % 90.0,
+                (f * 23.0) % 70.0,
+                1.0 + f % 7.0,
+                1.0 + (f * 3.0) % 5.0,
+            ));
+        }
+        let base = World::with_reach(&m, 2.5);
+        let mut rng = 99u64;
+        let mut next = || {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            (rng % 10_000) as f64 / 100.0
+        };
+        for clearance in [0.0, 0.05, 1.0, 2.5, 4.0] {
+            let grown = base.grown(clearance);
+            let built = World::new(&Map {
+                clearance,
+                ..m.clone()
+            });
+            assert_eq!(Arc::ptr_eq(&grown.grid, &base.grid), clearance <= 2.5);
+            for _ in 0..2000 {
+                let a = Point::new(next(), next() * 0.8);
+                let b = Point::new(next(), next() * 0.8);
+                assert_eq!(
+                    grown.point_free(a),
+                    built.point_free(a),
+                    "{clearance} {a:?}"
+                );
+                assert_eq!(
+                    grown.segment_free(a, b),
+                    built.segment_free(a, b),
+                    "{clearance} {a:?} {b:?}"
+                );
+            }
         }
     }
 
