@@ -8,7 +8,15 @@ use crate::world::map::Map;
 use std::sync::Arc;
 
 /// Grid cells along the longer side of the area, at most.
-const GRID_CELLS_LONG_SIDE: f64 = 128.0;
+const GRID_CELLS_LONG_SIDE: f64 = 256.0;
+
+/// Grid cells along the longer side of the area, at least.
+const GRID_CELLS_MIN: f64 = 16.0;
+
+/// Cells along the longer side per square root of the obstacle count: a grid about as fine as
+/// the obstacles are dense (a city of 1,000 blocks gets about 64, one of 5,000 about 140), so
+/// a cell holds a few obstacles and an obstacle meets a few cells.
+const GRID_CELLS_PER_SQRT_OBSTACLE: f64 = 2.0;
 
 /// Obstacle-list entries the grid may hold whatever the obstacles (4 bytes each).
 const GRID_ITEMS_BASE: u64 = 1 << 22;
@@ -252,13 +260,16 @@ pub fn convex_polygon_contains(poly: &[Point], p: Point) -> bool {
 }
 
 impl ObstacleGrid {
-    /// A grid as fine as [`GRID_CELLS_LONG_SIDE`] allows while its lists stay within
+    /// A grid as fine as the obstacles are dense ([`GRID_CELLS_PER_SQRT_OBSTACLE`], within
+    /// [`GRID_CELLS_MIN`] and [`GRID_CELLS_LONG_SIDE`]) while its lists stay within
     /// [`grid_item_budget`]: obstacles that each cover much of the area (many thousands
     /// over one spot) make it coarser, so memory grows with the obstacle count, not with
     /// obstacles times cells.
     fn new(area: Rect, rects: &[Rect], clearance: f64) -> Self {
         let budget = grid_item_budget(rects.len());
-        let mut cells_long_side = GRID_CELLS_LONG_SIDE;
+        let mut cells_long_side = (GRID_CELLS_PER_SQRT_OBSTACLE * (rects.len() as f64).sqrt())
+            .round()
+            .clamp(GRID_CELLS_MIN, GRID_CELLS_LONG_SIDE);
         loop {
             let grid = ObstacleGrid::empty(area, cells_long_side);
             let ranges: Vec<_> = rects
@@ -431,9 +442,14 @@ mod tests {
         assert!(w.grid.items.len() as u64 <= grid_item_budget(262_145));
         assert!(!w.point_free(Point::new(500.0, 500.0)));
         assert!(!w.segment_free(Point::new(1.0, 1.0), Point::new(2.0, 2.0)));
-        // Small obstacles keep the fine grid.
+        // Small obstacles get a grid as fine as they are dense: one obstacle the coarsest,
+        // 10,000 small ones 200 cells a side.
         let w = world(0.0);
-        assert_eq!((w.grid.nx, w.grid.ny), (128, 103));
+        assert_eq!((w.grid.nx, w.grid.ny), (16, 13));
+        m.obstacles = (0..10_000)
+            .map(|k| Obstacle::new((k % 100) as f64 * 10.0, (k / 100) as f64 * 10.0, 2.0, 2.0))
+            .collect();
+        assert_eq!(World::new(&m).grid.nx, 200);
     }
 
     #[test]
