@@ -153,10 +153,14 @@ impl World {
 
     fn rect_hits_point(&self, i: usize, p: Point) -> bool {
         let r = self.rects[i];
-        if self.clearance == 0.0 {
+        let c = self.clearance;
+        if c == 0.0 {
             r.contains(p)
         } else {
-            r.distance_to_point(p) <= self.clearance
+            // `distance_to_point(p) <= c`, squared (no root on the most frequent query).
+            let dx = (r.x0 - p.x).max(p.x - r.x1).max(0.0);
+            let dy = (r.y0 - p.y).max(p.y - r.y1).max(0.0);
+            dx <= c && dy <= c && dx * dx + dy * dy <= c * c
         }
     }
 
@@ -177,7 +181,17 @@ impl World {
 
     fn rect_hits_segment(&self, i: usize, a: Point, b: Point) -> bool {
         let r = self.rects[i];
-        if self.clearance == 0.0 {
+        let c = self.clearance;
+        // The segment's box farther than the clearance from the rectangle along an axis: clear
+        // (most of the candidates of the cells a segment crosses).
+        if a.x.min(b.x) > r.x1 + c
+            || a.x.max(b.x) < r.x0 - c
+            || a.y.min(b.y) > r.y1 + c
+            || a.y.max(b.y) < r.y0 - c
+        {
+            return false;
+        }
+        if c == 0.0 {
             r.intersects_segment(a, b)
         } else {
             r.distance_to_segment(a, b) <= self.clearance
@@ -332,8 +346,10 @@ impl ObstacleGrid {
     }
 
     fn cell_xy(&self, p: Point) -> (usize, usize) {
-        let cx = (p.x / self.cell).floor().clamp(0.0, (self.nx - 1) as f64) as usize;
-        let cy = (p.y / self.cell).floor().clamp(0.0, (self.ny - 1) as f64) as usize;
+        // `floor` then clamp, without the libm call: a cast truncates, which is the floor of
+        // a non-negative value and saturates (NaN and negatives give 0).
+        let cx = ((p.x / self.cell) as usize).min(self.nx - 1);
+        let cy = ((p.y / self.cell) as usize).min(self.ny - 1);
         (cx, cy)
     }
 
