@@ -251,7 +251,14 @@ int main(int argc, char **argv) {
             ss.setOptimizationObjective(objective);
             ss.setPlanner(make_planner(name, si));
             auto t0 = std::chrono::steady_clock::now();
-            ob::PlannerStatus status = ss.solve(budget);
+            // The budget as a condition the planner polls each iteration: solve(seconds) would
+            // start a timer thread, whose start and join add about a millisecond to a plan that
+            // takes a tenth of one (half the RRT-Connect runs measured 1.3 ms that way).
+            auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(budget));
+            ob::PlannerTerminationCondition ptc(
+                [deadline] { return std::chrono::steady_clock::now() >= deadline; });
+            ob::PlannerStatus status = ss.solve(ptc);
             double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             bool found = status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
             double length = 0;

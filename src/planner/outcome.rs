@@ -116,7 +116,8 @@ pub struct Stats {
     /// When the plan is too tight for the speed: where.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tight_at: Option<Point>,
-    /// Positions in the certified roadmap (free samples, densification, obstacle corners).
+    /// Positions in the certified roadmap (free samples, densification, obstacle corners; a
+    /// corner is checked for clearance only when the search first meets it).
     pub roadmap_nodes: usize,
     /// Densification rounds the certified mode needed (0: the first roadmap had a path).
     pub densify_rounds: usize,

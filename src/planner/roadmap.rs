@@ -66,11 +66,14 @@ impl PartialOrd for Open {
 /// over the `k`-nearest roadmap on `grid`'s points (eq. (1)'s neighbourhood as a k-nearest
 /// set), the goal always a candidate: an edge is tested (`clear(u, v)`) only when the entry
 /// that uses it is taken from the open list, so most edges of the roadmap are never tested.
-/// Returns a shortest path of the roadmap's clear edges.
+/// Only nodes that `usable(v)` admits are neighbours (it is asked once per node at most, when
+/// a neighbourhood first meets it: a check deferred until needed). Returns a shortest path of
+/// the roadmap's clear edges.
 pub fn shortest_path(
     grid: &PointGrid,
     k: usize,
     record: bool,
+    mut usable: impl FnMut(usize) -> bool,
     mut clear: impl FnMut(usize, usize) -> bool,
 ) -> RoadmapSearch {
     let pts = grid.points();
@@ -81,10 +84,23 @@ pub fn shortest_path(
     let mut heap = BinaryHeap::new();
     let mut search = RoadmapSearch::default();
     let mut near = Vec::with_capacity(k + 1);
+    // Per node: 0 not asked yet, 1 usable, 2 not.
+    let mut admitted = vec![0u8; n];
+    let mut admit = |v: usize| {
+        if admitted[v] == 0 {
+            admitted[v] = if usable(v) { 1 } else { 2 };
+        }
+        admitted[v] == 1
+    };
     closed[0] = true;
     // Every way into an open node stays an entry (none is pruned before its edge is tested).
     let mut expand = |u: usize, g: f64, heap: &mut BinaryHeap<Open>, closed: &[bool]| {
-        grid.k_nearest(pts[u], k + 1, |v| v != u && !closed[v], &mut near);
+        grid.k_nearest(
+            pts[u],
+            k + 1,
+            |v| v != u && !closed[v] && admit(v),
+            &mut near,
+        );
         let direct = (u != 1 && !closed[1]).then_some((0.0, 1));
         for &(_, v) in near.iter().chain(direct.iter()) {
             let g = g + pts[u].distance(pts[v]);
@@ -173,9 +189,13 @@ mod tests {
 
     fn search(grid: &PointGrid, w: &World, record: bool) -> RoadmapSearch {
         let pts = grid.points();
-        shortest_path(grid, DEFAULT_NEIGHBOURS, record, |u, v| {
-            w.segment_free(pts[u], pts[v])
-        })
+        shortest_path(
+            grid,
+            DEFAULT_NEIGHBOURS,
+            record,
+            |_| true,
+            |u, v| w.segment_free(pts[u], pts[v]),
+        )
     }
 
     fn wall_world() -> (Map, World) {

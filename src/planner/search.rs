@@ -85,7 +85,7 @@ pub struct Found {
     pub edges_tested: usize,
     /// The edges of the winning attempt, when recorded.
     pub edges: Vec<[Point; 2]>,
-    /// Positions the roadmap used (free samples, densification and corners).
+    /// Positions the roadmap held (free samples, densification and corner candidates).
     pub nodes: usize,
     /// Densification rounds run.
     pub densify_rounds: usize,
@@ -158,7 +158,14 @@ impl Search<'_> {
                 .copied()
                 .filter(|&p| path_world.point_free(p)),
         );
-        nodes.extend(corner_positions(path_world));
+        // The corners are many and most lie far from the path: each is checked only when the
+        // search first meets it.
+        let corners = nodes.len()..nodes.len() + {
+            let c = corner_candidates(path_world);
+            let count = c.len();
+            nodes.extend(c);
+            count
+        };
         let mut drawn = self.free.len().max(64);
         let mut rounds = 0;
         loop {
@@ -171,7 +178,9 @@ impl Search<'_> {
                     (false, true) => end_edge_free(b, a, margin, path_world, self.world),
                 }
             };
-            let search = shortest_path(&grid, self.neighbours, self.record, clear);
+            let usable =
+                |v: usize| !corners.contains(&v) || path_world.point_free(grid.points()[v]);
+            let search = shortest_path(&grid, self.neighbours, self.record, usable, clear);
             *edges_tested += search.tested;
             if !search.path.is_empty() {
                 return Some(self.fly(&grid, &search, path_world, margin, rounds));
@@ -297,15 +306,16 @@ fn densify_step(world: &World) -> f64 {
 }
 
 /// The four corners of every inflated obstacle of `world`, pushed [`CORNER_OFFSET`] outward
-/// along the diagonal, where free.
-pub fn corner_positions(world: &World) -> Vec<Point> {
+/// along the diagonal, inside the area; whether each is free is left to the search.
+pub fn corner_candidates(world: &World) -> Vec<Point> {
     let d = world.clearance() + CORNER_OFFSET;
+    let area = world.area();
     let mut out = Vec::with_capacity(world.obstacles().len() * 4);
     for r in world.obstacles() {
         for (x, sx) in [(r.x0, -1.0), (r.x1, 1.0)] {
             for (y, sy) in [(r.y0, -1.0), (r.y1, 1.0)] {
                 let p = Point::new(x + sx * d, y + sy * d);
-                if world.point_free(p) {
+                if area.contains(p) {
                     out.push(p);
                 }
             }
