@@ -65,12 +65,10 @@ impl PointGrid {
     }
 
     fn cell_xy(&self, p: Point) -> (isize, isize) {
-        let cx = ((p.x - self.x0) / self.cell)
-            .floor()
-            .clamp(0.0, (self.nx - 1) as f64) as isize;
-        let cy = ((p.y - self.y0) / self.cell)
-            .floor()
-            .clamp(0.0, (self.ny - 1) as f64) as isize;
+        // `floor` then clamp, without the libm call: the cast truncates (the floor of a
+        // non-negative value) and saturates (NaN and negatives give 0).
+        let cx = (((p.x - self.x0) / self.cell) as usize).min(self.nx - 1) as isize;
+        let cy = (((p.y - self.y0) / self.cell) as usize).min(self.ny - 1) as isize;
         (cx, cy)
     }
 

@@ -321,9 +321,10 @@ impl ObstacleGrid {
     /// Two passes (count, then fill) give compact rows without per-cell allocations.
     fn filled(mut self, ranges: &[(usize, usize, usize, usize)], total: usize) -> Self {
         let nx = self.nx;
+        // Half-open ranges: `a..=b` loops compile to slower code.
         for &(x0, y0, x1, y1) in ranges {
-            for cy in y0..=y1 {
-                for cx in x0..=x1 {
+            for cy in y0..y1 + 1 {
+                for cx in x0..x1 + 1 {
                     self.start[cy * nx + cx + 1] += 1;
                 }
             }
@@ -334,8 +335,8 @@ impl ObstacleGrid {
         let mut fill = self.start.clone();
         self.items = vec![0; total];
         for (i, &(x0, y0, x1, y1)) in ranges.iter().enumerate() {
-            for cy in y0..=y1 {
-                for cx in x0..=x1 {
+            for cy in y0..y1 + 1 {
+                for cx in x0..x1 + 1 {
                     let c = cy * nx + cx;
                     self.items[fill[c]] = i as u32;
                     fill[c] += 1;
