@@ -496,16 +496,21 @@ mod tests {
         assert!(!w.point_free(Point::new(38.7, 28.7)));
     }
 
-    #[test]
-    fn segments_against_brute_force() {
-        let w = world(1.0);
-        let mut rng = 12345u64;
-        let mut next = || {
+    /// Coordinates in `[0, 100)` from a xorshift stream.
+    fn coordinates(seed: u64) -> impl FnMut() -> f64 {
+        let mut rng = seed;
+        move || {
             rng ^= rng << 13;
             rng ^= rng >> 7;
             rng ^= rng << 17;
             (rng % 10_000) as f64 / 100.0
-        };
+        }
+    }
+
+    #[test]
+    fn segments_against_brute_force() {
+        let w = world(1.0);
+        let mut next = coordinates(12345);
         for _ in 0..5000 {
             let a = Point::new(next(), next() * 0.8);
             let b = Point::new(next(), next() * 0.8);
@@ -532,13 +537,7 @@ mod tests {
             ));
         }
         let base = World::with_reach(&m, 2.5);
-        let mut rng = 99u64;
-        let mut next = || {
-            rng ^= rng << 13;
-            rng ^= rng >> 7;
-            rng ^= rng << 17;
-            (rng % 10_000) as f64 / 100.0
-        };
+        let mut next = coordinates(99);
         for clearance in [0.0, 0.05, 1.0, 2.5, 4.0] {
             let grown = base.grown(clearance);
             let built = World::new(&Map {

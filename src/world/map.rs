@@ -8,7 +8,7 @@ use crate::geometry::rect::Rect;
 use crate::limits::{self, LimitError, MAX_AREA_SIDE, MAX_OBSTACLES, Num};
 use crate::strict_json::{self, JsonError};
 use serde::Serialize;
-use serde_json::{Map as JsonObject, Value};
+use serde_json::Value;
 use std::fmt;
 
 /// The map format version this build reads and writes.
@@ -270,53 +270,7 @@ impl Map {
 
     /// Reads and validates a map from a parsed JSON value.
     pub fn from_value(value: &Value) -> Result<Map, MapError> {
-        let root = Fields::object(value, "map")?;
-        root.only(&MAP_KEYS)?;
-        let version = root
-            .get("version")
-            .ok_or_else(|| MapError::Missing("version".into()))?;
-        if version.as_u64() != Some(MAP_VERSION) {
-            return Err(MapError::UnsupportedVersion(version.to_string()));
-        }
-        let obstacles = match root.get("obstacles") {
-            None | Some(Value::Null) => Vec::new(),
-            Some(Value::Array(items)) => items
-                .iter()
-                .enumerate()
-                .map(|(i, v)| {
-                    well_formed_obstacle(v)
-                        .map_or_else(|| read_obstacle(v, &format!("obstacles[{i}]")), Ok)
-                })
-                .collect::<Result<_, _>>()?,
-            Some(_) => {
-                return Err(MapError::WrongType {
-                    field: "obstacles".into(),
-                    expected: "an array",
-                });
-            }
-        };
-        let map = Map {
-            version: MAP_VERSION,
-            name: root.opt_string("name")?.unwrap_or_default(),
-            width: root.number("width")?,
-            height: root.number("height")?,
-            start: root.point("start")?,
-            goal: root.point("goal")?,
-            altitude: root.opt_number("altitude")?,
-            clearance: root.opt_number("clearance")?.unwrap_or(0.0),
-            obstacles,
-            background: root
-                .opt_object("background")?
-                .map(|b| read_background(&b))
-                .transpose()?,
-            origin: root
-                .opt_object("origin")?
-                .map(|o| read_origin(&o))
-                .transpose()?,
-            attribution: root.opt_string("attribution")?,
-        };
-        map.validate()?;
-        Ok(map)
+        read::map_from_value(value)
     }
 
     /// Checks the invariants every map must hold (for maps built in code, too).
@@ -421,96 +375,6 @@ impl Obstacle {
     }
 }
 
-/// The keys of a map file.
-const MAP_KEYS: [&str; 12] = [
-    "version",
-    "name",
-    "width",
-    "height",
-    "start",
-    "goal",
-    "altitude",
-    "clearance",
-    "obstacles",
-    "background",
-    "origin",
-    "attribution",
-];
-
-/// The keys of an obstacle.
-const OBSTACLE_KEYS: [&str; 6] = ["x", "y", "w", "h", "height", "label"];
-
-/// The keys of a background.
-const BACKGROUND_KEYS: [&str; 5] = ["image", "x", "y", "width", "height"];
-
-/// The keys of an origin.
-const ORIGIN_KEYS: [&str; 3] = ["lat", "lon", "rotation"];
-
-/// The obstacle `v` when it is well formed (only known keys, numbers where numbers go), read
-/// without naming anything: the path of every plan the page sends. `None` sends it to
-/// [`read_obstacle`], which says what is wrong.
-fn well_formed_obstacle(v: &Value) -> Option<Obstacle> {
-    let Value::Object(o) = v else {
-        return None;
-    };
-    if !o.keys().all(|k| OBSTACLE_KEYS.contains(&k.as_str())) {
-        return None;
-    }
-    let number = |k: &str| o.get(k).and_then(Value::as_f64);
-    let height = match o.get("height") {
-        None | Some(Value::Null) => None,
-        Some(h) => Some(h.as_f64()?),
-    };
-    let label = match o.get("label") {
-        None | Some(Value::Null) => None,
-        Some(Value::String(s)) => Some(s.clone()),
-        Some(_) => return None,
-    };
-    Some(Obstacle {
-        x: number("x")?,
-        y: number("y")?,
-        w: number("w")?,
-        h: number("h")?,
-        height,
-        label,
-    })
-}
-
-fn read_obstacle(v: &Value, at: &str) -> Result<Obstacle, MapError> {
-    let o = Fields::object(v, at)?;
-    o.only(&OBSTACLE_KEYS)?;
-    Ok(Obstacle {
-        x: o.number("x")?,
-        y: o.number("y")?,
-        w: o.number("w")?,
-        h: o.number("h")?,
-        height: o.opt_number("height")?,
-        label: o.opt_string("label")?,
-    })
-}
-
-fn read_background(b: &Fields) -> Result<Background, MapError> {
-    b.only(&BACKGROUND_KEYS)?;
-    Ok(Background {
-        image: b
-            .opt_string("image")?
-            .ok_or_else(|| MapError::Missing(b.path("image")))?,
-        x: b.opt_number("x")?.unwrap_or(0.0),
-        y: b.opt_number("y")?.unwrap_or(0.0),
-        width: b.number("width")?,
-        height: b.number("height")?,
-    })
-}
-
-fn read_origin(o: &Fields) -> Result<GeoOrigin, MapError> {
-    o.only(&ORIGIN_KEYS)?;
-    Ok(GeoOrigin {
-        lat: o.number("lat")?,
-        lon: o.number("lon")?,
-        rotation: o.opt_number("rotation")?.unwrap_or(0.0),
-    })
-}
-
 fn finite(field: &str, v: f64) -> Result<f64, MapError> {
     if v.is_finite() {
         Ok(v)
@@ -543,99 +407,6 @@ fn finite_non_negative(field: &str, v: f64) -> Result<f64, MapError> {
     }
 }
 
-/// A JSON object with its path, for error messages that name the field.
-struct Fields<'a> {
-    obj: &'a JsonObject<String, Value>,
-    at: String,
-}
-
-impl<'a> Fields<'a> {
-    fn object(v: &'a Value, at: &str) -> Result<Self, MapError> {
-        match v {
-            Value::Object(obj) => Ok(Fields {
-                obj,
-                at: at.to_string(),
-            }),
-            _ => Err(MapError::WrongType {
-                field: at.into(),
-                expected: "an object",
-            }),
-        }
-    }
-
-    fn path(&self, key: &str) -> String {
-        if self.at == "map" {
-            key.to_string()
-        } else {
-            format!("{}.{key}", self.at)
-        }
-    }
-
-    /// Every key is one of `allowed`.
-    fn only(&self, allowed: &'static [&'static str]) -> Result<(), MapError> {
-        match self.obj.keys().find(|k| !allowed.contains(&k.as_str())) {
-            None => Ok(()),
-            Some(k) => Err(MapError::UnknownField {
-                field: self.path(k),
-                expected: allowed,
-            }),
-        }
-    }
-
-    fn get(&self, key: &str) -> Option<&'a Value> {
-        self.obj.get(key)
-    }
-
-    fn number(&self, key: &str) -> Result<f64, MapError> {
-        self.opt_number(key)?
-            .ok_or_else(|| MapError::Missing(self.path(key)))
-    }
-
-    fn opt_number(&self, key: &str) -> Result<Option<f64>, MapError> {
-        match self.get(key) {
-            None | Some(Value::Null) => Ok(None),
-            Some(v) => v.as_f64().map(Some).ok_or_else(|| MapError::WrongType {
-                field: self.path(key),
-                expected: "a number",
-            }),
-        }
-    }
-
-    fn opt_string(&self, key: &str) -> Result<Option<String>, MapError> {
-        match self.get(key) {
-            None | Some(Value::Null) => Ok(None),
-            Some(Value::String(s)) => Ok(Some(s.clone())),
-            Some(_) => Err(MapError::WrongType {
-                field: self.path(key),
-                expected: "a string",
-            }),
-        }
-    }
-
-    fn opt_object(&self, key: &str) -> Result<Option<Fields<'a>>, MapError> {
-        match self.get(key) {
-            None | Some(Value::Null) => Ok(None),
-            Some(v) => Fields::object(v, &self.path(key)).map(Some),
-        }
-    }
-
-    fn point(&self, key: &str) -> Result<Point, MapError> {
-        let v = self
-            .get(key)
-            .ok_or_else(|| MapError::Missing(self.path(key)))?;
-        let wrong = || MapError::WrongType {
-            field: self.path(key),
-            expected: "an [x, y] pair of numbers",
-        };
-        match v.as_array().map(Vec::as_slice) {
-            Some([x, y]) => Ok(Point::new(
-                x.as_f64().ok_or_else(wrong)?,
-                y.as_f64().ok_or_else(wrong)?,
-            )),
-            _ => Err(wrong()),
-        }
-    }
-}
-
+mod read;
 #[cfg(test)]
 mod tests;
