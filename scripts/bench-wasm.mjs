@@ -1,5 +1,7 @@
 // Plan time of the default mode in WebAssembly (Node's V8, the engine of Chromium) beside the
 // native build, on every map of the page's collection, in the same run: medians of N plans.
+// "wasm plan ms" is the core's own plan time; the call columns add reading the map from JS
+// (cached when it is the same map as the last call, as when the page plans and then flies).
 //
 //   node scripts/bench-wasm.mjs [--runs N]     (after scripts/build-wasm.sh and cargo build --release)
 import { readFileSync } from 'node:fs';
@@ -25,13 +27,14 @@ const median = (xs) => {
 };
 
 const index = JSON.parse(readFileSync(join(root, 'maps/index.json'), 'utf8'));
-console.log(`| map | obstacles | status | wasm plan ms | wasm call ms | native plan ms | wasm / native |`);
-console.log(`|---|---|---|---|---|---|---|`);
+console.log(`| map | obstacles | status | wasm plan ms | call ms, same map | call ms, map changed | native plan ms | wasm / native |`);
+console.log(`|---|---|---|---|---|---|---|---|`);
 for (const entry of index) {
   const file = join(root, 'maps', entry.file);
   const map = pkg.parseMap(readFileSync(file, 'utf8'));
   const inner = [];
   const outer = [];
+  const moved = [];
   let status = '';
   pkg.plan(map, {}); // warm-up
   for (let i = 0; i < runs; i++) {
@@ -41,6 +44,13 @@ for (const entry of index) {
     inner.push(r.stats.plan_ms);
     status = r.status;
   }
+  for (let i = 0; i < runs; i++) {
+    // As while a building is dragged: a new map each time (the core's cache of the last map misses).
+    const dragged = { ...map, obstacles: map.obstacles.map((o, k) => (k === 0 ? { ...o, x: o.x + 1e-6 * (i + 1) } : o)) };
+    const t1 = performance.now();
+    pkg.plan(dragged, {});
+    moved.push(performance.now() - t1);
+  }
   const nat = [];
   for (let i = 0; i < runs; i++) {
     const out = JSON.parse(execFileSync(native, ['plan', file, '--json'], { encoding: 'utf8' }));
@@ -49,6 +59,6 @@ for (const entry of index) {
   const w = median(inner);
   const n = median(nat);
   console.log(
-    `| ${entry.file} | ${map.obstacles.length} | ${status} | ${w.toFixed(2)} | ${median(outer).toFixed(2)} | ${n.toFixed(2)} | ${(w / n).toFixed(2)} |`,
+    `| ${entry.file} | ${map.obstacles.length} | ${status} | ${w.toFixed(2)} | ${median(outer).toFixed(2)} | ${median(moved).toFixed(2)} | ${n.toFixed(2)} | ${(w / n).toFixed(2)} |`,
   );
 }
