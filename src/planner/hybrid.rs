@@ -18,8 +18,8 @@
 //! on every target.
 
 use crate::geometry::point::{Point, Vec2};
+use crate::planner::heap::Entry;
 use crate::world::collision::World;
-use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashSet};
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -89,29 +89,6 @@ struct Node {
     g: f64,
     parent: u32,
     mv: Move,
-}
-
-#[derive(PartialEq)]
-struct Entry {
-    f: f64,
-    node: u32,
-}
-
-impl Eq for Entry {}
-
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| other.node.cmp(&self.node))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
 }
 
 fn heading_of(psi: usize) -> f64 {
@@ -184,11 +161,11 @@ impl Guide {
         let mut heap = BinaryHeap::new();
         guide.dist[g] = 0.0;
         heap.push(Entry {
-            f: 0.0,
+            key: 0.0,
             node: g as u32,
         });
         let diagonal = cell * std::f64::consts::SQRT_2;
-        while let Some(Entry { f, node }) = heap.pop() {
+        while let Some(Entry { key: f, node }) = heap.pop() {
             let k = node as usize;
             if f > guide.dist[k] {
                 continue;
@@ -216,7 +193,7 @@ impl Guide {
                 if d < guide.dist[n] {
                     guide.dist[n] = d;
                     heap.push(Entry {
-                        f: d,
+                        key: d,
                         node: n as u32,
                     });
                 }
@@ -339,7 +316,7 @@ pub fn heading_search(
             mv: Move::Straight(0.0),
         });
         heap.push(Entry {
-            f: h0,
+            key: h0,
             node: psi as u32,
         });
     }
@@ -390,7 +367,7 @@ pub fn heading_search(
                 mv,
             });
             heap.push(Entry {
-                f: g + HEURISTIC_WEIGHT * guide.at(p, goal),
+                key: g + HEURISTIC_WEIGHT * guide.at(p, goal),
                 node: (nodes.len() - 1) as u32,
             });
         }

@@ -23,6 +23,7 @@ pub mod baseline;
 pub mod certified;
 pub mod certify;
 pub mod flyable;
+pub mod heap;
 pub mod hybrid;
 pub mod neighbours;
 pub mod outcome;

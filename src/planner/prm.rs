@@ -9,8 +9,8 @@
 
 use crate::geometry::point::Point;
 use crate::geometry::rect::Rect;
+use crate::planner::heap::Entry;
 use crate::planner::neighbours::PointGrid;
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 /// `γ` of the PRM* connection radius (Karaman & Frazzoli, 2011) in the plane:
@@ -71,31 +71,6 @@ pub fn roadmap(
     map
 }
 
-/// A heap entry: `node` at distance `d`.
-#[derive(PartialEq)]
-struct Entry {
-    d: f64,
-    node: u32,
-}
-
-impl Eq for Entry {}
-
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        // Min-heap on distance, ties by node, for determinism.
-        other
-            .d
-            .total_cmp(&self.d)
-            .then_with(|| other.node.cmp(&self.node))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
 /// Dijkstra's shortest path from `from` to `to` (node indices; empty when unreachable).
 fn dijkstra(adjacency: &[Vec<(u32, f64)>], from: usize, to: usize) -> Vec<u32> {
     let n = adjacency.len();
@@ -104,10 +79,10 @@ fn dijkstra(adjacency: &[Vec<(u32, f64)>], from: usize, to: usize) -> Vec<u32> {
     let mut heap = BinaryHeap::new();
     dist[from] = 0.0;
     heap.push(Entry {
-        d: 0.0,
+        key: 0.0,
         node: from as u32,
     });
-    while let Some(Entry { d, node }) = heap.pop() {
+    while let Some(Entry { key: d, node }) = heap.pop() {
         let u = node as usize;
         if d > dist[u] {
             continue;
@@ -120,7 +95,7 @@ fn dijkstra(adjacency: &[Vec<(u32, f64)>], from: usize, to: usize) -> Vec<u32> {
             if nd < dist[v as usize] {
                 dist[v as usize] = nd;
                 parent[v as usize] = node;
-                heap.push(Entry { d: nd, node: v });
+                heap.push(Entry { key: nd, node: v });
             }
         }
     }

@@ -193,12 +193,21 @@ const L_CORRIDOR = {
   obstacles: [{ x: 0, y: 0, w: 60, h: 5 }, { x: 0, y: 9, w: 48, h: 51 }, { x: 52, y: 5, w: 8, h: 55 }],
 };
 
+// A goal 1 m east of a block's corner, 1.5 m below a 4 m street, a pocket 12.5 m wide beside
+// it: no fillet of the roadmap's corners fits (the turn comes too close to the goal); the
+// heading search swings into the pocket (tests/flyable.rs has the same map).
+const POCKET = {
+  version: 1, name: 'Fixture: goal tucked beside a corner', width: 80, height: 60, start: [5, 58], goal: [49, 54.5],
+  obstacles: [{ x: 0, y: 0, w: 48, h: 56 }, { x: 48, y: 0, w: 12.5, h: 35 }, { x: 60.5, y: 0, w: 19.5, h: 56 }],
+};
+
 async function main() {
   const tmp = await mkdtemp(join(tmpdir(), 'bppt-browser-'));
   await writeFile(join(tmp, 'l-corridor.json'), JSON.stringify(L_CORRIDOR));
+  await writeFile(join(tmp, 'pocket.json'), JSON.stringify(POCKET));
   const server = await startServer({
     mounts: { '/fixtures/': tmp },
-    manifestExtra: [{ file: '../fixtures/photo-map.json', name: 'Fixture: map with a photo' }, { file: '../fixtures/l-corridor.json', name: L_CORRIDOR.name }],
+    manifestExtra: [{ file: '../fixtures/photo-map.json', name: 'Fixture: map with a photo' }, { file: '../fixtures/l-corridor.json', name: L_CORRIDOR.name }, { file: '../fixtures/pocket.json', name: POCKET.name }],
   });
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: ARGS });
   const context = await browser.newContext({ viewport: DESKTOP, acceptDownloads: true });
@@ -1181,6 +1190,21 @@ async function main() {
     await p.waitForFunction(() => document.getElementById('status').dataset.status && document.getElementById('status').dataset.status !== 'not_flyable' && !/Replanning/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
     check(await settled(p) === 'found', `at ${offered} m/s: ${await p.textContent('#status')}`);
     check(/Flyable at this speed\s*yes/.test(await p.textContent('#stats')), 'the plan at the offered speed is not flyable');
+    await fc.close();
+  });
+
+  await test('the heading search: a goal tucked beside a corner is flown, and the stats say the heading search found it', async () => {
+    const fc = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(fc, server.url, 'heading-search');
+    await p.selectOption('#map-select', '../fixtures/pocket.json');
+    await p.waitForFunction(() => /tucked/.test(document.getElementById('map-name').textContent));
+    check(await settled(p) === 'found', `status: ${await p.textContent('#status')}`);
+    const stats = await p.textContent('#stats');
+    check(/Heading search\s*[0-9,]+ poses/.test(stats), `no heading search in the stats: ${stats}`);
+    check(/Flyable at this speed\s*yes/.test(stats), `not flyable: ${stats}`);
+    const max = Number(await p.getAttribute('#scrub', 'max'));
+    await p.locator('#scrub').fill(String(max));
+    await p.screenshot({ path: join(SHOTS, 'bppt-desktop-heading-search.png') });
     await fc.close();
   });
 
