@@ -6,7 +6,7 @@
 //! `--export-cases FILE` writes the maps as rectangles (the same inflated obstacles the core
 //! checks) for the OMPL harness in `bench/ompl/`; `--ompl FILE` reads its results back.
 
-use super::experiment::{Threads, seeds_parser};
+use super::options::{Threads, seeds_parser};
 use bppt::io::import::{DroppedFileOptions, import_by_name, import_movingai, parse_scenarios};
 use bppt::{Map, Mode, PlanRequest, Status, World, plan};
 use clap::Args;

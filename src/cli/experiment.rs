@@ -8,6 +8,7 @@
 use super::compare::{CompareOptions, experiment_compare};
 use super::figures::{Series, run_svg, scatter_svg};
 use super::load_map;
+use super::options::{Threads, seeds_parser};
 use bppt::{Map, Mode, PlanRequest, Status, plan};
 use clap::{Args, Subcommand};
 use rayon::prelude::*;
@@ -177,9 +178,6 @@ struct Typical {
 /// A figure's results in one mode.
 type ModeResult = (Mode, Value, Option<Typical>);
 
-/// Most seeds an experiment accepts.
-const MAX_SEEDS: u64 = 100_000;
-
 /// `bppt experiment`'s options.
 #[derive(Args, Debug)]
 pub struct ExperimentArgs {
@@ -194,30 +192,6 @@ enum Experiment {
     Paper(Options),
     /// Every planner on the paper maps and the real maps of ../shared/data
     Compare(CompareOptions),
-}
-
-/// How many threads run an experiment.
-#[derive(Args, Clone, Copy, Debug)]
-pub struct Threads {
-    /// Threads to spread the runs over (0: one per core)
-    #[arg(long, value_name = "T", default_value_t = 0)]
-    threads: usize,
-}
-
-impl Threads {
-    /// Runs `f` on that many threads.
-    pub fn install<T: Send>(self, f: impl FnOnce() -> T + Send) -> Result<T, String> {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(self.threads)
-            .build()
-            .map_err(|e| format!("cannot start the threads: {e}"))?;
-        Ok(pool.install(f))
-    }
-}
-
-/// The seeds of an experiment, `1..=seeds`.
-pub fn seeds_parser() -> clap::builder::RangedU64ValueParser<u64> {
-    clap::value_parser!(u64).range(1..=MAX_SEEDS)
 }
 
 /// `bppt experiment paper`'s options.

@@ -143,6 +143,33 @@ pub fn extent(s: &str) -> Result<ProjectedExtent, String> {
     })
 }
 
+/// Most seeds an experiment accepts.
+const MAX_SEEDS: u64 = 100_000;
+
+/// How many threads run an experiment.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct Threads {
+    /// Threads to spread the runs over (0: one per core)
+    #[arg(long, value_name = "T", default_value_t = 0)]
+    threads: usize,
+}
+
+impl Threads {
+    /// Runs `f` on that many threads.
+    pub fn install<T: Send>(self, f: impl FnOnce() -> T + Send) -> Result<T, String> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(self.threads)
+            .build()
+            .map_err(|e| format!("cannot start the threads: {e}"))?;
+        Ok(pool.install(f))
+    }
+}
+
+/// The seeds of an experiment, `1..=seeds`.
+pub fn seeds_parser() -> clap::builder::RangedU64ValueParser<u64> {
+    clap::value_parser!(u64).range(1..=MAX_SEEDS)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

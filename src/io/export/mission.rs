@@ -2,7 +2,8 @@
 //! to the flight altitude at the start, a speed command, the curve's waypoints with the
 //! acceptance radius the vehicle needs, the end (land, return to launch or loiter) at the
 //! goal, and a geofence the autopilot can store. [`super::qgc`] writes it as `.plan` and WPL,
-//! so both files hold the same items in the same order.
+//! so both files hold the same items in the same order; [`describe`] says in sentences what the
+//! autopilot will do with it (the CLI prints them, the page shows them, the `.plan` carries them).
 
 use super::ExportError;
 use super::fence::{DEFAULT_FENCE_REACH, DEFAULT_FENCE_VERTICES, Fence, FenceOptions, fence};
@@ -11,7 +12,7 @@ use super::waypoints::{
     waypoints_along,
 };
 use crate::curve::bspline::{BSpline, CurvePoint};
-use crate::geometry::point::Point;
+use crate::geometry::point::{Point, Vec2};
 use crate::io::geo::LocalFrame;
 use crate::names::parse_name;
 use crate::planner::request::{DEFAULT_SPEED, DEFAULT_TURN_RATE, MAX_TURN_RATE};
@@ -326,7 +327,7 @@ pub fn build_mission(
         fence,
         notes: Vec::new(),
     };
-    mission.notes = super::describe::describe(&mission, map, &world);
+    mission.notes = describe(&mission, map, &world);
     Ok(mission)
 }
 
@@ -436,4 +437,126 @@ pub fn compass_heading(spline: &BSpline, t: f64, rotation: f64) -> f64 {
     let east = d.x * c + d.y * s;
     let north = d.y * c - d.x * s;
     east.atan2(north).to_degrees().rem_euclid(360.0)
+}
+
+// What the autopilot will do with a mission, in plain sentences: the CLI prints them, the
+// page shows them and the `.plan` carries them, so all three say the same.
+
+/// Points on the loiter circle checked against the obstacles.
+const LOITER_PROBES: usize = 72;
+
+/// The sentences, in flight order, then the fence, then warnings.
+pub fn describe(m: &Mission, map: &Map, world: &World) -> Vec<String> {
+    let o = &m.options;
+    let mut out = vec![format!(
+        "Takes off at the start and climbs to {} m above it (NAV_TAKEOFF).",
+        m.altitude
+    )];
+    out.push(match o.vehicle {
+        Vehicle::Multirotor => format!(
+            "Flies at {} m/s ground speed (DO_CHANGE_SPEED; hoverSpeed {} m/s for a multirotor).",
+            o.speed, o.speed
+        ),
+        Vehicle::FixedWing => format!(
+            "Flies at {} m/s airspeed (DO_CHANGE_SPEED; cruiseSpeed {} m/s for a fixed wing).",
+            o.speed, o.speed
+        ),
+    });
+    let (lo, hi) = m
+        .acceptance
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &r| (a.min(r), b.max(r)));
+    out.push(format!(
+        "Follows the curve through {} waypoints (start and goal included) within {:.2} m of it (chord error), accepting each within {lo:.1} to {hi:.1} m; turning at its {:.1} m turn radius it stays within {:.2} m of the curve.",
+        m.path.len(),
+        m.chord_error,
+        o.turn_radius(),
+        m.deviation_bound
+    ));
+    out.push(match o.yaw {
+        Yaw::Unchanged => {
+            "Keeps the autopilot's own yaw behaviour (yaw NaN: PX4 faces the next waypoint).".into()
+        }
+        Yaw::Heading => "Faces along the curve (yaw is the curve's heading at each item).".into(),
+    });
+    out.push(end_sentence(m, world));
+    out.push(fence_sentence(m));
+    out.push(format!(
+        "Planned home: the start at {} m above mean sea level (maps carry no ground elevation; the vehicle sets its own home when it arms, and all altitudes are relative to it).",
+        m.home_altitude
+    ));
+    if o.vehicle == Vehicle::FixedWing {
+        out.push("Warning: a fixed wing climbs out along its launch heading before the first waypoint; launch it facing along the path.".into());
+        if o.end == MissionEnd::Land {
+            out.push("Warning: a fixed wing lands along the last leg; it needs a long clear approach the city may not give (consider --end loiter).".into());
+        }
+    }
+    if map.altitude.is_none() && o.altitude.is_none() {
+        out.push(format!(
+            "Note: the map gives no flight altitude; {} m is assumed.",
+            m.altitude
+        ));
+    }
+    out
+}
+
+fn end_sentence(m: &Mission, world: &World) -> String {
+    let o = &m.options;
+    match o.end {
+        MissionEnd::Land => "Lands at the goal (NAV_LAND).".into(),
+        MissionEnd::Rtl => "Returns to launch after the goal (NAV_RETURN_TO_LAUNCH): straight back to the start at the autopilot's return altitude (PX4 RTL_RETURN_ALT, 60 m by default), not along the path; make sure that altitude clears every building.".into(),
+        MissionEnd::Loiter => {
+            let goal = m.path[m.path.len() - 1];
+            let r = o.turn_radius();
+            if o.vehicle == Vehicle::Multirotor {
+                return format!("Holds over the goal at {} m until told otherwise (NAV_LOITER_UNLIM).", m.altitude);
+            }
+            let clear = (0..LOITER_PROBES).all(|k| {
+                let a = std::f64::consts::TAU * k as f64 / LOITER_PROBES as f64;
+                world.point_free(goal + Vec2::new(r * a.cos(), r * a.sin()))
+            });
+            let warn = if clear { "" } else { " Warning: that circle crosses a building or leaves the map." };
+            format!(
+                "Circles the goal at {} m, radius {r:.1} m, until told otherwise (NAV_LOITER_UNLIM).{warn}",
+                m.altitude
+            )
+        }
+    }
+}
+
+fn fence_sentence(m: &Mission) -> String {
+    let f = &m.fence;
+    let budget = m.options.fence.max_vertices;
+    if budget == 0 {
+        return "No geofence (fence vertex budget 0).".into();
+    }
+    let kept: usize = f.polygons.iter().map(|p| p.obstacles).sum();
+    let mut s = if f.polygons.is_empty() {
+        format!(
+            "No geofence: no building within {} m of the path could be fenced.",
+            m.options.fence.reach
+        )
+    } else {
+        format!(
+            "Geofence: {} exclusion polygons around {kept} of the {} map obstacles within {} m of the path, {} of {budget} vertices (merged from {} outline vertices, never inside a footprint).",
+            f.polygons.len(),
+            f.near,
+            m.options.fence.reach,
+            f.vertices(),
+            f.outline_vertices
+        )
+    };
+    if f.dropped_for_budget > 0 {
+        s += &format!(
+            " Left out for the vertex budget: {} obstacles, the farthest from the path.",
+            f.dropped_for_budget
+        );
+    }
+    if f.dropped_on_line > 0 {
+        s += &format!(
+            " Left out because a flown line touches them: {} obstacles.",
+            f.dropped_on_line
+        );
+    }
+    s
 }

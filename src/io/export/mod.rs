@@ -4,7 +4,6 @@
 //! Exporters return text or bytes; writing files is the caller's business.
 
 pub mod csv;
-pub mod describe;
 pub mod fence;
 pub mod geojson;
 pub mod mission;
