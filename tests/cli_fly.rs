@@ -2,12 +2,12 @@
 
 mod common;
 
-use common::cli::run as bppt;
+use common::cli::{run as bppt, run_json as bppt_json};
 use serde_json::Value;
 
 #[test]
 fn plan_json_with_fly_has_the_flight_block() {
-    let out = bppt(&[
+    let v = bppt_json(&[
         "plan",
         "maps/paper-area-1.json",
         "--mode",
@@ -21,12 +21,6 @@ fn plan_json_with_fly_has_the_flight_block() {
         "eq9",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     let f = &v["flight"];
     for key in [
         "duration_s",
@@ -123,13 +117,7 @@ fn fly_with_eq8_adds_speed_and_height_columns_at_the_map_altitude() {
         "--model",
         "eq8",
     ];
-    let out = bppt(&[&args[..], &["--json"]].concat());
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = bppt_json(&[&args[..], &["--json"]].concat());
     let f = &v["flight"];
     // paper-area-1 flies at 20 m: the climb starts 5 m below, at 0.8 of the plan's 5 m/s.
     assert_eq!(

@@ -2,13 +2,12 @@
 
 mod common;
 
-use common::cli::run as bppt;
+use common::cli::{run as bppt, run_json as bppt_json};
 use common::independent;
-use serde_json::Value;
 
 #[test]
 fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
-    let out = bppt(&[
+    let v = bppt_json(&[
         "plan",
         "maps/paper-area-1.json",
         "--mode",
@@ -21,12 +20,6 @@ fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
         "7",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["status"], "found");
     for key in [
         "samples",

@@ -127,19 +127,24 @@ fn inputs(seeds: Vec<Vec<u8>>) -> impl Strategy<Value = Vec<u8>> {
     ]
 }
 
-/// Runs `check` on `cases()` inputs and prints how many ran.
-fn fuzz(name: &str, strategy: impl Strategy<Value = Vec<u8>>, check: impl Fn(&[u8])) {
+/// A runner of `cases()` inputs from a fixed seed (the same inputs on every run).
+fn runner() -> TestRunner {
     let config = Config {
         cases: cases(),
         failure_persistence: None,
         ..Config::default()
     };
-    let mut runner = TestRunner::new_with_rng(
+    TestRunner::new_with_rng(
         config,
         proptest::test_runner::TestRng::deterministic_rng(
             proptest::test_runner::RngAlgorithm::ChaCha,
         ),
-    );
+    )
+}
+
+/// Runs `check` on `cases()` inputs and prints how many ran.
+fn fuzz(name: &str, strategy: impl Strategy<Value = Vec<u8>>, check: impl Fn(&[u8])) {
+    let mut runner = runner();
     let count = std::cell::Cell::new(0u64);
     let result = runner.run(&strategy, |bytes| {
         count.set(count.get() + 1);
@@ -383,17 +388,7 @@ fn plan_case() -> impl Strategy<Value = (Map, String)> {
 
 #[test]
 fn fuzz_plan_requests() {
-    let config = Config {
-        cases: cases(),
-        failure_persistence: None,
-        ..Config::default()
-    };
-    let mut runner = TestRunner::new_with_rng(
-        config,
-        proptest::test_runner::TestRng::deterministic_rng(
-            proptest::test_runner::RngAlgorithm::ChaCha,
-        ),
-    );
+    let mut runner = runner();
     let (count, planned) = (std::cell::Cell::new(0u64), std::cell::Cell::new(0u64));
     let result = runner.run(&plan_case(), |(map, json)| {
         count.set(count.get() + 1);

@@ -12,6 +12,17 @@ pub fn run(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// The JSON `bppt ARGS` prints, after asserting that it succeeded (its stderr otherwise).
+pub fn run_json(args: &[&str]) -> serde_json::Value {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 /// (exit code, stdout, stderr) of `bppt ARGS` (-1 for a signal).
 pub fn run_text(args: &[&str]) -> (i32, String, String) {
     let out = run(args);
