@@ -7,7 +7,7 @@
 #![allow(missing_docs)]
 
 use bppt::io::import::movingai::{import_movingai, parse_scenarios};
-use bppt::{Map, PlanRequest, plan};
+use bppt::{Map, PlanRequest, Planner, plan};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::path::Path;
 
@@ -60,6 +60,22 @@ fn bench_plans(c: &mut Criterion) {
     group.finish();
 }
 
+/// The page's replans while the start or the goal is dragged: the planner keeps the map's
+/// obstacle index, built once before the timing.
+fn bench_replans(c: &mut Criterion) {
+    let request = PlanRequest::default();
+    let mut group = c.benchmark_group("replan");
+    group.sample_size(20);
+    for (name, map) in page_maps().into_iter().chain(city_maps()) {
+        let mut planner = Planner::default();
+        planner.prepare(&map, &request).expect("a valid map");
+        group.bench_with_input(BenchmarkId::from_parameter(name), &map, |b, m| {
+            b.iter(|| planner.plan(m, &request))
+        });
+    }
+    group.finish();
+}
+
 fn bench_parse(c: &mut Criterion) {
     // The page sends its map with every plan: reading it is part of every replan.
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/helsinki.json");
@@ -71,5 +87,5 @@ fn bench_parse(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_plans, bench_parse);
+criterion_group!(benches, bench_plans, bench_replans, bench_parse);
 criterion_main!(benches);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Measures OMPL's RRT-Connect, PRM, RRT* and BIT* on the same maps as bppt, in the same run,
+# Measures OMPL's RRT-Connect (alone and with OMPL's path simplification), PRM, RRT* and BIT* on the same maps as bppt, in the same run,
 # and writes docs/comparison.md with them beside bppt's planners. Installs what it needs
 # (Debian's libompl-dev, a C++ compiler) when missing; never run by scripts/test.sh.
 #
@@ -38,6 +38,6 @@ for seed in $(seq 1 "$SEEDS"); do
   echo "[bench-ompl] OMPL, seed $seed of $SEEDS (${TIME} s per run at most)"
   "$OUT/harness" "$OUT/cases.txt" --seed "$seed" --time "$TIME" >> "$OUT/ompl.jsonl"
 done
-echo "[bench-ompl] bppt on the same maps"
-"$BPPT" experiment compare --seeds "$SEEDS" "${COMMON[@]}" --ompl "$OUT/ompl.jsonl" -o docs/comparison.md
+echo "[bench-ompl] bppt on the same maps, one run at a time as OMPL's"
+"$BPPT" experiment compare --seeds "$SEEDS" "${COMMON[@]}" --threads 1 --ompl "$OUT/ompl.jsonl" -o docs/comparison.md
 echo "[bench-ompl] wrote docs/comparison.md"

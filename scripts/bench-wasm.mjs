@@ -1,7 +1,9 @@
 // Plan time of the default mode in WebAssembly (Node's V8, the engine of Chromium) beside the
 // native build, on every map of the page's collection, in the same run: medians of N plans.
 // "wasm plan ms" is the core's own plan time; the call columns add reading the map from JS
-// (cached when it is the same map as the last call, as when the page plans and then flies).
+// (cached when it is the same map as the last call, as when the page plans and then flies);
+// "start moved" is a new map whose obstacles are the last call's (the core keeps their index),
+// "map changed" one whose obstacles changed (as while a building is dragged).
 //
 //   node scripts/bench-wasm.mjs [--runs N]     (after scripts/build-wasm.sh and cargo build --release)
 import { readFileSync } from 'node:fs';
@@ -27,14 +29,15 @@ const median = (xs) => {
 };
 
 const index = JSON.parse(readFileSync(join(root, 'maps/index.json'), 'utf8'));
-console.log(`| map | obstacles | status | wasm plan ms | call ms, same map | call ms, map changed | native plan ms | wasm / native |`);
-console.log(`|---|---|---|---|---|---|---|---|`);
+console.log(`| map | obstacles | status | wasm plan ms | call ms, same map | call ms, start moved | call ms, map changed | native plan ms | wasm / native |`);
+console.log(`|---|---|---|---|---|---|---|---|---|`);
 for (const entry of index) {
   const file = join(root, 'maps', entry.file);
   const map = pkg.parseMap(readFileSync(file, 'utf8'));
   const inner = [];
   const outer = [];
   const moved = [];
+  const started = [];
   let status = '';
   pkg.plan(map, {}); // warm-up
   for (let i = 0; i < runs; i++) {
@@ -43,6 +46,13 @@ for (const entry of index) {
     outer.push(performance.now() - t0);
     inner.push(r.stats.plan_ms);
     status = r.status;
+  }
+  for (let i = 0; i < runs; i++) {
+    // As while the start is dragged: a new map, the same obstacles.
+    const dragged = { ...map, start: [map.start[0] + 1e-6 * (i + 1), map.start[1]] };
+    const t1 = performance.now();
+    pkg.plan(dragged, {});
+    started.push(performance.now() - t1);
   }
   for (let i = 0; i < runs; i++) {
     // As while a building is dragged: a new map each time (the core's cache of the last map misses).
@@ -59,6 +69,6 @@ for (const entry of index) {
   const w = median(inner);
   const n = median(nat);
   console.log(
-    `| ${entry.file} | ${map.obstacles.length} | ${status} | ${w.toFixed(2)} | ${median(outer).toFixed(2)} | ${median(moved).toFixed(2)} | ${n.toFixed(2)} | ${(w / n).toFixed(2)} |`,
+    `| ${entry.file} | ${map.obstacles.length} | ${status} | ${w.toFixed(2)} | ${median(outer).toFixed(2)} | ${median(started).toFixed(2)} | ${median(moved).toFixed(2)} | ${n.toFixed(2)} | ${(w / n).toFixed(2)} |`,
   );
 }

@@ -51,7 +51,7 @@ pub use geometry::{Point, Rect, Vec2};
 pub use io::{Cover, ImportError};
 pub use planner::selection::Criterion;
 pub use planner::trace::{FitTrace, Trace};
-pub use planner::{Mode, Plan, PlanError, PlanRequest, RequestError, Stats, Status, plan};
+pub use planner::{Mode, Plan, PlanError, PlanRequest, Planner, RequestError, Stats, Status, plan};
 pub use uav::{
     AutopilotGains, CourseModel, Flight, FlightEnd, FlightError, FlightModel, FlightRequest,
     FlightRequestError, PathGenerator, PathTiming, Pose, SixStateModel, TightSection, TimingSample,

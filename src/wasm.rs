@@ -68,7 +68,10 @@ pub fn plan(map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
     let map = read_map(map)?;
     let request = read_request(request)?;
     let started = now_ms();
-    let result = crate::planner::plan(&map, &request).map_err(|e| JsError::new(&e.to_string()))?;
+    // The page replans on every drag of the start or the goal: the obstacles' index is kept.
+    let result = PLANNER
+        .with_borrow_mut(|planner| planner.plan(&map, &request))
+        .map_err(|e| JsError::new(&e.to_string()))?;
     let plan_ms = now_ms() - started;
     plan_to_js(&result, plan_ms)
 }
@@ -305,6 +308,8 @@ thread_local! {
     /// The last map read and its JSON text: the page's worker plans and then flies the same
     /// map, and reads it once.
     static LAST_MAP: std::cell::RefCell<Option<(String, Map)>> = const { std::cell::RefCell::new(None) };
+    /// The planner, which keeps the last map's obstacle index (plans as a fresh one would).
+    static PLANNER: std::cell::RefCell<crate::planner::Planner> = std::cell::RefCell::new(crate::planner::Planner::default());
 }
 
 fn read_request(request: JsValue) -> Result<PlanRequest, JsError> {

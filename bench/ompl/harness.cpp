@@ -8,7 +8,9 @@
 //
 // RRT-Connect and PRM stop at their first exact solution (as bppt's planners return their
 // first answer); RRT* and BIT* are anytime planners and spend the whole time budget improving
-// the path, as they are meant to be used. No path simplification is applied to any of them.
+// the path, as they are meant to be used. No path simplification is applied to them, except
+// in "RRTConnect+simplify": RRT-Connect's first solution then SimpleSetup::simplifySolution(),
+// the configuration OMPL's tutorials use and the one issue #9 measured, timed together.
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -202,7 +204,7 @@ private:
 };
 
 static ob::PlannerPtr make_planner(const std::string &name, const ob::SpaceInformationPtr &si) {
-    if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
+    if (name == "RRTConnect" || name == "RRTConnect+simplify") return std::make_shared<og::RRTConnect>(si);
     if (name == "PRM") return std::make_shared<og::PRM>(si);
     if (name == "RRTstar") return std::make_shared<og::RRTstar>(si);
     return std::make_shared<og::BITstar>(si);
@@ -229,7 +231,7 @@ int main(int argc, char **argv) {
         std::cerr << "harness: " << e.what() << "\n";
         return 2;
     }
-    const std::vector<std::string> planners = {"RRTConnect", "PRM", "RRTstar", "BITstar"};
+    const std::vector<std::string> planners = {"RRTConnect", "RRTConnect+simplify", "PRM", "RRTstar", "BITstar"};
     for (const Case &c : cases) {
         for (const std::string &name : planners) {
             auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -246,7 +248,8 @@ int main(int argc, char **argv) {
             start[0] = c.sx; start[1] = c.sy; goal[0] = c.gx; goal[1] = c.gy;
             ss.setStartAndGoalStates(start, goal);
             auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-            bool first = name == "RRTConnect" || name == "PRM";
+            bool simplify = name == "RRTConnect+simplify";
+            bool first = name == "RRTConnect" || simplify || name == "PRM";
             objective->setCostThreshold(first ? ob::Cost(std::numeric_limits<double>::infinity()) : ob::Cost(0.0));
             ss.setOptimizationObjective(objective);
             ss.setPlanner(make_planner(name, si));
@@ -259,6 +262,9 @@ int main(int argc, char **argv) {
             ob::PlannerTerminationCondition ptc(
                 [deadline] { return std::chrono::steady_clock::now() >= deadline; });
             ob::PlannerStatus status = ss.solve(ptc);
+            // OMPL's usual finish: shortcut, reduce vertices and smooth until nothing improves
+            // (PathSimplifier::simplifyMax), timed with the plan.
+            if (simplify && status == ob::PlannerStatus::EXACT_SOLUTION) ss.simplifySolution();
             double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             bool found = status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
             double length = 0;

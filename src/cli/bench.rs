@@ -145,9 +145,10 @@ fn cmd_bench_scenarios(args: &BenchArgs, map_path: &str, scen_path: &str) -> Res
     let started = Instant::now();
     let clock = move || started.elapsed().as_secs_f64() * 1e3;
     let mut runs = Vec::new();
+    let mut planner = bppt::Planner::default();
     for s in scenarios::spread(&all, args.count) {
         runs.push(
-            scenarios::run_scenario(&map_text, s, args.cell, &request, &clock)
+            scenarios::run_scenario(&mut planner, &map_text, s, args.cell, &request, &clock)
                 .map_err(|e| format!("{scen_path} line {}: {e}", s.line))?,
         );
     }
@@ -160,6 +161,16 @@ fn cmd_bench_scenarios(args: &BenchArgs, map_path: &str, scen_path: &str) -> Res
         request.speed,
         request.max_turn_rate,
         request.max_turn_rate / request.speed
+    );
+    let builds: Vec<f64> = runs
+        .iter()
+        .map(|r| r.index_ms)
+        .filter(|&t| t > 0.0)
+        .collect();
+    out!(
+        "# obstacle index: built {} time(s), {:.2} ms the first, before the plans it serves (not in plan ms)",
+        builds.len(),
+        builds.first().copied().unwrap_or(0.0)
     );
     out!("{}", scenarios::table(&runs));
     Ok(())

@@ -8,7 +8,7 @@
 
 use super::options::{Threads, seeds_parser};
 use bppt::io::import::{DroppedFileOptions, import_by_name, import_movingai, parse_scenarios};
-use bppt::{Map, Mode, PlanRequest, Status, World, plan};
+use bppt::{Map, Mode, PlanRequest, Planner, Status, World};
 use clap::Args;
 use rayon::prelude::*;
 use serde_json::Value;
@@ -204,8 +204,13 @@ fn run_all(cases: &[Case], seeds: u64) -> Result<Vec<Outcome>, String> {
                 seed,
                 ..PlanRequest::default()
             };
+            // The obstacle index is built before the clock starts, as the OMPL harness builds
+            // its own once per map.
+            let fail = |e: bppt::PlanError| format!("{}: {e}", cases[case].id);
+            let mut planner = Planner::default();
+            planner.prepare(&cases[case].map, &req).map_err(fail)?;
             let t = Instant::now();
-            let p = plan(&cases[case].map, &req).map_err(|e| format!("{}: {e}", cases[case].id))?;
+            let p = planner.plan(&cases[case].map, &req).map_err(fail)?;
             let ms = t.elapsed().as_secs_f64() * 1e3;
             let found = p.status == Status::Found;
             Ok(Outcome {
@@ -358,7 +363,8 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
         "OMPL's rows were measured in the same session on this machine by `scripts/bench-ompl.sh` \
          (its C++ harness `bench/ompl/` plans on the same rectangles, with the same exact \
          segment test, under a time budget per run; it reports plan time including the \
-         budget its anytime planners spend improving the path)."
+         budget its anytime planners spend improving the path; `RRTConnect+simplify` is \
+         RRT-Connect's first path then OMPL's `simplifySolution()`, timed together)."
     } else {
         "No OMPL rows: run `scripts/bench-ompl.sh` to measure OMPL's planners on the same maps."
     };
@@ -378,7 +384,8 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
            bound: \"corners\".\n\
          - **certified**: runs whose result is proven clear everywhere and within the \
            vehicle's curvature bound (`stats.flyable`).\n\
-         - **plan ms**: median wall-clock time of one run (one core, the others busy beside it).\n\
+         - **plan ms**: median wall-clock time of one run ({} run at a time; OMPL's one at a \
+           time), the obstacle index built before the clock starts for bppt as for OMPL.\n\
          - **positions used**: median control points (bppt) or path vertices (OMPL).\n\n\
          The maps: `maps/paper-area-1.json`, `paper-area-2.json`; Moving AI street grids \
          (`movingai-street`, 2 m cells, {} scenarios per city spread over the difficulty \
@@ -397,6 +404,7 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
         },
         rayon::current_num_threads(),
         opts.seeds,
+        rayon::current_num_threads(),
         opts.scenarios,
         opts.images,
         table(cases, runs)

@@ -6,7 +6,7 @@
 //! The clock is passed in by the caller.
 
 use bppt::io::import::{ImportError, Scenario, import_movingai};
-use bppt::{FlightRequest, PlanError, PlanRequest, Status, World, fly, plan};
+use bppt::{FlightRequest, PlanError, PlanRequest, Planner, Status, World, fly};
 
 /// One scenario's numbers.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,8 +27,11 @@ pub struct ScenarioRun {
     pub flown: bool,
     /// Curve length over the scenario's octile optimum (NaN when not found).
     pub length_ratio: f64,
-    /// Plan time, milliseconds (the planning only, not the flight).
+    /// Plan time, milliseconds (the planning only: not the flight, not the obstacle index).
     pub plan_ms: f64,
+    /// Time to build the obstacle index before the plan, milliseconds (0 when the planner
+    /// kept it from the previous line).
+    pub index_ms: f64,
 }
 
 /// Why a scenario could not be run.
@@ -49,9 +52,12 @@ impl std::fmt::Display for ScenarioError {
     }
 }
 
-/// Plans scenario `s` on `map_text` at `cell` metres per cell with `request`, timing the plan
-/// with `clock` (milliseconds), and flies the result with eq. (10) at the request's vehicle.
+/// Plans scenario `s` on `map_text` at `cell` metres per cell with `request` by `planner`,
+/// timing the plan with `clock` (milliseconds), and flies the result with eq. (10) at the
+/// request's vehicle. The obstacle index is prepared before the clock starts (as the OMPL
+/// harness indexes its obstacles once per map); [`Planner`] keeps it from line to line.
 pub fn run_scenario(
+    planner: &mut Planner,
     map_text: &str,
     s: &Scenario,
     cell: f64,
@@ -60,7 +66,12 @@ pub fn run_scenario(
 ) -> Result<ScenarioRun, ScenarioError> {
     let map = import_movingai(map_text, Some(s), cell).map_err(ScenarioError::Import)?;
     let t0 = clock();
-    let result = plan(&map, request).map_err(ScenarioError::Plan)?;
+    let built = planner
+        .prepare(&map, request)
+        .map_err(ScenarioError::Plan)?;
+    let index_ms = if built { clock() - t0 } else { 0.0 };
+    let t0 = clock();
+    let result = planner.plan(&map, request).map_err(ScenarioError::Plan)?;
     let plan_ms = clock() - t0;
     let bound = request.max_turn_rate / request.speed;
     let mut run = ScenarioRun {
@@ -73,6 +84,7 @@ pub fn run_scenario(
         flown: false,
         length_ratio: f64::NAN,
         plan_ms,
+        index_ms,
     };
     let Some(spline) = result
         .spline

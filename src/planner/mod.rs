@@ -53,7 +53,7 @@ use crate::planner::sampling::{grid_positions, subarea};
 use crate::planner::trace::Trace;
 use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
 use crate::world::collision::World;
-use crate::world::map::Map;
+use crate::world::map::{Map, Obstacle};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -65,30 +65,99 @@ const CURVATURE_SLACK: f64 = 1e-9;
 
 /// Plans a curve from `map.start` to `map.goal` (Steps 1 to 9).
 pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
-    map.validate()?;
-    request.validate(map)?;
-    let world = match request.mode {
+    Planner::default().plan(map, request)
+}
+
+/// A planner that keeps the obstacle index of the last map it planned on, so that the next
+/// plan on the same obstacles (a new start, goal, seed or vehicle, as while the page's user
+/// drags the start) does not build it again. Its plans are exactly those of [`plan`]: the
+/// index is a pure function of the obstacles, the area, the clearance and the altitude, and
+/// it is rebuilt when any of them changes or a request needs it to reach farther.
+#[derive(Debug, Default)]
+pub struct Planner {
+    kept: Option<(ObstacleKey, World)>,
+    /// Indexes built so far.
+    builds: usize,
+}
+
+/// What a world's obstacle index depends on, besides the reach it was built for.
+#[derive(Debug, PartialEq)]
+struct ObstacleKey {
+    width: f64,
+    height: f64,
+    clearance: f64,
+    altitude: Option<f64>,
+    obstacles: Vec<Obstacle>,
+}
+
+impl ObstacleKey {
+    fn matches(&self, map: &Map) -> bool {
+        self.width == map.width
+            && self.height == map.height
+            && self.clearance == map.clearance
+            && self.altitude == map.altitude
+            && self.obstacles == map.obstacles
+    }
+}
+
+impl Planner {
+    /// Plans like [`plan`], reusing the kept obstacle index when the map's obstacles are the
+    /// same.
+    pub fn plan(&mut self, map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
+        map.validate()?;
+        request.validate(map)?;
+        let world = self.world(map, request);
+        let (mut trace, mut no_trace) = (Trace::default(), NoTrace);
+        let rec: &mut dyn Recorder = if request.trace {
+            &mut trace
+        } else {
+            &mut no_trace
+        };
+        let run = Run {
+            map,
+            world,
+            request,
+            stats: Stats {
+                curvature_bound: request.max_turn_rate / request.speed,
+                ..Stats::default()
+            },
+            rec,
+        };
+        run.steps()
+    }
+
+    /// Builds the obstacle index `request` needs on `map` now, so that a timed [`Planner::plan`]
+    /// that follows does not (as a benchmark of another planner builds its index untimed).
+    /// Returns whether it built one (`false`: the kept one serves); errors as [`plan`] would.
+    pub fn prepare(&mut self, map: &Map, request: &PlanRequest) -> Result<bool, PlanError> {
+        map.validate()?;
+        request.validate(map)?;
+        let before = self.builds;
+        self.world(map, request);
+        Ok(self.builds > before)
+    }
+
+    /// The world of a validated map, kept or built.
+    fn world(&mut self, map: &Map, request: &PlanRequest) -> &World {
         // The certified search asks for the same obstacles at wider clearances: one grid.
-        Mode::Certified => World::with_reach(map, certified::grid_reach(map, request)),
-        _ => World::new(map),
-    };
-    let (mut trace, mut no_trace) = (Trace::default(), NoTrace);
-    let rec: &mut dyn Recorder = if request.trace {
-        &mut trace
-    } else {
-        &mut no_trace
-    };
-    let run = Run {
-        map,
-        world: &world,
-        request,
-        stats: Stats {
-            curvature_bound: request.max_turn_rate / request.speed,
-            ..Stats::default()
-        },
-        rec,
-    };
-    run.steps()
+        let reach = match request.mode {
+            Mode::Certified => certified::grid_reach(map, request),
+            _ => map.clearance,
+        };
+        let fits = |(key, world): &(ObstacleKey, World)| key.matches(map) && world.reach() >= reach;
+        if !self.kept.as_ref().is_some_and(fits) {
+            let key = ObstacleKey {
+                width: map.width,
+                height: map.height,
+                clearance: map.clearance,
+                altitude: map.altitude,
+                obstacles: map.obstacles.clone(),
+            };
+            self.kept = Some((key, World::with_reach(map, reach)));
+            self.builds += 1;
+        }
+        &self.kept.as_ref().expect("kept just above").1
+    }
 }
 
 impl Run<'_> {

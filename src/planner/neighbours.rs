@@ -83,6 +83,19 @@ impl PointGrid {
         &self,
         q: Point,
         k: usize,
+        accept: impl FnMut(usize) -> bool,
+        out: &mut Vec<(f64, usize)>,
+    ) {
+        self.k_nearest_in(&self.items, &self.start[1..], q, k, accept, out);
+    }
+
+    /// [`PointGrid::k_nearest`] over the buckets `items[start[c]..end[c]]`.
+    fn k_nearest_in(
+        &self,
+        items: &[u32],
+        end: &[u32],
+        q: Point,
+        k: usize,
         mut accept: impl FnMut(usize) -> bool,
         out: &mut Vec<(f64, usize)>,
     ) {
@@ -93,9 +106,12 @@ impl PointGrid {
         let (qx, qy) = self.cell_xy(q);
         let max_ring = self.nx.max(self.ny) as isize;
         for ring in 0..=max_ring {
-            self.visit_ring(qx, qy, ring, |i| {
-                if accept(i) {
-                    insert_bounded(out, k, (q.distance_squared(self.points[i]), i));
+            self.visit_ring(qx, qy, ring, |c| {
+                for &i in &items[self.start[c] as usize..end[c] as usize] {
+                    let i = i as usize;
+                    if accept(i) {
+                        insert_bounded(out, k, (q.distance_squared(self.points[i]), i));
+                    }
                 }
             });
             // Points in later rings are at least `ring * cell` away.
@@ -106,6 +122,21 @@ impl PointGrid {
         }
     }
 
+    /// A copy of the buckets that points can be taken out of ([`LiveSet::remove`]), so that a
+    /// search's neighbour queries no longer walk over the points it is done with.
+    pub fn live(&self) -> LiveSet<'_> {
+        let mut slot = vec![0; self.points.len()];
+        for (k, &i) in self.items.iter().enumerate() {
+            slot[i as usize] = k as u32;
+        }
+        LiveSet {
+            grid: self,
+            items: self.items.clone(),
+            end: self.start[1..].to_vec(),
+            slot,
+        }
+    }
+
     /// Every point within distance `r` of `q` (eq. (1)'s `N_x`), as indices in increasing
     /// order, so the result does not depend on the bucket layout.
     pub fn within(&self, q: Point, r: f64, out: &mut Vec<usize>) {
@@ -113,9 +144,11 @@ impl PointGrid {
         let (qx, qy) = self.cell_xy(q);
         let rings = ((r / self.cell).ceil() as isize + 1).min(self.nx.max(self.ny) as isize);
         for ring in 0..=rings {
-            self.visit_ring(qx, qy, ring, |i| {
-                if q.distance_squared(self.points[i]) <= r * r {
-                    out.push(i);
+            self.visit_ring(qx, qy, ring, |c| {
+                for &i in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
+                    if q.distance_squared(self.points[i as usize]) <= r * r {
+                        out.push(i as usize);
+                    }
                 }
             });
         }
@@ -129,13 +162,11 @@ impl PointGrid {
         out.first().copied()
     }
 
+    /// Calls `f` with each bucket (cell index) of the square ring `ring` cells from `(qx, qy)`.
     fn visit_ring(&self, qx: isize, qy: isize, ring: isize, mut f: impl FnMut(usize)) {
         let mut cell = |cx: isize, cy: isize| {
             if cx >= 0 && cy >= 0 && (cx as usize) < self.nx && (cy as usize) < self.ny {
-                let c = cy as usize * self.nx + cx as usize;
-                for &i in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
-                    f(i as usize);
-                }
+                f(cy as usize * self.nx + cx as usize);
             }
         };
         if ring == 0 {
@@ -150,6 +181,46 @@ impl PointGrid {
             cell(qx - ring, cy);
             cell(qx + ring, cy);
         }
+    }
+}
+
+/// The points of a [`PointGrid`] that are still in play: each bucket's live points first, a
+/// removed one swapped past its bucket's end.
+pub struct LiveSet<'a> {
+    grid: &'a PointGrid,
+    items: Vec<u32>,
+    /// Per bucket, the end of its live points in `items`.
+    end: Vec<u32>,
+    /// Per point, where it sits in `items`.
+    slot: Vec<u32>,
+}
+
+impl LiveSet<'_> {
+    /// Takes point `i` out of later queries (once; removing it again changes nothing).
+    pub fn remove(&mut self, i: usize) {
+        let c = self.grid.cell_index(self.grid.points[i]);
+        let at = self.slot[i] as usize;
+        if at >= self.end[c] as usize {
+            return;
+        }
+        let last = self.end[c] as usize - 1;
+        let moved = self.items[last];
+        self.items.swap(at, last);
+        self.slot[moved as usize] = at as u32;
+        self.slot[i] = last as u32;
+        self.end[c] -= 1;
+    }
+
+    /// [`PointGrid::k_nearest`] among the points not removed.
+    pub fn k_nearest(
+        &self,
+        q: Point,
+        k: usize,
+        accept: impl FnMut(usize) -> bool,
+        out: &mut Vec<(f64, usize)>,
+    ) {
+        self.grid
+            .k_nearest_in(&self.items, &self.end, q, k, accept, out);
     }
 }
 
@@ -199,6 +270,31 @@ mod tests {
                 .collect();
             brute.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             assert_eq!(out, brute[..7].to_vec());
+        }
+    }
+
+    #[test]
+    fn a_live_set_answers_as_the_grid_without_its_removed_points() {
+        let pts = cloud(3000);
+        let grid = PointGrid::new(pts.clone(), Rect::from_origin_size(0.0, 0.0, 200.0, 150.0));
+        let mut live = grid.live();
+        let mut removed = vec![false; pts.len()];
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        for (round, q) in cloud(60).into_iter().enumerate() {
+            // Take out the answer of each query (as a search closes the nodes it reaches),
+            // some twice, and a stride of others.
+            grid.k_nearest(q, 9, |i| !removed[i], &mut a);
+            live.k_nearest(q, 9, |_| true, &mut b);
+            assert_eq!(a, b, "round {round}");
+            for &(_, i) in a.iter().take(5) {
+                live.remove(i);
+                live.remove(i);
+                removed[i] = true;
+            }
+            for i in (round..pts.len()).step_by(97) {
+                live.remove(i);
+                removed[i] = true;
+            }
         }
     }
 

@@ -8,7 +8,7 @@
 //! the certified fit guarantee a collision-free curve.
 
 use crate::geometry::point::Point;
-use crate::planner::neighbours::PointGrid;
+use crate::planner::neighbours::{LiveSet, PointGrid};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -92,27 +92,41 @@ pub fn shortest_path(
         }
         admitted[v] == 1
     };
+    // The neighbour queries walk only over the nodes still open and not refused.
+    let mut live = grid.live();
+    let mut refused = Vec::new();
     closed[0] = true;
+    live.remove(0);
     // Every way into an open node stays an entry (none is pruned before its edge is tested).
-    let mut expand = |u: usize, g: f64, heap: &mut BinaryHeap<Open>, closed: &[bool]| {
-        grid.k_nearest(
-            pts[u],
-            k + 1,
-            |v| v != u && !closed[v] && admit(v),
-            &mut near,
-        );
-        let direct = (u != 1 && !closed[1]).then_some((0.0, 1));
-        for &(_, v) in near.iter().chain(direct.iter()) {
-            let g = g + pts[u].distance(pts[v]);
-            heap.push(Open {
-                f: g + HEURISTIC_WEIGHT * pts[v].distance(goal),
-                g,
-                node: v as u32,
-                parent: u as u32,
-            });
-        }
-    };
-    expand(0, 0.0, &mut heap, &closed);
+    let mut expand =
+        |u: usize, g: f64, heap: &mut BinaryHeap<Open>, closed: &[bool], live: &mut LiveSet| {
+            live.k_nearest(
+                pts[u],
+                k + 1,
+                |v| {
+                    let ok = admit(v);
+                    if !ok {
+                        refused.push(v);
+                    }
+                    ok
+                },
+                &mut near,
+            );
+            for v in refused.drain(..) {
+                live.remove(v);
+            }
+            let direct = (u != 1 && !closed[1]).then_some((0.0, 1));
+            for &(_, v) in near.iter().chain(direct.iter()) {
+                let g = g + pts[u].distance(pts[v]);
+                heap.push(Open {
+                    f: g + HEURISTIC_WEIGHT * pts[v].distance(goal),
+                    g,
+                    node: v as u32,
+                    parent: u as u32,
+                });
+            }
+        };
+    expand(0, 0.0, &mut heap, &closed, &mut live);
     while let Some(Open {
         g,
         node,
@@ -132,11 +146,12 @@ pub fn shortest_path(
             continue; // this way in is blocked; `v`'s other entries (other parents) remain
         }
         closed[v] = true;
+        live.remove(v);
         parent[v] = from;
         if v == 1 {
             break;
         }
-        expand(v, g, &mut heap, &closed);
+        expand(v, g, &mut heap, &closed, &mut live);
     }
     if parent[1] != u32::MAX {
         let mut v = 1u32;

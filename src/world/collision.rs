@@ -107,6 +107,11 @@ impl World {
         }
     }
 
+    /// The widest clearance the obstacle lists serve without a rebuild ([`World::grown`]).
+    pub fn reach(&self) -> f64 {
+        self.grid.reach
+    }
+
     /// The flight area.
     pub fn area(&self) -> Rect {
         self.area
