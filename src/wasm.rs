@@ -279,7 +279,7 @@ pub fn points_at_spacing(spline: JsValue, step: f64) -> Result<Float64Array, JsE
     Ok(flat(&pts))
 }
 
-/// A map object (or its JSON text), read through `JSON.stringify` and serde_json: for a city
+/// A map object (or its JSON text), read through `JSON.stringify` and typed serde: for a city
 /// of thousands of obstacles several times faster than serde-wasm-bindgen's walk over the
 /// object's properties, which the page pays on every replan while a building is dragged.
 fn read_map(map: JsValue) -> Result<Map, JsError> {
@@ -297,9 +297,12 @@ fn read_map(map: JsValue) -> Result<Map, JsError> {
     }) {
         return Ok(map);
     }
-    let value: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| JsError::new(&format!("map: {e}")))?;
-    let map = Map::from_value(&value).map_err(|e| JsError::new(&e.to_string()))?;
+    // Typed when well formed, else the strict reader, which names what is wrong.
+    let map = Map::from_json_str(&text).map_err(|e| match e {
+        // Not JSON at all: say it is the map that is not.
+        crate::world::map::MapError::Json(_) => JsError::new(&format!("map: {e}")),
+        e => JsError::new(&e.to_string()),
+    })?;
     LAST_MAP.set(Some((text, map.clone())));
     Ok(map)
 }

@@ -260,6 +260,9 @@ impl Map {
     /// a key given twice is an error, as is a number that is not finite.
     pub fn from_json_str(text: &str) -> Result<Map, MapError> {
         limits::check_input_bytes("the map file", text.len() as u64).map_err(MapError::Limit)?;
+        if let Some(map) = read::well_formed_map(text) {
+            return Ok(map);
+        }
         let value = strict_json::parse(text).map_err(|e| match e {
             JsonError::NotFinite(field) => MapError::NotFinite(field),
             JsonError::Duplicate(field) => MapError::Duplicate(field),

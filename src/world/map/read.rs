@@ -3,7 +3,141 @@
 
 use super::{Background, GeoOrigin, MAP_VERSION, Map, MapError, Obstacle};
 use crate::geometry::point::Point;
+use serde::Deserialize;
 use serde_json::{Map as JsonObject, Value};
+
+/// The map in `text` read straight into its types, without a JSON tree, when it is well
+/// formed and valid: every key known and given once, numbers finite where numbers go. `None`
+/// otherwise, for the strict reader ([`map_from_value`] over [`crate::strict_json`]) to say
+/// what is wrong; on every text this reader takes, the strict one gives the same map (the
+/// same `serde_json` number parser underneath). A city of 5,000 buildings reads several
+/// times faster so (every replan the page sends while a building is dragged).
+pub(super) fn well_formed_map(text: &str) -> Option<Map> {
+    let raw: RawMap = serde_json::from_str(text).ok()?;
+    if raw.version != MAP_VERSION {
+        return None;
+    }
+    let map = Map {
+        version: MAP_VERSION,
+        name: raw.name.unwrap_or_default(),
+        width: raw.width,
+        height: raw.height,
+        start: Point::new(raw.start.0, raw.start.1),
+        goal: Point::new(raw.goal.0, raw.goal.1),
+        altitude: raw.altitude,
+        clearance: raw.clearance.unwrap_or(0.0),
+        obstacles: raw
+            .obstacles
+            .unwrap_or_default()
+            .into_iter()
+            .map(|o| Obstacle {
+                x: o.x,
+                y: o.y,
+                w: o.w,
+                h: o.h,
+                height: o.height,
+                label: o.label,
+            })
+            .collect(),
+        background: raw.background.map(|b| Background {
+            image: b.image,
+            x: b.x.unwrap_or(0.0),
+            y: b.y.unwrap_or(0.0),
+            width: b.width,
+            height: b.height,
+        }),
+        origin: raw.origin.map(|o| GeoOrigin {
+            lat: o.lat,
+            lon: o.lon,
+            rotation: o.rotation.unwrap_or(0.0),
+        }),
+        attribution: raw.attribution,
+    };
+    // `serde_json` reads `1e400` as infinity: the strict reader names the field.
+    (all_finite(&map) && map.validate().is_ok()).then_some(map)
+}
+
+fn all_finite(m: &Map) -> bool {
+    let mut numbers = vec![m.width, m.height, m.start.x, m.start.y, m.goal.x, m.goal.y];
+    numbers.extend(m.altitude);
+    numbers.push(m.clearance);
+    if let Some(b) = &m.background {
+        numbers.extend([b.x, b.y, b.width, b.height]);
+    }
+    if let Some(o) = &m.origin {
+        numbers.extend([o.lat, o.lon, o.rotation]);
+    }
+    numbers.iter().all(|v| v.is_finite())
+        && m.obstacles.iter().all(|o| {
+            o.x.is_finite()
+                && o.y.is_finite()
+                && o.w.is_finite()
+                && o.h.is_finite()
+                && o.height.is_none_or(f64::is_finite)
+        })
+}
+
+/// A map file's keys, typed ([`MAP_KEYS`]); a key given twice or not known is an error.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMap {
+    version: u64,
+    #[serde(default)]
+    name: Option<String>,
+    width: f64,
+    height: f64,
+    start: (f64, f64),
+    goal: (f64, f64),
+    #[serde(default)]
+    altitude: Option<f64>,
+    #[serde(default)]
+    clearance: Option<f64>,
+    #[serde(default)]
+    obstacles: Option<Vec<RawObstacle>>,
+    #[serde(default)]
+    background: Option<RawBackground>,
+    #[serde(default)]
+    origin: Option<RawOrigin>,
+    #[serde(default)]
+    attribution: Option<String>,
+}
+
+/// [`OBSTACLE_KEYS`], typed.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawObstacle {
+    x: f64,
+    y: f64,
+    w: f64,
+    h: f64,
+    #[serde(default)]
+    height: Option<f64>,
+    #[serde(default)]
+    label: Option<String>,
+}
+
+/// [`BACKGROUND_KEYS`], typed.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBackground {
+    image: String,
+    #[serde(default)]
+    x: Option<f64>,
+    #[serde(default)]
+    y: Option<f64>,
+    width: f64,
+    height: f64,
+}
+
+/// [`ORIGIN_KEYS`], typed.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawOrigin {
+    lat: f64,
+    lon: f64,
+    #[serde(default)]
+    rotation: Option<f64>,
+}
 
 /// Reads and validates a map from a parsed JSON value.
 pub(super) fn map_from_value(value: &Value) -> Result<Map, MapError> {

@@ -170,3 +170,69 @@ fn areas_and_obstacle_counts_have_limits() {
         "the map's obstacle count is 1000001, over the limit of 1000000"
     );
 }
+
+/// The strict reader alone (a JSON tree, every key checked, errors naming the field).
+fn strict(text: &str) -> Result<Map, MapError> {
+    let value = strict_json::parse(text).map_err(|e| MapError::Json(e.to_string()))?;
+    Map::from_value(&value)
+}
+
+#[test]
+fn the_typed_reader_gives_the_strict_readers_map_or_leaves_it_to_it() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+    let mut texts: Vec<String> = ["atlanta", "helsinki", "paper-area-1", "paper-area-2"]
+        .iter()
+        .map(|n| std::fs::read_to_string(dir.join(format!("{n}.json"))).unwrap())
+        .collect();
+    // Every optional key, nulls where a default applies, integers where floats go.
+    texts.push(
+        r#"{"version": 1, "name": "all", "width": 200.5, "height": 150, "start": [10, 10.25],
+        "goal": [190, 140], "altitude": 30, "clearance": 0.5, "attribution": "© someone",
+        "background": {"image": "a.png", "width": 200, "height": 150, "y": null},
+        "origin": {"lat": 52.1, "lon": 21.0},
+        "obstacles": [{"x": 50, "y": 40, "w": 30, "h": 20, "height": 12, "label": "A \"B\""},
+                      {"x": 1e1, "y": 4.000000000000001, "w": 3, "h": 2, "height": null, "label": null}]}"#
+            .into(),
+    );
+    texts.push(r#"{"version": 1, "width": 10, "height": 10, "start": [1, 1], "goal": [9, 9], "obstacles": null, "name": null}"#.into());
+    for t in &texts {
+        let typed = read::well_formed_map(t).expect("well formed");
+        assert_eq!(typed, strict(t).unwrap());
+    }
+    // What only the strict reader may judge: the typed one must pass on each.
+    let hostile = [
+        GOOD.replace(r#""width": 200"#, r#""width": 1e400"#),
+        GOOD.replace(r#""height": 12"#, r#""height": -1e400"#),
+        GOOD.replace(
+            r#""start": [10, 10]"#,
+            r#""start": [10, 10], "altitude": 1e400"#,
+        ),
+        with("start", "[1, 2, 3]"),
+        with("start", "[1]"),
+        with("start", r#"{"x": 1, "y": 2}"#),
+        with("version", "2"),
+        with("version", "1.5"),
+        with("name", "3"),
+        with("clearance", r#""1""#),
+        with("obstacles", r#"[{"x": 1, "y": 1, "w": 1, "h": 1, "z": 1}]"#),
+        with("obstacles", r#"[{"x": 1, "y": 1, "w": -1, "h": 1}]"#),
+        with("obstacles", r#"[null]"#),
+        with("obstacles", r#"{"x": 1}"#),
+        with("background", r#"{"image": "a.png", "width": 1}"#),
+        with("background", r#"{"image": null, "width": 1, "height": 1}"#),
+        with("origin", r#"{"lat": 1, "lon": 2, "spin": 3}"#),
+        with("unknown", "1"),
+        GOOD.replace(r#""width": 200,"#, r#""width": 200, "width": 300,"#),
+        GOOD.replace(r#""w": 30,"#, r#""w": 30, "w": 31,"#),
+        format!("\u{feff}{GOOD}"),
+        format!("{GOOD} x"),
+        "[]".into(),
+    ];
+    for t in &hostile {
+        match read::well_formed_map(t) {
+            None => {}
+            Some(m) => assert_eq!(Ok(m), strict(t), "{t}"),
+        }
+        assert_eq!(Map::from_json_str(t).is_ok(), strict(t).is_ok(), "{t}");
+    }
+}
