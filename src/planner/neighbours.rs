@@ -125,15 +125,10 @@ impl PointGrid {
     /// A copy of the buckets that points can be taken out of ([`LiveSet::remove`]), so that a
     /// search's neighbour queries no longer walk over the points it is done with.
     pub fn live(&self) -> LiveSet<'_> {
-        let mut slot = vec![0; self.points.len()];
-        for (k, &i) in self.items.iter().enumerate() {
-            slot[i as usize] = k as u32;
-        }
         LiveSet {
             grid: self,
             items: self.items.clone(),
             end: self.start[1..].to_vec(),
-            slot,
         }
     }
 
@@ -191,24 +186,18 @@ pub struct LiveSet<'a> {
     items: Vec<u32>,
     /// Per bucket, the end of its live points in `items`.
     end: Vec<u32>,
-    /// Per point, where it sits in `items`.
-    slot: Vec<u32>,
 }
 
 impl LiveSet<'_> {
-    /// Takes point `i` out of later queries (once; removing it again changes nothing).
+    /// Takes point `i` out of later queries (once; removing it again changes nothing). A
+    /// bucket holds a few points: `i` is found by a scan of its live ones.
     pub fn remove(&mut self, i: usize) {
         let c = self.grid.cell_index(self.grid.points[i]);
-        let at = self.slot[i] as usize;
-        if at >= self.end[c] as usize {
-            return;
+        let (from, end) = (self.grid.start[c] as usize, self.end[c] as usize);
+        if let Some(at) = self.items[from..end].iter().position(|&j| j as usize == i) {
+            self.items.swap(from + at, end - 1);
+            self.end[c] -= 1;
         }
-        let last = self.end[c] as usize - 1;
-        let moved = self.items[last];
-        self.items.swap(at, last);
-        self.slot[moved as usize] = at as u32;
-        self.slot[i] = last as u32;
-        self.end[c] -= 1;
     }
 
     /// [`PointGrid::k_nearest`] among the points not removed.
