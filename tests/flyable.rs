@@ -142,6 +142,49 @@ fn a_corridor_narrower_than_the_turn_says_where_and_how_fast_it_can_go() {
 }
 
 #[test]
+fn the_speed_a_too_tight_plan_names_is_flown_when_asked() {
+    // At 0.5 rad/s the paper's areas are too tight for 40 and 22 m/s. The roadmap's polygon
+    // alone flies area 1 at under 16 m/s and area 2 at about 7; the heading search turns
+    // where the polygon cannot, and the speed named must be one a plan then finds.
+    for (name, speed, at_least) in [
+        ("paper-area-1.json", 40.0, 25.0),
+        ("paper-area-2.json", 22.0, 10.0),
+    ] {
+        let m = common::shipped_map(name);
+        let fast = PlanRequest {
+            speed,
+            max_turn_rate: 0.5,
+            ..PlanRequest::default()
+        };
+        let p = plan(&m, &fast).unwrap();
+        assert_eq!(p.status, Status::NotFlyable, "{name}: {:?}", p.reason);
+        let v = p.stats.flyable_speed.expect("a slower speed flies it");
+        assert!(v >= at_least && v < speed, "{name}: {v}");
+        assert_eq!(
+            (v * 10.0).round() / 10.0,
+            v,
+            "{name}: a tenth of a m/s, as typed"
+        );
+        assert!(
+            p.reason
+                .as_deref()
+                .unwrap()
+                .contains(&format!("flown at {v} m/s"))
+        );
+        // The curve returned is the one for that speed: clear, and within its bound.
+        let shown = p.spline.as_ref().expect("the curve for the slower speed");
+        assert!(dense(shown, 5_000).iter().all(|&q| free(&m, q)), "{name}");
+        let k = independent_max_curvature(shown, 5_000);
+        assert!(k <= 0.5 / v * 1.001, "{name}: {k} at {v} m/s");
+        assert_flyable(
+            &m,
+            &PlanRequest { speed: v, ..fast },
+            &format!("{name} at the speed named"),
+        );
+    }
+}
+
+#[test]
 fn a_two_metre_gap_is_found_with_the_default_step() {
     let mut m = Map::new(
         200.0,

@@ -13,8 +13,23 @@ use crate::world::check::check_at_spacing;
 use crate::world::collision::World;
 use crate::world::map::Map;
 
-/// Steps of the search for the highest flyable speed when a plan is too tight.
+/// Steps of the search for the highest speed at which the roadmap's polygon can be flown
+/// when a plan is too tight.
 const FLYABLE_SPEED_BISECTIONS: usize = 10;
+
+/// Speeds at which the heading search is tried, from the one asked down to the polygon's,
+/// evenly spaced in ratio; the first that flies is then refined by
+/// [`HEADING_SPEED_REFINEMENTS`] bisections toward the one above it.
+const HEADING_SPEED_LADDER: i32 = 8;
+
+/// Bisections between the fastest ladder speed that flew and the one above it.
+const HEADING_SPEED_REFINEMENTS: usize = 3;
+
+/// The speed a report names, rounded down to a tenth of a m/s: the number shown, typed back
+/// as the speed, is the speed that was proven (its curve is the one returned).
+fn tenth_below(v: f64) -> f64 {
+    (v * 10.0).floor() / 10.0
+}
 
 /// The flyable curve keeps this much more than the map's clearance from every obstacle
 /// (metres), where the start and the goal allow: a curve proven clear to the millimetre can
@@ -89,7 +104,7 @@ impl Run<'_> {
                 self.stats.positions_used = fit.polygon.len();
                 Ok(self.finish_fit(fit.spline, Status::Found, None))
             }
-            Err(tight) => Ok(self.too_tight(&found.short, tight, proof_world)),
+            Err(tight) => Ok(self.too_tight(&found.short, tight, &search)),
         }
     }
 
@@ -100,24 +115,87 @@ impl Run<'_> {
     }
 
     /// No flyable curve at the requested speed: says where and how tight, finds about the
-    /// highest speed at which the same polygon can be flown with the same turn rate (by
-    /// bisection), and returns the curve for that speed (clear, within its bound).
-    fn too_tight(mut self, polygon: &[Point], tight: TooTight, world: &World) -> Plan {
+    /// highest speed at which the map can be flown with the same turn rate (the roadmap's
+    /// polygon by bisection, then the heading search, which turns where the polygon cannot,
+    /// on a ladder of faster speeds), named in tenths of a m/s, and returns the curve for that
+    /// speed (clear, within its bound).
+    fn too_tight(mut self, polygon: &[Point], tight: TooTight, search: &Search) -> Plan {
         let req = self.request;
         let u = req.max_turn_rate;
+        let world = search.proof_world;
         let (mut lo, mut hi) = (0.0, req.speed);
         let mut slower = None;
+        let mut used = polygon.len();
         for _ in 0..FLYABLE_SPEED_BISECTIONS {
             let v = 0.5 * (lo + hi);
             match fit_flyable(polygon, req.degree, u / v, world, world) {
                 Ok(fit) => {
                     lo = v;
-                    slower = Some(fit);
+                    slower = Some(fit.spline);
                 }
                 Err(_) => hi = v,
             }
         }
-        self.stats.positions_used = polygon.len();
+        // Named as a number that can be typed back (a polygon flyable at a speed is at any
+        // slower one, by the same fillets with more room).
+        let named = tenth_below(lo);
+        if named > 0.0
+            && named < lo
+            && let Ok(fit) = fit_flyable(polygon, req.degree, u / named, world, world)
+        {
+            lo = named;
+            slower = Some(fit.spline);
+        }
+        // The heading search, which turns where the polygon cannot, failed at the speed asked
+        // (it ran before this report): it is tried on a ladder of slower speeds down to the
+        // polygon's, in tenths of a m/s, the first that flies refined toward the one above.
+        let floor = lo.max(0.1);
+        let ladder = |k: i32| {
+            let t = f64::from(k) / f64::from(HEADING_SPEED_LADDER + 1);
+            tenth_below(req.speed * (floor / req.speed).powf(t))
+        };
+        let fly_at = |v: f64| {
+            Search {
+                kappa_max: u / v,
+                ..*search
+            }
+            .turning()
+            .and_then(|f| f.fit.ok())
+        };
+        let mut above = req.speed;
+        for k in 1..=HEADING_SPEED_LADDER {
+            let v = ladder(k);
+            if v <= lo {
+                break;
+            }
+            if v >= above {
+                continue; // the same tenth as the step before
+            }
+            match fly_at(v) {
+                Some(fit) => {
+                    lo = v;
+                    used = fit.polygon.len();
+                    slower = Some(fit.spline);
+                    for _ in 0..HEADING_SPEED_REFINEMENTS {
+                        let mid = tenth_below(0.5 * (lo + above));
+                        if mid <= lo || mid >= above {
+                            break;
+                        }
+                        match fly_at(mid) {
+                            Some(fit) => {
+                                lo = mid;
+                                used = fit.polygon.len();
+                                slower = Some(fit.spline);
+                            }
+                            None => above = mid,
+                        }
+                    }
+                    break;
+                }
+                None => above = v,
+            }
+        }
+        self.stats.positions_used = used;
         self.stats.tight_at = Some(tight.at);
         let mut reason = format!(
             "not flyable at {} m/s with a turn rate of {u} rad/s: near [{:.1}, {:.1}] {} \
@@ -128,17 +206,18 @@ impl Run<'_> {
             tight.what.describe(),
             tight.needed
         );
-        let Some(fit) = slower else {
+        let Some(spline) = slower else {
             reason.push_str("; no slower speed helps: move the start or the goal into the open");
             return self.finish(Status::NotFlyable, None, Some(reason));
         };
         self.stats.flyable_speed = Some(lo);
         reason.push_str(&format!(
-            "; it can be flown at up to about {lo:.2} m/s (the curve shown), or at {} m/s with a \
-             turn rate of {:.2} rad/s",
+            "; it can be flown at {lo} m/s (the curve shown), or at {} m/s with a \
+             turn rate of {} rad/s",
             req.speed,
-            u * req.speed / lo
+            // Rounded up: the bound it gives is at least the shown curve's.
+            (u * req.speed / lo * 100.0).ceil() / 100.0
         ));
-        self.finish_fit(fit.spline, Status::NotFlyable, Some(reason))
+        self.finish_fit(spline, Status::NotFlyable, Some(reason))
     }
 }

@@ -110,7 +110,8 @@ pub struct Stats {
     /// The curve is clear everywhere and its curvature stays within the bound.
     pub flyable: bool,
     /// When the plan is too tight for the speed: about the highest speed, m/s, at which it can
-    /// be flown with the same turn rate.
+    /// be flown with the same turn rate, in tenths of a m/s (the returned curve is for it),
+    /// found for the roadmap's polygon and for the heading search.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub flyable_speed: Option<f64>,
     /// When the plan is too tight for the speed: where.

@@ -46,6 +46,7 @@ const HEADING_SKIN: f64 = 0.05;
 const DENSIFY_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
 
 /// The inputs of one search.
+#[derive(Clone, Copy)]
 pub struct Search<'a> {
     /// The validated map.
     pub map: &'a Map,
@@ -210,7 +211,7 @@ impl Search<'_> {
     /// The heading search ([`crate::planner::hybrid`]) with arcs of the fit's radius, in the
     /// proof world grown by the search's chords' sagitta and a skin, then the flyable fit of
     /// its polygon (whose fillets are the search's arcs).
-    fn turning(&self) -> Option<Found> {
+    pub(super) fn turning(&self) -> Option<Found> {
         let radius = RADIUS_SAFETY / self.kappa_max;
         let grown = self
             .world
