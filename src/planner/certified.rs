@@ -211,8 +211,14 @@ impl Run<'_> {
             return self.finish(Status::NotFlyable, None, Some(reason));
         };
         self.stats.flyable_speed = Some(lo);
+        // A tenth as it is; in hundredths otherwise (below 0.1 m/s, or the tenth did not fit).
+        let named = if tenth_below(lo) == lo {
+            format!("{lo}")
+        } else {
+            format!("{lo:.2}")
+        };
         reason.push_str(&format!(
-            "; it can be flown at {lo} m/s (the curve shown), or at {} m/s with a \
+            "; it can be flown at {named} m/s (the curve shown), or at {} m/s with a \
              turn rate of {} rad/s",
             req.speed,
             // Rounded up: the bound it gives is at least the shown curve's.

@@ -136,7 +136,7 @@ function addFitStages(add, t, result, request, background, certified) {
 function addTightStage(add, t, result, request, background) {
   const s = result.stats;
   if (result.status !== 'not_flyable' || t.curve.length < 4) return;
-  const slower = s.flyable_speed > 0 ? `the curve drawn flies at up to ${fmt(s.flyable_speed, 2)} m/s` : 'no slower speed helps';
+  const slower = s.flyable_speed > 0 ? `the curve drawn flies at up to ${fmt(s.flyable_speed, s.flyable_speed >= 0.1 ? 1 : 2)} m/s` : 'no slower speed helps';
   const tight = s.tight_at ? { at: s.tight_at, label: `too tight at ${fmt(request.speed)} m/s` } : null;
   add('9', 'final', `<strong>Not flyable</strong> · at ${fmt(request.speed)} m/s and ${fmt(request.max_turn_rate, 2)} rad/s the UAV cannot turn tightly enough near the ring; ${slower}.`,
     () => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, tight }));
