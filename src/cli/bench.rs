@@ -162,11 +162,7 @@ fn cmd_bench_scenarios(args: &BenchArgs, map_path: &str, scen_path: &str) -> Res
         request.max_turn_rate,
         request.max_turn_rate / request.speed
     );
-    let builds: Vec<f64> = runs
-        .iter()
-        .map(|r| r.index_ms)
-        .filter(|&t| t > 0.0)
-        .collect();
+    let builds: Vec<f64> = runs.iter().filter_map(|r| r.index_ms).collect();
     out!(
         "# obstacle index: built {} time(s), {:.2} ms the first, before the plans it serves (not in plan ms)",
         builds.len(),

@@ -29,9 +29,9 @@ pub struct ScenarioRun {
     pub length_ratio: f64,
     /// Plan time, milliseconds (the planning only: not the flight, not the obstacle index).
     pub plan_ms: f64,
-    /// Time to build the obstacle index before the plan, milliseconds (0 when the planner
-    /// kept it from the previous line).
-    pub index_ms: f64,
+    /// Time to build the obstacle index before the plan, milliseconds (`None` when the
+    /// planner kept it from the previous line).
+    pub index_ms: Option<f64>,
 }
 
 /// Why a scenario could not be run.
@@ -69,7 +69,7 @@ pub fn run_scenario(
     let built = planner
         .prepare(&map, request)
         .map_err(ScenarioError::Plan)?;
-    let index_ms = if built { clock() - t0 } else { 0.0 };
+    let index_ms = built.then(|| clock() - t0);
     let t0 = clock();
     let result = planner.plan(&map, request).map_err(ScenarioError::Plan)?;
     let plan_ms = clock() - t0;

@@ -163,6 +163,7 @@ impl Run<'_> {
             .and_then(|f| f.fit.ok())
         };
         let mut above = req.speed;
+        let mut flown = None;
         for k in 1..=HEADING_SPEED_LADDER {
             let v = ladder(k);
             if v <= lo {
@@ -173,27 +174,26 @@ impl Run<'_> {
             }
             match fly_at(v) {
                 Some(fit) => {
-                    lo = v;
-                    used = fit.polygon.len();
-                    slower = Some(fit.spline);
-                    for _ in 0..HEADING_SPEED_REFINEMENTS {
-                        let mid = tenth_below(0.5 * (lo + above));
-                        if mid <= lo || mid >= above {
-                            break;
-                        }
-                        match fly_at(mid) {
-                            Some(fit) => {
-                                lo = mid;
-                                used = fit.polygon.len();
-                                slower = Some(fit.spline);
-                            }
-                            None => above = mid,
-                        }
-                    }
+                    flown = Some((v, fit));
                     break;
                 }
                 None => above = v,
             }
+        }
+        if let Some((mut v, mut fit)) = flown {
+            for _ in 0..HEADING_SPEED_REFINEMENTS {
+                let mid = tenth_below(0.5 * (v + above));
+                if mid <= v || mid >= above {
+                    break;
+                }
+                match fly_at(mid) {
+                    Some(f) => (v, fit) = (mid, f),
+                    None => above = mid,
+                }
+            }
+            lo = v;
+            used = fit.polygon.len();
+            slower = Some(fit.spline);
         }
         self.stats.positions_used = used;
         self.stats.tight_at = Some(tight.at);

@@ -76,8 +76,6 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
 #[derive(Debug, Default)]
 pub struct Planner {
     kept: Option<(ObstacleKey, World)>,
-    /// Indexes built so far.
-    builds: usize,
 }
 
 /// What a world's obstacle index depends on, besides the reach it was built for.
@@ -106,7 +104,7 @@ impl Planner {
     pub fn plan(&mut self, map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
         map.validate()?;
         request.validate(map)?;
-        let world = self.world(map, request);
+        let (world, _) = self.world(map, request);
         let (mut trace, mut no_trace) = (Trace::default(), NoTrace);
         let rec: &mut dyn Recorder = if request.trace {
             &mut trace
@@ -132,20 +130,19 @@ impl Planner {
     pub fn prepare(&mut self, map: &Map, request: &PlanRequest) -> Result<bool, PlanError> {
         map.validate()?;
         request.validate(map)?;
-        let before = self.builds;
-        self.world(map, request);
-        Ok(self.builds > before)
+        Ok(self.world(map, request).1)
     }
 
-    /// The world of a validated map, kept or built.
-    fn world(&mut self, map: &Map, request: &PlanRequest) -> &World {
+    /// The world of a validated map, kept or built, and whether it was built.
+    fn world(&mut self, map: &Map, request: &PlanRequest) -> (&World, bool) {
         // The certified search asks for the same obstacles at wider clearances: one grid.
         let reach = match request.mode {
             Mode::Certified => certified::grid_reach(map, request),
             _ => map.clearance,
         };
         let fits = |(key, world): &(ObstacleKey, World)| key.matches(map) && world.reach() >= reach;
-        if !self.kept.as_ref().is_some_and(fits) {
+        let built = !self.kept.as_ref().is_some_and(fits);
+        if built {
             let key = ObstacleKey {
                 width: map.width,
                 height: map.height,
@@ -154,9 +151,8 @@ impl Planner {
                 obstacles: map.obstacles.clone(),
             };
             self.kept = Some((key, World::with_reach(map, reach)));
-            self.builds += 1;
         }
-        &self.kept.as_ref().expect("kept just above").1
+        (&self.kept.as_ref().expect("kept just above").1, built)
     }
 }
 

@@ -7,7 +7,7 @@ use crate::geometry::point::Point;
 use crate::geometry::rect::Rect;
 use crate::limits::{self, LimitError, MAX_AREA_SIDE, MAX_OBSTACLES, Num};
 use crate::strict_json::{self, JsonError};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::fmt;
 
@@ -49,8 +49,10 @@ pub struct Map {
     pub attribution: Option<String>,
 }
 
-/// One rectangle obstacle with corner `(x, y)` (south-west) and size `w x h`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// One rectangle obstacle with corner `(x, y)` (south-west) and size `w x h`. Deserialized
+/// only by the typed reader of well-formed maps (`map/read.rs`), unknown keys refused.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Obstacle {
     /// West edge, metres.
     pub x: f64,

@@ -26,19 +26,7 @@ pub(super) fn well_formed_map(text: &str) -> Option<Map> {
         goal: Point::new(raw.goal.0, raw.goal.1),
         altitude: raw.altitude,
         clearance: raw.clearance.unwrap_or(0.0),
-        obstacles: raw
-            .obstacles
-            .unwrap_or_default()
-            .into_iter()
-            .map(|o| Obstacle {
-                x: o.x,
-                y: o.y,
-                w: o.w,
-                h: o.h,
-                height: o.height,
-                label: o.label,
-            })
-            .collect(),
+        obstacles: raw.obstacles.unwrap_or_default(),
         background: raw.background.map(|b| Background {
             image: b.image,
             x: b.x.unwrap_or(0.0),
@@ -93,27 +81,13 @@ struct RawMap {
     #[serde(default)]
     clearance: Option<f64>,
     #[serde(default)]
-    obstacles: Option<Vec<RawObstacle>>,
+    obstacles: Option<Vec<Obstacle>>,
     #[serde(default)]
     background: Option<RawBackground>,
     #[serde(default)]
     origin: Option<RawOrigin>,
     #[serde(default)]
     attribution: Option<String>,
-}
-
-/// [`OBSTACLE_KEYS`], typed.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawObstacle {
-    x: f64,
-    y: f64,
-    w: f64,
-    h: f64,
-    #[serde(default)]
-    height: Option<f64>,
-    #[serde(default)]
-    label: Option<String>,
 }
 
 /// [`BACKGROUND_KEYS`], typed.
