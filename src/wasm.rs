@@ -65,12 +65,60 @@ pub fn validate_request(map: JsValue, request: JsValue) -> Result<(), JsError> {
 /// flat `Float64Array`s.
 #[wasm_bindgen]
 pub fn plan(map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
+    plan_on(&read_map(map)?, request)
+}
+
+/// Keeps `map` (an object or its JSON text, read as [`plan`] reads it) as the loaded map,
+/// which [`edit_map`] changes and [`plan_loaded`] and [`fly_loaded`] use: the page's worker
+/// is sent a city once, then only what each drag changed. A bad map is refused, naming the
+/// field, and the map loaded before is kept.
+#[wasm_bindgen(js_name = loadMap)]
+pub fn load_map(map: JsValue) -> Result<(), JsError> {
     let map = read_map(map)?;
+    LOADED.set(Some(map));
+    Ok(())
+}
+
+/// Applies an edit to the loaded map: `{obstacles: [[index, obstacle], ...], start: [x, y],
+/// goal: [x, y]}` (each key optional; an object or its JSON text). The edited map is
+/// validated whole; a bad edit is refused, naming the field (`obstacles[12].w must be > 0`),
+/// and the loaded map stays as it was.
+#[wasm_bindgen(js_name = editMap)]
+pub fn edit_map(edit: JsValue) -> Result<(), JsError> {
+    let text = json_text(&edit, "map edit")?;
+    let edit = crate::world::map::MapEdit::from_json_str(&text)
+        .map_err(|e| JsError::new(&format!("map edit: {e}")))?;
+    LOADED.with_borrow_mut(|loaded| {
+        let map = loaded.as_mut().ok_or_else(no_map_loaded)?;
+        *map = map
+            .edited(&edit)
+            .map_err(|e| JsError::new(&format!("map edit: {e}")))?;
+        Ok(())
+    })
+}
+
+/// [`plan`] on the loaded map ([`load_map`], [`edit_map`]).
+#[wasm_bindgen(js_name = planLoaded)]
+pub fn plan_loaded(request: JsValue) -> Result<JsValue, JsError> {
+    LOADED.with_borrow(|loaded| plan_on(loaded.as_ref().ok_or_else(no_map_loaded)?, request))
+}
+
+/// [`fly`] over the loaded map's obstacles.
+#[wasm_bindgen(js_name = flyLoaded)]
+pub fn fly_loaded(spline: JsValue, request: JsValue) -> Result<JsValue, JsError> {
+    LOADED.with_borrow(|loaded| fly_on(spline, loaded.as_ref().ok_or_else(no_map_loaded)?, request))
+}
+
+fn no_map_loaded() -> JsError {
+    JsError::new("no map is loaded: call loadMap(map) first")
+}
+
+fn plan_on(map: &Map, request: JsValue) -> Result<JsValue, JsError> {
     let request = read_request(request)?;
     let started = now_ms();
     // The page replans on every drag of the start or the goal: the obstacles' index is kept.
     let result = PLANNER
-        .with_borrow_mut(|planner| planner.plan(&map, &request))
+        .with_borrow_mut(|planner| planner.plan(map, &request))
         .map_err(|e| JsError::new(&e.to_string()))?;
     let plan_ms = now_ms() - started;
     plan_to_js(&result, plan_ms)
@@ -85,12 +133,19 @@ pub fn plan(map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
 /// collision_free, reached_goal, timing, altitude (eq. 8), ...`.
 #[wasm_bindgen]
 pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
+    fly_on(spline, &read_map(map)?, request)
+}
+
+fn fly_on(spline: JsValue, map: &Map, request: JsValue) -> Result<JsValue, JsError> {
     let s = read_spline(spline)?;
-    let map = read_map(map)?;
     let request: crate::uav::flight::FlightRequest = read_options(request, "flight")?;
-    let world = crate::world::collision::World::new(&map);
-    let mut flight =
-        crate::uav::flight::fly(&s, &world, &request).map_err(|e| JsError::new(&e.to_string()))?;
+    // The planner's index of these obstacles, when it has one (it just planned on them).
+    let mut flight = PLANNER
+        .with_borrow_mut(|planner| {
+            let world = planner.obstacle_world(map);
+            crate::uav::flight::fly(&s, world, &request)
+        })
+        .map_err(|e| JsError::new(&e.to_string()))?;
     let rows = std::mem::take(&mut flight.trajectory);
     let out = to_js(&flight)?;
     let flat: Vec<f64> = rows.iter().flat_map(|r| r.row()).collect();
@@ -282,14 +337,19 @@ pub fn points_at_spacing(spline: JsValue, step: f64) -> Result<Float64Array, JsE
 /// A map object (or its JSON text), read through `JSON.stringify` and typed serde: for a city
 /// of thousands of obstacles several times faster than serde-wasm-bindgen's walk over the
 /// object's properties, which the page pays on every replan while a building is dragged.
-fn read_map(map: JsValue) -> Result<Map, JsError> {
-    let text = match map.as_string() {
-        Some(text) => text,
-        None => js_sys::JSON::stringify(&map)
+/// `value` as JSON text: itself when it is a string, else `JSON.stringify` of it.
+fn json_text(value: &JsValue, what: &str) -> Result<String, JsError> {
+    match value.as_string() {
+        Some(text) => Ok(text),
+        None => js_sys::JSON::stringify(value)
             .ok()
             .and_then(|t| t.as_string())
-            .ok_or_else(|| JsError::new("map: expected a map object or its JSON text"))?,
-    };
+            .ok_or_else(|| JsError::new(&format!("{what}: expected an object or its JSON text"))),
+    }
+}
+
+fn read_map(map: JsValue) -> Result<Map, JsError> {
+    let text = json_text(&map, "map")?;
     if let Some(map) = LAST_MAP.with_borrow(|last| {
         last.as_ref()
             .filter(|(t, _)| *t == text)
@@ -312,6 +372,8 @@ thread_local! {
     /// map, and reads it once.
     static LAST_MAP: std::cell::RefCell<Option<(String, Map)>> = const { std::cell::RefCell::new(None) };
     /// The planner, which keeps the last map's obstacle index (plans as a fresh one would).
+    /// The map [`load_map`] keeps and [`edit_map`] changes.
+    static LOADED: std::cell::RefCell<Option<Map>> = const { std::cell::RefCell::new(None) };
     static PLANNER: std::cell::RefCell<crate::planner::Planner> = std::cell::RefCell::new(crate::planner::Planner::default());
 }
 

@@ -348,3 +348,73 @@ fn hostile_input_throws_the_cores_words() {
     ));
     assert!(e.contains("over the limit of 100000000 cells"), "{e}");
 }
+
+#[wasm_bindgen_test]
+fn a_loaded_map_edited_plans_and_flies_as_the_whole_edited_map_does() {
+    use bppt::wasm::{edit_map, fly, fly_loaded, load_map, plan, plan_loaded};
+    let certified = || JSON::parse(r#"{"seed": 3}"#).unwrap();
+    let stats_json = |r: &JsValue| {
+        JSON::stringify(&get(r, "stats"))
+            .unwrap()
+            .as_string()
+            .unwrap()
+    };
+    // Before any map is loaded, the loaded-map calls say so.
+    let none = plan_loaded(certified()).map_err(JsValue::from).unwrap_err();
+    assert!(error_message(none).contains("call loadMap(map) first"));
+    load_map(map()).map_err(JsValue::from).unwrap();
+    // Move the first building and the start, as a drag does.
+    let edit = r#"{"obstacles": [[0, {"x": 20, "y": 30, "w": 40, "h": 25}]], "start": [12, 15]}"#;
+    edit_map(JsValue::from_str(edit))
+        .map_err(JsValue::from)
+        .unwrap();
+    let whole = map();
+    let obstacles: js_sys::Array = get(&whole, "obstacles").dyn_into().unwrap();
+    obstacles.set(
+        0,
+        JSON::parse(r#"{"x": 20, "y": 30, "w": 40, "h": 25}"#).unwrap(),
+    );
+    Reflect::set(&whole, &"start".into(), &JSON::parse("[12, 15]").unwrap()).unwrap();
+    let a = plan_loaded(certified()).map_err(JsValue::from).unwrap();
+    let b = plan(whole.clone(), certified())
+        .map_err(JsValue::from)
+        .unwrap();
+    assert_eq!(get(&a, "status").as_string().unwrap(), "found");
+    let mut sa = stats_json(&a);
+    let mut sb = stats_json(&b);
+    for s in [&mut sa, &mut sb] {
+        // Everything but the clock.
+        let v: serde_json::Value = serde_json::from_str(s).unwrap();
+        let mut v = v.as_object().unwrap().clone();
+        v.remove("plan_ms");
+        *s = serde_json::Value::Object(v).to_string();
+    }
+    assert_eq!(sa, sb);
+    let flight = JSON::parse(r#"{"speed": 5, "max_turn_rate": 1}"#).unwrap();
+    let fa = fly_loaded(get(&a, "spline"), flight.clone())
+        .map_err(JsValue::from)
+        .unwrap();
+    let fb = fly(get(&b, "spline"), whole, flight)
+        .map_err(JsValue::from)
+        .unwrap();
+    assert_eq!(num(&fa, "max_cross_track"), num(&fb, "max_cross_track"));
+    assert_eq!(get(&fa, "collision_free"), get(&fb, "collision_free"));
+    // A bad edit names the field and loses nothing: the next plan is the same.
+    let bad = edit_map(JsValue::from_str(
+        r#"{"obstacles": [[0, {"x": 20, "y": 30, "w": 0, "h": 25}]]}"#,
+    ))
+    .map_err(JsValue::from)
+    .unwrap_err();
+    assert!(error_message(bad).contains("map edit: obstacles[0].w must be > 0"));
+    let past = edit_map(JsValue::from_str(
+        r#"{"obstacles": [[99, {"x": 1, "y": 1, "w": 1, "h": 1}]]}"#,
+    ))
+    .map_err(JsValue::from)
+    .unwrap_err();
+    assert!(error_message(past).contains("obstacles[99] is not on the map"));
+    let again = plan_loaded(certified()).map_err(JsValue::from).unwrap();
+    assert_eq!(
+        num(&get(&again, "stats"), "length"),
+        num(&get(&a, "stats"), "length")
+    );
+}

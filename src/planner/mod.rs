@@ -89,6 +89,16 @@ struct ObstacleKey {
 }
 
 impl ObstacleKey {
+    fn of(map: &Map) -> Self {
+        ObstacleKey {
+            width: map.width,
+            height: map.height,
+            clearance: map.clearance,
+            altitude: map.altitude,
+            obstacles: map.obstacles.clone(),
+        }
+    }
+
     fn matches(&self, map: &Map) -> bool {
         self.width == map.width
             && self.height == map.height
@@ -133,6 +143,15 @@ impl Planner {
         Ok(self.world(map, request).1)
     }
 
+    /// The obstacle index of a validated `map` at its own clearance (what a flight over it is
+    /// checked against): the kept one when it is of the same obstacles, else built and kept.
+    pub fn obstacle_world(&mut self, map: &Map) -> &World {
+        if !self.kept.as_ref().is_some_and(|(key, _)| key.matches(map)) {
+            self.kept = Some((ObstacleKey::of(map), World::new(map)));
+        }
+        &self.kept.as_ref().expect("kept just above").1
+    }
+
     /// The world of a validated map, kept or built, and whether it was built.
     fn world(&mut self, map: &Map, request: &PlanRequest) -> (&World, bool) {
         // The certified search asks for the same obstacles at wider clearances: one grid.
@@ -143,14 +162,7 @@ impl Planner {
         let fits = |(key, world): &(ObstacleKey, World)| key.matches(map) && world.reach() >= reach;
         let built = !self.kept.as_ref().is_some_and(fits);
         if built {
-            let key = ObstacleKey {
-                width: map.width,
-                height: map.height,
-                clearance: map.clearance,
-                altitude: map.altitude,
-                obstacles: map.obstacles.clone(),
-            };
-            self.kept = Some((key, World::with_reach(map, reach)));
+            self.kept = Some((ObstacleKey::of(map), World::with_reach(map, reach)));
         }
         (&self.kept.as_ref().expect("kept just above").1, built)
     }

@@ -19,7 +19,7 @@ use crate::geometry::point::Point;
 use crate::planner::flyable::{FlyableFit, RADIUS_SAFETY, TooTight, fit_flyable};
 use crate::planner::hybrid::{CHORD_TURN, heading_search};
 use crate::planner::neighbours::PointGrid;
-use crate::planner::roadmap::{RoadmapSearch, shortcut, shortest_path};
+use crate::planner::roadmap::{shortcut, shortest_path};
 use crate::planner::sampling::grid_positions;
 use crate::world::collision::World;
 use crate::world::map::Map;
@@ -152,6 +152,18 @@ impl Search<'_> {
     fn attempt(&self, margin: f64, densify: bool, edges_tested: &mut usize) -> Option<Found> {
         let wide = (margin > 0.0).then(|| self.world.grown(self.world.clearance() + margin));
         let path_world = wide.as_ref().unwrap_or(self.world);
+        let (start, goal) = (self.map.start, self.map.goal);
+        // The straight move is the shortest path whenever it is clear: the search's first
+        // entry is that edge (no other has a lower cost), so the roadmap need not be built.
+        *edges_tested += 1;
+        if end_edge_free(start, goal, margin, path_world, self.world) {
+            let edges = if self.record {
+                vec![[start, goal]]
+            } else {
+                Vec::new()
+            };
+            return Some(self.fly(vec![start, goal], edges, 2, path_world, margin, 0));
+        }
         let mut nodes = vec![self.map.start, self.map.goal];
         nodes.extend(
             self.free
@@ -182,9 +194,17 @@ impl Search<'_> {
             let usable =
                 |v: usize| !corners.contains(&v) || path_world.point_free(grid.points()[v]);
             let search = shortest_path(&grid, self.neighbours, self.record, usable, clear);
-            *edges_tested += search.tested;
+            // The straight edge, tested above, is the search's first too.
+            *edges_tested += search.tested.saturating_sub(1);
             if !search.path.is_empty() {
-                return Some(self.fly(&grid, &search, path_world, margin, rounds));
+                let pts = grid.points();
+                let path = search.path.iter().map(|&v| pts[v as usize]).collect();
+                let edges = search
+                    .edges_tested
+                    .iter()
+                    .map(|&(a, b)| [pts[a as usize], pts[b as usize]])
+                    .collect();
+                return Some(self.fly(path, edges, pts.len(), path_world, margin, rounds));
             }
             if !densify || drawn > DENSIFY_BUDGET {
                 return None;
@@ -242,16 +262,16 @@ impl Search<'_> {
         })
     }
 
+    /// The roadmap's `path` shortcut and fitted; `edges` tested, of a roadmap of `nodes`.
     fn fly(
         &self,
-        grid: &PointGrid,
-        search: &RoadmapSearch,
+        path: Vec<Point>,
+        edges: Vec<[Point; 2]>,
+        nodes: usize,
         path_world: &World,
         margin: f64,
         rounds: usize,
     ) -> Found {
-        let pts = grid.points();
-        let path: Vec<Point> = search.path.iter().map(|&v| pts[v as usize]).collect();
         let short = shortcut_ends(&path, margin, path_world, self.world);
         let fit = fit_flyable(
             &short,
@@ -260,11 +280,6 @@ impl Search<'_> {
             self.proof_world,
             path_world,
         );
-        let edges = search
-            .edges_tested
-            .iter()
-            .map(|&(a, b)| [pts[a as usize], pts[b as usize]])
-            .collect();
         Found {
             path,
             short,
@@ -272,7 +287,7 @@ impl Search<'_> {
             margin,
             edges_tested: 0,
             edges,
-            nodes: pts.len(),
+            nodes,
             densify_rounds: rounds,
             heading_expansions: 0,
         }

@@ -177,6 +177,13 @@ pub enum MapError {
     },
     /// The `version` is not one this build reads.
     UnsupportedVersion(String),
+    /// An edit names an obstacle the map does not have.
+    NoSuchObstacle {
+        /// The index the edit gave.
+        index: usize,
+        /// How many obstacles the map has.
+        count: usize,
+    },
     /// Start or goal lies outside the area.
     OutsideArea {
         /// `start` or `goal`.
@@ -216,6 +223,11 @@ impl fmt::Display for MapError {
                     "version {v} is not supported (this build reads version {MAP_VERSION})"
                 )
             }
+            MapError::NoSuchObstacle { index, count } => write!(
+                f,
+                "obstacles[{index}] is not on the map, which has {count} obstacle(s): \
+                 an edit replaces obstacles, it does not add them"
+            ),
             MapError::OutsideArea {
                 what,
                 point,
@@ -265,12 +277,7 @@ impl Map {
         if let Some(map) = read::well_formed_map(text) {
             return Ok(map);
         }
-        let value = strict_json::parse(text).map_err(|e| match e {
-            JsonError::NotFinite(field) => MapError::NotFinite(field),
-            JsonError::Duplicate(field) => MapError::Duplicate(field),
-            e @ JsonError::Syntax { .. } => MapError::Json(e.to_string()),
-        })?;
-        Map::from_value(&value)
+        Map::from_value(&parse_json(text)?)
     }
 
     /// Reads and validates a map from a parsed JSON value.
@@ -412,6 +419,17 @@ fn finite_non_negative(field: &str, v: f64) -> Result<f64, MapError> {
     }
 }
 
+/// JSON text as a tree, a key given twice or a number that is not finite refused.
+fn parse_json(text: &str) -> Result<Value, MapError> {
+    strict_json::parse(text).map_err(|e| match e {
+        JsonError::NotFinite(field) => MapError::NotFinite(field),
+        JsonError::Duplicate(field) => MapError::Duplicate(field),
+        e @ JsonError::Syntax { .. } => MapError::Json(e.to_string()),
+    })
+}
+
+mod edit;
 mod read;
+pub use edit::MapEdit;
 #[cfg(test)]
 mod tests;

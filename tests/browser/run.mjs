@@ -252,6 +252,65 @@ async function main() {
     check(out.every((r) => Math.abs(r.bound - 0.2) < 1e-12), 'the request did not carry 1 rad/s over 5 m/s');
   });
 
+  await test('dragging a building of a 5,105-building city sends the worker only what moved, and plans and flies as the whole map does', async () => {
+    const out = await page.evaluate(async () => {
+      const wasm = await import('./pkg/bppt.js');
+      const { PlannerClient } = await import('./js/planner-client.js');
+      const { copyMap } = await import('./js/model.js');
+      const { DEFAULT_PARAMS, requestFrom } = await import('./js/methods.js');
+      const { fetchMap } = await import('./js/maps.js');
+      const { map } = await fetchMap(wasm, 'helsinki.json');
+      const sent = [];
+      const post = Worker.prototype.postMessage;
+      Worker.prototype.postMessage = function (m, t) {
+        sent.push(m.map ? 'map' : `edit ${m.edit?.obstacles?.length ?? 0}${m.edit?.start ? ' start' : ''}`);
+        return post.call(this, m, t);
+      };
+      const client = new PlannerClient();
+      const request = requestFrom(DEFAULT_PARAMS, false);
+      const flight = { speed: 5, max_turn_rate: 1, model: 'eq10' };
+      // The building nearest the middle of start and goal.
+      const mid = [(map.start[0] + map.goal[0]) / 2, (map.start[1] + map.goal[1]) / 2];
+      const dist = (o) => Math.hypot(o.x + o.w / 2 - mid[0], o.y + o.h / 2 - mid[1]);
+      const k = map.obstacles.reduce((best, o, i) => (dist(o) < dist(map.obstacles[best]) ? i : best), 0);
+      const rows = [];
+      const m = copyMap(map);
+      const compare = async (what) => {
+        const t0 = performance.now();
+        const reply = await client.plan(copyMap(m), request, flight);
+        const ms = performance.now() - t0;
+        const whole = wasm.plan(copyMap(m), request);
+        const flown = wasm.fly(whole.spline, copyMap(m), flight);
+        rows.push({
+          what, ms, status: reply.result.status,
+          same: reply.result.stats.length === whole.stats.length && reply.result.stats.roadmap_edges === whole.stats.roadmap_edges,
+          sameFlight: reply.trajectory?.max_cross_track === flown.max_cross_track && reply.trajectory?.collision_free === flown.collision_free,
+        });
+      };
+      let refused = '';
+      try {
+        await compare('first');
+        for (let i = 1; i <= 4; i++) { m.obstacles[k].x += 1.5; await compare(`moved ${i}`); }
+        m.start = [m.start[0] + 2, m.start[1]];
+        await compare('start moved');
+        m.obstacles[k].w = -1;
+        await client.plan(copyMap(m), request, flight).catch((e) => { refused = e.message; });
+        m.obstacles[k].w = map.obstacles[k].w;
+        await compare('after the refusal');
+      } finally {
+        Worker.prototype.postMessage = post;
+        client.worker?.terminate();
+      }
+      return { sent, rows, refused, k };
+    });
+    check(JSON.stringify(out.sent) === JSON.stringify(['map', 'edit 1', 'edit 1', 'edit 1', 'edit 1', 'edit 0 start', 'edit 1', 'map']),
+      `the worker was sent ${JSON.stringify(out.sent)}`);
+    const bad = out.rows.filter((r) => r.status !== 'found' || !r.same || !r.sameFlight);
+    check(bad.length === 0, `a plan of the edited map is not the whole map's: ${JSON.stringify(bad)}`);
+    check(out.refused.includes(`obstacles[${out.k}].w must be > 0`), `the bad edit was refused with "${out.refused}"`);
+    console.log(`    Helsinki, plan + flight per drag frame in the worker: ${out.rows.map((r) => `${r.what} ${r.ms.toFixed(1)} ms`).join(', ')}`);
+  });
+
   // The tests below were written for the paper's method: they choose it (the choice persists).
   await test('the paper method is one choice away', async () => {
     await page.selectOption('#p-mode', 'paper');

@@ -2,7 +2,7 @@
 //! first map of the collection) and wires the editor, parameters, worker, animation and results.
 
 import init, * as wasm from '../pkg/bppt.js';
-import { MapModel, emptyMap, scaleMap } from './model.js';
+import { MapModel, copyMap, emptyMap, scaleMap } from './model.js';
 import { Renderer } from './renderer.js';
 import { fitWidth, MAX_VIEW_HEIGHT_FRACTION } from './view.js';
 import { Editor } from './editor.js';
@@ -119,7 +119,7 @@ function makeFlight(reply, flightParams) {
 function snapshot() {
   if (!app.params.validate()) return null;
   return {
-    map: JSON.parse(JSON.stringify(app.model.map)),
+    map: copyMap(app.model.map),
     request: app.params.request(),
     flight: FLY_AVAILABLE ? app.params.flight() : null,
     params: app.params.values(),

@@ -22,6 +22,18 @@ export function scaleMap(m, f) {
   if (m.background) Object.assign(m.background, { x: r(m.background.x), y: r(m.background.y), width: r(m.background.width), height: r(m.background.height) });
 }
 
+/**
+ * A copy of the map that later edits cannot reach, without a JSON round trip (which takes
+ * milliseconds for a city of thousands of buildings, every frame of a drag): obstacles are
+ * flat objects, copied one level deep; the rest (start, goal, background...) cloned.
+ */
+export function copyMap(m) {
+  const { obstacles, ...rest } = m;
+  const copy = structuredClone(rest);
+  if (obstacles) copy.obstacles = obstacles.map((o) => ({ ...o }));
+  return copy;
+}
+
 function clone(value) {
   return JSON.parse(JSON.stringify(value));
 }

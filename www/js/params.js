@@ -129,7 +129,10 @@ export class ParamsPanel {
     const req = this.request();
     delete req.trace;
     try {
-      this.wasm.validateRequest(this.getMap(), req);
+      // The request depends on the area only: the buildings (thousands, on every frame of a
+      // drag) and the photo are left out of what the core reads here.
+      const { obstacles, background, ...area } = this.getMap();
+      this.wasm.validateRequest(area, req);
       return true;
     } catch (e) {
       const msg = String(e?.message ?? e);

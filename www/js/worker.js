@@ -1,6 +1,8 @@
 //! The planning worker: runs the wasm core off the main thread so the page never freezes.
-//! Messages in: `{id, kind: 'plan', map, request, flight: {speed, max_turn_rate, model} | null}` or
-//! `{id, kind: 'batch', map, request, first, count}` (one plan per seed, no trace).
+//! Messages in: `{id, kind: 'plan', map | edit, request, flight: {speed, max_turn_rate, model} | null}`
+//! (`map`: the whole map, which the core keeps; `edit`: what changed since the last one, as the
+//! core's `editMap` takes it) or `{id, kind: 'batch', map, request, first, count}` (one plan per
+//! seed, no trace).
 //! Messages out: `{id, ok: true, result, trajectory?, flyError?}`, for a batch
 //! `{id, progress: {done, runs}}` slices then `{id, ok: true, done}`; or `{id, ok: false, error}`.
 
@@ -20,10 +22,10 @@ function buffers(result) {
   return [...new Set(out)];
 }
 
-function runFly(result, map, flight) {
-  if (!flight || result.status !== 'found' || typeof wasm.fly !== 'function') return {};
+function runFly(result, flight) {
+  if (!flight || result.status !== 'found' || typeof wasm.flyLoaded !== 'function') return {};
   try {
-    return { trajectory: wasm.fly(result.spline, map, { speed: flight.speed, max_turn_rate: flight.max_turn_rate, model: flight.model }) };
+    return { trajectory: wasm.flyLoaded(result.spline, { speed: flight.speed, max_turn_rate: flight.max_turn_rate, model: flight.model }) };
   } catch (e) {
     return { flyError: String(e?.message ?? e) };
   }
@@ -52,12 +54,14 @@ function runBatch({ id, map, request, first, count }) {
 }
 
 self.onmessage = async (event) => {
-  const { id, kind, map, request, flight } = event.data;
+  const { id, kind, map, edit, request, flight } = event.data;
   try {
     await ready;
     if (kind === 'batch') { runBatch(event.data); return; }
-    const result = wasm.plan(map, request);
-    const extra = runFly(result, map, flight);
+    if (map) wasm.loadMap(map);
+    else wasm.editMap(edit);
+    const result = wasm.planLoaded(request);
+    const extra = runFly(result, flight);
     const reply = { id, ok: true, result, ...extra };
     self.postMessage(reply, buffers(reply));
   } catch (e) {

@@ -1,7 +1,7 @@
 //! Reading a map from JSON: every key known, every number where a number goes, each
 //! refusal naming the field (`obstacles[3].w`), and a fast path for well-formed obstacles.
 
-use super::{Background, GeoOrigin, MAP_VERSION, Map, MapError, Obstacle};
+use super::{Background, GeoOrigin, MAP_VERSION, Map, MapEdit, MapError, Obstacle};
 use crate::geometry::point::Point;
 use serde::Deserialize;
 use serde_json::{Map as JsonObject, Value};
@@ -163,6 +163,46 @@ pub(super) fn map_from_value(value: &Value) -> Result<Map, MapError> {
     map.validate()?;
     Ok(map)
 }
+
+/// Reads a map edit ([`MapEdit`]): `{"obstacles": [[index, obstacle], ...], "start": [x, y],
+/// "goal": [x, y]}`, every key optional, each obstacle read as a map file's is and named by
+/// its index in the map (`obstacles[12].w`).
+pub(super) fn edit_from_value(value: &Value) -> Result<MapEdit, MapError> {
+    let root = Fields::object(value, "edit")?;
+    root.only(&EDIT_KEYS)?;
+    let mut edit = MapEdit::default();
+    let pairs = || MapError::WrongType {
+        field: "edit.obstacles".into(),
+        expected: "an array of [index, obstacle] pairs",
+    };
+    match root.get("obstacles") {
+        None | Some(Value::Null) => {}
+        Some(Value::Array(items)) => {
+            for item in items {
+                let Some([i, o]) = item.as_array().map(Vec::as_slice) else {
+                    return Err(pairs());
+                };
+                let i = i
+                    .as_u64()
+                    .and_then(|i| usize::try_from(i).ok())
+                    .ok_or_else(pairs)?;
+                edit.obstacles
+                    .push((i, read_obstacle(o, &format!("obstacles[{i}]"))?));
+            }
+        }
+        Some(_) => return Err(pairs()),
+    }
+    let point = |key| match root.get(key) {
+        None | Some(Value::Null) => Ok(None),
+        Some(_) => root.point(key).map(Some),
+    };
+    edit.start = point("start")?;
+    edit.goal = point("goal")?;
+    Ok(edit)
+}
+
+/// The keys of a map edit.
+const EDIT_KEYS: [&str; 3] = ["obstacles", "start", "goal"];
 
 /// The keys of a map file.
 const MAP_KEYS: [&str; 12] = [

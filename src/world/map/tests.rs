@@ -236,3 +236,75 @@ fn the_typed_reader_gives_the_strict_readers_map_or_leaves_it_to_it() {
         assert_eq!(Map::from_json_str(t).is_ok(), strict(t).is_ok(), "{t}");
     }
 }
+
+#[test]
+fn an_edit_gives_the_map_a_whole_file_with_the_same_changes_gives() {
+    let m = Map::from_json_str(GOOD).unwrap();
+    let e = MapEdit::from_json_str(
+        r#"{"obstacles": [[0, {"x": 60, "y": 45, "w": 25, "h": 20, "label": "moved"}]],
+            "start": [12.5, 11], "goal": [180, 130]}"#,
+    )
+    .unwrap();
+    let edited = m.edited(&e).unwrap();
+    let mut v: Value = serde_json::from_str(GOOD).unwrap();
+    v["obstacles"][0] = serde_json::json!({"x": 60, "y": 45, "w": 25, "h": 20, "label": "moved"});
+    v["start"] = serde_json::json!([12.5, 11]);
+    v["goal"] = serde_json::json!([180, 130]);
+    assert_eq!(edited, Map::from_json_str(&v.to_string()).unwrap());
+    // An empty edit changes nothing.
+    assert_eq!(m.edited(&MapEdit::from_json_str("{}").unwrap()).unwrap(), m);
+}
+
+#[test]
+fn a_bad_edit_names_what_is_wrong_and_leaves_the_map_as_it_was() {
+    let m = Map::from_json_str(GOOD).unwrap();
+    let before = m.clone();
+    let cases = [
+        (
+            r#"{"obstacles": [[3, {"x": 1, "y": 1, "w": 1, "h": 1}]]}"#,
+            "obstacles[3] is not on the map, which has 1 obstacle(s)",
+        ),
+        (
+            r#"{"obstacles": [[0, {"x": 1, "y": 1, "w": -4, "h": 1}]]}"#,
+            "obstacles[0].w must be > 0, got -4",
+        ),
+        (
+            r#"{"obstacles": [[0, {"x": 1, "y": 1, "w": 4}]]}"#,
+            "obstacles[0].h is missing",
+        ),
+        (
+            r#"{"obstacles": [[0, {"x": 1, "y": 1, "w": 4, "h": 1, "depth": 2}]]}"#,
+            "obstacles[0].depth is not a map field",
+        ),
+        (
+            r#"{"obstacles": [[0, {"x": 1e400, "y": 1, "w": 4, "h": 1}]]}"#,
+            "must be a finite number",
+        ),
+        (
+            r#"{"obstacles": [{"x": 1, "y": 1, "w": 4, "h": 1}]}"#,
+            "edit.obstacles must be an array of [index, obstacle] pairs",
+        ),
+        (
+            r#"{"obstacles": [[-1, {"x": 1, "y": 1, "w": 4, "h": 1}]]}"#,
+            "edit.obstacles must be an array of [index, obstacle] pairs",
+        ),
+        (
+            r#"{"start": [500, 10]}"#,
+            "start [500, 10] lies outside the 200 x 150 m area",
+        ),
+        (
+            r#"{"goal": "north"}"#,
+            "edit.goal must be an [x, y] pair of numbers",
+        ),
+        (r#"{"clearance": 2}"#, "edit.clearance is not a map field"),
+        (r#"{"start": [1, 1], "start": [2, 2]}"#, "is given twice"),
+        (r#"[1, 2]"#, "edit must be an object"),
+        ("{", "not a valid map file"),
+    ];
+    for (text, want) in cases {
+        let got = MapEdit::from_json_str(text).and_then(|e| m.edited(&e));
+        let err = got.expect_err(text).to_string();
+        assert!(err.contains(want), "{text}: {err}");
+        assert_eq!(m, before);
+    }
+}
