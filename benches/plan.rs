@@ -1,5 +1,6 @@
 //! Plan time of the default (certified, flyable) mode: the page's maps and, when
-//! `../shared/data/movingai-street` is present, Moving AI city scenarios at 2 m cells.
+//! `../shared/data/movingai-street` is present, Moving AI city scenarios at 2 m cells; the
+//! eq. (10) flight of the page maps' plans (the page flies every replan).
 //!
 //! `cargo bench --bench plan` (criterion prints medians; compare runs of the same session).
 
@@ -7,7 +8,7 @@
 #![allow(missing_docs)]
 
 use bppt::io::import::movingai::{import_movingai, parse_scenarios};
-use bppt::{Map, PlanRequest, Planner, plan};
+use bppt::{FlightRequest, Map, PlanRequest, Planner, World, fly, plan};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::path::Path;
 
@@ -76,6 +77,29 @@ fn bench_replans(c: &mut Criterion) {
     group.finish();
 }
 
+/// The default vehicle (5 m/s, 1 rad/s, eq. (10)) flying each page map's plan.
+fn bench_flights(c: &mut Criterion) {
+    let mut group = c.benchmark_group("fly");
+    group.sample_size(20);
+    for (name, map) in page_maps() {
+        let Some(spline) = plan(&map, &PlanRequest::default())
+            .ok()
+            .and_then(|p| p.spline)
+        else {
+            continue;
+        };
+        let world = World::new(&map);
+        let request = FlightRequest {
+            max_turn_rate: Some(1.0),
+            ..FlightRequest::default()
+        };
+        group.bench_with_input(BenchmarkId::from_parameter(name), &spline, |b, s| {
+            b.iter(|| fly(s, &world, &request))
+        });
+    }
+    group.finish();
+}
+
 fn bench_parse(c: &mut Criterion) {
     // The page sends its map with every plan: reading it is part of every replan.
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/helsinki.json");
@@ -87,5 +111,11 @@ fn bench_parse(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_plans, bench_replans, bench_parse);
+criterion_group!(
+    benches,
+    bench_plans,
+    bench_replans,
+    bench_flights,
+    bench_parse
+);
 criterion_main!(benches);

@@ -89,6 +89,18 @@ impl Piece {
         acc
     }
 
+    /// The point, `dp/du` and `d²p/du²` at `u`, in one Horner pass.
+    pub fn jet_u(&self, u: f64) -> (Point, Vec2, Vec2) {
+        let mut p = self.coeffs[self.degree];
+        let (mut d1, mut d2) = (Vec2::default(), Vec2::default());
+        for m in (0..self.degree).rev() {
+            d2 = d2 * u + d1;
+            d1 = d1 * u + p;
+            p = p * u + self.coeffs[m];
+        }
+        (p.to_point(), d1, d2 * 2.0)
+    }
+
     /// An upper bound of `|dp/du|` on `[0, 1]`: the longest control point of the derivative's
     /// Bézier form, `k |b_(i+1) - b_i|` (convex-hull property), close to the true maximum.
     pub fn speed_bound(&self) -> f64 {

@@ -2,15 +2,20 @@
 //! its arc-length table, built once per flight and shared by the timing law
 //! ([`crate::uav::timing`]) and the guidance ([`crate::uav::guidance`]).
 
-use crate::curve::bspline::{BSpline, CurvePoint, Derivatives, signed_curvature};
+use crate::curve::bspline::{BSpline, CurvePoint, signed_curvature};
 use crate::curve::derivative::DerivativeCurve;
+use crate::curve::pieces::Piece;
 use crate::geometry::point::{Point, Vec2};
 
-/// The spline with what flying it evaluates again and again.
+/// The spline with what flying it evaluates again and again: its polynomial pieces (a point
+/// and two derivatives by Horner's rule, where de Boor's recursion and the knot search took
+/// most of a flight's time) and its arc-length table.
 #[derive(Clone, Debug)]
 pub struct FlightCurve<'a> {
     spline: &'a BSpline,
-    derivatives: Derivatives,
+    /// The non-empty spans as polynomials, in curve order (at least one: a spline's domain is
+    /// not empty).
+    pieces: Vec<Piece>,
     table: ArcLengthTable,
 }
 
@@ -21,9 +26,28 @@ impl<'a> FlightCurve<'a> {
         let table = ArcLengthTable::new(spline, &derivatives.d1, spacing);
         FlightCurve {
             spline,
-            derivatives,
+            pieces: spline.pieces(),
             table,
         }
+    }
+
+    /// The piece holding `t` (`[a, b)`, the end pieces beyond the domain, as the spline's
+    /// own span search) and `t`'s local parameter in it.
+    fn piece_at(&self, t: f64) -> (&Piece, f64) {
+        let i = self
+            .pieces
+            .partition_point(|p| p.b <= t)
+            .min(self.pieces.len() - 1);
+        let p = &self.pieces[i];
+        (p, (t - p.a) / (p.b - p.a))
+    }
+
+    /// The point, first and second derivative at `t`, with one search for its piece.
+    pub fn jet(&self, t: f64) -> (Point, Vec2, Vec2) {
+        let (p, u) = self.piece_at(t);
+        let rate = 1.0 / (p.b - p.a);
+        let (point, d1, d2) = p.jet_u(u);
+        (point, d1 * rate, d2 * (rate * rate))
     }
 
     /// The spline.
@@ -43,23 +67,25 @@ impl<'a> FlightCurve<'a> {
 
     /// The point `s(t)`.
     pub fn point(&self, t: f64) -> Point {
-        self.spline.eval(t)
+        let (p, u) = self.piece_at(t);
+        p.point(u)
     }
 
     /// The first derivative `s'(t)`.
     pub fn d1(&self, t: f64) -> Vec2 {
-        self.derivatives.d1.eval(t)
+        self.jet(t).1
     }
 
     /// The second derivative `s''(t)`.
     pub fn d2(&self, t: f64) -> Vec2 {
-        self.derivatives.d2.eval(t)
+        self.jet(t).2
     }
 
     /// The signed curvature at arc length `s` (clamped to the curve).
     pub fn curvature_at_arc(&self, s: f64) -> f64 {
         let t = self.table.t_at(s.clamp(0.0, self.table.length));
-        signed_curvature(self.d1(t), self.d2(t))
+        let (_, d1, d2) = self.jet(t);
+        signed_curvature(d1, d2)
     }
 }
 
@@ -155,6 +181,27 @@ const HERMITE_SLOPE_LIMIT: f64 = 3.0;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_pieces_evaluate_as_de_boor_does_at_knots_and_past_the_ends() {
+        for k in 1..=5 {
+            let pts = (0..9).map(|i| Point::new(i as f64 * 3.0, ((i * 7) % 5) as f64));
+            let spline = BSpline::clamped_uniform(pts.collect(), k).unwrap();
+            let d = spline.derivatives();
+            let curve = FlightCurve::new(&spline, 0.5);
+            let (a, b) = spline.domain();
+            let knots = spline.knots().iter().copied();
+            let inside = (0..=40).map(|i| a + (b - a) * i as f64 / 40.0);
+            for t in knots.chain(inside).chain([a - 0.1, b + 0.1]) {
+                let (p, d1, d2) = curve.jet(t);
+                let scale = 1.0 + d1.length() + d2.length();
+                assert!(p.distance(spline.eval(t)) < 1e-9, "k={k} t={t}");
+                assert!((d1 - d.d1.eval(t)).length() < 1e-9 * scale, "k={k} t={t}");
+                assert!((d2 - d.d2.eval(t)).length() < 1e-9 * scale, "k={k} t={t}");
+                assert_eq!((curve.point(t), curve.d1(t), curve.d2(t)), (p, d1, d2));
+            }
+        }
+    }
 
     #[test]
     fn straight_line_reparametrised_by_arc_length() {

@@ -108,8 +108,8 @@ impl<'a> Tracker<'a> {
     /// Newton steps on `g(t) = (s(t) - p)·s'(t) = 0`, kept in `[lo, hi]`.
     fn refine(&self, p: Point, mut t: f64, lo: f64, hi: f64) -> f64 {
         for _ in 0..PROJECTION_NEWTON_STEPS {
-            let c = self.curve.point(t) - p;
-            let (d1, d2) = (self.curve.d1(t), self.curve.d2(t));
+            let (point, d1, d2) = self.curve.jet(t);
+            let c = point - p;
             let slope = d1.length_squared() + c.dot(d2);
             if slope <= 0.0 || !slope.is_finite() {
                 break;
@@ -120,8 +120,7 @@ impl<'a> Tracker<'a> {
     }
 
     fn geometry(&self, p: Point, t: f64, s: f64, segment: usize) -> ClosestPoint {
-        let point = self.curve.point(t);
-        let (d1, d2) = (self.curve.d1(t), self.curve.d2(t));
+        let (point, d1, d2) = self.curve.jet(t);
         // Where the parametrisation stops (a sharp corner) the table chord gives the direction.
         let pts = &self.curve.table().points;
         let chord = pts[segment + 1].point - pts[segment].point;

@@ -111,7 +111,7 @@ pub fn timing_of(curve: &FlightCurve, speed: f64, max_turn_rate: f64) -> PathTim
 fn sample(curve: &FlightCurve, i: usize, v: f64) -> TimingSample {
     let table = curve.table();
     let t = table.points[i].t;
-    let (d1, d2) = (curve.d1(t), curve.d2(t));
+    let (_, d1, d2) = curve.jet(t);
     let speed = d1.length();
     let moving = speed > MIN_PARAMETRIC_SPEED;
     let curvature = signed_curvature(d1, d2);

@@ -279,6 +279,22 @@ mod piece_tests {
     }
 
     #[test]
+    fn one_horner_pass_gives_the_point_and_both_derivatives() {
+        for k in 1..=MAX_DEGREE.min(7) {
+            for p in curve(k).pieces() {
+                for i in -2..=12 {
+                    // Inside the span and a little beyond it (the end pieces extrapolate).
+                    let u = i as f64 / 10.0;
+                    let (point, d1, d2) = p.jet_u(u);
+                    assert!(point.distance(p.point(u)) < 1e-12, "k={k} u={u}");
+                    assert!((d1 - p.velocity_u(u)).length() < 1e-12, "k={k} u={u}");
+                    assert!((d2 - p.acceleration_u(u)).length() < 1e-11, "k={k} u={u}");
+                }
+            }
+        }
+    }
+
+    #[test]
     fn speed_bound_holds() {
         for p in curve(3).pieces() {
             let max = (0..=100)

@@ -286,7 +286,9 @@ fn fingerprint(f: &Flight) -> u64 {
 #[test]
 fn fixed_flights_keep_their_numbers_bit_for_bit() {
     // Pinned when the state moved from arrays to nalgebra vectors: the same RK4 sums in the
-    // same order give the same bits. A change here is a change of every flight.
+    // same order give the same bits. A change here is a change of every flight. Re-pinned when
+    // the guidance evaluated the curve by its polynomial pieces (Horner) instead of de Boor's
+    // recursion: the same curve, different rounding in the last bits.
     let spline = half_circle(30.0);
     let mut got = Vec::new();
     for model in [FlightModel::Eq10, FlightModel::Eq9] {
@@ -301,8 +303,8 @@ fn fixed_flights_keep_their_numbers_bit_for_bit() {
     assert_eq!(
         got,
         vec![
-            (201, 16_825_443_650_877_522_448),
-            (204, 6_332_895_283_154_012_801)
+            (201, 10_466_696_293_190_989_263),
+            (204, 13_721_772_098_141_217_880)
         ]
     );
 }
