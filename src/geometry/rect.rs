@@ -100,6 +100,17 @@ impl Rect {
         p.x >= self.x0 && p.x <= self.x1 && p.y >= self.y0 && p.y <= self.y1
     }
 
+    /// `p` lies within distance `c >= 0` of the closed rectangle (inside it when `c` is 0).
+    pub fn within(self, p: Point, c: f64) -> bool {
+        if c == 0.0 {
+            return self.contains(p);
+        }
+        // `distance_to_point(p) <= c`, squared (no root on the most frequent query).
+        let dx = (self.x0 - p.x).max(p.x - self.x1).max(0.0);
+        let dy = (self.y0 - p.y).max(p.y - self.y1).max(0.0);
+        dx <= c && dy <= c && dx * dx + dy * dy <= c * c
+    }
+
     /// Distance from `p` to the rectangle (0 inside).
     pub fn distance_to_point(self, p: Point) -> f64 {
         let dx = (self.x0 - p.x).max(p.x - self.x1).max(0.0);

@@ -17,9 +17,12 @@
 //! bounded by a count of expansions, not by time, so the same request gives the same answer
 //! on every target.
 
+mod guide;
+
 use crate::geometry::point::{Point, Vec2};
 use crate::planner::heap::Entry;
 use crate::world::collision::World;
+use guide::Guide;
 use std::collections::{BinaryHeap, HashSet};
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -123,115 +126,6 @@ fn arc_clear(world: &World, p: Point, h: f64, radius: f64, phi: f64) -> bool {
         a = b;
         free
     })
-}
-
-/// The obstacle-aware distance to the goal over a grid of the free area (8-connected
-/// Dijkstra), for the search's heuristic.
-struct Guide {
-    origin: Point,
-    cell: f64,
-    nx: usize,
-    ny: usize,
-    dist: Vec<f64>,
-}
-
-impl Guide {
-    fn new(world: &World, goal: Point, cell: f64) -> Guide {
-        let area = world.area();
-        let nx = (area.width() / cell).ceil().max(1.0) as usize;
-        let ny = (area.height() / cell).ceil().max(1.0) as usize;
-        let origin = Point::new(area.x0, area.y0);
-        let centre = |i: usize, j: usize| {
-            Point::new(
-                origin.x + (i as f64 + 0.5) * cell,
-                origin.y + (j as f64 + 0.5) * cell,
-            )
-        };
-        let free: Vec<bool> = (0..nx * ny)
-            .map(|k| world.point_free(centre(k % nx, k / nx)))
-            .collect();
-        let mut guide = Guide {
-            origin,
-            cell,
-            nx,
-            ny,
-            dist: vec![f64::INFINITY; nx * ny],
-        };
-        let g = guide.index(goal);
-        let mut heap = BinaryHeap::new();
-        guide.dist[g] = 0.0;
-        heap.push(Entry {
-            key: 0.0,
-            node: g as u32,
-        });
-        let diagonal = cell * std::f64::consts::SQRT_2;
-        while let Some(Entry { key: f, node }) = heap.pop() {
-            let k = node as usize;
-            if f > guide.dist[k] {
-                continue;
-            }
-            let (i, j) = ((k % nx) as i64, (k / nx) as i64);
-            for (di, dj) in [
-                (1, 0),
-                (-1, 0),
-                (0, 1),
-                (0, -1),
-                (1, 1),
-                (1, -1),
-                (-1, 1),
-                (-1, -1),
-            ] {
-                let (a, b) = (i + di, j + dj);
-                if a < 0 || b < 0 || a >= nx as i64 || b >= ny as i64 {
-                    continue;
-                }
-                let n = b as usize * nx + a as usize;
-                if !free[n] {
-                    continue;
-                }
-                let d = f + if di != 0 && dj != 0 { diagonal } else { cell };
-                if d < guide.dist[n] {
-                    guide.dist[n] = d;
-                    heap.push(Entry {
-                        key: d,
-                        node: n as u32,
-                    });
-                }
-            }
-        }
-        guide
-    }
-
-    fn index(&self, p: Point) -> usize {
-        let i = (((p.x - self.origin.x) / self.cell).floor().max(0.0) as usize).min(self.nx - 1);
-        let j = (((p.y - self.origin.y) / self.cell).floor().max(0.0) as usize).min(self.ny - 1);
-        j * self.nx + i
-    }
-
-    /// The guiding distance from `p` (the straight distance where the grid has none: a cell
-    /// whose centre is blocked although `p` is free).
-    fn at(&self, p: Point, goal: Point) -> f64 {
-        let d = self.dist[self.index(p)];
-        if d.is_finite() {
-            d.max(p.distance(goal))
-        } else {
-            p.distance(goal)
-        }
-    }
-
-    /// Whether the goal cannot be reached from `p` on the grid although its neighbourhood
-    /// is known (used to skip poses walled off from the goal).
-    fn walled_off(&self, p: Point) -> bool {
-        let k = self.index(p);
-        let (i, j) = (k % self.nx, k / self.nx);
-        let mut any = false;
-        for b in j.saturating_sub(1)..=(j + 1).min(self.ny - 1) {
-            for a in i.saturating_sub(1)..=(i + 1).min(self.nx - 1) {
-                any |= self.dist[b * self.nx + a].is_finite();
-            }
-        }
-        !any
-    }
 }
 
 /// The shortest arc-then-straight path from pose `(p, h)` to `goal` with a free final

@@ -157,16 +157,7 @@ impl World {
     }
 
     fn rect_hits_point(&self, i: usize, p: Point) -> bool {
-        let r = self.rects[i];
-        let c = self.clearance;
-        if c == 0.0 {
-            r.contains(p)
-        } else {
-            // `distance_to_point(p) <= c`, squared (no root on the most frequent query).
-            let dx = (r.x0 - p.x).max(p.x - r.x1).max(0.0);
-            let dy = (r.y0 - p.y).max(p.y - r.y1).max(0.0);
-            dx <= c && dy <= c && dx * dx + dy * dy <= c * c
-        }
+        self.rects[i].within(p, self.clearance)
     }
 
     /// The closed segment stays inside the area and clear of every obstacle.

@@ -1,0 +1,255 @@
+//! The heading search's guide: the obstacle-aware distance to the goal over a grid of the
+//! free area (8-connected Dijkstra), its heuristic. A grid of up to 512 x 512 cells is built
+//! for every heading search, so both halves are built for speed: the free cells by
+//! rasterising the obstacles (each marks the cells whose centres it blocks, the same test as
+//! [`World::point_free`]), the distances by a bucket queue (Dial's algorithm: buckets one cell
+//! wide, no move shorter than a cell, so a bucket's cells are final when it is reached).
+
+use crate::geometry::point::Point;
+use crate::world::collision::World;
+
+/// The guiding distance from every cell of a grid over the area to the goal.
+pub(super) struct Guide {
+    origin: Point,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    dist: Vec<f64>,
+}
+
+impl Guide {
+    /// The distances to `goal` over cells of side `cell`, through cells whose centres are free
+    /// in `world`.
+    pub(super) fn new(world: &World, goal: Point, cell: f64) -> Guide {
+        let area = world.area();
+        let nx = (area.width() / cell).ceil().max(1.0) as usize;
+        let ny = (area.height() / cell).ceil().max(1.0) as usize;
+        let origin = Point::new(area.x0, area.y0);
+        let mut guide = Guide {
+            origin,
+            cell,
+            nx,
+            ny,
+            dist: vec![f64::INFINITY; nx * ny],
+        };
+        let free = guide.free_cells(world);
+        guide.distances(&free, goal);
+        guide
+    }
+
+    fn centre(&self, i: usize, j: usize) -> Point {
+        Point::new(
+            self.origin.x + (i as f64 + 0.5) * self.cell,
+            self.origin.y + (j as f64 + 0.5) * self.cell,
+        )
+    }
+
+    /// Whether each cell's centre is free in `world`: inside the area and blocked by no
+    /// obstacle, each obstacle testing only the cells near it.
+    fn free_cells(&self, world: &World) -> Vec<bool> {
+        let (nx, ny) = (self.nx, self.ny);
+        let area = world.area();
+        let mut free: Vec<bool> = (0..nx * ny)
+            .map(|k| area.contains(self.centre(k % nx, k / nx)))
+            .collect();
+        let c = world.clearance();
+        // The cells whose centres may lie in `[lo, hi]` along one axis (one more each side:
+        // the exact test below decides).
+        let range = |lo: f64, hi: f64, o: f64, n: usize| {
+            let first = ((lo - o) / self.cell - 0.5).floor() - 1.0;
+            let last = ((hi - o) / self.cell - 0.5).ceil() + 1.0;
+            let clamp = |v: f64| v.clamp(0.0, n as f64 - 1.0) as usize;
+            clamp(first)..=clamp(last)
+        };
+        for r in world.obstacles() {
+            for j in range(r.y0 - c, r.y1 + c, self.origin.y, ny) {
+                for i in range(r.x0 - c, r.x1 + c, self.origin.x, nx) {
+                    let k = j * nx + i;
+                    if free[k] && r.within(self.centre(i, j), c) {
+                        free[k] = false;
+                    }
+                }
+            }
+        }
+        free
+    }
+
+    /// Dijkstra from the goal's cell over the free cells, moves of one cell (straight) or
+    /// `√2` cells (diagonal). The queue is three buckets one cell wide, used in a ring: a cell
+    /// at distance `d` goes to bucket `⌊d / cell⌋`, and no move is shorter than a cell, so
+    /// nothing taken from the current bucket can improve a cell still in it.
+    fn distances(&mut self, free: &[bool], goal: Point) {
+        let (nx, ny, cell) = (self.nx, self.ny, self.cell);
+        let diagonal = cell * std::f64::consts::SQRT_2;
+        let g = self.index(goal);
+        self.dist[g] = 0.0;
+        // Entries `(cell, distance when queued)`.
+        let mut ring: [Vec<(u32, f64)>; 3] = [vec![(g as u32, 0.0)], Vec::new(), Vec::new()];
+        let bucket = |d: f64| (d / cell) as usize;
+        let mut current = 0;
+        let mut left = 1;
+        while left > 0 {
+            let mut here = std::mem::take(&mut ring[current % 3]);
+            left -= here.len();
+            for &(node, f) in &here {
+                let k = node as usize;
+                if self.dist[k] < f {
+                    continue; // improved since, and queued again
+                }
+                let (i, j) = ((k % nx) as i64, (k / nx) as i64);
+                for (di, dj) in [
+                    (1, 0),
+                    (-1, 0),
+                    (0, 1),
+                    (0, -1),
+                    (1, 1),
+                    (1, -1),
+                    (-1, 1),
+                    (-1, -1),
+                ] {
+                    let (a, b) = (i + di, j + dj);
+                    if a < 0 || b < 0 || a >= nx as i64 || b >= ny as i64 {
+                        continue;
+                    }
+                    let n = b as usize * nx + a as usize;
+                    if !free[n] {
+                        continue;
+                    }
+                    let d = f + if di != 0 && dj != 0 { diagonal } else { cell };
+                    if d < self.dist[n] {
+                        self.dist[n] = d;
+                        // One or two buckets on (a move is at least one cell, under two).
+                        let b = bucket(d).clamp(current + 1, current + 2);
+                        ring[b % 3].push((n as u32, d));
+                        left += 1;
+                    }
+                }
+            }
+            here.clear();
+            if ring[current % 3].is_empty() {
+                ring[current % 3] = here; // keep the allocation
+            }
+            current += 1;
+        }
+    }
+
+    fn index(&self, p: Point) -> usize {
+        let i = (((p.x - self.origin.x) / self.cell).floor().max(0.0) as usize).min(self.nx - 1);
+        let j = (((p.y - self.origin.y) / self.cell).floor().max(0.0) as usize).min(self.ny - 1);
+        j * self.nx + i
+    }
+
+    /// The guiding distance from `p` (the straight distance where the grid has none: a cell
+    /// whose centre is blocked although `p` is free).
+    pub(super) fn at(&self, p: Point, goal: Point) -> f64 {
+        let d = self.dist[self.index(p)];
+        if d.is_finite() {
+            d.max(p.distance(goal))
+        } else {
+            p.distance(goal)
+        }
+    }
+
+    /// Whether the goal cannot be reached from `p` on the grid although its neighbourhood
+    /// is known (used to skip poses walled off from the goal).
+    pub(super) fn walled_off(&self, p: Point) -> bool {
+        let k = self.index(p);
+        let (i, j) = (k % self.nx, k / self.nx);
+        let mut any = false;
+        for b in j.saturating_sub(1)..=(j + 1).min(self.ny - 1) {
+            for a in i.saturating_sub(1)..=(i + 1).min(self.nx - 1) {
+                any |= self.dist[b * self.nx + a].is_finite();
+            }
+        }
+        !any
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::heap::Entry;
+    use crate::world::map::{Map, Obstacle};
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+    use std::collections::BinaryHeap;
+
+    /// The guide as first written: a point test per cell centre, Dijkstra with a binary heap.
+    fn reference(world: &World, goal: Point, cell: f64) -> (Vec<bool>, Vec<f64>) {
+        let g = Guide {
+            dist: Vec::new(),
+            ..Guide::new(world, goal, cell)
+        };
+        let (nx, ny) = (g.nx, g.ny);
+        let free: Vec<bool> = (0..nx * ny)
+            .map(|k| world.point_free(g.centre(k % nx, k / nx)))
+            .collect();
+        let mut dist = vec![f64::INFINITY; nx * ny];
+        let start = g.index(goal);
+        dist[start] = 0.0;
+        let mut heap = BinaryHeap::from([Entry {
+            key: 0.0,
+            node: start as u32,
+        }]);
+        while let Some(Entry { key, node }) = heap.pop() {
+            let k = node as usize;
+            if key > dist[k] {
+                continue;
+            }
+            let (i, j) = ((k % nx) as i64, (k / nx) as i64);
+            for di in -1..=1i64 {
+                for dj in -1..=1i64 {
+                    let (a, b) = (i + di, j + dj);
+                    if (di, dj) == (0, 0) || a < 0 || b < 0 || a >= nx as i64 || b >= ny as i64 {
+                        continue;
+                    }
+                    let n = b as usize * nx + a as usize;
+                    let step = if di != 0 && dj != 0 {
+                        cell * 2f64.sqrt()
+                    } else {
+                        cell
+                    };
+                    if free[n] && key + step < dist[n] {
+                        dist[n] = key + step;
+                        heap.push(Entry {
+                            key: dist[n],
+                            node: n as u32,
+                        });
+                    }
+                }
+            }
+        }
+        (free, dist)
+    }
+
+    #[test]
+    fn rasterised_cells_and_bucketed_distances_are_the_point_test_and_the_heap_dijkstra() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for case in 0..12 {
+            let (w, h) = (rng.random_range(40.0..300.0), rng.random_range(40.0..300.0));
+            let mut m = Map::new(w, h, Point::new(1.0, 1.0), Point::new(w - 1.0, h - 1.0));
+            m.clearance = [0.0, 0.5, 2.0][case % 3];
+            for _ in 0..rng.random_range(0..40) {
+                let (x, y) = (rng.random_range(0.0..w), rng.random_range(0.0..h));
+                let o = Obstacle::new(
+                    x,
+                    y,
+                    rng.random_range(0.3..30.0),
+                    rng.random_range(0.3..30.0),
+                );
+                m.obstacles.push(o);
+            }
+            let world = World::new(&m);
+            let cell = rng.random_range(0.4..3.0);
+            let guide = Guide::new(&world, m.goal, cell);
+            let (free, dist) = reference(&world, m.goal, cell);
+            assert_eq!(guide.free_cells(&world), free, "case {case}");
+            for (k, (a, b)) in guide.dist.iter().zip(&dist).enumerate() {
+                assert!(
+                    a == b || (a - b).abs() <= 1e-9 * b,
+                    "case {case} cell {k}: {a} vs {b}"
+                );
+            }
+        }
+    }
+}
