@@ -130,7 +130,9 @@ fn plan_on(map: &Map, request: JsValue) -> Result<JsValue, JsError> {
 /// altitude, initial_speed, initial_altitude, ...` (see `FlightRequest`). Returns the flight
 /// with `trajectory` as a flat `Float64Array` of rows `[t, x, y, psi, u]` (eq. 8 adds `v, h`),
 /// `columns` (5 or 7), and `duration_s, max_cross_track, rms_cross_track, max_turn_rate,
-/// collision_free, reached_goal, timing, altitude (eq. 8), ...`.
+/// collision_free, reached_goal, timing, altitude (eq. 8), ...`; `timing.profile` is a flat
+/// `Float64Array` of rows named by `timing.profile_columns` (`s, time, t, param_rate,
+/// param_acceleration, curvature, turn_rate`; NaN where the parametrisation stops).
 #[wasm_bindgen]
 pub fn fly(spline: JsValue, map: JsValue, request: JsValue) -> Result<JsValue, JsError> {
     fly_on(spline, &read_map(map)?, request)
@@ -147,14 +149,41 @@ fn fly_on(spline: JsValue, map: &Map, request: JsValue) -> Result<JsValue, JsErr
         })
         .map_err(|e| JsError::new(&e.to_string()))?;
     let rows = std::mem::take(&mut flight.trajectory);
+    let profile = std::mem::take(&mut flight.timing.profile);
     let out = to_js(&flight)?;
     let flat: Vec<f64> = rows.iter().flat_map(|r| r.row()).collect();
     let columns = flat.len().checked_div(rows.len()).unwrap_or(5);
     let obj: Object = out.clone().into();
     set(&obj, "trajectory", &Float64Array::from(flat.as_slice()))?;
     set(&obj, "columns", &JsValue::from(columns as u32))?;
+    // The timing profile, thousands of samples, flat as the trajectory is (NaN: no value).
+    let timing: Object = Reflect::get(&obj, &"timing".into())
+        .map_err(|_| JsError::new("flight: no timing"))?
+        .into();
+    let none = |v: Option<f64>| v.unwrap_or(f64::NAN);
+    let flat: Vec<f64> = profile
+        .iter()
+        .flat_map(|p| {
+            let (rate, acc) = (none(p.param_rate), none(p.param_acceleration));
+            [p.s, p.time, p.t, rate, acc, p.curvature, p.turn_rate]
+        })
+        .collect();
+    set(&timing, "profile", &Float64Array::from(flat.as_slice()))?;
+    let names = PROFILE_COLUMNS.iter().map(|&c| JsValue::from_str(c));
+    set(&timing, "profile_columns", &names.collect::<Array>())?;
     Ok(out)
 }
+
+/// The columns of a flight's `timing.profile` rows.
+const PROFILE_COLUMNS: [&str; 7] = [
+    "s",
+    "time",
+    "t",
+    "param_rate",
+    "param_acceleration",
+    "curvature",
+    "turn_rate",
+];
 
 /// Parses and validates a map file's text: unknown or duplicate keys and numbers that are not
 /// finite are refused, naming the field (`JSON.parse` would keep the last of two keys).

@@ -193,6 +193,37 @@ fn flying_the_fixed_plan_gives_a_flat_trajectory() {
     assert!(
         (num(&flight, "duration_s") - FixedRun::LENGTH / 2.0).abs() < 0.05 * FixedRun::LENGTH / 2.0
     );
+    // The timing profile is flat too, its rows those of the native timing law.
+    let timing = get(&flight, "timing");
+    let profile: Float64Array = get(&timing, "profile").dyn_into().unwrap();
+    let names: js_sys::Array = get(&timing, "profile_columns").dyn_into().unwrap();
+    assert_eq!(names.length(), 7);
+    assert_eq!(names.get(5).as_string().unwrap(), "curvature");
+    let fixed = bppt::PlanRequest {
+        mode: bppt::Mode::Paper,
+        samples: FixedRun::SAMPLES,
+        step: FixedRun::STEP,
+        seed: FixedRun::SEED,
+        ..bppt::PlanRequest::default()
+    };
+    let native_spline = bppt::plan(&m, &fixed).unwrap().spline.unwrap();
+    let flown = bppt::fly(
+        &native_spline,
+        &bppt::World::new(&m),
+        &bppt::FlightRequest {
+            speed: 2.0,
+            ..bppt::FlightRequest::default()
+        },
+    )
+    .unwrap();
+    let flat = profile.to_vec();
+    assert_eq!(flat.len(), 7 * flown.timing.profile.len());
+    for (row, p) in flat.chunks(7).zip(&flown.timing.profile) {
+        assert_eq!(
+            (row[0], row[1], row[5], row[6]),
+            (p.s, p.time, p.curvature, p.turn_rate)
+        );
+    }
     let bad = JSON::parse(r#"{"speed": -1}"#).unwrap();
     let e = bppt::wasm::fly(spline, map(), bad)
         .map_err(JsValue::from)
