@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Measures OMPL's RRT-Connect (alone and with OMPL's path simplification), PRM, RRT* and BIT* on the same maps as bppt, in the same run,
+# Measures OMPL's RRT-Connect (alone, with OMPL's path simplification, and in the Dubins space of
+# bppt's default vehicle), PRM, RRT* and BIT* on the same maps as bppt, in the same run,
 # and writes docs/comparison.md with them beside bppt's planners. Installs what it needs
 # (Debian's libompl-dev, a C++ compiler) when missing; never run by scripts/test.sh.
 #
@@ -36,7 +37,8 @@ COMMON=(--scenarios "$SCENARIOS" --images "$IMAGES")
 : > "$OUT/ompl.jsonl"
 for seed in $(seq 1 "$SEEDS"); do
   echo "[bench-ompl] OMPL, seed $seed of $SEEDS (${TIME} s per run at most)"
-  "$OUT/harness" "$OUT/cases.txt" --seed "$seed" --time "$TIME" >> "$OUT/ompl.jsonl"
+  # --radius: the turning radius of bppt's default vehicle (5 m/s at 1 rad/s), for OMPL's Dubins run.
+  "$OUT/harness" "$OUT/cases.txt" --seed "$seed" --time "$TIME" --radius 5 >> "$OUT/ompl.jsonl"
 done
 echo "[bench-ompl] bppt on the same maps, one run at a time as OMPL's"
 "$BPPT" experiment compare --seeds "$SEEDS" "${COMMON[@]}" --threads 1 --ompl "$OUT/ompl.jsonl" -o docs/comparison.md

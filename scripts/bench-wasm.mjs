@@ -3,7 +3,11 @@
 // "wasm plan ms" is the core's own plan time; the call columns add reading the map from JS
 // (cached when it is the same map as the last call, as when the page plans and then flies);
 // "start moved" is a new map whose obstacles are the last call's (the core keeps their index),
-// "map changed" one whose obstacles changed (as while a building is dragged).
+// "map changed" one whose obstacles changed (as while a building is dragged). "edited" is what
+// the page's worker does while a building is dragged: the map loaded once, then only the moved
+// building sent (`editMap`) and the loaded map planned (`planLoaded`). "fly ms" flies the plan
+// with the page's default vehicle (eq. 10, 5 m/s, 1 rad/s) over the loaded map (`flyLoaded`), as
+// the worker does after every plan.
 //
 //   node scripts/bench-wasm.mjs [--runs N]     (after scripts/build-wasm.sh and cargo build --release)
 import { readFileSync } from 'node:fs';
@@ -29,8 +33,8 @@ const median = (xs) => {
 };
 
 const index = JSON.parse(readFileSync(join(root, 'maps/index.json'), 'utf8'));
-console.log(`| map | obstacles | status | wasm plan ms | call ms, same map | call ms, start moved | call ms, map changed | native plan ms | wasm / native |`);
-console.log(`|---|---|---|---|---|---|---|---|---|`);
+console.log(`| map | obstacles | status | wasm plan ms | call ms, same map | call ms, start moved | call ms, map changed | call ms, edited | fly ms | native plan ms | wasm / native |`);
+console.log(`|---|---|---|---|---|---|---|---|---|---|---|`);
 for (const entry of index) {
   const file = join(root, 'maps', entry.file);
   const map = pkg.parseMap(readFileSync(file, 'utf8'));
@@ -61,6 +65,22 @@ for (const entry of index) {
     pkg.plan(dragged, {});
     moved.push(performance.now() - t1);
   }
+  const edited = [];
+  const flown = [];
+  pkg.loadMap(map);
+  const flight = { speed: 5, max_turn_rate: 1, model: 'eq10' };
+  for (let i = 0; i < runs; i++) {
+    const o = map.obstacles[0];
+    const t1 = performance.now();
+    if (o) pkg.editMap({ obstacles: [[0, { ...o, x: o.x + 1e-6 * (i + 1) }]] });
+    const r = pkg.planLoaded({});
+    edited.push(performance.now() - t1);
+    if (r.status === 'found') {
+      const t2 = performance.now();
+      pkg.flyLoaded(r.spline, flight);
+      flown.push(performance.now() - t2);
+    }
+  }
   const nat = [];
   for (let i = 0; i < runs; i++) {
     const out = JSON.parse(execFileSync(native, ['plan', file, '--json'], { encoding: 'utf8' }));
@@ -69,6 +89,6 @@ for (const entry of index) {
   const w = median(inner);
   const n = median(nat);
   console.log(
-    `| ${entry.file} | ${map.obstacles.length} | ${status} | ${w.toFixed(2)} | ${median(outer).toFixed(2)} | ${median(started).toFixed(2)} | ${median(moved).toFixed(2)} | ${n.toFixed(2)} | ${(w / n).toFixed(2)} |`,
+    `| ${entry.file} | ${map.obstacles.length} | ${status} | ${w.toFixed(2)} | ${median(outer).toFixed(2)} | ${median(started).toFixed(2)} | ${median(moved).toFixed(2)} | ${median(edited).toFixed(2)} | ${flown.length ? median(flown).toFixed(2) : '–'} | ${n.toFixed(2)} | ${(w / n).toFixed(2)} |`,
   );
 }

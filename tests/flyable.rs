@@ -290,6 +290,25 @@ fn a_goal_tucked_beside_a_corner_is_reached_by_the_heading_search() {
     assert_flyable(&m, &req, "pocket");
 }
 
+/// Boston_2_256 line 7: start and goal 4.5 m apart on two faces of a small block, the straight
+/// move through its corner; a 5 m turn fits only out in the open beside them, so the curve
+/// loops there. (The heading search once tried its final turn straight from the start, which
+/// the spline cannot follow: the line was reported not flyable.)
+#[test]
+fn a_city_line_only_a_loop_can_fly_is_flown() {
+    let Some(map_path) = data("movingai-street/Boston_2_256.map") else {
+        return;
+    };
+    let text = std::fs::read_to_string(&map_path).unwrap();
+    let scen =
+        parse_scenarios(&std::fs::read_to_string(format!("{map_path}.scen")).unwrap()).unwrap();
+    let s = scen.iter().find(|s| s.line == 7).unwrap();
+    let map = import_movingai(&text, Some(s), 2.0).unwrap();
+    let len = assert_flyable(&map, &PlanRequest::default(), "Boston 7");
+    // About one turn of the 5.25 m radius, not a detour round blocks.
+    assert!(len > 25.0 && len < 50.0, "{len}");
+}
+
 /// The city scenario lines whose roadmap polygon could not be filleted at 5 m/s and 1 rad/s
 /// (Berlin's goal beside a corner, jogs between blocks): flown, near the grid optimum.
 #[test]

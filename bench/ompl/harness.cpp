@@ -4,16 +4,23 @@
 //
 // Built and run only by scripts/bench-ompl.sh, never by the default test run.
 //
-//   harness CASES.txt --seed S --time SECONDS
+//   harness CASES.txt --seed S --time SECONDS [--radius METRES]
 //
 // RRT-Connect and PRM stop at their first exact solution (as bppt's planners return their
 // first answer); RRT* and BIT* are anytime planners and spend the whole time budget improving
 // the path, as they are meant to be used. No path simplification is applied to them, except
 // in "RRTConnect+simplify": RRT-Connect's first solution then SimpleSetup::simplifySolution(),
 // the configuration OMPL's tutorials use and the one issue #9 measured, timed together.
+// "DubinsRRTConnect+simplify" solves bppt's own problem, a curve the vehicle can turn: OMPL's
+// Dubins state space (turning radius --radius, 5 m for bppt's default 5 m/s at 1 rad/s), eight
+// start and eight goal headings (bppt leaves both free), OMPL's Dubins motion validator
+// checking states every 0.5 m, then simplifySolution(); its path is then checked every 5 cm
+// with the exact point test, untimed, and counts as found only if clear.
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
@@ -174,6 +181,72 @@ static std::vector<Case> read_cases(const std::string &path) {
 static double sx_(const ob::State *s) { return s->as<ob::RealVectorStateSpace::StateType>()->values[0]; }
 static double sy_(const ob::State *s) { return s->as<ob::RealVectorStateSpace::StateType>()->values[1]; }
 
+// OMPL's Dubins RRT-Connect with simplification (see the top of the file); writes the run's
+// JSON line.
+static void dubins_run(const Case &c, double radius, unsigned long seed, double budget) {
+    const std::string name = "DubinsRRTConnect+simplify";
+    auto space = std::make_shared<ob::DubinsStateSpace>(radius);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, c.world.ax0); bounds.setHigh(0, c.world.ax1);
+    bounds.setLow(1, c.world.ay0); bounds.setHigh(1, c.world.ay1);
+    space->setBounds(bounds);
+    og::SimpleSetup ss(space);
+    const World *w = &c.world;
+    auto xy = [](const ob::State *s) {
+        auto *se2 = s->as<ob::SE2StateSpace::StateType>();
+        return std::make_pair(se2->getX(), se2->getY());
+    };
+    ss.setStateValidityChecker([w, xy](const ob::State *s) {
+        auto [x, y] = xy(s);
+        return w->point_free(x, y);
+    });
+    auto si = ss.getSpaceInformation();
+    si->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(si));
+    si->setStateValidityCheckingResolution(0.5 / space->getMaximumExtent());
+    constexpr int HEADINGS = 8;
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    for (int k = 0; k < HEADINGS; ++k) {
+        ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+        double psi = 2.0 * M_PI * k / HEADINGS;
+        start->setXY(c.sx, c.sy); start->setYaw(psi);
+        goal->setXY(c.gx, c.gy); goal->setYaw(psi);
+        ss.addStartState(start);
+        goals->addState(goal);
+    }
+    ss.setGoal(goals);
+    ss.setPlanner(std::make_shared<og::RRTConnect>(si));
+    auto t0 = std::chrono::steady_clock::now();
+    auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(budget));
+    ob::PlannerTerminationCondition ptc([deadline] { return std::chrono::steady_clock::now() >= deadline; });
+    ob::PlannerStatus status = ss.solve(ptc);
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) ss.simplifySolution();
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    bool found = status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
+    double length = 0;
+    size_t vertices = 0;
+    if (found) {
+        og::PathGeometric &p = ss.getSolutionPath();
+        vertices = p.getStateCount();
+        length = p.length();
+        // Our own dense check of the curve (every 5 cm), untimed: a curve through a wall is
+        // not found.
+        og::PathGeometric dense(p);
+        dense.interpolate(std::max<size_t>(2, size_t(std::ceil(length / 0.05)) + 1));
+        for (size_t i = 0; found && i < dense.getStateCount(); ++i) {
+            auto [x, y] = xy(dense.getState(i));
+            found = w->point_free(x, y);
+        }
+    }
+    std::ostringstream line;
+    line.precision(10);
+    line << "{\"case\":\"" << c.id << "\",\"planner\":\"" << name << "\",\"seed\":" << seed
+         << ",\"found\":" << (found ? "true" : "false") << ",\"length\":" << length << ",\"ms\":" << ms
+         << ",\"vertices\":" << vertices << ",\"max_curvature\":" << 1.0 / radius << ",\"budget_s\":" << budget
+         << "}";
+    std::cout << line.str() << std::endl;
+}
+
 // Motions checked exactly, as bppt's World::segment_free does (not by sampling at a resolution).
 class ExactMotion : public ob::MotionValidator {
 public:
@@ -212,15 +285,17 @@ static ob::PlannerPtr make_planner(const std::string &name, const ob::SpaceInfor
 
 int main(int argc, char **argv) {
     if (argc < 2) {
-        std::cerr << "usage: harness CASES.txt [--seed S] [--time SECONDS]\n";
+        std::cerr << "usage: harness CASES.txt [--seed S] [--time SECONDS] [--radius METRES]\n";
         return 2;
     }
     unsigned long seed = 1;
     double budget = 1.0;
+    double radius = 5.0;
     for (int i = 2; i + 1 < argc; i += 2) {
         std::string a = argv[i];
         if (a == "--seed") seed = std::stoul(argv[i + 1]);
         else if (a == "--time") budget = std::stod(argv[i + 1]);
+        else if (a == "--radius") radius = std::stod(argv[i + 1]);
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed);  // before any planner draws (one process per seed)
@@ -233,6 +308,7 @@ int main(int argc, char **argv) {
     }
     const std::vector<std::string> planners = {"RRTConnect", "RRTConnect+simplify", "PRM", "RRTstar", "BITstar"};
     for (const Case &c : cases) {
+        dubins_run(c, radius, seed, budget);
         for (const std::string &name : planners) {
             auto space = std::make_shared<ob::RealVectorStateSpace>(2);
             ob::RealVectorBounds bounds(2);

@@ -248,7 +248,8 @@ fn read_ompl(path: &str, cases: &[Case]) -> Result<Vec<Outcome>, String> {
             planner: format!("ompl {}", field("planner")?.as_str().unwrap_or("?")),
             found: field("found")?.as_bool().unwrap_or(false),
             length: field("length")?.as_f64().unwrap_or(0.0),
-            max_curvature: None,
+            // Given by the planners whose curves have a bound (Dubins: 1 / radius).
+            max_curvature: v.get("max_curvature").and_then(Value::as_f64),
             certified: false,
             ms: field("ms")?.as_f64().unwrap_or(f64::NAN),
             used: field("vertices")?.as_u64().unwrap_or(0) as usize,
@@ -339,6 +340,68 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
     s
 }
 
+/// The OMPL planners whose time the certified mode's is set against ([`ratios`]).
+const PEERS: [&str; 3] = [
+    "ompl RRTConnect",
+    "ompl RRTConnect+simplify",
+    "ompl DubinsRRTConnect+simplify",
+];
+
+/// Per group of maps, the median over its cases of bppt certified's median plan time on the
+/// case over each OMPL peer's on the same case (same run); empty without OMPL rows.
+fn ratios(cases: &[Case], runs: &[Outcome]) -> String {
+    let case_ms = |c: usize, p: &str| {
+        let mut ms: Vec<f64> = runs
+            .iter()
+            .filter(|r| r.case == c && r.planner == p)
+            .map(|r| r.ms)
+            .collect();
+        median(&mut ms)
+    };
+    let peers: Vec<&str> = PEERS
+        .into_iter()
+        .filter(|p| runs.iter().any(|r| r.planner == *p))
+        .collect();
+    if peers.is_empty() {
+        return String::new();
+    }
+    let mut s = format!(
+        "\n## Plan time against OMPL, scenario by scenario\n\n\
+         For each scenario, bppt certified's median plan time over each OMPL planner's median \
+         on the same scenario in the same run; the median of those ratios per group of maps \
+         (below 1: bppt is faster). Only RRT-Connect in the Dubins space returns a curve of \
+         bounded curvature, as bppt does; the others return polylines.\n\n| maps | {} |\n|---|{}\n",
+        peers.join(" | "),
+        "---|".repeat(peers.len())
+    );
+    let mut groups: Vec<&str> = Vec::new();
+    for c in cases {
+        if !groups.contains(&c.group.as_str()) {
+            groups.push(&c.group);
+        }
+    }
+    let mut all: Vec<Vec<f64>> = vec![Vec::new(); peers.len()];
+    for g in groups {
+        let mut row = format!("| {g} |");
+        for (k, p) in peers.iter().enumerate() {
+            let mut r: Vec<f64> = (0..cases.len())
+                .filter(|&c| cases[c].group == g)
+                .filter_map(|c| Some(case_ms(c, "certified")? / case_ms(c, p)?))
+                .collect();
+            all[k].extend(&r);
+            let _ = write!(row, " {} |", cell(median(&mut r), 2));
+        }
+        s.push_str(&row);
+        s.push('\n');
+    }
+    s.push_str("| all scenarios |");
+    for r in &mut all {
+        let _ = write!(s, " {} |", cell(median(r), 2));
+    }
+    s.push('\n');
+    s
+}
+
 /// `bppt experiment compare`.
 pub fn experiment_compare(opts: &CompareOptions) -> Result<(), String> {
     let cases = cases(opts)?;
@@ -364,7 +427,12 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
          (its C++ harness `bench/ompl/` plans on the same rectangles, with the same exact \
          segment test, under a time budget per run; it reports plan time including the \
          budget its anytime planners spend improving the path; `RRTConnect+simplify` is \
-         RRT-Connect's first path then OMPL's `simplifySolution()`, timed together)."
+         RRT-Connect's first path then OMPL's `simplifySolution()`, timed together; \
+         `DubinsRRTConnect+simplify` is OMPL's answer to bppt's own problem, a curve of \
+         bounded curvature: RRT-Connect in OMPL's Dubins state space with the default \
+         vehicle's 5 m turning radius, eight start and goal headings (bppt leaves both free), \
+         OMPL's Dubins motion validator checking a state every 0.5 m, then the simplification; \
+         its curve then checked every 5 cm, untimed, and counted only if clear)."
     } else {
         "No OMPL rows: run `scripts/bench-ompl.sh` to measure OMPL's planners on the same maps."
     };
@@ -390,7 +458,7 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
          The maps: `maps/paper-area-1.json`, `paper-area-2.json`; Moving AI street grids \
          (`movingai-street`, 2 m cells, {} scenarios per city spread over the difficulty \
          buckets); the motion-planning-datasets images (1 m per pixel, {} per family, corner \
-         to corner). The numbers in brackets count the maps.\n\n{}",
+         to corner). The numbers in brackets count the maps.\n\n{}{}",
         opts.seeds,
         opts.scenarios,
         opts.images,
@@ -407,6 +475,7 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
         rayon::current_num_threads(),
         opts.scenarios,
         opts.images,
-        table(cases, runs)
+        table(cases, runs),
+        ratios(cases, runs)
     )
 }

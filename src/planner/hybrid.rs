@@ -225,13 +225,16 @@ pub fn heading_search(
             return None;
         }
         let h = heading_of(n.psi);
-        if expansions % SHOT_EVERY == 1
+        // From the start (any heading) the first moves go straight, as the last ones do: the
+        // clamped spline overshoots a turn that begins at its end. No shot, which turns first,
+        // is tried from there.
+        let first = n.parent == u32::MAX || nodes[n.parent as usize].parent == u32::MAX;
+        if !first
+            && expansions % SHOT_EVERY == 1
             && let Some(last) = shot(world, n.p, h, n.mv, goal, radius)
         {
             return Some(finish(&nodes, node, last, start, goal, radius, expansions));
         }
-        // From the start (any heading) the first moves go straight, as the last ones do.
-        let first = n.parent == u32::MAX || nodes[n.parent as usize].parent == u32::MAX;
         let turns: &[i64] = if first { &[0] } else { &[-1, 0, 1] };
         for &turn in turns {
             let psi =
