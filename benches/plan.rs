@@ -77,6 +77,48 @@ fn bench_replans(c: &mut Criterion) {
     group.finish();
 }
 
+/// The certified mode's last steps alone on the city lines' own polygons: the flyable fit with
+/// its clearance and curvature proofs, then the independent re-check of the result (proven
+/// largest curvature, continuous clearance), beside the whole plan of the `replan` group.
+fn bench_fits(c: &mut Criterion) {
+    use bppt::planner::flyable::fit_flyable;
+    use bppt::planner::max_curvature;
+    use bppt::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
+    let mut group = c.benchmark_group("fit and proofs");
+    group.sample_size(20);
+    let request = PlanRequest {
+        trace: true,
+        ..PlanRequest::default()
+    };
+    let kappa = request.max_turn_rate / request.speed;
+    for (name, map) in city_maps() {
+        let Ok(p) = plan(&map, &request) else {
+            continue;
+        };
+        if p.stats.heading_expansions > 0 || !p.stats.flyable {
+            continue; // the roadmap's polygon, fitted at the margin it kept
+        }
+        let polygon = p.trace.map(|t| t.shortcut).unwrap_or_default();
+        let world = World::new(&map);
+        let proof = world.grown(map.clearance + bppt::planner::certified::FLIGHT_SKIN);
+        let path = world.grown(map.clearance + p.stats.margin_used);
+        if fit_flyable(&polygon, request.degree, kappa, &proof, &path).is_err() {
+            continue;
+        }
+        group.bench_with_input(BenchmarkId::from_parameter(name), &polygon, |b, poly| {
+            b.iter(|| {
+                let fit = fit_flyable(poly, request.degree, kappa, &proof, &path).unwrap();
+                let k = max_curvature(&fit.spline);
+                (
+                    k,
+                    first_continuous_hit(&fit.spline, &world, CONTINUOUS_TOLERANCE),
+                )
+            })
+        });
+    }
+    group.finish();
+}
+
 /// The default vehicle (5 m/s, 1 rad/s, eq. (10)) flying each page map's plan.
 fn bench_flights(c: &mut Criterion) {
     let mut group = c.benchmark_group("fly");
@@ -115,6 +157,7 @@ criterion_group!(
     benches,
     bench_plans,
     bench_replans,
+    bench_fits,
     bench_flights,
     bench_parse
 );
