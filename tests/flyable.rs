@@ -209,6 +209,20 @@ fn data(path: &str) -> Option<String> {
     }
 }
 
+/// Scenario `line` of a Moving AI city (`Boston_2_256`...) at 2 m cells, with its octile
+/// optimum in metres; `None` when the data is absent.
+fn city_line(city: &str, line: usize) -> Option<(Map, f64)> {
+    let map_path = data(&format!("movingai-street/{city}.map"))?;
+    let text = std::fs::read_to_string(&map_path).unwrap();
+    let scen =
+        parse_scenarios(&std::fs::read_to_string(format!("{map_path}.scen")).unwrap()).unwrap();
+    let s = scen.iter().find(|s| s.line == line).unwrap();
+    Some((
+        import_movingai(&text, Some(s), 2.0).unwrap(),
+        s.optimal * 2.0,
+    ))
+}
+
 #[test]
 fn city_street_scenarios_are_flown_near_the_grid_optimum() {
     for city in ["Berlin_1_256", "Boston_2_256", "Paris_0_256"] {
@@ -257,14 +271,9 @@ fn benchmark_images_are_flown_from_corner_to_corner() {
 /// touched it. The curve now keeps a 5 cm skin where the ends allow.
 #[test]
 fn a_goal_beside_a_wall_is_flown_without_touching_it() {
-    let Some(map_path) = data("movingai-street/Paris_0_256.map") else {
+    let Some((map, _)) = city_line("Paris_0_256", 434) else {
         return;
     };
-    let text = std::fs::read_to_string(&map_path).unwrap();
-    let scen =
-        parse_scenarios(&std::fs::read_to_string(format!("{map_path}.scen")).unwrap()).unwrap();
-    let s = scen.iter().find(|s| s.line == 434).unwrap();
-    let map = import_movingai(&text, Some(s), 2.0).unwrap();
     assert_flyable(&map, &PlanRequest::default(), "Paris line 434");
 }
 
@@ -296,14 +305,9 @@ fn a_goal_tucked_beside_a_corner_is_reached_by_the_heading_search() {
 /// the spline cannot follow: the line was reported not flyable.)
 #[test]
 fn a_city_line_only_a_loop_can_fly_is_flown() {
-    let Some(map_path) = data("movingai-street/Boston_2_256.map") else {
+    let Some((map, _)) = city_line("Boston_2_256", 7) else {
         return;
     };
-    let text = std::fs::read_to_string(&map_path).unwrap();
-    let scen =
-        parse_scenarios(&std::fs::read_to_string(format!("{map_path}.scen")).unwrap()).unwrap();
-    let s = scen.iter().find(|s| s.line == 7).unwrap();
-    let map = import_movingai(&text, Some(s), 2.0).unwrap();
     let len = assert_flyable(&map, &PlanRequest::default(), "Boston 7");
     // About one turn of the 5.25 m radius, not a detour round blocks.
     assert!(len > 25.0 && len < 50.0, "{len}");
@@ -317,17 +321,12 @@ fn city_lines_the_roadmap_could_not_turn_are_flown() {
         ("Berlin_1_256", &[858, 874, 889][..]),
         ("Paris_0_256", &[973][..]),
     ] {
-        let Some(map_path) = data(&format!("movingai-street/{city}.map")) else {
-            return;
-        };
-        let text = std::fs::read_to_string(&map_path).unwrap();
-        let scen =
-            parse_scenarios(&std::fs::read_to_string(format!("{map_path}.scen")).unwrap()).unwrap();
         for &line in lines {
-            let s = scen.iter().find(|s| s.line == line).unwrap();
-            let map = import_movingai(&text, Some(s), 2.0).unwrap();
+            let Some((map, optimum)) = city_line(city, line) else {
+                return;
+            };
             let len = assert_flyable(&map, &PlanRequest::default(), &format!("{city} {line}"));
-            let ratio = len / (s.optimal * 2.0);
+            let ratio = len / optimum;
             assert!(
                 ratio < 1.10,
                 "{city} line {line}: {ratio} of the octile optimum"

@@ -181,15 +181,51 @@ static std::vector<Case> read_cases(const std::string &path) {
 static double sx_(const ob::State *s) { return s->as<ob::RealVectorStateSpace::StateType>()->values[0]; }
 static double sy_(const ob::State *s) { return s->as<ob::RealVectorStateSpace::StateType>()->values[1]; }
 
+// Solves under `budget` seconds, then simplifies a found path when `simplify`, timed together;
+// returns whether an exact path was found and the milliseconds spent.
+static std::pair<bool, double> solve_timed(og::SimpleSetup &ss, double budget, bool simplify) {
+    auto t0 = std::chrono::steady_clock::now();
+    // The budget as a condition the planner polls each iteration: solve(seconds) would start a
+    // timer thread, whose start and join add about a millisecond to a plan that takes a tenth
+    // of one (half the RRT-Connect runs measured 1.3 ms that way).
+    auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(budget));
+    ob::PlannerTerminationCondition ptc([deadline] { return std::chrono::steady_clock::now() >= deadline; });
+    ob::PlannerStatus status = ss.solve(ptc);
+    // OMPL's usual finish: shortcut, reduce vertices and smooth until nothing improves
+    // (PathSimplifier::simplifyMax), timed with the plan.
+    if (simplify && status == ob::PlannerStatus::EXACT_SOLUTION) ss.simplifySolution();
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return {status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath(), ms};
+}
+
+// One run's JSON line; `max_curvature` only for planners whose curves have a bound (< 0: none).
+static void print_run(const Case &c, const std::string &name, unsigned long seed, bool found, double length,
+                      double ms, size_t vertices, double budget, double max_curvature = -1) {
+    std::ostringstream line;
+    line.precision(10);
+    line << "{\"case\":\"" << c.id << "\",\"planner\":\"" << name << "\",\"seed\":" << seed
+         << ",\"found\":" << (found ? "true" : "false") << ",\"length\":" << length << ",\"ms\":" << ms
+         << ",\"vertices\":" << vertices;
+    if (max_curvature >= 0) line << ",\"max_curvature\":" << max_curvature;
+    line << ",\"budget_s\":" << budget << "}";
+    std::cout << line.str() << std::endl;
+}
+
+// The map's area as the bounds of a state space's x and y.
+static ob::RealVectorBounds area_bounds(const World &w) {
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, w.ax0); bounds.setHigh(0, w.ax1);
+    bounds.setLow(1, w.ay0); bounds.setHigh(1, w.ay1);
+    return bounds;
+}
+
 // OMPL's Dubins RRT-Connect with simplification (see the top of the file); writes the run's
 // JSON line.
 static void dubins_run(const Case &c, double radius, unsigned long seed, double budget) {
     const std::string name = "DubinsRRTConnect+simplify";
     auto space = std::make_shared<ob::DubinsStateSpace>(radius);
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0, c.world.ax0); bounds.setHigh(0, c.world.ax1);
-    bounds.setLow(1, c.world.ay0); bounds.setHigh(1, c.world.ay1);
-    space->setBounds(bounds);
+    space->setBounds(area_bounds(c.world));
     og::SimpleSetup ss(space);
     const World *w = &c.world;
     auto xy = [](const ob::State *s) {
@@ -215,14 +251,7 @@ static void dubins_run(const Case &c, double radius, unsigned long seed, double 
     }
     ss.setGoal(goals);
     ss.setPlanner(std::make_shared<og::RRTConnect>(si));
-    auto t0 = std::chrono::steady_clock::now();
-    auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(budget));
-    ob::PlannerTerminationCondition ptc([deadline] { return std::chrono::steady_clock::now() >= deadline; });
-    ob::PlannerStatus status = ss.solve(ptc);
-    if (status == ob::PlannerStatus::EXACT_SOLUTION) ss.simplifySolution();
-    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    bool found = status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
+    auto [found, ms] = solve_timed(ss, budget, true);
     double length = 0;
     size_t vertices = 0;
     if (found) {
@@ -238,13 +267,7 @@ static void dubins_run(const Case &c, double radius, unsigned long seed, double 
             found = w->point_free(x, y);
         }
     }
-    std::ostringstream line;
-    line.precision(10);
-    line << "{\"case\":\"" << c.id << "\",\"planner\":\"" << name << "\",\"seed\":" << seed
-         << ",\"found\":" << (found ? "true" : "false") << ",\"length\":" << length << ",\"ms\":" << ms
-         << ",\"vertices\":" << vertices << ",\"max_curvature\":" << 1.0 / radius << ",\"budget_s\":" << budget
-         << "}";
-    std::cout << line.str() << std::endl;
+    print_run(c, name, seed, found, length, ms, vertices, budget, 1.0 / radius);
 }
 
 // Motions checked exactly, as bppt's World::segment_free does (not by sampling at a resolution).
@@ -311,10 +334,7 @@ int main(int argc, char **argv) {
         dubins_run(c, radius, seed, budget);
         for (const std::string &name : planners) {
             auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-            ob::RealVectorBounds bounds(2);
-            bounds.setLow(0, c.world.ax0); bounds.setHigh(0, c.world.ax1);
-            bounds.setLow(1, c.world.ay0); bounds.setHigh(1, c.world.ay1);
-            space->setBounds(bounds);
+            space->setBounds(area_bounds(c.world));
             og::SimpleSetup ss(space);
             const World *w = &c.world;
             ss.setStateValidityChecker([w](const ob::State *s) { return w->point_free(sx_(s), sy_(s)); });
@@ -329,20 +349,7 @@ int main(int argc, char **argv) {
             objective->setCostThreshold(first ? ob::Cost(std::numeric_limits<double>::infinity()) : ob::Cost(0.0));
             ss.setOptimizationObjective(objective);
             ss.setPlanner(make_planner(name, si));
-            auto t0 = std::chrono::steady_clock::now();
-            // The budget as a condition the planner polls each iteration: solve(seconds) would
-            // start a timer thread, whose start and join add about a millisecond to a plan that
-            // takes a tenth of one (half the RRT-Connect runs measured 1.3 ms that way).
-            auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                     std::chrono::duration<double>(budget));
-            ob::PlannerTerminationCondition ptc(
-                [deadline] { return std::chrono::steady_clock::now() >= deadline; });
-            ob::PlannerStatus status = ss.solve(ptc);
-            // OMPL's usual finish: shortcut, reduce vertices and smooth until nothing improves
-            // (PathSimplifier::simplifyMax), timed with the plan.
-            if (simplify && status == ob::PlannerStatus::EXACT_SOLUTION) ss.simplifySolution();
-            double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-            bool found = status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
+            auto [found, ms] = solve_timed(ss, budget, simplify);
             double length = 0;
             size_t vertices = 0;
             if (found) {
@@ -355,12 +362,7 @@ int main(int argc, char **argv) {
                     length += std::hypot(sx_(b) - sx_(a), sy_(b) - sy_(a));
                 }
             }
-            std::ostringstream line;
-            line.precision(10);
-            line << "{\"case\":\"" << c.id << "\",\"planner\":\"" << name << "\",\"seed\":" << seed
-                 << ",\"found\":" << (found ? "true" : "false") << ",\"length\":" << length << ",\"ms\":" << ms
-                 << ",\"vertices\":" << vertices << ",\"budget_s\":" << budget << "}";
-            std::cout << line.str() << std::endl;
+            print_run(c, name, seed, found, length, ms, vertices, budget);
         }
     }
     return 0;
