@@ -8,12 +8,16 @@
 use crate::geometry::point::Point;
 use crate::world::collision::World;
 
-/// The guiding distance from every cell of a grid over the area to the goal.
+/// The guiding distance from every cell of a grid over the area to the goal. The grid has a
+/// border of blocked cells all round (cell `(i, j)` of the area is at `(j + 1) * stride + i +
+/// 1`), so that no neighbour lookup needs a bounds check.
 pub(super) struct Guide {
     origin: Point,
     cell: f64,
     nx: usize,
     ny: usize,
+    /// `nx + 2`.
+    stride: usize,
     dist: Vec<f64>,
 }
 
@@ -30,7 +34,8 @@ impl Guide {
             cell,
             nx,
             ny,
-            dist: vec![f64::INFINITY; nx * ny],
+            stride: nx + 2,
+            dist: vec![f64::INFINITY; (nx + 2) * (ny + 2)],
         };
         let free = guide.free_cells(world);
         guide.distances(&free, goal);
@@ -44,14 +49,17 @@ impl Guide {
         )
     }
 
-    /// Whether each cell's centre is free in `world`: inside the area and blocked by no
-    /// obstacle, each obstacle testing only the cells near it.
+    /// Whether each cell's centre is free in `world` (bordered: the border is blocked): inside
+    /// the area and blocked by no obstacle, each obstacle testing only the cells near it.
     fn free_cells(&self, world: &World) -> Vec<bool> {
-        let (nx, ny) = (self.nx, self.ny);
+        let (nx, ny, stride) = (self.nx, self.ny, self.stride);
         let area = world.area();
-        let mut free: Vec<bool> = (0..nx * ny)
-            .map(|k| area.contains(self.centre(k % nx, k / nx)))
-            .collect();
+        let mut free = vec![false; stride * (ny + 2)];
+        for j in 0..ny {
+            for i in 0..nx {
+                free[(j + 1) * stride + i + 1] = area.contains(self.centre(i, j));
+            }
+        }
         let c = world.clearance();
         // The cells whose centres may lie in `[lo, hi]` along one axis (one more each side:
         // the exact test below decides).
@@ -64,7 +72,7 @@ impl Guide {
         for r in world.obstacles() {
             for j in range(r.y0 - c, r.y1 + c, self.origin.y, ny) {
                 for i in range(r.x0 - c, r.x1 + c, self.origin.x, nx) {
-                    let k = j * nx + i;
+                    let k = (j + 1) * stride + i + 1;
                     if free[k] && r.within(self.centre(i, j), c) {
                         free[k] = false;
                     }
@@ -79,8 +87,20 @@ impl Guide {
     /// at distance `d` goes to bucket `⌊d / cell⌋`, and no move is shorter than a cell, so
     /// nothing taken from the current bucket can improve a cell still in it.
     fn distances(&mut self, free: &[bool], goal: Point) {
-        let (nx, ny, cell) = (self.nx, self.ny, self.cell);
+        let cell = self.cell;
         let diagonal = cell * std::f64::consts::SQRT_2;
+        let w = self.stride as isize;
+        // The eight neighbours' offsets and move lengths (the border stops every walk).
+        let moves = [
+            (1, cell),
+            (-1, cell),
+            (w, cell),
+            (-w, cell),
+            (w + 1, diagonal),
+            (w - 1, diagonal),
+            (-w + 1, diagonal),
+            (-w - 1, diagonal),
+        ];
         let g = self.index(goal);
         self.dist[g] = 0.0;
         // Entries `(cell, distance when queued)`.
@@ -96,26 +116,12 @@ impl Guide {
                 if self.dist[k] < f {
                     continue; // improved since, and queued again
                 }
-                let (i, j) = ((k % nx) as i64, (k / nx) as i64);
-                for (di, dj) in [
-                    (1, 0),
-                    (-1, 0),
-                    (0, 1),
-                    (0, -1),
-                    (1, 1),
-                    (1, -1),
-                    (-1, 1),
-                    (-1, -1),
-                ] {
-                    let (a, b) = (i + di, j + dj);
-                    if a < 0 || b < 0 || a >= nx as i64 || b >= ny as i64 {
-                        continue;
-                    }
-                    let n = b as usize * nx + a as usize;
+                for (offset, length) in moves {
+                    let n = k.wrapping_add_signed(offset);
                     if !free[n] {
                         continue;
                     }
-                    let d = f + if di != 0 && dj != 0 { diagonal } else { cell };
+                    let d = f + length;
                     if d < self.dist[n] {
                         self.dist[n] = d;
                         // One or two buckets on (a move is at least one cell, under two).
@@ -133,10 +139,11 @@ impl Guide {
         }
     }
 
+    /// The (bordered) index of the cell holding `p`, clamped to the area's cells.
     fn index(&self, p: Point) -> usize {
         let i = (((p.x - self.origin.x) / self.cell).floor().max(0.0) as usize).min(self.nx - 1);
         let j = (((p.y - self.origin.y) / self.cell).floor().max(0.0) as usize).min(self.ny - 1);
-        j * self.nx + i
+        (j + 1) * self.stride + i + 1
     }
 
     /// The guiding distance from `p` (the straight distance where the grid has none: a cell
@@ -153,15 +160,22 @@ impl Guide {
     /// Whether the goal cannot be reached from `p` on the grid although its neighbourhood
     /// is known (used to skip poses walled off from the goal).
     pub(super) fn walled_off(&self, p: Point) -> bool {
+        // The cell and its eight neighbours (border cells are never reached).
         let k = self.index(p);
-        let (i, j) = (k % self.nx, k / self.nx);
-        let mut any = false;
-        for b in j.saturating_sub(1)..=(j + 1).min(self.ny - 1) {
-            for a in i.saturating_sub(1)..=(i + 1).min(self.nx - 1) {
-                any |= self.dist[b * self.nx + a].is_finite();
-            }
-        }
-        !any
+        let w = self.stride;
+        ![
+            k - w - 1,
+            k - w,
+            k - w + 1,
+            k - 1,
+            k,
+            k + 1,
+            k + w - 1,
+            k + w,
+            k + w + 1,
+        ]
+        .iter()
+        .any(|&n| self.dist[n].is_finite())
     }
 }
 
@@ -185,7 +199,8 @@ mod tests {
             .map(|k| world.point_free(g.centre(k % nx, k / nx)))
             .collect();
         let mut dist = vec![f64::INFINITY; nx * ny];
-        let start = g.index(goal);
+        let bordered = g.index(goal);
+        let start = (bordered / g.stride - 1) * nx + bordered % g.stride - 1;
         dist[start] = 0.0;
         let mut heap = BinaryHeap::from([Entry {
             key: 0.0,
@@ -243,8 +258,28 @@ mod tests {
             let cell = rng.random_range(0.4..3.0);
             let guide = Guide::new(&world, m.goal, cell);
             let (free, dist) = reference(&world, m.goal, cell);
-            assert_eq!(guide.free_cells(&world), free, "case {case}");
-            for (k, (a, b)) in guide.dist.iter().zip(&dist).enumerate() {
+            // The bordered grid's interior, row by row.
+            let interior = |v: &[f64]| -> Vec<f64> {
+                (0..guide.ny)
+                    .flat_map(|j| {
+                        let row = (j + 1) * guide.stride + 1;
+                        v[row..row + guide.nx].to_vec()
+                    })
+                    .collect()
+            };
+            let mask: Vec<f64> = guide
+                .free_cells(&world)
+                .iter()
+                .map(|&f| f64::from(u8::from(f)))
+                .collect();
+            let want: Vec<f64> = free.iter().map(|&f| f64::from(u8::from(f))).collect();
+            assert_eq!(interior(&mask), want, "case {case}");
+            assert_eq!(
+                mask.iter().sum::<f64>(),
+                want.iter().sum::<f64>(),
+                "case {case}: the border is not blocked"
+            );
+            for (k, (a, b)) in interior(&guide.dist).iter().zip(&dist).enumerate() {
                 assert!(
                     a == b || (a - b).abs() <= 1e-9 * b,
                     "case {case} cell {k}: {a} vs {b}"
