@@ -188,7 +188,7 @@ pub fn heading_search(
     let cell = step * 0.7;
     let area = world.area();
     let guide_cell = cell.max(area.width().max(area.height()) / GUIDE_CELLS);
-    let guide = Guide::new(world, goal, guide_cell);
+    let guide = Guide::new(world, start, goal, guide_cell);
     if guide.walled_off(start) {
         return None;
     }

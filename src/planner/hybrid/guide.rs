@@ -19,12 +19,23 @@ pub(super) struct Guide {
     /// `nx + 2`.
     stride: usize,
     dist: Vec<f64>,
+    /// Where the Dijkstra stopped (metres): every cell it did not reach is at least this far
+    /// from the goal (0 when it went on until no cell was left).
+    reached: f64,
 }
+
+/// The guide's Dijkstra stops once it is this many times the start's distance from the goal
+/// (plus [`GUIDE_SLACK_CELLS`]): a search that wanders farther is guided by the straight
+/// distance, bounded below by where the Dijkstra stopped.
+const GUIDE_REACH: f64 = 2.0;
+
+/// Cells of slack past [`GUIDE_REACH`] times the start's distance.
+const GUIDE_SLACK_CELLS: f64 = 16.0;
 
 impl Guide {
     /// The distances to `goal` over cells of side `cell`, through cells whose centres are free
-    /// in `world`.
-    pub(super) fn new(world: &World, goal: Point, cell: f64) -> Guide {
+    /// in `world`, out to about twice `start`'s.
+    pub(super) fn new(world: &World, start: Point, goal: Point, cell: f64) -> Guide {
         let area = world.area();
         let nx = (area.width() / cell).ceil().max(1.0) as usize;
         let ny = (area.height() / cell).ceil().max(1.0) as usize;
@@ -36,9 +47,10 @@ impl Guide {
             ny,
             stride: nx + 2,
             dist: vec![f64::INFINITY; (nx + 2) * (ny + 2)],
+            reached: 0.0,
         };
         let free = guide.free_cells(world);
-        guide.distances(&free, goal);
+        guide.distances(&free, start, goal);
         guide
     }
 
@@ -86,7 +98,7 @@ impl Guide {
     /// `√2` cells (diagonal). The queue is three buckets one cell wide, used in a ring: a cell
     /// at distance `d` goes to bucket `⌊d / cell⌋`, and no move is shorter than a cell, so
     /// nothing taken from the current bucket can improve a cell still in it.
-    fn distances(&mut self, free: &[bool], goal: Point) {
+    fn distances(&mut self, free: &[bool], start: Point, goal: Point) {
         let cell = self.cell;
         let diagonal = cell * std::f64::consts::SQRT_2;
         let w = self.stride as isize;
@@ -102,13 +114,24 @@ impl Guide {
             (-w - 1, diagonal),
         ];
         let g = self.index(goal);
+        let s = self.index(start);
         self.dist[g] = 0.0;
+        // The last bucket to take, once the start's distance is known.
+        let mut last = usize::MAX;
         // Entries `(cell, distance when queued)`.
         let mut ring: [Vec<(u32, f64)>; 3] = [vec![(g as u32, 0.0)], Vec::new(), Vec::new()];
         let bucket = |d: f64| (d / cell) as usize;
         let mut current = 0;
         let mut left = 1;
         while left > 0 {
+            if current > last {
+                self.reached = current as f64 * cell;
+                return;
+            }
+            if last == usize::MAX && self.dist[s].is_finite() && bucket(self.dist[s]) < current {
+                // The start is settled: go on to about twice its distance.
+                last = bucket(GUIDE_REACH * self.dist[s] + GUIDE_SLACK_CELLS * cell);
+            }
             let mut here = std::mem::take(&mut ring[current % 3]);
             left -= here.len();
             for &(node, f) in &here {
@@ -153,12 +176,13 @@ impl Guide {
         if d.is_finite() {
             d.max(p.distance(goal))
         } else {
-            p.distance(goal)
+            // Not reached: blocked, walled off, or past where the Dijkstra stopped.
+            p.distance(goal).max(self.reached)
         }
     }
 
     /// Whether the goal cannot be reached from `p` on the grid although its neighbourhood
-    /// is known (used to skip poses walled off from the goal).
+    /// is known (used for the start, which the Dijkstra always settles when it can reach it).
     pub(super) fn walled_off(&self, p: Point) -> bool {
         // The cell and its eight neighbours (border cells are never reached).
         let k = self.index(p);
@@ -192,7 +216,7 @@ mod tests {
     fn reference(world: &World, goal: Point, cell: f64) -> (Vec<bool>, Vec<f64>) {
         let g = Guide {
             dist: Vec::new(),
-            ..Guide::new(world, goal, cell)
+            ..Guide::new(world, goal, goal, cell)
         };
         let (nx, ny) = (g.nx, g.ny);
         let free: Vec<bool> = (0..nx * ny)
@@ -239,10 +263,18 @@ mod tests {
 
     #[test]
     fn rasterised_cells_and_bucketed_distances_are_the_point_test_and_the_heap_dijkstra() {
+        let mut stopped = 0;
         let mut rng = ChaCha8Rng::seed_from_u64(5);
         for case in 0..12 {
             let (w, h) = (rng.random_range(40.0..300.0), rng.random_range(40.0..300.0));
-            let mut m = Map::new(w, h, Point::new(1.0, 1.0), Point::new(w - 1.0, h - 1.0));
+            // Start and goal at opposite corners, or (odd cases) the start near the goal, where
+            // the Dijkstra stops before the far cells.
+            let start = if case % 2 == 0 {
+                Point::new(1.0, 1.0)
+            } else {
+                Point::new(w - 12.0, h - 6.0)
+            };
+            let mut m = Map::new(w, h, start, Point::new(w - 1.0, h - 1.0));
             m.clearance = [0.0, 0.5, 2.0][case % 3];
             for _ in 0..rng.random_range(0..40) {
                 let (x, y) = (rng.random_range(0.0..w), rng.random_range(0.0..h));
@@ -256,7 +288,7 @@ mod tests {
             }
             let world = World::new(&m);
             let cell = rng.random_range(0.4..3.0);
-            let guide = Guide::new(&world, m.goal, cell);
+            let guide = Guide::new(&world, m.start, m.goal, cell);
             let (free, dist) = reference(&world, m.goal, cell);
             // The bordered grid's interior, row by row.
             let interior = |v: &[f64]| -> Vec<f64> {
@@ -279,12 +311,26 @@ mod tests {
                 want.iter().sum::<f64>(),
                 "case {case}: the border is not blocked"
             );
+            // Each cell reached is at its distance; each cell not reached is at least as far
+            // as where the Dijkstra stopped (or unreachable); the start is always reached.
             for (k, (a, b)) in interior(&guide.dist).iter().zip(&dist).enumerate() {
                 assert!(
-                    a == b || (a - b).abs() <= 1e-9 * b,
-                    "case {case} cell {k}: {a} vs {b}"
+                    a == b
+                        || (a - b).abs() <= 1e-9 * b
+                        || (a.is_infinite() && *b >= guide.reached - 1e-9),
+                    "case {case} cell {k}: {a} vs {b} (reached {})",
+                    guide.reached
                 );
             }
+            let s = guide.index(m.start);
+            let (si, sj) = (s % guide.stride - 1, s / guide.stride - 1);
+            assert_eq!(
+                guide.dist[s].is_finite(),
+                dist[sj * guide.nx + si].is_finite(),
+                "case {case}"
+            );
+            stopped += usize::from(guide.reached > 0.0);
         }
+        assert!(stopped > 0, "no case stopped early");
     }
 }
