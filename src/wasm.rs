@@ -80,8 +80,8 @@ pub fn load_map(map: JsValue) -> Result<(), JsError> {
 }
 
 /// Applies an edit to the loaded map: `{obstacles: [[index, obstacle], ...], start: [x, y],
-/// goal: [x, y]}` (each key optional; an object or its JSON text). The edited map is
-/// validated whole; a bad edit is refused, naming the field (`obstacles[12].w must be > 0`),
+/// goal: [x, y]}` (each key optional; an object or its JSON text), in place
+/// ([`Map::apply`]); a bad edit is refused, naming the field (`obstacles[12].w must be > 0`),
 /// and the loaded map stays as it was.
 #[wasm_bindgen(js_name = editMap)]
 pub fn edit_map(edit: JsValue) -> Result<(), JsError> {
@@ -90,10 +90,8 @@ pub fn edit_map(edit: JsValue) -> Result<(), JsError> {
         .map_err(|e| JsError::new(&format!("map edit: {e}")))?;
     LOADED.with_borrow_mut(|loaded| {
         let map = loaded.as_mut().ok_or_else(no_map_loaded)?;
-        *map = map
-            .edited(&edit)
-            .map_err(|e| JsError::new(&format!("map edit: {e}")))?;
-        Ok(())
+        map.apply(&edit)
+            .map_err(|e| JsError::new(&format!("map edit: {e}")))
     })
 }
 
@@ -363,9 +361,6 @@ pub fn points_at_spacing(spline: JsValue, step: f64) -> Result<Float64Array, JsE
     Ok(flat(&pts))
 }
 
-/// A map object (or its JSON text), read through `JSON.stringify` and typed serde: for a city
-/// of thousands of obstacles several times faster than serde-wasm-bindgen's walk over the
-/// object's properties, which the page pays on every replan while a building is dragged.
 /// `value` as JSON text: itself when it is a string, else `JSON.stringify` of it.
 fn json_text(value: &JsValue, what: &str) -> Result<String, JsError> {
     match value.as_string() {
@@ -377,6 +372,9 @@ fn json_text(value: &JsValue, what: &str) -> Result<String, JsError> {
     }
 }
 
+/// A map object (or its JSON text), read through `JSON.stringify` and typed serde: for a city
+/// of thousands of obstacles several times faster than serde-wasm-bindgen's walk over the
+/// object's properties.
 fn read_map(map: JsValue) -> Result<Map, JsError> {
     let text = json_text(&map, "map")?;
     if let Some(map) = LAST_MAP.with_borrow(|last| {
@@ -400,9 +398,9 @@ thread_local! {
     /// The last map read and its JSON text: the page's worker plans and then flies the same
     /// map, and reads it once.
     static LAST_MAP: std::cell::RefCell<Option<(String, Map)>> = const { std::cell::RefCell::new(None) };
-    /// The planner, which keeps the last map's obstacle index (plans as a fresh one would).
     /// The map [`load_map`] keeps and [`edit_map`] changes.
     static LOADED: std::cell::RefCell<Option<Map>> = const { std::cell::RefCell::new(None) };
+    /// The planner, which keeps the last map's obstacle index (plans as a fresh one would).
     static PLANNER: std::cell::RefCell<crate::planner::Planner> = std::cell::RefCell::new(crate::planner::Planner::default());
 }
 

@@ -275,6 +275,17 @@ fn cell(v: Option<f64>, digits: usize) -> String {
     v.map_or("–".into(), |x| format!("{x:.digits$}"))
 }
 
+/// The cases' groups in the order they first appear.
+fn groups(cases: &[Case]) -> Vec<&str> {
+    let mut out: Vec<&str> = Vec::new();
+    for c in cases {
+        if !out.contains(&c.group.as_str()) {
+            out.push(&c.group);
+        }
+    }
+    out
+}
+
 /// The report's table: one row per group and planner.
 fn table(cases: &[Case], runs: &[Outcome]) -> String {
     // Best known per case: the .scen optimum, else the shortest found by any planner here.
@@ -294,12 +305,7 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
             planners.push(r.planner.clone());
         }
     }
-    let mut groups: Vec<&str> = Vec::new();
-    for c in cases {
-        if !groups.contains(&c.group.as_str()) {
-            groups.push(&c.group);
-        }
-    }
+    let groups = groups(cases);
     let mut s = String::from(
         "| maps | planner | found | length / best | max curvature 1/m | certified | plan ms | positions used |\n|---|---|---|---|---|---|---|---|\n",
     );
@@ -374,12 +380,7 @@ fn ratios(cases: &[Case], runs: &[Outcome]) -> String {
         peers.join(" | "),
         "---|".repeat(peers.len())
     );
-    let mut groups: Vec<&str> = Vec::new();
-    for c in cases {
-        if !groups.contains(&c.group.as_str()) {
-            groups.push(&c.group);
-        }
-    }
+    let groups = groups(cases);
     let mut all: Vec<Vec<f64>> = vec![Vec::new(); peers.len()];
     for g in groups {
         let mut row = format!("| {g} |");

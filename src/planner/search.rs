@@ -164,7 +164,7 @@ impl Search<'_> {
             };
             return Some(self.fly(vec![start, goal], edges, 2, path_world, margin, 0));
         }
-        let mut nodes = vec![self.map.start, self.map.goal];
+        let mut nodes = vec![start, goal];
         nodes.extend(
             self.free
                 .iter()

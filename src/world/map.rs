@@ -300,19 +300,8 @@ impl Map {
             "",
         )
         .map_err(limit)?;
-        for (what, p) in [("start", self.start), ("goal", self.goal)] {
-            if !p.is_finite() {
-                return Err(MapError::NotFinite(what.into()));
-            }
-            if !self.area().contains(p) {
-                return Err(MapError::OutsideArea {
-                    what,
-                    point: p,
-                    width: self.width,
-                    height: self.height,
-                });
-            }
-        }
+        self.check_end("start", self.start)?;
+        self.check_end("goal", self.goal)?;
         if let Some(a) = self.altitude {
             finite_non_negative("altitude", a)?;
         }
@@ -330,6 +319,22 @@ impl Map {
         }
         if let Some(o) = self.origin {
             o.validate()?;
+        }
+        Ok(())
+    }
+
+    /// The start or the goal (`what`) at `p`: finite and inside the area.
+    fn check_end(&self, what: &'static str, p: Point) -> Result<(), MapError> {
+        if !p.is_finite() {
+            return Err(MapError::NotFinite(what.into()));
+        }
+        if !self.area().contains(p) {
+            return Err(MapError::OutsideArea {
+                what,
+                point: p,
+                width: self.width,
+                height: self.height,
+            });
         }
         Ok(())
     }

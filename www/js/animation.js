@@ -2,6 +2,7 @@
 //! the clock that plays, pauses and steps through them.
 
 import { method } from './methods.js';
+import { speedText } from './words.js';
 
 /** Length of a stage at speed 1, milliseconds. */
 export const STAGE_MS = { samples: 1800, classify: 900, subareas: 1000, roadmap: 1200, grow: 3200, chain: 1400, shortcut: 900, fit: 900, check: 700, remove: 800, final: 1100, flight: 7000 };
@@ -136,7 +137,7 @@ function addFitStages(add, t, result, request, background, certified) {
 function addTightStage(add, t, result, request, background) {
   const s = result.stats;
   if (result.status !== 'not_flyable' || t.curve.length < 4) return;
-  const slower = s.flyable_speed > 0 ? `the curve drawn flies at up to ${fmt(s.flyable_speed, s.flyable_speed >= 0.1 ? 1 : 2)} m/s` : 'no slower speed helps';
+  const slower = s.flyable_speed > 0 ? `the curve drawn flies at up to ${speedText(s.flyable_speed)} m/s` : 'no slower speed helps';
   const tight = s.tight_at ? { at: s.tight_at, label: `too tight at ${fmt(request.speed)} m/s` } : null;
   add('9', 'final', `<strong>Not flyable</strong> · at ${fmt(request.speed)} m/s and ${fmt(request.max_turn_rate, 2)} rad/s the UAV cannot turn tightly enough near the ring; ${slower}.`,
     () => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, tight }));

@@ -2,7 +2,7 @@
 //! act on, and the plots.
 
 import { linePlot } from './plots.js';
-import { humanize } from './words.js';
+import { humanize, speedText } from './words.js';
 
 /** Parameters at which the curvature is evaluated for the plot. */
 export const CURVATURE_PLOT_SAMPLES = 400;
@@ -98,7 +98,7 @@ function notFlyableMessage(result, request, map) {
   const reason = result.reason ? `<p>${esc(sentence(humanize(result.reason, map)))}</p>` : '';
   if (!(s.flyable_speed > 0)) return `${head}${reason}<p>No slower speed helps here: move the start or the goal into the open, or raise the turn rate.</p>`;
   const v = flyAtSpeed(s.flyable_speed);
-  return `${head}${reason}<p>The curve drawn is the one it can fly, at up to ${fmt(s.flyable_speed, s.flyable_speed >= 0.1 ? 1 : 2)} m/s. <button type="button" id="btn-fly-at" data-speed="${v}">Fly at ${v} m/s</button></p>`;
+  return `${head}${reason}<p>The curve drawn is the one it can fly, at up to ${speedText(s.flyable_speed)} m/s. <button type="button" id="btn-fly-at" data-speed="${v}">Fly at ${v} m/s</button></p>`;
 }
 
 /** Shows a plan's result; `extra` carries the flight, the fly error and the request. */
@@ -135,7 +135,7 @@ export function showResult(result, { request, flight, flyError, map }) {
   }
   if (tight) {
     if (s.tight_at) rows.push(['Too tight near', xy(s.tight_at)]);
-    rows.push(['Highest flyable speed', s.flyable_speed > 0 ? `<span data-stat="flyable-speed">${fmt(s.flyable_speed, s.flyable_speed >= 0.1 ? 1 : 2)}</span> m/s` : 'none']);
+    rows.push(['Highest flyable speed', s.flyable_speed > 0 ? `<span data-stat="flyable-speed">${speedText(s.flyable_speed)}</span> m/s` : 'none']);
     if (s.length > 0) rows.push(['Length of the slower curve', `${fmt(s.length, 1)} m`]);
   }
   if (found) {

@@ -14,3 +14,6 @@ export function humanize(text, map = null) {
     return field ? `the ${FIELD_WORDS[field] || field} of ${name}` : name;
   });
 }
+
+/** A highest flyable speed as the core names it: in tenths of a m/s, in hundredths below 0.1. */
+export const speedText = (v) => Number(v).toFixed(v >= 0.1 ? 1 : 2);

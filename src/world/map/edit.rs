@@ -29,24 +29,34 @@ impl MapEdit {
 }
 
 impl Map {
-    /// This map with `edit` applied and validated as a whole; `self` is left as it was, so a
-    /// bad edit loses nothing.
-    pub fn edited(&self, edit: &MapEdit) -> Result<Map, MapError> {
-        let mut map = self.clone();
-        let count = map.obstacles.len();
+    /// Applies `edit` to this (valid) map. Only what the edit brings can make it invalid (the
+    /// area, the obstacle count and every other obstacle stay as they were), so that alone is
+    /// checked, in the order [`Map::validate`] checks it, before anything changes: a bad edit
+    /// changes nothing, and a city of thousands is not validated again for one moved building.
+    pub fn apply(&mut self, edit: &MapEdit) -> Result<(), MapError> {
+        if let Some(p) = edit.start {
+            self.check_end("start", p)?;
+        }
+        if let Some(p) = edit.goal {
+            self.check_end("goal", p)?;
+        }
+        let count = self.obstacles.len();
         for (index, o) in &edit.obstacles {
-            let slot = map
-                .obstacles
-                .get_mut(*index)
-                .ok_or(MapError::NoSuchObstacle {
+            if *index >= count {
+                return Err(MapError::NoSuchObstacle {
                     index: *index,
                     count,
-                })?;
-            *slot = o.clone();
+                });
+            }
+            if !o.is_valid() {
+                o.validate(&format!("obstacles[{index}]"))?;
+            }
         }
-        map.start = edit.start.unwrap_or(map.start);
-        map.goal = edit.goal.unwrap_or(map.goal);
-        map.validate()?;
-        Ok(map)
+        for (index, o) in &edit.obstacles {
+            self.obstacles[*index] = o.clone();
+        }
+        self.start = edit.start.unwrap_or(self.start);
+        self.goal = edit.goal.unwrap_or(self.goal);
+        Ok(())
     }
 }

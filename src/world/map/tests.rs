@@ -245,19 +245,22 @@ fn an_edit_gives_the_map_a_whole_file_with_the_same_changes_gives() {
             "start": [12.5, 11], "goal": [180, 130]}"#,
     )
     .unwrap();
-    let edited = m.edited(&e).unwrap();
+    let mut edited = m.clone();
+    edited.apply(&e).unwrap();
     let mut v: Value = serde_json::from_str(GOOD).unwrap();
     v["obstacles"][0] = serde_json::json!({"x": 60, "y": 45, "w": 25, "h": 20, "label": "moved"});
     v["start"] = serde_json::json!([12.5, 11]);
     v["goal"] = serde_json::json!([180, 130]);
     assert_eq!(edited, Map::from_json_str(&v.to_string()).unwrap());
     // An empty edit changes nothing.
-    assert_eq!(m.edited(&MapEdit::from_json_str("{}").unwrap()).unwrap(), m);
+    let mut same = m.clone();
+    same.apply(&MapEdit::from_json_str("{}").unwrap()).unwrap();
+    assert_eq!(same, m);
 }
 
 #[test]
 fn a_bad_edit_names_what_is_wrong_and_leaves_the_map_as_it_was() {
-    let m = Map::from_json_str(GOOD).unwrap();
+    let mut m = Map::from_json_str(GOOD).unwrap();
     let before = m.clone();
     let cases = [
         (
@@ -293,6 +296,11 @@ fn a_bad_edit_names_what_is_wrong_and_leaves_the_map_as_it_was() {
             "start [500, 10] lies outside the 200 x 150 m area",
         ),
         (
+            // A good obstacle with a bad start: nothing of it is applied.
+            r#"{"obstacles": [[0, {"x": 1, "y": 1, "w": 4, "h": 1}]], "start": [500, 10]}"#,
+            "start [500, 10] lies outside the 200 x 150 m area",
+        ),
+        (
             r#"{"goal": "north"}"#,
             "edit.goal must be an [x, y] pair of numbers",
         ),
@@ -302,7 +310,7 @@ fn a_bad_edit_names_what_is_wrong_and_leaves_the_map_as_it_was() {
         ("{", "not a valid map file"),
     ];
     for (text, want) in cases {
-        let got = MapEdit::from_json_str(text).and_then(|e| m.edited(&e));
+        let got = MapEdit::from_json_str(text).and_then(|e| m.apply(&e));
         let err = got.expect_err(text).to_string();
         assert!(err.contains(want), "{text}: {err}");
         assert_eq!(m, before);
