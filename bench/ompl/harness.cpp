@@ -16,6 +16,11 @@
 // start and eight goal headings (bppt leaves both free), OMPL's Dubins motion validator
 // checking states every 0.5 m, then simplifySolution(); its path is then checked every 5 cm
 // with the exact point test, untimed, and counts as found only if clear.
+// "RRTConnect+simplify@0.5m" is RRT-Connect + simplify in the plane as OMPL is usually set up,
+// with a state validity checker only: OMPL's DiscreteMotionValidator then checks each motion at
+// states every 0.5 m (the Dubins run's resolution; OMPL's default, 1 % of the area's extent, is
+// 5 m on a 512 m city and steps over its 2 m walls); its polyline is then checked exactly,
+// untimed, and counts as found only if clear.
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -300,7 +305,7 @@ private:
 };
 
 static ob::PlannerPtr make_planner(const std::string &name, const ob::SpaceInformationPtr &si) {
-    if (name == "RRTConnect" || name == "RRTConnect+simplify") return std::make_shared<og::RRTConnect>(si);
+    if (name == "RRTConnect" || name.rfind("RRTConnect+simplify", 0) == 0) return std::make_shared<og::RRTConnect>(si);
     if (name == "PRM") return std::make_shared<og::PRM>(si);
     if (name == "RRTstar") return std::make_shared<og::RRTstar>(si);
     return std::make_shared<og::BITstar>(si);
@@ -329,7 +334,7 @@ int main(int argc, char **argv) {
         std::cerr << "harness: " << e.what() << "\n";
         return 2;
     }
-    const std::vector<std::string> planners = {"RRTConnect", "RRTConnect+simplify", "PRM", "RRTstar", "BITstar"};
+    const std::vector<std::string> planners = {"RRTConnect", "RRTConnect+simplify", "RRTConnect+simplify@0.5m", "PRM", "RRTstar", "BITstar"};
     for (const Case &c : cases) {
         dubins_run(c, radius, seed, budget);
         for (const std::string &name : planners) {
@@ -339,12 +344,14 @@ int main(int argc, char **argv) {
             const World *w = &c.world;
             ss.setStateValidityChecker([w](const ob::State *s) { return w->point_free(sx_(s), sy_(s)); });
             auto si = ss.getSpaceInformation();
-            si->setMotionValidator(std::make_shared<ExactMotion>(si, w));
+            bool discrete = name == "RRTConnect+simplify@0.5m";
+            if (discrete) si->setStateValidityCheckingResolution(0.5 / space->getMaximumExtent());
+            else si->setMotionValidator(std::make_shared<ExactMotion>(si, w));
             ob::ScopedState<> start(space), goal(space);
             start[0] = c.sx; start[1] = c.sy; goal[0] = c.gx; goal[1] = c.gy;
             ss.setStartAndGoalStates(start, goal);
             auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-            bool simplify = name == "RRTConnect+simplify";
+            bool simplify = name == "RRTConnect+simplify" || discrete;
             bool first = name == "RRTConnect" || simplify || name == "PRM";
             objective->setCostThreshold(first ? ob::Cost(std::numeric_limits<double>::infinity()) : ob::Cost(0.0));
             ss.setOptimizationObjective(objective);

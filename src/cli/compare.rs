@@ -347,9 +347,10 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
 }
 
 /// The OMPL planners whose time the certified mode's is set against ([`ratios`]).
-const PEERS: [&str; 3] = [
+const PEERS: [&str; 4] = [
     "ompl RRTConnect",
     "ompl RRTConnect+simplify",
+    "ompl RRTConnect+simplify@0.5m",
     "ompl DubinsRRTConnect+simplify",
 ];
 
@@ -429,6 +430,10 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
          segment test, under a time budget per run; it reports plan time including the \
          budget its anytime planners spend improving the path; `RRTConnect+simplify` is \
          RRT-Connect's first path then OMPL's `simplifySolution()`, timed together; \
+         `RRTConnect+simplify@0.5m` is the same as OMPL is usually set up, with a state \
+         validity checker only, so that OMPL's discrete motion validator checks a state every \
+         0.5 m of each motion (its default, 1 % of the area, would step over a 2 m wall), its \
+         polyline then checked exactly, untimed, and counted only if clear; \
          `DubinsRRTConnect+simplify` is OMPL's answer to bppt's own problem, a curve of \
          bounded curvature: RRT-Connect in OMPL's Dubins state space with the default \
          vehicle's 5 m turning radius, eight start and goal headings (bppt leaves both free), \
