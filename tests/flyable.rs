@@ -130,13 +130,11 @@ fn a_corridor_narrower_than_the_turn_says_where_and_how_fast_it_can_go() {
     let v = p.stats.flyable_speed.expect("a slower speed flies it");
     assert!(v > 1.0 && v < 20.0, "{v}");
     assert!(p.reason.unwrap().contains("m/s"));
-    // The speed it names does fly the corridor.
+    // The speed it names, typed back, does fly the corridor (the heading search's lattice
+    // scales with the turn radius, so a speed a little below may find no curve there).
     assert_flyable(
         &m,
-        &PlanRequest {
-            speed: v * 0.99,
-            ..fast
-        },
+        &PlanRequest { speed: v, ..fast },
         "at the flyable speed",
     );
 }
@@ -332,5 +330,22 @@ fn city_lines_the_roadmap_could_not_turn_are_flown() {
                 "{city} line {line}: {ratio} of the octile optimum"
             );
         }
+    }
+}
+
+/// The Paris lines whose start or goal sits in a pocket of the narrow diagonal streets, where
+/// the curve must turn as it leaves (or reaches) it: flown, near the grid optimum.
+#[test]
+fn city_lines_that_turn_out_of_a_pocket_are_flown() {
+    for line in [655, 721, 866, 921] {
+        let Some((map, optimum)) = city_line("Paris_0_256", line) else {
+            return;
+        };
+        let len = assert_flyable(&map, &PlanRequest::default(), &format!("Paris {line}"));
+        let ratio = len / optimum;
+        assert!(
+            ratio < 1.10,
+            "Paris line {line}: {ratio} of the octile optimum"
+        );
     }
 }

@@ -30,6 +30,9 @@ const MAX_TURN: f64 = 179.0 * std::f64::consts::PI / 180.0;
 /// Turns below this (radians) are straight for the fit.
 const MIN_TURN: f64 = 1e-9;
 
+/// A fillet this close to the start or the goal (in radii) begins or ends there.
+const END_ON_ARC: f64 = 1e-9;
+
 /// Most repair rounds (merge, drop, push) before the fit gives up.
 const MAX_REPAIRS: usize = 64;
 
@@ -466,6 +469,18 @@ fn control_points(poly: &[Point], radius: f64, degree: usize) -> Vec<Point> {
             let centre = t_in + normal * radius;
             let steps = (a / MAX_ARC_STEP).ceil().max(1.0) as usize;
             let from = t_in - centre;
+            // A cubic that begins or ends on this arc follows it from there (`ends`).
+            let ends = (
+                degree == 3 && i == 1 && poly[0].distance(t_in) <= END_ON_ARC * radius,
+                degree == 3
+                    && i == n - 2
+                    && poly[n - 1].distance(poly[i] + t.d_out * tl) <= END_ON_ARC * radius,
+            );
+            if ends.0 || ends.1 {
+                let arc = ends::arc_points(centre, from, t.phi, MAX_ARC_STEP, ends.0, ends.1);
+                let spacing = radius * a / (arc.len() - 1) as f64;
+                return Some(Fillet { arc, spacing });
+            }
             let arc = (0..=steps)
                 .map(|s| {
                     let ang = t.phi * s as f64 / steps as f64;
@@ -540,6 +555,8 @@ fn straight_points(
     out.extend((1..=no).map(|j| from + dir * (so * j as f64)));
     out.extend((1..=ni).rev().map(|j| to - dir * (si * j as f64)));
 }
+
+mod ends;
 
 #[cfg(test)]
 mod tests;

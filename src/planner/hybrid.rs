@@ -22,7 +22,7 @@ mod guide;
 use crate::geometry::point::{Point, Vec2};
 use crate::planner::heap::Entry;
 use crate::world::collision::World;
-use guide::Guide;
+pub use guide::Guide;
 use std::collections::{BinaryHeap, HashSet};
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -34,6 +34,10 @@ const TURN_STEPS: usize = 2;
 
 /// Most poses the search expands before it gives up.
 pub const EXPANSION_BUDGET: usize = 200_000;
+
+/// Most poses each of the heading search's rescues expands (a start or goal in a pocket,
+/// turning on the way out: [`crate::planner::search`]).
+pub const RESCUE_BUDGET: usize = EXPANSION_BUDGET / 8;
 
 /// Most cells along the longer side of the area for the guiding distance grid.
 const GUIDE_CELLS: f64 = 512.0;
@@ -173,24 +177,53 @@ fn shot(
     best.map(|(_, m)| m)
 }
 
+/// The side of the heading search's cells (one pose kept per cell and heading) for arcs of
+/// `radius`.
+fn lattice_cell(radius: f64) -> f64 {
+    radius * CHORD_TURN * 0.7
+}
+
+/// The guide of a heading search with arcs of `radius` from `start` to `goal` in `world`: the
+/// obstacle-aware distance to the goal. A guide serves the searches of a world with fewer
+/// obstacles too (its distances are then no shorter: a heuristic all the same).
+pub fn guide_for(world: &World, start: Point, goal: Point, radius: f64) -> Guide {
+    let area = world.area();
+    let cell = lattice_cell(radius).max(area.width().max(area.height()) / GUIDE_CELLS);
+    Guide::new(world, start, goal, cell)
+}
+
+/// Why the heading search found no path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unreached {
+    /// Every pose reachable from the start was expanded (or the start is walled off): on this
+    /// lattice, in this world, the goal cannot be reached.
+    Sealed,
+    /// The budget of expansions ran out first.
+    OutOfBudget,
+}
+
 /// Searches position and heading from `start` (any heading) to `goal` (any heading) with
-/// arcs of `radius`, every move clear in `world`.
+/// arcs of `radius`, every move clear in `world`, expanding at most `budget` poses, guided by
+/// `guide` ([`guide_for`] this world, or one with more obstacles, and this goal). The path
+/// leaves the start along a straight unless `turn_at_start` (for a fit that can follow an arc
+/// from its clamped start, [`crate::planner::flyable`]'s cubic).
 pub fn heading_search(
     world: &World,
     start: Point,
     goal: Point,
     radius: f64,
-) -> Option<HeadingPath> {
+    turn_at_start: bool,
+    budget: usize,
+    guide: &Guide,
+) -> Result<HeadingPath, Unreached> {
     if !world.point_free(start) || !world.point_free(goal) {
-        return None;
+        return Err(Unreached::Sealed);
     }
     let step = radius * CHORD_TURN;
-    let cell = step * 0.7;
+    let cell = lattice_cell(radius);
     let area = world.area();
-    let guide_cell = cell.max(area.width().max(area.height()) / GUIDE_CELLS);
-    let guide = Guide::new(world, start, goal, guide_cell);
     if guide.walled_off(start) {
-        return None;
+        return Err(Unreached::Sealed);
     }
     let key = |p: Point, psi: usize| -> u64 {
         let i = ((p.x - area.x0) / cell).floor() as i64 as u64 & 0xff_ffff;
@@ -221,19 +254,21 @@ pub fn heading_search(
             continue;
         }
         expansions += 1;
-        if expansions > EXPANSION_BUDGET {
-            return None;
+        if expansions > budget {
+            return Err(Unreached::OutOfBudget);
         }
         let h = heading_of(n.psi);
-        // From the start (any heading) the first moves go straight, as the last ones do: the
-        // clamped spline overshoots a turn that begins at its end. No shot, which turns first,
+        // From the start (any heading) the first moves go straight, as the last ones do: a
+        // clamped spline overshoots a turn that begins at its end unless its control points
+        // are placed for it (`turn_at_start`). No shot, which turns first,
         // is tried from there.
-        let first = n.parent == u32::MAX || nodes[n.parent as usize].parent == u32::MAX;
+        let first =
+            !turn_at_start && (n.parent == u32::MAX || nodes[n.parent as usize].parent == u32::MAX);
         if !first
             && expansions % SHOT_EVERY == 1
             && let Some(last) = shot(world, n.p, h, n.mv, goal, radius)
         {
-            return Some(finish(&nodes, node, last, start, goal, radius, expansions));
+            return Ok(finish(&nodes, node, last, start, goal, radius, expansions));
         }
         let turns: &[i64] = if first { &[0] } else { &[-1, 0, 1] };
         for &turn in turns {
@@ -269,7 +304,7 @@ pub fn heading_search(
             });
         }
     }
-    None
+    Err(Unreached::Sealed)
 }
 
 /// The moves from a start pose to node `last_node`, then `last`, as a [`HeadingPath`].
@@ -436,7 +471,16 @@ mod tests {
         m.obstacles.push(Obstacle::new(40.0, 0.0, 8.0, 40.0)); // west wall of the pocket
         m.obstacles.push(Obstacle::new(62.0, 0.0, 8.0, 40.0)); // east wall
         let w = World::new(&m);
-        let found = heading_search(&w, m.start, m.goal, 5.0).expect("a path into the pocket");
+        let found = heading_search(
+            &w,
+            m.start,
+            m.goal,
+            5.0,
+            false,
+            EXPANSION_BUDGET,
+            &guide_for(&w, m.start, m.goal, 5.0),
+        )
+        .expect("a path into the pocket");
         let mut p = m.start;
         let mut h = found.heading;
         for mv in &found.moves {
@@ -463,6 +507,18 @@ mod tests {
         let mut m = Map::new(60.0, 60.0, Point::new(5.0, 30.0), Point::new(55.0, 30.0));
         m.obstacles.push(Obstacle::new(28.0, 0.0, 4.0, 60.0));
         let w = World::new(&m);
-        assert!(heading_search(&w, m.start, m.goal, 5.0).is_none());
+        assert_eq!(
+            heading_search(
+                &w,
+                m.start,
+                m.goal,
+                5.0,
+                false,
+                EXPANSION_BUDGET,
+                &guide_for(&w, m.start, m.goal, 5.0)
+            )
+            .err(),
+            Some(Unreached::Sealed)
+        );
     }
 }

@@ -17,7 +17,9 @@
 
 use crate::geometry::point::Point;
 use crate::planner::flyable::{FlyableFit, RADIUS_SAFETY, TooTight, fit_flyable};
-use crate::planner::hybrid::{CHORD_TURN, heading_search};
+use crate::planner::hybrid::{
+    CHORD_TURN, EXPANSION_BUDGET, Guide, RESCUE_BUDGET, Unreached, guide_for, heading_search,
+};
 use crate::planner::neighbours::PointGrid;
 use crate::planner::roadmap::{shortcut, shortest_path};
 use crate::planner::sampling::grid_positions;
@@ -233,32 +235,91 @@ impl Search<'_> {
     /// its polygon (whose fillets are the search's arcs).
     pub(super) fn turning(&self) -> Option<Found> {
         let radius = RADIUS_SAFETY / self.kappa_max;
+        let sagitta = radius * CHORD_TURN.powi(2) / 8.0;
         let grown = self
             .world
-            .grown(self.proof_world.clearance() + HEADING_SKIN + radius * CHORD_TURN.powi(2) / 8.0);
+            .grown(self.proof_world.clearance() + HEADING_SKIN + sagitta);
         let world = if grown.point_free(self.map.start) && grown.point_free(self.map.goal) {
             &grown
         } else {
             self.proof_world
         };
-        let found = heading_search(world, self.map.start, self.map.goal, radius)?;
-        let fit = fit_flyable(
-            &found.polygon,
-            self.degree,
-            self.kappa_max,
-            self.proof_world,
-            self.world,
-        );
-        fit.is_ok().then(|| Found {
-            path: found.polygon.clone(),
-            short: found.polygon,
+        let mut expansions = 0;
+        // A path from the heading search's pose lattice fitted; `Err(sealed)` without one.
+        let (start, goal) = (self.map.start, self.map.goal);
+        let mut fitted = |world: &World, turn_at_start, from_goal, budget, guide: &Guide| {
+            let (a, b) = if from_goal {
+                (goal, start)
+            } else {
+                (start, goal)
+            };
+            let found = heading_search(world, a, b, radius, turn_at_start, budget, guide)
+                .map_err(|e| e == Unreached::Sealed)?;
+            expansions += found.expansions;
+            let mut polygon = found.polygon;
+            if from_goal {
+                polygon.reverse();
+            }
+            let fit = fit_flyable(
+                &polygon,
+                self.degree,
+                self.kappa_max,
+                self.proof_world,
+                self.world,
+            );
+            if fit.is_ok() {
+                Ok((polygon, fit))
+            } else {
+                Err(false)
+            }
+        };
+        // Leaving the start along a straight first. Where that finds no curve, a cubic (which
+        // can follow an arc from its clamped end) may leave the start on a turn, or reach the
+        // goal on one (searched from the goal, then reversed), in a world grown less (a start in
+        // a pocket has centimetres to spare): by the chords' sagitta, then by nothing, the fit
+        // proving the curve as always. Where every pose the start reaches was expanded (the
+        // start is sealed in on the lattice), the search from the goal is not tried: it would
+        // spend its whole budget in the open.
+        let guide = guide_for(world, start, goal, radius);
+        let mut result = fitted(world, false, false, EXPANSION_BUDGET, &guide).ok();
+        if result.is_none() && self.degree == 3 {
+            let thin = self.world.grown(self.proof_world.clearance() + sagitta);
+            // The first search's guide serves the thinner worlds too, unless it walled the
+            // start off; the search from the goal has its own, built when first needed.
+            let own;
+            let forward = if guide.walled_off(start) {
+                own = guide_for(&thin, start, goal, radius);
+                &own
+            } else {
+                &guide
+            };
+            let mut backward = None;
+            for w in [&thin, self.proof_world] {
+                result = match fitted(w, true, false, RESCUE_BUDGET, forward) {
+                    Ok(r) => Some(r),
+                    Err(true) => None,
+                    Err(false) => {
+                        let g =
+                            backward.get_or_insert_with(|| guide_for(&thin, goal, start, radius));
+                        fitted(w, true, true, RESCUE_BUDGET, g).ok()
+                    }
+                };
+                if result.is_some() {
+                    break;
+                }
+            }
+        }
+        let (polygon, fit) = result?;
+        Some(Found {
+            path: polygon.clone(),
+            short: polygon,
             fit,
             margin: 0.0,
             edges_tested: 0,
             edges: Vec::new(),
             nodes: 0,
             densify_rounds: 0,
-            heading_expansions: found.expansions,
+            heading_expansions: expansions,
         })
     }
 

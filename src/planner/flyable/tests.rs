@@ -112,3 +112,72 @@ fn a_turn_right_after_the_start_is_too_tight_and_says_where() {
         "without the wall the corner is dropped"
     );
 }
+
+/// A fillet that begins at the start and ends at the goal: the clamped cubic of
+/// `ends::arc_points` follows the circle from its very first point (curvature `1 / R` within
+/// 1 % everywhere, the closed form of the circle), where control points placed on the arc
+/// start at a third of it and then overshoot.
+#[test]
+fn a_cubic_clamped_on_an_arc_follows_the_circle_from_its_ends() {
+    let (centre, radius) = (Point::new(50.0, 50.0), 5.25);
+    for phi in [0.6, -1.4, 2.5] {
+        let from = Vec2::new(0.0, -radius);
+        let ctrl = ends::arc_points(centre, from, phi, MAX_ARC_STEP, true, true);
+        let spline = BSpline::clamped_uniform(ctrl, 3).unwrap();
+        let (sin, cos) = f64::sin_cos(phi);
+        let end = centre + Vec2::new(-from.y * sin, from.y * cos);
+        assert!(spline.eval(0.0).distance(centre + from) < 1e-12);
+        assert!(spline.eval(1.0).distance(end) < 1e-12, "phi {phi}");
+        for i in 0..=400 {
+            let t = f64::from(i) / 400.0;
+            let k = spline.derivatives().curvature(t).abs();
+            assert!((k * radius - 1.0).abs() < 0.01, "phi {phi}, t {t}: {k}");
+            let r = spline.eval(t).distance(centre);
+            assert!((r - radius).abs() < 0.01 * radius, "phi {phi}, t {t}: {r}");
+        }
+        // Control points on the arc itself: the clamped start has about a third of the
+        // curvature.
+        let on_arc: Vec<Point> = (0..=8)
+            .map(|s| {
+                let (sin, cos) = f64::sin_cos(phi * f64::from(s) / 8.0);
+                centre + Vec2::new(from.x * cos - from.y * sin, from.x * sin + from.y * cos)
+            })
+            .collect();
+        let k0 = BSpline::clamped_uniform(on_arc, 3)
+            .unwrap()
+            .derivatives()
+            .curvature(0.0)
+            .abs();
+        // cos(δ/2) / (3 R) for steps of δ (the clamped cubic's first derivatives).
+        let expect = (phi / 16.0).cos() / (3.0 * radius);
+        assert!(
+            (k0 / expect - 1.0).abs() < 1e-9,
+            "phi {phi}: {k0} against {expect}"
+        );
+    }
+}
+
+/// A polygon whose first fillet begins at the start and whose last ends at the goal (as the
+/// heading search's is when it turns out of a pocket) is fitted without moving a corner.
+#[test]
+fn a_polygon_turning_at_both_ends_is_fitted_as_it_is() {
+    let w = open_world();
+    let kappa = 0.2;
+    let r = RADIUS_SAFETY / kappa;
+    // Right angles at (60, 50) and (60, 110): tangent length R each, so the first arc begins
+    // at the start and the last ends at the goal.
+    let poly = [
+        Point::new(60.0 - r, 50.0),
+        Point::new(60.0, 50.0),
+        Point::new(60.0, 110.0),
+        Point::new(60.0 + r, 110.0),
+    ];
+    let fit = fit_flyable(&poly, 3, kappa, &w, &w).unwrap();
+    assert_eq!(fit.repairs, 0);
+    assert!(curvature_violation(&fit.spline, kappa).is_none());
+    let d = fit.spline.derivatives();
+    for t in [0.0, 1.0] {
+        let k = d.curvature(t).abs();
+        assert!(k * r > 0.99 && k <= kappa, "t {t}: {k}");
+    }
+}

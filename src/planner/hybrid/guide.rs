@@ -11,7 +11,7 @@ use crate::world::collision::World;
 /// The guiding distance from every cell of a grid over the area to the goal. The grid has a
 /// border of blocked cells all round (cell `(i, j)` of the area is at `(j + 1) * stride + i +
 /// 1`), so that no neighbour lookup needs a bounds check.
-pub(super) struct Guide {
+pub struct Guide {
     origin: Point,
     cell: f64,
     nx: usize,
@@ -183,7 +183,7 @@ impl Guide {
 
     /// Whether the goal cannot be reached from `p` on the grid although its neighbourhood
     /// is known (used for the start, which the Dijkstra always settles when it can reach it).
-    pub(super) fn walled_off(&self, p: Point) -> bool {
+    pub fn walled_off(&self, p: Point) -> bool {
         // The cell and its eight neighbours (border cells are never reached).
         let k = self.index(p);
         let w = self.stride;
