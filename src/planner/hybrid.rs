@@ -409,6 +409,13 @@ mod tests {
     use super::*;
     use crate::world::map::{Map, Obstacle};
 
+    /// The heading search from the map's start to its goal at a 5 m radius, leaving the start
+    /// straight, guided by its own guide, with `budget`.
+    fn search(w: &World, m: &Map, budget: usize) -> Result<HeadingPath, Unreached> {
+        let guide = guide_for(w, m.start, m.goal, 5.0);
+        heading_search(w, m.start, m.goal, 5.0, false, budget, &guide)
+    }
+
     #[test]
     fn the_shot_ends_at_the_goal_and_leaves_tangent() {
         let m = Map::new(100.0, 100.0, Point::new(10.0, 10.0), Point::new(60.0, 40.0));
@@ -471,16 +478,7 @@ mod tests {
         m.obstacles.push(Obstacle::new(40.0, 0.0, 8.0, 40.0)); // west wall of the pocket
         m.obstacles.push(Obstacle::new(62.0, 0.0, 8.0, 40.0)); // east wall
         let w = World::new(&m);
-        let found = heading_search(
-            &w,
-            m.start,
-            m.goal,
-            5.0,
-            false,
-            EXPANSION_BUDGET,
-            &guide_for(&w, m.start, m.goal, 5.0),
-        )
-        .expect("a path into the pocket");
+        let found = search(&w, &m, EXPANSION_BUDGET).expect("a path into the pocket");
         let mut p = m.start;
         let mut h = found.heading;
         for mv in &found.moves {
@@ -508,17 +506,19 @@ mod tests {
         m.obstacles.push(Obstacle::new(28.0, 0.0, 4.0, 60.0));
         let w = World::new(&m);
         assert_eq!(
-            heading_search(
-                &w,
-                m.start,
-                m.goal,
-                5.0,
-                false,
-                EXPANSION_BUDGET,
-                &guide_for(&w, m.start, m.goal, 5.0)
-            )
-            .err(),
+            search(&w, &m, EXPANSION_BUDGET).err(),
             Some(Unreached::Sealed)
         );
+    }
+
+    #[test]
+    fn a_search_out_of_expansions_says_so() {
+        // A long way round a wall: found with the budget, not with 10 expansions, and that
+        // is not the same as a goal no pose can reach.
+        let mut m = Map::new(100.0, 100.0, Point::new(10.0, 50.0), Point::new(90.0, 50.0));
+        m.obstacles.push(Obstacle::new(48.0, 10.0, 4.0, 90.0));
+        let w = World::new(&m);
+        assert!(search(&w, &m, EXPANSION_BUDGET).is_ok());
+        assert_eq!(search(&w, &m, 10).err(), Some(Unreached::OutOfBudget));
     }
 }
