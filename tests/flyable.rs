@@ -349,3 +349,84 @@ fn city_lines_that_turn_out_of_a_pocket_are_flown() {
         );
     }
 }
+
+/// The 4-connected components of a Moving AI grid's free cells (`.`), read from its text
+/// independently of the importer: `comp[row * width + col]`, `-1` for a blocked cell.
+fn grid_components(text: &str) -> (Vec<i32>, usize, usize) {
+    let rows: Vec<&[u8]> = text
+        .lines()
+        .skip_while(|l| l.trim() != "map")
+        .skip(1)
+        .map(str::as_bytes)
+        .collect();
+    let (h, w) = (rows.len(), rows[0].len());
+    let mut comp = vec![-1; w * h];
+    let mut next = 0;
+    for s in 0..w * h {
+        if comp[s] >= 0 || rows[s / w][s % w] != b'.' {
+            continue;
+        }
+        comp[s] = next;
+        let mut stack = vec![s];
+        while let Some(c) = stack.pop() {
+            let (r, k) = (c / w, c % w);
+            let around = [
+                (r > 0).then(|| c - w),
+                (r + 1 < h).then(|| c + w),
+                (k > 0).then(|| c - 1),
+                (k + 1 < w).then(|| c + 1),
+            ];
+            for n in around.into_iter().flatten() {
+                if comp[n] < 0 && rows[n / w][n % w] == b'.' {
+                    comp[n] = next;
+                    stack.push(n);
+                }
+            }
+        }
+        next += 1;
+    }
+    (comp, w, h)
+}
+
+/// Start and goal drawn at random free cells of the real city grids, not the scenario
+/// lines: a path is found (and flown) exactly when the two cells are joined through free
+/// cells, by an independent flood fill of the grid's text; a few cities' courtyards are
+/// walled off, and their plans say `no_path`.
+#[test]
+fn random_city_pairs_are_flown_exactly_when_joined() {
+    for city in ["Berlin_1_256", "Boston_2_256", "Paris_0_256"] {
+        let Some(map_path) = data(&format!("movingai-street/{city}.map")) else {
+            return;
+        };
+        let text = std::fs::read_to_string(&map_path).unwrap();
+        let (comp, w, h) = grid_components(&text);
+        let mut map = import_movingai(&text, None, 2.0).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let mut free_cell = || loop {
+            let c = rand::RngExt::random_range(&mut rng, 0..w * h);
+            if comp[c] >= 0 {
+                // Row 0 is the grid's top: the map's y grows north.
+                let (r, k) = (c / w, c % w);
+                return (
+                    c,
+                    Point::new(k as f64 * 2.0 + 1.0, (h - 1 - r) as f64 * 2.0 + 1.0),
+                );
+            }
+        };
+        let (mut walled, mut flown) = (0, 0);
+        for k in 0..40 {
+            let ((a, start), (b, goal)) = (free_cell(), free_cell());
+            (map.start, map.goal) = (start, goal);
+            let what = format!("{city} pair {k}: {start:?} -> {goal:?}");
+            if comp[a] == comp[b] {
+                assert_flyable(&map, &PlanRequest::default(), &what);
+                flown += 1;
+            } else {
+                let p = plan(&map, &PlanRequest::default()).unwrap();
+                assert_eq!(p.status, Status::NoPath, "{what}");
+                walled += 1;
+            }
+        }
+        eprintln!("{city}: {flown} flown, {walled} walled off");
+    }
+}
