@@ -391,9 +391,10 @@ fn grid_components(text: &str) -> (Vec<i32>, usize, usize) {
 /// Start and goal drawn at random free cells of the real city grids, not the scenario
 /// lines: a path is found (and flown) exactly when the two cells are joined through free
 /// cells, by an independent flood fill of the grid's text; a few cities' courtyards are
-/// walled off, and their plans say `no_path`.
+/// walled off, and their plans say `no_path`. 40 pairs per city, or `BPPT_RANDOM_PAIRS`.
 #[test]
 fn random_city_pairs_are_flown_exactly_when_joined() {
+    let pairs = std::env::var("BPPT_RANDOM_PAIRS").map_or(40, |n| n.parse().expect("a count"));
     for city in ["Berlin_1_256", "Boston_2_256", "Paris_0_256"] {
         let Some(map_path) = data(&format!("movingai-street/{city}.map")) else {
             return;
@@ -414,7 +415,7 @@ fn random_city_pairs_are_flown_exactly_when_joined() {
             }
         };
         let (mut walled, mut flown) = (0, 0);
-        for k in 0..40 {
+        for k in 0..pairs {
             let ((a, start), (b, goal)) = (free_cell(), free_cell());
             (map.start, map.goal) = (start, goal);
             let what = format!("{city} pair {k}: {start:?} -> {goal:?}");
