@@ -79,3 +79,31 @@ fn an_obstacle_added_on_the_path_is_not_missed() {
         after.stats.length
     );
 }
+
+/// A planner reads the obstacles of a map it already holds only to see they are the same
+/// (a kept copy was validated); a changed obstacle is read, and refused when bad, whatever
+/// was kept, and so is one that only a flight's index had seen.
+#[test]
+fn a_bad_obstacle_is_refused_after_a_good_plan_on_the_same_map() {
+    let mut map = bppt::Map::new(100.0, 60.0, Point::new(5.0, 30.0), Point::new(95.0, 30.0));
+    map.obstacles.push(Obstacle::new(20.0, 0.0, 4.0, 20.0));
+    map.obstacles.push(Obstacle::new(60.0, 40.0, 4.0, 20.0));
+    let req = PlanRequest::default();
+    let mut planner = Planner::default();
+    assert_eq!(planner.plan(&map, &req).unwrap().status, Status::Found);
+    // A new label only: the same index, the same plan.
+    map.obstacles[0].label = Some("depot".into());
+    assert!(!planner.prepare(&map, &req).unwrap(), "the kept index serves");
+    assert_eq!(planner.plan(&map, &req).unwrap(), plan(&map, &req).unwrap());
+    for bad in [-1.0, f64::NAN] {
+        let mut m = map.clone();
+        m.obstacles[1].w = bad;
+        let e = planner.plan(&m, &req).unwrap_err().to_string();
+        assert!(e.contains("obstacles[1].w"), "{e}");
+        // Seen first by a flight's index (which does not refuse it), then planned on.
+        let mut fresh = Planner::default();
+        let _ = fresh.obstacle_world(&m);
+        let e = fresh.plan(&m, &req).unwrap_err().to_string();
+        assert!(e.contains("obstacles[1].w"), "{e}");
+    }
+}

@@ -78,24 +78,41 @@ pub struct Planner {
     kept: Option<(ObstacleKey, World)>,
 }
 
-/// What a world's obstacle index depends on, besides the reach it was built for.
+/// What a world's obstacle index depends on, besides the reach it was built for: the area,
+/// the clearance, the altitude and each obstacle's footprint and height, as bits (labels do
+/// not matter to it).
 #[derive(Debug, PartialEq)]
 struct ObstacleKey {
     width: f64,
     height: f64,
     clearance: f64,
     altitude: Option<f64>,
-    obstacles: Vec<Obstacle>,
+    shapes: Vec<[u64; 5]>,
+    /// The map it was made of passed [`Map::validate`].
+    validated: bool,
+}
+
+/// An obstacle's footprint and height as bits (no height: a NaN no valid map has).
+fn shape(o: &Obstacle) -> [u64; 5] {
+    let h = o.height.map_or(u64::MAX, f64::to_bits);
+    [
+        o.x.to_bits(),
+        o.y.to_bits(),
+        o.w.to_bits(),
+        o.h.to_bits(),
+        h,
+    ]
 }
 
 impl ObstacleKey {
-    fn of(map: &Map) -> Self {
+    fn of(map: &Map, validated: bool) -> Self {
         ObstacleKey {
+            validated,
             width: map.width,
             height: map.height,
             clearance: map.clearance,
             altitude: map.altitude,
-            obstacles: map.obstacles.clone(),
+            shapes: map.obstacles.iter().map(shape).collect(),
         }
     }
 
@@ -104,7 +121,12 @@ impl ObstacleKey {
             && self.height == map.height
             && self.clearance == map.clearance
             && self.altitude == map.altitude
-            && self.obstacles == map.obstacles
+            && self.shapes.len() == map.obstacles.len()
+            && self.shapes.iter().zip(&map.obstacles).all(|(s, o)| {
+                // Field by field: an array comparison calls memcmp for each obstacle.
+                let t = shape(o);
+                s[0] == t[0] && s[1] == t[1] && s[2] == t[2] && s[3] == t[3] && s[4] == t[4]
+            })
     }
 }
 
@@ -112,9 +134,7 @@ impl Planner {
     /// Plans like [`plan`], reusing the kept obstacle index when the map's obstacles are the
     /// same.
     pub fn plan(&mut self, map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
-        map.validate()?;
-        request.validate(map)?;
-        let (world, _) = self.world(map, request);
+        let (world, _) = self.validated_world(map, request)?;
         let (mut trace, mut no_trace) = (Trace::default(), NoTrace);
         let rec: &mut dyn Recorder = if request.trace {
             &mut trace
@@ -138,33 +158,40 @@ impl Planner {
     /// that follows does not (as a benchmark of another planner builds its index untimed).
     /// Returns whether it built one (`false`: the kept one serves); errors as [`plan`] would.
     pub fn prepare(&mut self, map: &Map, request: &PlanRequest) -> Result<bool, PlanError> {
-        map.validate()?;
-        request.validate(map)?;
-        Ok(self.world(map, request).1)
+        Ok(self.validated_world(map, request)?.1)
     }
 
     /// The obstacle index of a validated `map` at its own clearance (what a flight over it is
     /// checked against): the kept one when it is of the same obstacles, else built and kept.
     pub fn obstacle_world(&mut self, map: &Map) -> &World {
         if !self.kept.as_ref().is_some_and(|(key, _)| key.matches(map)) {
-            self.kept = Some((ObstacleKey::of(map), World::new(map)));
+            let validated = map.validate().is_ok();
+            self.kept = Some((ObstacleKey::of(map, validated), World::new(map)));
         }
         &self.kept.as_ref().expect("kept just above").1
     }
 
-    /// The world of a validated map, kept or built, and whether it was built.
-    fn world(&mut self, map: &Map, request: &PlanRequest) -> (&World, bool) {
+    /// Validates `map` and `request` (the obstacles only when they differ from the kept
+    /// ones, which were validated when kept), then gives the world of the map, kept or
+    /// built, and whether it was built.
+    fn validated_world(
+        &mut self,
+        map: &Map,
+        request: &PlanRequest,
+    ) -> Result<(&World, bool), PlanError> {
+        let known = (self.kept.as_ref()).is_some_and(|(key, _)| key.validated && key.matches(map));
+        map.validate_with(!known)?;
+        request.validate(map)?;
         // The certified search asks for the same obstacles at wider clearances: one grid.
         let reach = match request.mode {
             Mode::Certified => certified::grid_reach(map, request),
             _ => map.clearance,
         };
-        let fits = |(key, world): &(ObstacleKey, World)| key.matches(map) && world.reach() >= reach;
-        let built = !self.kept.as_ref().is_some_and(fits);
+        let built = !(known && self.kept.as_ref().is_some_and(|(_, w)| w.reach() >= reach));
         if built {
-            self.kept = Some((ObstacleKey::of(map), World::with_reach(map, reach)));
+            self.kept = Some((ObstacleKey::of(map, true), World::with_reach(map, reach)));
         }
-        (&self.kept.as_ref().expect("kept just above").1, built)
+        Ok((&self.kept.as_ref().expect("kept just above").1, built))
     }
 }
 

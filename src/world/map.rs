@@ -287,6 +287,12 @@ impl Map {
 
     /// Checks the invariants every map must hold (for maps built in code, too).
     pub fn validate(&self) -> Result<(), MapError> {
+        self.validate_with(true)
+    }
+
+    /// [`Map::validate`], the obstacles' own fields checked only when `obstacles` (a planner
+    /// that holds a validated copy of the same obstacles need not read them again).
+    pub(crate) fn validate_with(&self, obstacles: bool) -> Result<(), MapError> {
         finite_positive("width", self.width)?;
         finite_positive("height", self.height)?;
         let limit = |e| MapError::Limit(e);
@@ -306,7 +312,7 @@ impl Map {
             finite_non_negative("altitude", a)?;
         }
         finite_non_negative("clearance", self.clearance)?;
-        for (i, o) in self.obstacles.iter().enumerate() {
+        for (i, o) in self.obstacles.iter().enumerate().filter(|_| obstacles) {
             if !o.is_valid() {
                 o.validate(&format!("obstacles[{i}]"))?;
             }
