@@ -93,7 +93,10 @@ fn a_bad_obstacle_is_refused_after_a_good_plan_on_the_same_map() {
     assert_eq!(planner.plan(&map, &req).unwrap().status, Status::Found);
     // A new label only: the same index, the same plan.
     map.obstacles[0].label = Some("depot".into());
-    assert!(!planner.prepare(&map, &req).unwrap(), "the kept index serves");
+    assert!(
+        !planner.prepare(&map, &req).unwrap(),
+        "the kept index serves"
+    );
     assert_eq!(planner.plan(&map, &req).unwrap(), plan(&map, &req).unwrap());
     for bad in [-1.0, f64::NAN] {
         let mut m = map.clone();

@@ -8,7 +8,7 @@ use crate::geometry::point::Point;
 use crate::planner::certify::fit_certified;
 use crate::planner::flyable::{TooTight, fit_flyable};
 use crate::planner::outcome::{Plan, PlanError, Status};
-use crate::planner::search::{self, DENSIFY_BUDGET, Search};
+use crate::planner::search::{self, DENSIFY_BUDGET, Search, Unjoined};
 use crate::world::check::check_at_spacing;
 use crate::world::collision::World;
 use crate::world::map::Map;
@@ -73,12 +73,21 @@ impl Run<'_> {
             seed: req.seed,
             record: self.rec.is_recording(),
         };
-        let Some(found) = search.run() else {
-            return Ok(self.no_path(&format!(
-                "no chain of clear straight moves joins start and goal, even through every \
-                 obstacle corner and after {DENSIFY_BUDGET} more positions: the goal is walled \
-                 off from the start"
-            )));
+        let found = match search.run() {
+            Ok(found) => found,
+            Err(Unjoined::Apart) => {
+                return Ok(self.no_path(
+                    "the goal is walled off from the start: no gap anywhere joins the free \
+                     space around them (a flood fill of the free area)",
+                ));
+            }
+            Err(Unjoined::Exhausted) => {
+                return Ok(self.no_path(&format!(
+                    "no chain of clear straight moves joins start and goal, even through every \
+                     obstacle corner and after {DENSIFY_BUDGET} more positions: the goal is \
+                     walled off from the start"
+                )));
+            }
         };
         self.stats.selected = found.path.len().saturating_sub(2);
         self.stats.margin_used = found.margin;

@@ -37,6 +37,7 @@ pub mod sampling;
 pub mod search;
 pub mod selection;
 pub mod trace;
+pub mod walled;
 
 pub use crate::error::RequestError;
 pub use outcome::{Plan, PlanError, Stats, Status};

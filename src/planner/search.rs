@@ -23,6 +23,7 @@ use crate::planner::hybrid::{
 use crate::planner::neighbours::PointGrid;
 use crate::planner::roadmap::{shortcut, shortest_path};
 use crate::planner::sampling::grid_positions;
+use crate::planner::walled::certainly_apart;
 use crate::world::collision::World;
 use crate::world::map::Map;
 use rand::SeedableRng;
@@ -74,6 +75,15 @@ pub struct Search<'a> {
     pub record: bool,
 }
 
+/// Why the search found no path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unjoined {
+    /// None exists: the goal is walled off from the start ([`certainly_apart`]).
+    Apart,
+    /// None was found through every obstacle corner and [`DENSIFY_BUDGET`] more positions.
+    Exhausted,
+}
+
 /// What the search found.
 pub struct Found {
     /// The roadmap path (before shortcutting) of the winning attempt.
@@ -97,8 +107,9 @@ pub struct Found {
 }
 
 impl Search<'_> {
-    /// Runs every attempt until one gives a flyable curve; `None` when no attempt found a path.
-    pub fn run(&self) -> Option<Found> {
+    /// Runs every attempt until one gives a flyable curve; an error when no attempt found a
+    /// path, saying whether none can exist.
+    pub fn run(&self) -> Result<Found, Unjoined> {
         let mut edges_tested = 0;
         let mut best: Option<Found> = None;
         for margin in self.margins() {
@@ -107,14 +118,19 @@ impl Search<'_> {
             };
             found.edges_tested = edges_tested;
             if found.fit.is_ok() {
-                return Some(found);
+                return Ok(found);
             }
             if best.is_none() {
                 best = Some(found);
             }
         }
         if best.is_none() {
-            // No margin gave a path: densify where the roadmap is least constrained.
+            // No margin gave a path. Where a flood fill of the free area proves none exists (a
+            // walled-off courtyard), say so; else densify where the roadmap is least
+            // constrained.
+            if certainly_apart(self.world, self.map.start, self.map.goal) {
+                return Err(Unjoined::Apart);
+            }
             best = self.attempt(0.0, true, &mut edges_tested);
         }
         if let Some(b) = best.as_ref().filter(|b| b.fit.is_err())
@@ -124,12 +140,13 @@ impl Search<'_> {
             found.edges_tested = edges_tested;
             found.nodes = b.nodes;
             found.densify_rounds = b.densify_rounds;
-            return Some(found);
+            return Ok(found);
         }
         best.map(|mut b| {
             b.edges_tested = edges_tested;
             b
         })
+        .ok_or(Unjoined::Exhausted)
     }
 
     /// The margins tried, widest first, ending with none.
@@ -472,10 +489,21 @@ mod tests {
     }
 
     #[test]
-    fn a_closed_wall_has_no_path_after_densifying() {
+    fn a_closed_wall_has_no_path_and_says_none_exists() {
         let mut m = Map::new(100.0, 100.0, Point::new(10.0, 10.0), Point::new(90.0, 10.0));
         m.obstacles.push(Obstacle::new(45.0, 0.0, 10.0, 100.0));
         let w = World::new(&m);
-        assert!(search(&m, &w, &[], 0.2).run().is_none());
+        assert_eq!(search(&m, &w, &[], 0.2).run().err(), Some(Unjoined::Apart));
+        // Two walls that only touch at a corner: closed obstacles leave no way through.
+        m.obstacles = vec![
+            Obstacle::new(45.0, 0.0, 10.0, 50.0),
+            Obstacle::new(55.0, 50.0, 10.0, 50.0),
+        ];
+        let w = World::new(&m);
+        assert_eq!(search(&m, &w, &[], 0.2).run().err(), Some(Unjoined::Apart));
+        // A millimetre between them: joined, and the search finds the gap.
+        m.obstacles[1] = Obstacle::new(55.001, 50.0, 10.0, 50.0);
+        let w = World::new(&m);
+        assert!(search(&m, &w, &[], 0.2).run().is_ok());
     }
 }
