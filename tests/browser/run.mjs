@@ -648,6 +648,29 @@ async function main() {
     await settled(page);
   });
 
+  await test('no path in the certified mode: the goal walled off is said at once, with how to open it', async () => {
+    const wc = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(wc, server.url, 'walled');
+    // A courtyard of four walls round the goal: no gap anywhere.
+    const walled = join(tmp, 'walled.json');
+    await writeFile(walled, JSON.stringify({
+      version: 1, name: 'Courtyard', width: 200, height: 120, start: [20, 60], goal: [130, 60],
+      obstacles: [{ x: 100, y: 30, w: 60, h: 4 }, { x: 100, y: 86, w: 60, h: 4 }, { x: 100, y: 34, w: 4, h: 52 }, { x: 156, y: 34, w: 4, h: 52 }],
+    }));
+    await settled(p);
+    await p.evaluate(() => { delete document.getElementById('status').dataset.status; });
+    await p.setInputFiles('#file-import', walled);
+    await p.waitForFunction(() => /4 buildings/.test(document.getElementById('map-size').textContent));
+    const t0 = Date.now();
+    const status = await settled(p);
+    check(status === 'no_path', `status ${status}`);
+    const msg = await p.textContent('#message');
+    check(/walled off/.test(msg) && /open a gap/.test(msg) && !/double it/.test(msg), `message: ${msg}`);
+    console.log(`     (walled off said ${Date.now() - t0} ms after the map was loaded)`);
+    await p.screenshot({ path: join(SHOTS, 'bppt-desktop-walled-off.png') });
+    await wc.close();
+  });
+
   await test('the flight step plays on its own, and Play replays it', async () => {
     const fc = await browser.newContext({ viewport: DESKTOP });
     const p = await openPage(fc, server.url, 'flight-alone');

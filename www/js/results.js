@@ -78,13 +78,22 @@ function sentence(text) {
   return t ? `${t.charAt(0).toUpperCase()}${t.slice(1)}${/[.!?]$/.test(t) ? '' : '.'}` : '';
 }
 
-function failureMessage(result, map) {
+/** What to do when the certified mode finds no path: it searched every corner, so none exists. */
+const WALLED_ADVICE = [
+  'open a gap in the walls between them: drag a building aside, or select it and delete it',
+  'move the start (S) or the goal (G) into the open area of the other',
+];
+
+function failureMessage(result, map, request) {
   const reason = result.reason ? `<p>${esc(sentence(humanize(result.reason, map)))}</p>` : '';
   if (result.status === 'invalid_start') {
     return `<p><strong>The start lies inside an obstacle.</strong> Drag the green S marker onto open ground, or move or delete the building under it.</p>${reason}`;
   }
   if (result.status === 'invalid_goal') {
     return `<p><strong>The goal lies inside an obstacle.</strong> Drag the pink G marker onto open ground, or move or delete the building under it.</p>${reason}`;
+  }
+  if (request?.mode === 'certified') {
+    return `<p><strong>No path exists: the goal is walled off from the start.</strong></p>${reason}<p>More positions or another seed will not help here. To plan:</p><ul>${WALLED_ADVICE.map((a) => `<li>${a}</li>`).join('')}</ul>`;
   }
   return `<p><strong>No path found with these settings.</strong></p>${reason}<p>Things to try, one at a time:</p><ul>${NO_PATH_ADVICE.map((a) => `<li>${a}</li>`).join('')}</ul>`;
 }
@@ -111,7 +120,7 @@ export function showResult(result, { request, flight, flyError, map }) {
   setStatus(statusText, found && !cut ? 'found' : tight ? 'warn' : 'bad');
   document.getElementById('status').dataset.status = result.status;
   if (tight) setMessage(notFlyableMessage(result, request, map), 'warn');
-  else if (!found) setMessage(failureMessage(result, map));
+  else if (!found) setMessage(failureMessage(result, map, request));
   else if (cut) {
     const at = s.corner_cut_at ? ` near ${xy(s.corner_cut_at)}` : '';
     setMessage(`<p><strong>This curve cuts a building</strong>${at}, between two check points (the red ring on the map). A UAV flying it would hit the building.</p><p>The paper's Step 7 checks only points Δ apart. Try a smaller Δ, or the flyable mode, which proves the whole curve clear. The path exports are held back until you confirm.</p>`);
