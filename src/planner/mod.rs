@@ -80,29 +80,40 @@ pub struct Planner {
 }
 
 /// What a world's obstacle index depends on, besides the reach it was built for: the area,
-/// the clearance, the altitude and each obstacle's footprint and height, as bits (labels do
-/// not matter to it).
+/// the clearance, the altitude and each obstacle's footprint and height (labels do not matter
+/// to it).
 #[derive(Debug, PartialEq)]
 struct ObstacleKey {
     width: f64,
     height: f64,
     clearance: f64,
     altitude: Option<f64>,
-    shapes: Vec<[u64; 5]>,
+    shapes: Vec<Shape>,
     /// The map it was made of passed [`Map::validate`].
     validated: bool,
 }
 
-/// An obstacle's footprint and height as bits (no height: a NaN no valid map has).
-fn shape(o: &Obstacle) -> [u64; 5] {
-    let h = o.height.map_or(u64::MAX, f64::to_bits);
-    [
-        o.x.to_bits(),
-        o.y.to_bits(),
-        o.w.to_bits(),
-        o.h.to_bits(),
-        h,
-    ]
+/// An obstacle's footprint and height: what its index entry depends on. (Compared as fields;
+/// a comparison of whole arrays of bits called `memcmp` once per obstacle.)
+#[derive(Debug, PartialEq)]
+struct Shape {
+    x: f64,
+    y: f64,
+    w: f64,
+    h: f64,
+    height: Option<f64>,
+}
+
+impl Shape {
+    fn of(o: &Obstacle) -> Self {
+        Shape {
+            x: o.x,
+            y: o.y,
+            w: o.w,
+            h: o.h,
+            height: o.height,
+        }
+    }
 }
 
 impl ObstacleKey {
@@ -113,7 +124,7 @@ impl ObstacleKey {
             height: map.height,
             clearance: map.clearance,
             altitude: map.altitude,
-            shapes: map.obstacles.iter().map(shape).collect(),
+            shapes: map.obstacles.iter().map(Shape::of).collect(),
         }
     }
 
@@ -123,11 +134,11 @@ impl ObstacleKey {
             && self.clearance == map.clearance
             && self.altitude == map.altitude
             && self.shapes.len() == map.obstacles.len()
-            && self.shapes.iter().zip(&map.obstacles).all(|(s, o)| {
-                // Field by field: an array comparison calls memcmp for each obstacle.
-                let t = shape(o);
-                s[0] == t[0] && s[1] == t[1] && s[2] == t[2] && s[3] == t[3] && s[4] == t[4]
-            })
+            && self
+                .shapes
+                .iter()
+                .zip(&map.obstacles)
+                .all(|(s, o)| *s == Shape::of(o))
     }
 }
 
@@ -180,7 +191,10 @@ impl Planner {
         map: &Map,
         request: &PlanRequest,
     ) -> Result<(&World, bool), PlanError> {
-        let known = (self.kept.as_ref()).is_some_and(|(key, _)| key.validated && key.matches(map));
+        let known = self
+            .kept
+            .as_ref()
+            .is_some_and(|(key, _)| key.validated && key.matches(map));
         map.validate_with(!known)?;
         request.validate(map)?;
         // The certified search asks for the same obstacles at wider clearances: one grid.

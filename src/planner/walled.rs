@@ -20,23 +20,9 @@ const MAX_CELLS: usize = 1 << 22;
 /// `false` also when the grid would be too large to fill.
 pub fn certainly_apart(world: &World, start: Point, goal: Point) -> bool {
     let area = world.area();
-    let lines = |edges: &mut dyn Iterator<Item = f64>, lo: f64, hi: f64| {
-        let mut v: Vec<f64> = edges.map(|e| e.clamp(lo, hi)).chain([lo, hi]).collect();
-        v.sort_by(f64::total_cmp);
-        v.dedup();
-        v
-    };
     let rects = world.obstacles();
-    let xs = lines(
-        &mut rects.iter().flat_map(|r| [r.x0, r.x1]),
-        area.x0,
-        area.x1,
-    );
-    let ys = lines(
-        &mut rects.iter().flat_map(|r| [r.y0, r.y1]),
-        area.y0,
-        area.y1,
-    );
+    let xs = lines(rects.iter().flat_map(|r| [r.x0, r.x1]), area.x0, area.x1);
+    let ys = lines(rects.iter().flat_map(|r| [r.y0, r.y1]), area.y0, area.y1);
     let (nx, ny) = (xs.len() - 1, ys.len() - 1);
     if nx == 0 || ny == 0 || nx.saturating_mul(ny) > MAX_CELLS {
         return false;
@@ -83,6 +69,15 @@ pub fn certainly_apart(world: &World, start: Point, goal: Point) -> bool {
         }
     }
     true
+}
+
+/// The grid's lines along one axis: the edges clamped to `[lo, hi]`, and `lo` and `hi`,
+/// sorted, each once.
+fn lines(edges: impl Iterator<Item = f64>, lo: f64, hi: f64) -> Vec<f64> {
+    let mut v: Vec<f64> = edges.map(|e| e.clamp(lo, hi)).chain([lo, hi]).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
 }
 
 #[cfg(test)]
