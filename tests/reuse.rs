@@ -110,3 +110,44 @@ fn a_bad_obstacle_is_refused_after_a_good_plan_on_the_same_map() {
         assert!(e.contains("obstacles[1].w"), "{e}");
     }
 }
+
+/// While the page's user drags the start or the goal, the planner keeps each margin's roadmap
+/// (its positions and obstacle corners) and moves only its two ends: every plan must still be
+/// exactly a fresh one, whichever ends, seed or sample count came before.
+#[test]
+fn kept_roadmaps_plan_exactly_as_fresh_ones_while_the_ends_move() {
+    use rand::RngExt;
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut planner = Planner::default();
+    let mut detours = 0;
+    for case in 0..6 {
+        let mut map = random_map(&mut rng, 80.0..160.0, 15..40);
+        let world = bppt::World::new(&map);
+        for drag in 0..12 {
+            let mut free_point = || loop {
+                let p = Point::new(
+                    rng.random_range(0.5..map.width - 0.5),
+                    rng.random_range(0.5..map.height - 0.5),
+                );
+                if world.point_free(p) {
+                    return p;
+                }
+            };
+            if drag % 3 != 1 {
+                map.start = free_point();
+            }
+            if drag % 3 != 0 {
+                map.goal = free_point();
+            }
+            let req = PlanRequest {
+                seed: 1 + (drag / 5) as u64,
+                samples: if drag == 7 { 300 } else { 200 },
+                ..PlanRequest::default()
+            };
+            let kept = planner.plan(&map, &req).unwrap();
+            assert_eq!(kept, plan(&map, &req).unwrap(), "map {case}, drag {drag}");
+            detours += usize::from(kept.stats.roadmap_nodes > 2);
+        }
+    }
+    assert!(detours > 20, "the roadmap was searched: {detours} plans");
+}

@@ -65,6 +65,7 @@ impl Run<'_> {
             world: self.world,
             proof_world,
             free: &free,
+            roadmaps: self.roadmaps,
             degree: req.degree,
             neighbours: req.neighbours,
             margin: req.margin,

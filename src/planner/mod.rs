@@ -25,6 +25,7 @@ pub mod certify;
 pub mod flyable;
 pub mod heap;
 pub mod hybrid;
+pub mod kept;
 pub mod neighbours;
 pub mod outcome;
 pub mod paper;
@@ -49,6 +50,7 @@ pub use request::{
 use crate::curve::bspline::BSpline;
 use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified};
 use crate::geometry::point::Point;
+use crate::planner::kept::Roadmaps;
 use crate::planner::recorder::{NoTrace, Recorder};
 use crate::planner::sampling::{grid_positions, subarea};
 use crate::planner::trace::Trace;
@@ -77,6 +79,8 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
 #[derive(Debug, Default)]
 pub struct Planner {
     kept: Option<(ObstacleKey, World)>,
+    /// The certified search's roadmaps on the kept obstacles ([`kept`]).
+    roadmaps: Roadmaps,
 }
 
 /// What a world's obstacle index depends on, besides the reach it was built for: the area,
@@ -146,7 +150,8 @@ impl Planner {
     /// Plans like [`plan`], reusing the kept obstacle index when the map's obstacles are the
     /// same.
     pub fn plan(&mut self, map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
-        let (world, _) = self.validated_world(map, request)?;
+        self.validated_world(map, request)?;
+        let world = &self.kept.as_ref().expect("validated just above").1;
         let (mut trace, mut no_trace) = (Trace::default(), NoTrace);
         let rec: &mut dyn Recorder = if request.trace {
             &mut trace
@@ -156,6 +161,7 @@ impl Planner {
         let run = Run {
             map,
             world,
+            roadmaps: &self.roadmaps,
             request,
             stats: Stats {
                 curvature_bound: request.max_turn_rate / request.speed,
@@ -179,6 +185,7 @@ impl Planner {
         if !self.kept.as_ref().is_some_and(|(key, _)| key.matches(map)) {
             let validated = map.validate().is_ok();
             self.kept = Some((ObstacleKey::of(map, validated), World::new(map)));
+            self.roadmaps.clear();
         }
         &self.kept.as_ref().expect("kept just above").1
     }
@@ -205,6 +212,7 @@ impl Planner {
         let built = !(known && self.kept.as_ref().is_some_and(|(_, w)| w.reach() >= reach));
         if built {
             self.kept = Some((ObstacleKey::of(map, true), World::with_reach(map, reach)));
+            self.roadmaps.clear();
         }
         Ok((&self.kept.as_ref().expect("kept just above").1, built))
     }
@@ -267,6 +275,8 @@ fn blocked_reason(what: &str, p: Point, map: &Map, world: &World) -> String {
 struct Run<'a> {
     map: &'a Map,
     world: &'a World,
+    /// The certified search's roadmaps kept between plans.
+    roadmaps: &'a Roadmaps,
     request: &'a PlanRequest,
     stats: Stats,
     rec: &'a mut dyn Recorder,

@@ -10,10 +10,13 @@ const POINTS_PER_BUCKET: f64 = 2.0;
 /// Most buckets along one side, so that a huge sparse area stays small in memory.
 const MAX_BUCKETS_PER_SIDE: usize = 2048;
 
-/// A fixed set of points in buckets of a uniform grid.
+/// A fixed set of points in buckets of a uniform grid; the first [`PointGrid::loose`] of them
+/// are outside the buckets, every query looks at them one by one, and they can be moved
+/// ([`PointGrid::set_loose`]): a roadmap's start and goal, the rest kept between plans.
 #[derive(Clone, Debug)]
 pub struct PointGrid {
     points: Vec<Point>,
+    loose: usize,
     x0: f64,
     y0: f64,
     cell: f64,
@@ -26,6 +29,12 @@ pub struct PointGrid {
 impl PointGrid {
     /// Buckets `points` (which should lie in `bounds`).
     pub fn new(points: Vec<Point>, bounds: Rect) -> Self {
+        Self::with_loose(points, bounds, 0)
+    }
+
+    /// Buckets `points[loose..]`; the first `loose` points stay out of the buckets.
+    pub fn with_loose(points: Vec<Point>, bounds: Rect, loose: usize) -> Self {
+        let loose = loose.min(points.len());
         let n = points.len().max(1) as f64;
         let extent = bounds.width().max(bounds.height()).max(1e-9);
         let cell = ((bounds.area().max(1e-18) * POINTS_PER_BUCKET / n).sqrt())
@@ -35,6 +44,7 @@ impl PointGrid {
         let ny = ((bounds.height() / cell).ceil() as usize).clamp(1, MAX_BUCKETS_PER_SIDE);
         let mut grid = PointGrid {
             points,
+            loose,
             x0: bounds.x0,
             y0: bounds.y0,
             cell,
@@ -43,7 +53,10 @@ impl PointGrid {
             start: vec![0; nx * ny + 1],
             items: Vec::new(),
         };
-        let cells: Vec<usize> = grid.points.iter().map(|&p| grid.cell_index(p)).collect();
+        let cells: Vec<usize> = grid.points[loose..]
+            .iter()
+            .map(|&p| grid.cell_index(p))
+            .collect();
         for &c in &cells {
             grid.start[c + 1] += 1;
         }
@@ -53,7 +66,7 @@ impl PointGrid {
         let mut fill = grid.start.clone();
         grid.items = vec![0; cells.len()];
         for (i, &c) in cells.iter().enumerate() {
-            grid.items[fill[c] as usize] = i as u32;
+            grid.items[fill[c] as usize] = (loose + i) as u32;
             fill[c] += 1;
         }
         grid
@@ -62,6 +75,17 @@ impl PointGrid {
     /// The points, in the order given.
     pub fn points(&self) -> &[Point] {
         &self.points
+    }
+
+    /// How many of the first points are outside the buckets.
+    pub fn loose(&self) -> usize {
+        self.loose
+    }
+
+    /// Moves loose point `i` (`i < loose`) to `p`.
+    pub fn set_loose(&mut self, i: usize, p: Point) {
+        assert!(i < self.loose, "point {i} is in a bucket");
+        self.points[i] = p;
     }
 
     fn cell_xy(&self, p: Point) -> (isize, isize) {
@@ -86,14 +110,18 @@ impl PointGrid {
         accept: impl FnMut(usize) -> bool,
         out: &mut Vec<(f64, usize)>,
     ) {
-        self.k_nearest_in(&self.items, &self.start[1..], q, k, accept, out);
+        let all = vec![true; self.loose];
+        self.k_nearest_in(&self.items, &self.start[1..], &all, q, k, accept, out);
     }
 
-    /// [`PointGrid::k_nearest`] over the buckets `items[start[c]..end[c]]`.
+    /// [`PointGrid::k_nearest`] over the loose points `i` where `loose_live[i]` and the buckets
+    /// `items[start[c]..end[c]]`.
+    #[allow(clippy::too_many_arguments)]
     fn k_nearest_in(
         &self,
         items: &[u32],
         end: &[u32],
+        loose_live: &[bool],
         q: Point,
         k: usize,
         mut accept: impl FnMut(usize) -> bool,
@@ -102,6 +130,11 @@ impl PointGrid {
         out.clear();
         if k == 0 {
             return;
+        }
+        for (i, _) in loose_live.iter().enumerate().filter(|e| *e.1) {
+            if accept(i) {
+                insert_bounded(out, k, (q.distance_squared(self.points[i]), i));
+            }
         }
         let (qx, qy) = self.cell_xy(q);
         let max_ring = self.nx.max(self.ny) as isize;
@@ -129,6 +162,7 @@ impl PointGrid {
             grid: self,
             items: self.items.clone(),
             end: self.start[1..].to_vec(),
+            loose: vec![true; self.loose],
         }
     }
 
@@ -136,6 +170,7 @@ impl PointGrid {
     /// order, so the result does not depend on the bucket layout.
     pub fn within(&self, q: Point, r: f64, out: &mut Vec<usize>) {
         out.clear();
+        out.extend((0..self.loose).filter(|&i| q.distance_squared(self.points[i]) <= r * r));
         let (qx, qy) = self.cell_xy(q);
         let rings = ((r / self.cell).ceil() as isize + 1).min(self.nx.max(self.ny) as isize);
         for ring in 0..=rings {
@@ -186,12 +221,18 @@ pub struct LiveSet<'a> {
     items: Vec<u32>,
     /// Per bucket, the end of its live points in `items`.
     end: Vec<u32>,
+    /// Per loose point, whether it is live.
+    loose: Vec<bool>,
 }
 
 impl LiveSet<'_> {
     /// Takes point `i` out of later queries (once; removing it again changes nothing). A
     /// bucket holds a few points: `i` is found by a scan of its live ones.
     pub fn remove(&mut self, i: usize) {
+        if i < self.loose.len() {
+            self.loose[i] = false;
+            return;
+        }
         let c = self.grid.cell_index(self.grid.points[i]);
         let (from, end) = (self.grid.start[c] as usize, self.end[c] as usize);
         if let Some(at) = self.items[from..end].iter().position(|&j| j as usize == i) {
@@ -209,7 +250,7 @@ impl LiveSet<'_> {
         out: &mut Vec<(f64, usize)>,
     ) {
         self.grid
-            .k_nearest_in(&self.items, &self.end, q, k, accept, out);
+            .k_nearest_in(&self.items, &self.end, &self.loose, q, k, accept, out);
     }
 }
 
@@ -284,6 +325,43 @@ mod tests {
                 live.remove(i);
                 removed[i] = true;
             }
+        }
+    }
+
+    #[test]
+    fn loose_points_moved_answer_as_a_grid_built_with_them() {
+        // A roadmap's start and goal are the loose points, moved for every plan.
+        let bounds = Rect::from_origin_size(0.0, 0.0, 200.0, 150.0);
+        let mut pts = cloud(1500);
+        let mut grid = PointGrid::with_loose(pts.clone(), bounds, 2);
+        let (mut a, mut b, mut c, mut d) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for (round, q) in cloud(40).into_iter().enumerate() {
+            let (s, g) = (
+                Point::new(q.y, q.x * 0.7),
+                q.lerp(Point::new(100.0, 75.0), 0.9),
+            );
+            grid.set_loose(0, s);
+            grid.set_loose(1, g);
+            pts[0] = s;
+            pts[1] = g;
+            let built = PointGrid::new(pts.clone(), bounds);
+            grid.k_nearest(q, 6, |i| i % 5 != 1, &mut a);
+            built.k_nearest(q, 6, |i| i % 5 != 1, &mut b);
+            assert_eq!(a, b, "round {round}");
+            grid.k_nearest(s, 3, |_| true, &mut a);
+            assert_eq!(a[0], (0.0, 0), "the moved start is its own nearest");
+            grid.within(q, 20.0, &mut c);
+            built.within(q, 20.0, &mut d);
+            assert_eq!(c, d, "round {round}");
+            let mut live = grid.live();
+            let mut built_live = built.live();
+            for i in [0, 7, 1, round + 2] {
+                live.remove(i);
+                built_live.remove(i);
+            }
+            live.k_nearest(g, 4, |_| true, &mut a);
+            built_live.k_nearest(g, 4, |_| true, &mut b);
+            assert_eq!(a, b, "round {round}, live");
         }
     }
 

@@ -20,6 +20,7 @@ use crate::planner::flyable::{FlyableFit, RADIUS_SAFETY, TooTight, fit_flyable};
 use crate::planner::hybrid::{
     CHORD_TURN, EXPANSION_BUDGET, Guide, RESCUE_BUDGET, Unreached, guide_for, heading_search,
 };
+use crate::planner::kept::{Roadmap, Roadmaps};
 use crate::planner::neighbours::PointGrid;
 use crate::planner::roadmap::{shortcut, shortest_path};
 use crate::planner::sampling::grid_positions;
@@ -59,6 +60,8 @@ pub struct Search<'a> {
     pub proof_world: &'a World,
     /// Free positions of Steps 3 and 4.
     pub free: &'a [Point],
+    /// The roadmaps kept from earlier plans on the same obstacles.
+    pub roadmaps: &'a Roadmaps,
     /// Spline degree.
     pub degree: usize,
     /// Roadmap neighbours per node.
@@ -183,25 +186,19 @@ impl Search<'_> {
             };
             return Some(self.fly(vec![start, goal], edges, 2, path_world, margin, 0));
         }
-        let mut nodes = vec![start, goal];
-        nodes.extend(
-            self.free
-                .iter()
-                .copied()
-                .filter(|&p| path_world.point_free(p)),
-        );
-        // The corners are many and most lie far from the path: each is checked only when the
-        // search first meets it.
-        let corners = nodes.len()..nodes.len() + {
-            let c = corner_candidates(path_world);
-            let count = c.len();
-            nodes.extend(c);
-            count
-        };
+        // The roadmap of this margin without its start and goal: kept from the last plan on
+        // the same obstacles and positions, or built. The corners are many and most lie far
+        // from the path: each is checked only when a search first meets it.
+        let mut roadmap = self.roadmaps.take(path_world, self.free, || {
+            Roadmap::new(path_world, self.free, corner_candidates(path_world))
+        });
+        roadmap.grid.set_loose(0, start);
+        roadmap.grid.set_loose(1, goal);
         let mut drawn = self.free.len().max(64);
         let mut rounds = 0;
-        loop {
-            let grid = PointGrid::new(std::mem::take(&mut nodes), path_world.area());
+        let mut dense: Option<PointGrid> = None;
+        let found = loop {
+            let grid = dense.as_ref().unwrap_or(&roadmap.grid);
             let clear = |u: usize, v: usize| {
                 let (a, b) = (grid.points()[u], grid.points()[v]);
                 match (u < 2, v < 2) {
@@ -210,9 +207,10 @@ impl Search<'_> {
                     (false, true) => end_edge_free(b, a, margin, path_world, self.world),
                 }
             };
-            let usable =
-                |v: usize| !corners.contains(&v) || path_world.point_free(grid.points()[v]);
-            let search = shortest_path(&grid, self.neighbours, self.record, usable, clear);
+            // The densified roadmaps keep the kept one's nodes first.
+            let corners = &mut roadmap.corners;
+            let usable = |v: usize| corners.usable(v, grid.points()[v], path_world);
+            let search = shortest_path(grid, self.neighbours, self.record, usable, clear);
             // The straight edge, tested above, is the search's first too.
             *edges_tested += search.tested.saturating_sub(1);
             if !search.path.is_empty() {
@@ -223,13 +221,13 @@ impl Search<'_> {
                     .iter()
                     .map(|&(a, b)| [pts[a as usize], pts[b as usize]])
                     .collect();
-                return Some(self.fly(path, edges, pts.len(), path_world, margin, rounds));
+                break Some(self.fly(path, edges, pts.len(), path_world, margin, rounds));
             }
             if !densify || drawn > DENSIFY_BUDGET {
-                return None;
+                break None;
             }
             // Densify: as many positions again as the roadmap has, from a derived stream.
-            nodes = grid.points().to_vec();
+            let mut nodes = grid.points().to_vec();
             let mut rng = ChaCha8Rng::seed_from_u64(
                 self.seed ^ DENSIFY_STREAM.wrapping_mul(rounds as u64 + 1),
             );
@@ -242,9 +240,12 @@ impl Search<'_> {
                 &mut fresh,
             );
             nodes.extend(fresh.into_iter().filter(|&p| path_world.point_free(p)));
+            dense = Some(PointGrid::new(nodes, path_world.area()));
             drawn *= 2;
             rounds += 1;
-        }
+        };
+        self.roadmaps.put(roadmap);
+        found
     }
 
     /// The heading search ([`crate::planner::hybrid`]) with arcs of the fit's radius, in the
@@ -442,6 +443,8 @@ mod tests {
             world,
             proof_world: world,
             free,
+            // A test's few searches keep their roadmaps for the test's whole run.
+            roadmaps: Box::leak(Box::default()),
             degree: 3,
             neighbours: 12,
             margin: 2.0,

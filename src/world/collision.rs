@@ -112,6 +112,15 @@ impl World {
         self.grid.reach
     }
 
+    /// `other` is this world or a copy of it (or of a grown world of the same clearance): the
+    /// same obstacle list, area, clearance and altitude, so every query answers the same.
+    pub fn same_as(&self, other: &World) -> bool {
+        Arc::ptr_eq(&self.rects, &other.rects)
+            && self.area == other.area
+            && self.clearance.to_bits() == other.clearance.to_bits()
+            && self.altitude == other.altitude
+    }
+
     /// The flight area.
     pub fn area(&self) -> Rect {
         self.area
