@@ -99,6 +99,22 @@ const NEWTON_STEPS: usize = 2;
 /// Most table points per knot span, so a huge span cannot exhaust memory.
 const ARC_TABLE_MAX_PER_SPAN: usize = 1 << 14;
 
+/// The Bézier control points of one span of a [`BSpline`], as a slice (kept on the stack: the
+/// proofs ask for every span of every curve they check).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BezierSpan {
+    points: [Point; MAX_DEGREE + 1],
+    len: usize,
+}
+
+impl std::ops::Deref for BezierSpan {
+    type Target = [Point];
+
+    fn deref(&self) -> &[Point] {
+        &self.points[..self.len]
+    }
+}
+
 impl BSpline {
     /// The clamped uniform B-spline of `degree` with these control points (Step 6).
     ///
@@ -281,12 +297,14 @@ impl BSpline {
     }
 
     /// The Bézier control points of span `j` (`degree + 1` of them).
-    pub fn bezier_span(&self, j: usize) -> Vec<Point> {
+    pub fn bezier_span(&self, j: usize) -> BezierSpan {
         let k = self.degree;
         let (a, b) = (self.knots[j], self.knots[j + 1]);
-        (0..=k)
-            .map(|i| self.de_boor(j, |r| if r <= k - i { a } else { b }))
-            .collect()
+        let mut points = [Point::new(0.0, 0.0); MAX_DEGREE + 1];
+        for (i, p) in points.iter_mut().enumerate().take(k + 1) {
+            *p = self.de_boor(j, |r| if r <= k - i { a } else { b });
+        }
+        BezierSpan { points, len: k + 1 }
     }
 
     /// The arc length, by Gauss–Legendre quadrature of `|s'(t)|`.

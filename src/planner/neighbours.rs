@@ -103,6 +103,7 @@ impl PointGrid {
 
     /// The `k` nearest points to `q` among those `accept` lets through, nearest first, as
     /// `(squared distance, index)`. Ties are broken by index, so results are deterministic.
+    /// `accept` is asked only of points near enough to join the answer.
     pub fn k_nearest(
         &self,
         q: Point,
@@ -131,20 +132,23 @@ impl PointGrid {
         if k == 0 {
             return;
         }
-        for (i, _) in loose_live.iter().enumerate().filter(|e| *e.1) {
-            if accept(i) {
-                insert_bounded(out, k, (q.distance_squared(self.points[i]), i));
+        // `accept` is asked only of a point that would join the answer: one farther than a
+        // full answer's last cannot, whether accepted or not.
+        let mut offer = |out: &mut Vec<(f64, usize)>, i: usize| {
+            let item = (q.distance_squared(self.points[i]), i);
+            if (out.len() < k || nearer(&item, &out[k - 1])) && accept(i) {
+                insert_bounded(out, k, item);
             }
+        };
+        for (i, _) in loose_live.iter().enumerate().filter(|e| *e.1) {
+            offer(out, i);
         }
         let (qx, qy) = self.cell_xy(q);
         let max_ring = self.nx.max(self.ny) as isize;
         for ring in 0..=max_ring {
             self.visit_ring(qx, qy, ring, |c| {
                 for &i in &items[self.start[c] as usize..end[c] as usize] {
-                    let i = i as usize;
-                    if accept(i) {
-                        insert_bounded(out, k, (q.distance_squared(self.points[i]), i));
-                    }
+                    offer(out, i as usize);
                 }
             });
             // Points in later rings are at least `ring * cell` away.
@@ -254,12 +258,19 @@ impl LiveSet<'_> {
     }
 }
 
+/// `a` comes before `b` in a nearest-first answer: nearer, or as near with a lower index.
+fn nearer(a: &(f64, usize), b: &(f64, usize)) -> bool {
+    a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
+}
+
 fn insert_bounded(out: &mut Vec<(f64, usize)>, k: usize, item: (f64, usize)) {
-    let less = |a: &(f64, usize), b: &(f64, usize)| a.0 < b.0 || (a.0 == b.0 && a.1 < b.1);
-    if out.len() == k && !less(&item, &out[k - 1]) {
+    if out.len() == k && !nearer(&item, &out[k - 1]) {
         return;
     }
-    let pos = out.iter().position(|e| less(&item, e)).unwrap_or(out.len());
+    let pos = out
+        .iter()
+        .position(|e| nearer(&item, e))
+        .unwrap_or(out.len());
     out.insert(pos, item);
     out.truncate(k);
 }

@@ -34,11 +34,11 @@ pub struct RoadmapSearch {
     pub path: Vec<u32>,
 }
 
-/// An open-list entry of [`shortest_path`]: node `node` reached from `parent` at cost `g`.
+/// An open-list entry of [`shortest_path`]: node `node` reached from `parent` (closed, so its
+/// cost is known: the entry's is that plus the edge's, computed again when it is taken).
 #[derive(PartialEq)]
 struct Open {
     f: f64,
-    g: f64,
     node: u32,
     parent: u32,
 }
@@ -81,6 +81,8 @@ pub fn shortest_path(
     let goal = pts[1];
     let mut parent = vec![u32::MAX; n];
     let mut closed = vec![false; n];
+    // The cost of each closed node from the start.
+    let mut cost = vec![0.0; n];
     let mut heap = BinaryHeap::new();
     let mut search = RoadmapSearch::default();
     let mut near = Vec::with_capacity(k + 1);
@@ -120,7 +122,6 @@ pub fn shortest_path(
                 let g = g + pts[u].distance(pts[v]);
                 heap.push(Open {
                     f: g + HEURISTIC_WEIGHT * pts[v].distance(goal),
-                    g,
                     node: v as u32,
                     parent: u as u32,
                 });
@@ -128,16 +129,14 @@ pub fn shortest_path(
         };
     expand(0, 0.0, &mut heap, &closed, &mut live);
     while let Some(Open {
-        g,
-        node,
-        parent: from,
-        ..
+        node, parent: from, ..
     }) = heap.pop()
     {
         let v = node as usize;
         if closed[v] {
             continue;
         }
+        let g = cost[from as usize] + pts[from as usize].distance(pts[v]);
         search.tested += 1;
         if record {
             search.edges_tested.push((from, node));
@@ -148,6 +147,7 @@ pub fn shortest_path(
         closed[v] = true;
         live.remove(v);
         parent[v] = from;
+        cost[v] = g;
         if v == 1 {
             break;
         }
