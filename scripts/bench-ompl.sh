@@ -4,17 +4,18 @@
 # and writes docs/comparison.md with them beside bppt's planners. Installs what it needs
 # (Debian's libompl-dev, a C++ compiler) when missing; never run by scripts/test.sh.
 #
-#   bash scripts/bench-ompl.sh [--seeds N] [--scenarios K] [--images K] [--time SECONDS]
+#   bash scripts/bench-ompl.sh [--seeds N] [--scenarios K] [--images K] [--time SECONDS] [--rounds R]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
-SEEDS=5 SCENARIOS=5 IMAGES=5 TIME=1.0
+SEEDS=5 SCENARIOS=5 IMAGES=5 TIME=1.0 ROUNDS=7
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) SEEDS="$2"; shift 2 ;;
     --scenarios) SCENARIOS="$2"; shift 2 ;;
     --images) IMAGES="$2"; shift 2 ;;
     --time) TIME="$2"; shift 2 ;;
+    --rounds) ROUNDS="$2"; shift 2 ;;
     *) echo "bench-ompl: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -32,14 +33,9 @@ fi
 echo "[bench-ompl] building bppt (release)"
 cargo build --release --quiet
 BPPT=target/release/bppt
-COMMON=(--scenarios "$SCENARIOS" --images "$IMAGES")
-"$BPPT" experiment compare "${COMMON[@]}" --export-cases "$OUT/cases.txt"
-: > "$OUT/ompl.jsonl"
-for seed in $(seq 1 "$SEEDS"); do
-  echo "[bench-ompl] OMPL, seed $seed of $SEEDS (${TIME} s per run at most)"
-  # --radius: the turning radius of bppt's default vehicle (5 m/s at 1 rad/s), for OMPL's Dubins run.
-  "$OUT/harness" "$OUT/cases.txt" --seed "$seed" --time "$TIME" --radius 5 >> "$OUT/ompl.jsonl"
-done
-echo "[bench-ompl] bppt on the same maps, one run at a time as OMPL's"
-"$BPPT" experiment compare --seeds "$SEEDS" "${COMMON[@]}" --threads 1 --ompl "$OUT/ompl.jsonl" -o docs/comparison.md
+# bppt runs the harness itself, in rounds that alternate with its own runs (each round: OMPL's
+# first-solution planners on every case and seed, then bppt's), so that both sides' times are
+# taken seconds apart; RRT* and BIT* (which spend the whole budget) run once.
+"$BPPT" experiment compare --seeds "$SEEDS" --scenarios "$SCENARIOS" --images "$IMAGES" \
+  --threads 1 --harness "$OUT/harness" --rounds "$ROUNDS" --time "$TIME" -o docs/comparison.md
 echo "[bench-ompl] wrote docs/comparison.md"

@@ -240,3 +240,115 @@ fn the_comparison_exports_the_maps_for_ompl_and_reads_its_results_back() {
     assert_eq!(certified[6], "1/1", "the default mode is certified");
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `--harness` runs OMPL's harness from the comparison itself, in rounds alternating with
+/// bppt's runs: here a stand-in harness that logs how it was called and reports one run per
+/// call, its time the call's number, so the table's median shows every round was counted.
+#[test]
+fn the_comparison_alternates_rounds_with_the_harness_and_runs_the_anytime_planners_once() {
+    let dir = scratch("harness");
+    let log = dir.join("calls.log");
+    let exe = dir.join("harness");
+    std::fs::write(
+        &exe,
+        format!(
+            "#!/bin/sh\n\
+             echo \"$@\" >> {log}\n\
+             n=$(wc -l < {log})\n\
+             case \"$9\" in\n\
+             RRTstar*) echo '{{\"case\":\"paper-area-1\",\"planner\":\"RRTstar\",\"seed\":'$3',\"found\":true,\"length\":240.0,\"ms\":1000.0,\"vertices\":20}}' ;;\n\
+             *) echo '{{\"case\":\"paper-area-1\",\"planner\":\"RRTConnect\",\"seed\":'$3',\"found\":true,\"length\":250.0,\"ms\":'$n',\"vertices\":9}}' ;;\n\
+             esac\n",
+            log = log.display()
+        ),
+    )
+    .unwrap();
+    let md = dir.join("comparison.md");
+    let run = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_bppt"))
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args([
+                "experiment",
+                "compare",
+                "--seeds",
+                "1",
+                "--data",
+                "/nonexistent",
+            ])
+            .args(["-o", md.to_str().unwrap()])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&exe, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let out = run(&[
+        "--harness",
+        exe.to_str().unwrap(),
+        "--rounds",
+        "3",
+        "--time",
+        "0.5",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let calls = std::fs::read_to_string(&log).unwrap();
+    let calls: Vec<&str> = calls.lines().collect();
+    assert_eq!(
+        calls.len(),
+        4,
+        "three rounds, then the anytime planners: {calls:?}"
+    );
+    for c in &calls[..3] {
+        assert!(
+            c.ends_with("--seed 1 --time 0.5 --radius 5 --planners RRTConnect,RRTConnect+simplify,RRTConnect+simplify@0.5m,DubinsRRTConnect+simplify,PRM"),
+            "{c}"
+        );
+    }
+    assert!(
+        calls[3].ends_with("--planners RRTstar,BITstar"),
+        "{}",
+        calls[3]
+    );
+    let md = std::fs::read_to_string(&md).unwrap();
+    let row = |planner: &str| -> Vec<String> {
+        md.lines()
+            .find(|l| {
+                l.starts_with("| paper area 1 (1) |") && l.contains(&format!("| {planner} |"))
+            })
+            .unwrap_or_else(|| panic!("no {planner} row: {md}"))
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .collect()
+    };
+    let rrtc = row("ompl RRTConnect");
+    assert_eq!(
+        rrtc[3], "1/1",
+        "counted once, from the first round: {rrtc:?}"
+    );
+    assert_eq!(
+        rrtc[7], "2.00",
+        "the median time over the rounds' 1, 2 and 3 ms: {rrtc:?}"
+    );
+    assert_eq!(row("ompl RRTstar")[3], "1/1");
+    assert_eq!(row("certified")[3], "1/1", "bppt's runs counted once too");
+    assert!(md.contains("in 3 rounds that alternate"), "{md}");
+    // A harness that fails, and a budget that is not a time, are refused by name.
+    std::fs::write(&exe, "#!/bin/sh\necho 'no such case file' >&2\nexit 3\n").unwrap();
+    let out = run(&["--harness", exe.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("no such case file"),
+        "{err}"
+    );
+    let out = run(&["--harness", exe.to_str().unwrap(), "--time=-1"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("positive number of seconds"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}

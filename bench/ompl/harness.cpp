@@ -4,7 +4,7 @@
 //
 // Built and run only by scripts/bench-ompl.sh, never by the default test run.
 //
-//   harness CASES.txt --seed S --time SECONDS [--radius METRES]
+//   harness CASES.txt --seed S --time SECONDS [--radius METRES] [--planners A,B,...]
 //
 // RRT-Connect and PRM stop at their first exact solution (as bppt's planners return their
 // first answer); RRT* and BIT* are anytime planners and spend the whole time budget improving
@@ -313,18 +313,27 @@ static ob::PlannerPtr make_planner(const std::string &name, const ob::SpaceInfor
 
 int main(int argc, char **argv) {
     if (argc < 2) {
-        std::cerr << "usage: harness CASES.txt [--seed S] [--time SECONDS] [--radius METRES]\n";
+        std::cerr << "usage: harness CASES.txt [--seed S] [--time SECONDS] [--radius METRES] [--planners A,B]\n";
         return 2;
     }
     unsigned long seed = 1;
     double budget = 1.0;
     double radius = 5.0;
+    std::string only;  // comma-separated planner names; empty: all of them
     for (int i = 2; i + 1 < argc; i += 2) {
         std::string a = argv[i];
         if (a == "--seed") seed = std::stoul(argv[i + 1]);
         else if (a == "--time") budget = std::stod(argv[i + 1]);
         else if (a == "--radius") radius = std::stod(argv[i + 1]);
+        else if (a == "--planners") only = "," + std::string(argv[i + 1]) + ",";
+        else {
+            std::cerr << "harness: unknown option '" << a << "'\n";
+            return 2;
+        }
     }
+    auto wanted = [&only](const std::string &name) {
+        return only.empty() || only.find("," + name + ",") != std::string::npos;
+    };
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed);  // before any planner draws (one process per seed)
     std::vector<Case> cases;
@@ -336,8 +345,9 @@ int main(int argc, char **argv) {
     }
     const std::vector<std::string> planners = {"RRTConnect", "RRTConnect+simplify", "RRTConnect+simplify@0.5m", "PRM", "RRTstar", "BITstar"};
     for (const Case &c : cases) {
-        dubins_run(c, radius, seed, budget);
+        if (wanted("DubinsRRTConnect+simplify")) dubins_run(c, radius, seed, budget);
         for (const std::string &name : planners) {
+            if (!wanted(name)) continue;
             auto space = std::make_shared<ob::RealVectorStateSpace>(2);
             space->setBounds(area_bounds(c.world));
             og::SimpleSetup ss(space);

@@ -11,10 +11,11 @@ use bppt::io::import::{DroppedFileOptions, import_by_name, import_movingai, pars
 use bppt::{Map, Mode, PlanRequest, Planner, Status, World};
 use clap::Args;
 use rayon::prelude::*;
-use serde_json::Value;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::time::Instant;
+
+mod ompl;
 
 /// The bppt methods compared.
 const MODES: [Mode; 5] = [
@@ -51,6 +52,9 @@ pub struct Case {
 #[derive(Clone, Debug)]
 pub struct Outcome {
     case: usize,
+    /// The round of an interleaved measurement ([`CompareOptions::rounds`]): the table's
+    /// counts and lengths are round 0's, its times every round's.
+    round: usize,
     planner: String,
     found: bool,
     length: f64,
@@ -78,9 +82,20 @@ pub struct CompareOptions {
     /// Write the cases for the OMPL harness here and stop
     #[arg(long = "export-cases", value_name = "FILE")]
     pub export: Option<String>,
-    /// OMPL's results, JSON lines (from scripts/bench-ompl.sh)
-    #[arg(long, value_name = "FILE.jsonl")]
+    /// OMPL's results, JSON lines (from the harness of scripts/bench-ompl.sh)
+    #[arg(long, value_name = "FILE.jsonl", conflicts_with = "harness")]
     pub ompl: Option<String>,
+    /// Run OMPL's harness (bench/ompl, built by scripts/bench-ompl.sh) from here: its
+    /// RRT-Connect runs and PRM's in rounds that alternate with bppt's, RRT* and BIT* once
+    #[arg(long, value_name = "PATH")]
+    pub harness: Option<PathBuf>,
+    /// Rounds of the alternation with --harness (each: every OMPL first-solution planner, then
+    /// every bppt method, on every case and seed)
+    #[arg(long, value_name = "R", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=100))]
+    pub rounds: u64,
+    /// Seconds per OMPL run at most, with --harness
+    #[arg(long, value_name = "SECONDS", default_value_t = 1.0, value_parser = seconds)]
+    pub time: f64,
     /// The report
     #[arg(
         short = 'o',
@@ -91,6 +106,14 @@ pub struct CompareOptions {
     /// The threads.
     #[command(flatten)]
     pub threads: Threads,
+}
+
+/// A time budget in seconds: finite and positive.
+fn seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
+        _ => Err(format!("expected a positive number of seconds, got '{s}'")),
+    }
 }
 
 /// The paper maps, then what of `data` is present.
@@ -188,7 +211,7 @@ pub fn export_cases(cases: &[Case]) -> String {
 }
 
 /// Runs every bppt method with seeds `1..=seeds` on every case, gathered in order.
-fn run_all(cases: &[Case], seeds: u64) -> Result<Vec<Outcome>, String> {
+fn run_all(cases: &[Case], seeds: u64, round: usize) -> Result<Vec<Outcome>, String> {
     let tasks: Vec<(usize, Mode, u64)> = (0..cases.len())
         .flat_map(|c| {
             MODES
@@ -215,6 +238,7 @@ fn run_all(cases: &[Case], seeds: u64) -> Result<Vec<Outcome>, String> {
             let found = p.status == Status::Found;
             Ok(Outcome {
                 case,
+                round,
                 planner: mode.name().into(),
                 found,
                 length: p.stats.length,
@@ -225,37 +249,6 @@ fn run_all(cases: &[Case], seeds: u64) -> Result<Vec<Outcome>, String> {
             })
         })
         .collect()
-}
-
-/// OMPL's runs from the harness's JSON lines (`{"case", "planner", "seed", "found", "length",
-/// "ms", "vertices"}`), matched to the cases by id.
-fn read_ompl(path: &str, cases: &[Case]) -> Result<Vec<Outcome>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
-    let mut out = Vec::new();
-    for (i, line) in text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty())
-    {
-        let v: Value = serde_json::from_str(line).map_err(|e| format!("{path}:{}: {e}", i + 1))?;
-        let field = |k: &str| v.get(k).ok_or(format!("{path}:{}: no '{k}'", i + 1));
-        let id = field("case")?.as_str().unwrap_or_default();
-        let Some(case) = cases.iter().position(|c| c.id == id) else {
-            continue; // a case of another run (other --scenarios): not in this table
-        };
-        out.push(Outcome {
-            case,
-            planner: format!("ompl {}", field("planner")?.as_str().unwrap_or("?")),
-            found: field("found")?.as_bool().unwrap_or(false),
-            length: field("length")?.as_f64().unwrap_or(0.0),
-            // Given by the planners whose curves have a bound (Dubins: 1 / radius).
-            max_curvature: v.get("max_curvature").and_then(Value::as_f64),
-            certified: false,
-            ms: field("ms")?.as_f64().unwrap_or(f64::NAN),
-            used: field("vertices")?.as_u64().unwrap_or(0) as usize,
-        });
-    }
-    Ok(out)
 }
 
 fn median(v: &mut [f64]) -> Option<f64> {
@@ -312,17 +305,20 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
     for g in groups {
         let n_cases = cases.iter().filter(|c| c.group == g).count();
         for p in &planners {
-            let rs: Vec<&Outcome> = runs
+            let all: Vec<&Outcome> = runs
                 .iter()
                 .filter(|r| cases[r.case].group == g && &r.planner == p)
                 .collect();
+            // Counts and lengths of the first round (the later ones repeat its plans), times
+            // of every round.
+            let rs: Vec<&Outcome> = all.iter().copied().filter(|r| r.round == 0).collect();
             if rs.is_empty() {
                 continue;
             }
             let found: Vec<&&Outcome> = rs.iter().filter(|r| r.found).collect();
             let mut ratio: Vec<f64> = found.iter().map(|r| r.length / best[r.case]).collect();
             let mut kappa: Vec<f64> = found.iter().filter_map(|r| r.max_curvature).collect();
-            let mut ms: Vec<f64> = rs.iter().map(|r| r.ms).collect();
+            let mut ms: Vec<f64> = all.iter().map(|r| r.ms).collect();
             let mut used: Vec<f64> = found.iter().map(|r| r.used as f64).collect();
             let certified = rs.iter().filter(|r| r.certified).count();
             let _ = writeln!(
@@ -413,10 +409,16 @@ pub fn experiment_compare(opts: &CompareOptions) -> Result<(), String> {
         eprintln!("bppt: wrote {} cases to {path}", cases.len());
         return Ok(());
     }
-    let mut runs = run_all(&cases, opts.seeds)?;
-    if let Some(path) = &opts.ompl {
-        runs.extend(read_ompl(path, &cases)?);
-    }
+    let runs = match &opts.harness {
+        Some(harness) => ompl::alternate(opts, harness, &cases)?,
+        None => {
+            let mut runs = run_all(&cases, opts.seeds, 0)?;
+            if let Some(path) = &opts.ompl {
+                runs.extend(ompl::read(path, &cases)?);
+            }
+            runs
+        }
+    };
     let md = report(opts, &cases, &runs);
     std::fs::write(&opts.out, md).map_err(|e| format!("cannot write {}: {e}", opts.out))?;
     eprintln!("bppt: wrote {}", opts.out);
@@ -424,7 +426,19 @@ pub fn experiment_compare(opts: &CompareOptions) -> Result<(), String> {
 }
 
 fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
-    let ompl = if opts.ompl.is_some() {
+    let interleaved = if opts.harness.is_some() {
+        format!(
+            " The two sides were measured in {} rounds that alternate: in each, OMPL's \
+             first-solution planners (RRT-Connect in its four set-ups, PRM) ran on every case \
+             and seed, then every bppt method; the table's counts and lengths are the first \
+             round's (the later ones plan the same), its plan times the medians over every \
+             round. RRT* and BIT* ran once.",
+            opts.rounds
+        )
+    } else {
+        String::new()
+    };
+    let ompl = if opts.ompl.is_some() || opts.harness.is_some() {
         "OMPL's rows were measured in the same session on this machine by `scripts/bench-ompl.sh` \
          (its C++ harness `bench/ompl/` plans on the same rectangles, with the same exact \
          segment test, under a time budget per run; it reports plan time including the \
@@ -439,8 +453,11 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
          vehicle's 5 m turning radius, eight start and goal headings (bppt leaves both free), \
          OMPL's Dubins motion validator checking a state every 0.5 m, then the simplification; \
          its curve then checked every 5 cm, untimed, and counted only if clear)."
+            .to_string()
+            + &interleaved
     } else {
         "No OMPL rows: run `scripts/bench-ompl.sh` to measure OMPL's planners on the same maps."
+            .to_string()
     };
     format!(
         "# B-PPT beside its peers\n\n\
@@ -468,9 +485,16 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
         opts.seeds,
         opts.scenarios,
         opts.images,
-        opts.ompl
-            .as_ref()
-            .map_or(String::new(), |p| format!(" --ompl {p}")),
+        match (&opts.ompl, &opts.harness) {
+            (Some(p), _) => format!(" --ompl {p}"),
+            (None, Some(h)) => format!(
+                " --harness {} --rounds {} --time {}",
+                h.display(),
+                opts.rounds,
+                opts.time
+            ),
+            (None, None) => String::new(),
+        },
         if cfg!(debug_assertions) {
             "debug"
         } else {
