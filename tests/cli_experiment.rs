@@ -257,7 +257,8 @@ fn the_comparison_alternates_rounds_with_the_harness_and_runs_the_anytime_planne
              n=$(wc -l < {log})\n\
              case \"$9\" in\n\
              RRTstar*) echo '{{\"case\":\"paper-area-1\",\"planner\":\"RRTstar\",\"seed\":'$3',\"found\":true,\"length\":240.0,\"ms\":1000.0,\"vertices\":20}}' ;;\n\
-             *) echo '{{\"case\":\"paper-area-1\",\"planner\":\"RRTConnect\",\"seed\":'$3',\"found\":true,\"length\":250.0,\"ms\":'$n',\"vertices\":9}}' ;;\n\
+             *) echo '{{\"case\":\"paper-area-1\",\"planner\":\"RRTConnect\",\"seed\":'$3',\"found\":true,\"length\":250.0,\"ms\":'$n',\"vertices\":9}}'\n\
+                echo '{{\"case\":\"paper-area-1\",\"planner\":\"DubinsRRTConnect+simplify\",\"seed\":'$3',\"found\":false,\"length\":0,\"ms\":null,\"vertices\":0,\"crashed\":true}}' ;;\n\
              esac\n",
             log = log.display()
         ),
@@ -334,6 +335,13 @@ fn the_comparison_alternates_rounds_with_the_harness_and_runs_the_anytime_planne
         "the median time over the rounds' 1, 2 and 3 ms: {rrtc:?}"
     );
     assert_eq!(row("ompl RRTstar")[3], "1/1");
+    // A run the harness reports as crashed: not found, and no time.
+    let crashed = row("ompl DubinsRRTConnect+simplify");
+    assert_eq!(
+        (crashed[3].as_str(), crashed[7].as_str()),
+        ("0/1", "–"),
+        "{crashed:?}"
+    );
     assert_eq!(row("certified")[3], "1/1", "bppt's runs counted once too");
     assert!(md.contains("in 3 rounds that alternate"), "{md}");
     // A harness that fails, and a budget that is not a time, are refused by name.

@@ -35,6 +35,9 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -345,7 +348,25 @@ int main(int argc, char **argv) {
     }
     const std::vector<std::string> planners = {"RRTConnect", "RRTConnect+simplify", "RRTConnect+simplify@0.5m", "PRM", "RRTstar", "BITstar"};
     for (const Case &c : cases) {
-        if (wanted("DubinsRRTConnect+simplify")) dubins_run(c, radius, seed, budget);
+        if (wanted("DubinsRRTConnect+simplify")) {
+            // OMPL 1.5.2's Dubins space can fail one of its own assertions (`dubinsLSL`'s
+            // `fabs(p * sin(alpha + t) + ca - cb) < 2 * DUBINS_EPS`) on some draws and abort: the
+            // run goes in a child process, and a run that dies is reported as crashed, not found,
+            // without a time.
+            std::cout.flush();
+            pid_t child = fork();
+            if (child == 0) {
+                dubins_run(c, radius, seed, budget);
+                std::cout.flush();
+                _exit(0);
+            }
+            int status = 0;
+            if (child < 0 || waitpid(child, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+                std::cout << "{\"case\":\"" << c.id << "\",\"planner\":\"DubinsRRTConnect+simplify\",\"seed\":" << seed
+                          << ",\"found\":false,\"length\":0,\"ms\":null,\"vertices\":0,\"crashed\":true,\"budget_s\":"
+                          << budget << "}" << std::endl;
+            }
+        }
         for (const std::string &name : planners) {
             if (!wanted(name)) continue;
             auto space = std::make_shared<ob::RealVectorStateSpace>(2);

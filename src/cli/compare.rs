@@ -318,7 +318,8 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
             let found: Vec<&&Outcome> = rs.iter().filter(|r| r.found).collect();
             let mut ratio: Vec<f64> = found.iter().map(|r| r.length / best[r.case]).collect();
             let mut kappa: Vec<f64> = found.iter().filter_map(|r| r.max_curvature).collect();
-            let mut ms: Vec<f64> = all.iter().map(|r| r.ms).collect();
+            // A run without a time (the harness's crashed runs) counts as not found, untimed.
+            let mut ms: Vec<f64> = all.iter().map(|r| r.ms).filter(|t| t.is_finite()).collect();
             let mut used: Vec<f64> = found.iter().map(|r| r.used as f64).collect();
             let certified = rs.iter().filter(|r| r.certified).count();
             let _ = writeln!(
@@ -358,6 +359,7 @@ fn ratios(cases: &[Case], runs: &[Outcome]) -> String {
             .iter()
             .filter(|r| r.case == c && r.planner == p)
             .map(|r| r.ms)
+            .filter(|t| t.is_finite())
             .collect();
         median(&mut ms)
     };
@@ -452,7 +454,9 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
          bounded curvature: RRT-Connect in OMPL's Dubins state space with the default \
          vehicle's 5 m turning radius, eight start and goal headings (bppt leaves both free), \
          OMPL's Dubins motion validator checking a state every 0.5 m, then the simplification; \
-         its curve then checked every 5 cm, untimed, and counted only if clear)."
+         its curve then checked every 5 cm, untimed, and counted only if clear; a run that \
+         OMPL 1.5.2 aborts on one of its Dubins space's own assertions runs in a child process \
+         and counts as not found, untimed)."
             .to_string()
             + &interleaved
     } else {
