@@ -74,18 +74,20 @@ pub fn alternate(
         Ok(out)
     };
     let result = (|| {
-        let mut runs = Vec::new();
+        // bppt's runs first, then OMPL's, as the table lists them.
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
         for round in 0..opts.rounds as usize {
             eprintln!("bppt: round {} of {}", round + 1, opts.rounds);
-            runs.extend(ompl(FIRST_SOLUTION, round)?);
-            runs.extend(run_all(cases, opts.seeds, round)?);
+            theirs.extend(ompl(FIRST_SOLUTION, round)?);
+            ours.extend(run_all(cases, opts.seeds, round)?);
         }
         eprintln!(
             "bppt: OMPL's anytime planners ({ANYTIME}), {} s a run",
             opts.time
         );
-        runs.extend(ompl(ANYTIME, 0)?);
-        Ok(runs)
+        theirs.extend(ompl(ANYTIME, 0)?);
+        ours.append(&mut theirs);
+        Ok(ours)
     })();
     let _ = std::fs::remove_file(&file);
     result
