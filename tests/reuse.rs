@@ -150,4 +150,10 @@ fn kept_roadmaps_plan_exactly_as_fresh_ones_while_the_ends_move() {
         }
     }
     assert!(detours > 20, "the roadmap was searched: {detours} plans");
+    // And the roadmaps were kept: most plans after a map's first found theirs.
+    assert!(
+        planner.roadmap_hits() > 40,
+        "kept roadmaps used: {}",
+        planner.roadmap_hits()
+    );
 }

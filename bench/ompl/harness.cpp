@@ -208,8 +208,8 @@ static std::pair<bool, double> solve_timed(og::SimpleSetup &ss, double budget, b
 }
 
 // One run's JSON line; `max_curvature` only for planners whose curves have a bound (< 0: none).
-static void print_run(const Case &c, const std::string &name, unsigned long seed, bool found, double length,
-                      double ms, size_t vertices, double budget, double max_curvature = -1) {
+static std::string run_line(const Case &c, const std::string &name, unsigned long seed, bool found, double length,
+                            double ms, size_t vertices, double budget, double max_curvature = -1) {
     std::ostringstream line;
     line.precision(10);
     line << "{\"case\":\"" << c.id << "\",\"planner\":\"" << name << "\",\"seed\":" << seed
@@ -217,7 +217,12 @@ static void print_run(const Case &c, const std::string &name, unsigned long seed
          << ",\"vertices\":" << vertices;
     if (max_curvature >= 0) line << ",\"max_curvature\":" << max_curvature;
     line << ",\"budget_s\":" << budget << "}";
-    std::cout << line.str() << std::endl;
+    return line.str();
+}
+
+static void print_run(const Case &c, const std::string &name, unsigned long seed, bool found, double length,
+                      double ms, size_t vertices, double budget) {
+    std::cout << run_line(c, name, seed, found, length, ms, vertices, budget) << std::endl;
 }
 
 // The map's area as the bounds of a state space's x and y.
@@ -228,9 +233,8 @@ static ob::RealVectorBounds area_bounds(const World &w) {
     return bounds;
 }
 
-// OMPL's Dubins RRT-Connect with simplification (see the top of the file); writes the run's
-// JSON line.
-static void dubins_run(const Case &c, double radius, unsigned long seed, double budget) {
+// OMPL's Dubins RRT-Connect with simplification (see the top of the file); the run's JSON line.
+static std::string dubins_run(const Case &c, double radius, unsigned long seed, double budget) {
     const std::string name = "DubinsRRTConnect+simplify";
     auto space = std::make_shared<ob::DubinsStateSpace>(radius);
     space->setBounds(area_bounds(c.world));
@@ -275,7 +279,7 @@ static void dubins_run(const Case &c, double radius, unsigned long seed, double 
             found = w->point_free(x, y);
         }
     }
-    print_run(c, name, seed, found, length, ms, vertices, budget, 1.0 / radius);
+    return run_line(c, name, seed, found, length, ms, vertices, budget, 1.0 / radius);
 }
 
 // Motions checked exactly, as bppt's World::segment_free does (not by sampling at a resolution).
@@ -337,6 +341,17 @@ int main(int argc, char **argv) {
     auto wanted = [&only](const std::string &name) {
         return only.empty() || only.find("," + name + ",") != std::string::npos;
     };
+    const std::vector<std::string> planners = {"RRTConnect", "RRTConnect+simplify", "RRTConnect+simplify@0.5m", "PRM", "RRTstar", "BITstar"};
+    for (size_t from = 1; from < only.size();) {
+        size_t to = only.find(',', from);
+        std::string name = only.substr(from, to - from);
+        if (!name.empty() && name != "DubinsRRTConnect+simplify" &&
+            std::find(planners.begin(), planners.end(), name) == planners.end()) {
+            std::cerr << "harness: unknown planner '" << name << "'\n";
+            return 2;
+        }
+        from = to + 1;
+    }
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed);  // before any planner draws (one process per seed)
     std::vector<Case> cases;
@@ -346,18 +361,22 @@ int main(int argc, char **argv) {
         std::cerr << "harness: " << e.what() << "\n";
         return 2;
     }
-    const std::vector<std::string> planners = {"RRTConnect", "RRTConnect+simplify", "RRTConnect+simplify@0.5m", "PRM", "RRTstar", "BITstar"};
     for (const Case &c : cases) {
         if (wanted("DubinsRRTConnect+simplify")) {
             // OMPL 1.5.2's Dubins space can fail one of its own assertions (`dubinsLSL`'s
             // `fabs(p * sin(alpha + t) + ca - cb) < 2 * DUBINS_EPS`) on some draws and abort: the
             // run goes in a child process, and a run that dies is reported as crashed, not found,
             // without a time.
+            // The line is printed once the run and its check are over (an abort on the way prints
+            // nothing), and a child that hangs is stopped well past the budget. (The child's
+            // first writes to pages it shares with the parent fault them in, inside its timed
+            // solve: a small cost on OMPL's side.)
             std::cout.flush();
             pid_t child = fork();
             if (child == 0) {
-                dubins_run(c, radius, seed, budget);
-                std::cout.flush();
+                alarm(static_cast<unsigned>(std::ceil(budget)) + 30);
+                std::string line = dubins_run(c, radius, seed, budget);
+                std::cout << line << std::endl;
                 _exit(0);
             }
             int status = 0;

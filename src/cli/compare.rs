@@ -286,7 +286,7 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
         .map(|c| {
             cases[c].optimum.unwrap_or_else(|| {
                 runs.iter()
-                    .filter(|r| r.case == c && r.found)
+                    .filter(|r| r.case == c && r.found && r.round == 0)
                     .map(|r| r.length)
                     .fold(f64::INFINITY, f64::min)
             })
@@ -309,8 +309,8 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
                 .iter()
                 .filter(|r| cases[r.case].group == g && &r.planner == p)
                 .collect();
-            // Counts and lengths of the first round (the later ones repeat its plans), times
-            // of every round.
+            // Counts and lengths of the first round (bppt's later rounds plan the same; OMPL's
+            // may differ where a time budget or a thread decides), times of every round.
             let rs: Vec<&Outcome> = all.iter().copied().filter(|r| r.round == 0).collect();
             if rs.is_empty() {
                 continue;
@@ -433,8 +433,8 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
             " The two sides were measured in {} rounds that alternate: in each, OMPL's \
              first-solution planners (RRT-Connect in its four set-ups, PRM) ran on every case \
              and seed, then every bppt method; the table's counts and lengths are the first \
-             round's (the later ones plan the same), its plan times the medians over every \
-             round. RRT* and BIT* ran once.",
+             round's (bppt's later rounds plan the same), its plan times the medians over \
+             every round. RRT* and BIT* ran once.",
             opts.rounds
         )
     } else {

@@ -7,11 +7,16 @@
 use crate::geometry::point::Point;
 use crate::planner::neighbours::PointGrid;
 use crate::world::collision::World;
-use std::cell::RefCell;
 use std::ops::Range;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Most roadmaps kept: one per margin the search tries, and a few more for other vehicles.
 const KEPT: usize = 8;
+
+/// Most roadmap nodes kept in all (about 40 bytes each): a request for millions of positions
+/// plans as always, but its roadmaps are not kept.
+const KEPT_NODES: usize = 1_000_000;
 
 /// One margin's roadmap, start and goal loose.
 #[derive(Debug)]
@@ -74,32 +79,59 @@ impl Corners {
 /// The kept roadmaps of a [`crate::Planner`].
 #[derive(Debug, Default)]
 pub struct Roadmaps {
-    kept: RefCell<Vec<Roadmap>>,
+    kept: Mutex<Vec<Roadmap>>,
+    /// Plans that found their roadmap kept.
+    hits: AtomicUsize,
 }
 
 impl Roadmaps {
     /// The kept roadmap of `world` (same obstacles, area and clearance) on `free`, taken out
     /// until [`Roadmaps::put`] gives it back, or one built by `build`.
     pub fn take(&self, world: &World, free: &[Point], build: impl FnOnce() -> Roadmap) -> Roadmap {
-        let mut kept = self.kept.borrow_mut();
-        match kept
-            .iter()
-            .position(|r| r.world.same_as(world) && r.free == free)
-        {
-            Some(i) => kept.remove(i),
+        let found = {
+            let mut kept = self.kept();
+            kept.iter()
+                .position(|r| r.world.same_as(world) && r.free == free)
+                .map(|i| kept.remove(i))
+        };
+        match found {
+            Some(r) => {
+                self.hits.fetch_add(1, Ordering::Relaxed);
+                r
+            }
             None => build(),
         }
     }
 
-    /// Keeps `roadmap` (the most recent first), dropping the oldest past [`KEPT`].
+    /// Keeps `roadmap` (the most recent first), dropping the oldest past [`KEPT`] roadmaps
+    /// or [`KEPT_NODES`] nodes.
     pub fn put(&self, roadmap: Roadmap) {
-        let mut kept = self.kept.borrow_mut();
+        let mut kept = self.kept();
         kept.insert(0, roadmap);
-        kept.truncate(KEPT);
+        let mut nodes = 0;
+        let keep = kept
+            .iter()
+            .take(KEPT)
+            .take_while(|r| {
+                nodes += r.grid.points().len();
+                nodes <= KEPT_NODES
+            })
+            .count();
+        kept.truncate(keep);
     }
 
     /// Forgets every roadmap (the obstacles changed).
     pub fn clear(&self) {
-        self.kept.borrow_mut().clear();
+        self.kept().clear();
+    }
+
+    /// How many plans found their roadmap kept, so far.
+    pub fn hits(&self) -> usize {
+        self.hits.load(Ordering::Relaxed)
+    }
+
+    /// The list (a plan that panicked while holding it left it as it was: still usable).
+    fn kept(&self) -> std::sync::MutexGuard<'_, Vec<Roadmap>> {
+        self.kept.lock().unwrap_or_else(|e| e.into_inner())
     }
 }

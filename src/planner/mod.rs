@@ -73,9 +73,12 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
 
 /// A planner that keeps the obstacle index of the last map it planned on, so that the next
 /// plan on the same obstacles (a new start, goal, seed or vehicle, as while the page's user
-/// drags the start) does not build it again. Its plans are exactly those of [`plan`]: the
-/// index is a pure function of the obstacles, the area, the clearance and the altitude, and
-/// it is rebuilt when any of them changes or a request needs it to reach farther.
+/// drags the start) does not build it again, and the certified search's roadmaps on them
+/// ([`kept`]: the positions and obstacle corners of each margin, whose start and goal are
+/// moved). Its plans are exactly those of [`plan`]: the index is a pure function of the
+/// obstacles, the area, the clearance and the altitude, and it is rebuilt when any of them
+/// changes or a request needs it to reach farther; a roadmap is kept for one world and one
+/// set of positions.
 #[derive(Debug, Default)]
 pub struct Planner {
     kept: Option<(ObstacleKey, World)>,
@@ -147,6 +150,12 @@ impl ObstacleKey {
 }
 
 impl Planner {
+    /// How many plans so far found their roadmap kept (for tests and benchmarks).
+    #[doc(hidden)]
+    pub fn roadmap_hits(&self) -> usize {
+        self.roadmaps.hits()
+    }
+
     /// Plans like [`plan`], reusing the kept obstacle index when the map's obstacles are the
     /// same.
     pub fn plan(&mut self, map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {

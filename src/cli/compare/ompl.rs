@@ -6,6 +6,7 @@
 use super::{Case, CompareOptions, Outcome, export_cases, run_all};
 use bppt::PlanRequest;
 use serde_json::Value;
+use std::io::Write;
 use std::path::Path;
 use std::process::Command;
 
@@ -61,8 +62,13 @@ pub fn alternate(
     harness: &Path,
     cases: &[Case],
 ) -> Result<Vec<Outcome>, String> {
+    // A new file of this process's (not one that was there, nor a link someone left there).
     let file = std::env::temp_dir().join(format!("bppt-compare-{}.txt", std::process::id()));
-    std::fs::write(&file, export_cases(cases))
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&file)
+        .and_then(|mut f| f.write_all(export_cases(cases).as_bytes()))
         .map_err(|e| format!("cannot write {}: {e}", file.display()))?;
     let ompl = |planners: &str, round: usize| -> Result<Vec<Outcome>, String> {
         let mut out = Vec::new();
@@ -74,7 +80,7 @@ pub fn alternate(
         Ok(out)
     };
     let result = (|| {
-        // bppt's runs first, then OMPL's, as the table lists them.
+        // Each round runs OMPL's planners, then bppt's; the rows list bppt's first.
         let (mut ours, mut theirs) = (Vec::new(), Vec::new());
         for round in 0..opts.rounds as usize {
             eprintln!("bppt: round {} of {}", round + 1, opts.rounds);
