@@ -360,3 +360,81 @@ fn the_comparison_alternates_rounds_with_the_harness_and_runs_the_anytime_planne
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `bppt bench --scenarios` keeps the planner (its obstacle index and roadmaps) from line to
+/// line; `--cold` starts a new one for every line. The plans are the same either way: only
+/// the times may differ.
+#[test]
+fn the_scenario_bench_plans_the_same_lines_warm_and_cold() {
+    let dir = scratch("scen");
+    // A 40 x 30 cell street grid: two blocks and a wall with a gap, 2 m cells.
+    let mut rows = vec![vec![b'.'; 40]; 30];
+    for (x0, y0, x1, y1) in [(5, 5, 14, 12), (20, 16, 30, 25), (33, 0, 34, 21)] {
+        for row in rows.iter_mut().take(y1 + 1).skip(y0) {
+            for c in row.iter_mut().take(x1 + 1).skip(x0) {
+                *c = b'@';
+            }
+        }
+    }
+    let grid: Vec<String> = rows
+        .iter()
+        .map(|r| String::from_utf8(r.clone()).unwrap())
+        .collect();
+    let map = dir.join("t.map");
+    std::fs::write(
+        &map,
+        format!(
+            "type octile\nheight 30\nwidth 40\nmap\n{}\n",
+            grid.join("\n")
+        ),
+    )
+    .unwrap();
+    let scen = dir.join("t.map.scen");
+    std::fs::write(
+        &scen,
+        "version 1\n\
+         0\tt.map\t40\t30\t1\t1\t38\t28\t45.0\n\
+         0\tt.map\t40\t30\t2\t27\t38\t2\t40.0\n\
+         0\tt.map\t40\t30\t17\t2\t18\t27\t30.0\n",
+    )
+    .unwrap();
+    let bench = |extra: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
+            .args(["bench", "--scenarios", map.to_str().unwrap()])
+            .args(["--scen", scen.to_str().unwrap(), "--count", "3"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let (warm, cold) = (bench(&[]), bench(&["--cold"]));
+    assert!(
+        warm.contains("# roadmaps: kept from line to line"),
+        "{warm}"
+    );
+    assert!(warm.contains("# obstacle index: built 1 time(s)"), "{warm}");
+    assert!(
+        cold.contains("# roadmaps: built in every plan (--cold)"),
+        "{cold}"
+    );
+    assert!(cold.contains("# obstacle index: built 3 time(s)"), "{cold}");
+    // Every column but the plan time, line by line.
+    let plans = |text: &str| -> Vec<String> {
+        text.lines()
+            .filter(|l| {
+                l.starts_with("| ") && !l.starts_with("| line") && !l.starts_with("| median")
+            })
+            .map(|l| l.rsplitn(3, '|').nth(2).unwrap().to_string())
+            .collect()
+    };
+    let (w, c) = (plans(&warm), plans(&cold));
+    assert_eq!(w.len(), 3, "{warm}");
+    assert!(w.iter().all(|l| l.contains("| found | yes |")), "{warm}");
+    assert_eq!(w, c);
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -50,6 +50,11 @@ pub struct BenchArgs {
     /// Scenario lines, spread evenly over the file
     #[arg(long, value_name = "N", default_value_t = 20, requires = "scenarios")]
     count: usize,
+    /// A new planner for every scenario line: each plan builds the certified search's
+    /// roadmaps (by default they are kept from line to line, as while the page's start and
+    /// goal are dragged; the obstacle index is prepared before the clock either way)
+    #[arg(long, requires = "scenarios")]
+    cold: bool,
     #[command(flatten)]
     plan: PlanOptions,
     #[command(flatten)]
@@ -147,6 +152,9 @@ fn cmd_bench_scenarios(args: &BenchArgs, map_path: &str, scen_path: &str) -> Res
     let mut runs = Vec::new();
     let mut planner = bppt::Planner::default();
     for s in scenarios::spread(&all, args.count) {
+        if args.cold {
+            planner = bppt::Planner::default();
+        }
         runs.push(
             scenarios::run_scenario(&mut planner, &map_text, s, args.cell, &request, &clock)
                 .map_err(|e| format!("{scen_path} line {}: {e}", s.line))?,
@@ -167,6 +175,14 @@ fn cmd_bench_scenarios(args: &BenchArgs, map_path: &str, scen_path: &str) -> Res
         "# obstacle index: built {} time(s), {:.2} ms the first, before the plans it serves (not in plan ms)",
         builds.len(),
         builds.first().copied().unwrap_or(0.0)
+    );
+    out!(
+        "# roadmaps: {}",
+        if args.cold {
+            "built in every plan (--cold)"
+        } else {
+            "kept from line to line (a map's first plan builds them, in its time)"
+        }
     );
     out!("{}", scenarios::table(&runs));
     Ok(())
