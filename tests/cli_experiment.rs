@@ -53,6 +53,22 @@ fn without_times(mut v: Value) -> Value {
     v
 }
 
+/// Runs bppt with `args` in the project's folder and returns its output, which must be a
+/// success.
+fn bppt_ok(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("bppt-experiment-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
@@ -156,27 +172,10 @@ fn an_unknown_experiment_is_a_one_line_error() {
 fn the_comparison_exports_the_maps_for_ompl_and_reads_its_results_back() {
     let dir = scratch("compare");
     let bppt = |args: &[&str]| {
-        let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .args([
-                "experiment",
-                "compare",
-                "--seeds",
-                "1",
-                "--scenarios",
-                "1",
-                "--images",
-                "1",
-            ])
-            .args(["--data", "/nonexistent"]) // the paper maps only: the test must not need data
-            .args(args)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let common = ["experiment", "compare", "--seeds", "1", "--scenarios", "1"];
+        // The paper maps only: the test must not need data.
+        let data = ["--images", "1", "--data", "/nonexistent"];
+        bppt_ok(&[&common[..], &data, args].concat());
     };
     let cases = dir.join("cases.txt");
     bppt(&["--export-cases", cases.to_str().unwrap()]);
@@ -244,6 +243,8 @@ fn the_comparison_exports_the_maps_for_ompl_and_reads_its_results_back() {
 /// `--harness` runs OMPL's harness from the comparison itself, in rounds alternating with
 /// bppt's runs: here a stand-in harness that logs how it was called and reports one run per
 /// call, its time the call's number, so the table's median shows every round was counted.
+/// (A shell script stands in: Unix only.)
+#[cfg(unix)]
 #[test]
 fn the_comparison_alternates_rounds_with_the_harness_and_runs_the_anytime_planners_once() {
     let dir = scratch("harness");
@@ -398,19 +399,10 @@ fn the_scenario_bench_plans_the_same_lines_warm_and_cold() {
          0\tt.map\t40\t30\t17\t2\t18\t27\t30.0\n",
     )
     .unwrap();
+    let (map, scen) = (map.to_str().unwrap(), scen.to_str().unwrap());
     let bench = |extra: &[&str]| {
-        let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
-            .args(["bench", "--scenarios", map.to_str().unwrap()])
-            .args(["--scen", scen.to_str().unwrap(), "--count", "3"])
-            .args(extra)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        String::from_utf8(out.stdout).unwrap()
+        let args = ["bench", "--scenarios", map, "--scen", scen, "--count", "3"];
+        bppt_ok(&[&args[..], extra].concat())
     };
     let (warm, cold) = (bench(&[]), bench(&["--cold"]));
     assert!(
