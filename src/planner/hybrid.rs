@@ -39,6 +39,11 @@ pub const EXPANSION_BUDGET: usize = 200_000;
 /// turning on the way out: [`crate::planner::search`]).
 pub const RESCUE_BUDGET: usize = EXPANSION_BUDGET / 8;
 
+/// Most poses the heading search's first try expands before the rescues have their turn
+/// (where they find nothing either, it runs again with the whole [`EXPANSION_BUDGET`]): a start
+/// in a pocket is then rescued in tens of milliseconds, not after the whole budget.
+pub const FIRST_TRY_BUDGET: usize = EXPANSION_BUDGET / 4;
+
 /// Most cells along the longer side of the area for the guiding distance grid.
 const GUIDE_CELLS: f64 = 512.0;
 

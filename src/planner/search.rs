@@ -18,7 +18,8 @@
 use crate::geometry::point::Point;
 use crate::planner::flyable::{FlyableFit, RADIUS_SAFETY, TooTight, fit_flyable};
 use crate::planner::hybrid::{
-    CHORD_TURN, EXPANSION_BUDGET, Guide, RESCUE_BUDGET, Unreached, guide_for, heading_search,
+    CHORD_TURN, EXPANSION_BUDGET, FIRST_TRY_BUDGET, Guide, RESCUE_BUDGET, Unreached, guide_for,
+    heading_search,
 };
 use crate::planner::kept::{Roadmap, Roadmaps};
 use crate::planner::neighbours::PointGrid;
@@ -252,6 +253,11 @@ impl Search<'_> {
     /// proof world grown by the search's chords' sagitta and a skin, then the flyable fit of
     /// its polygon (whose fillets are the search's arcs).
     pub(super) fn turning(&self) -> Option<Found> {
+        self.turning_within(FIRST_TRY_BUDGET)
+    }
+
+    /// [`Search::turning`] with a first try of at most `first_try` expansions.
+    fn turning_within(&self, first_try: usize) -> Option<Found> {
         let radius = RADIUS_SAFETY / self.kappa_max;
         let sagitta = radius * CHORD_TURN.powi(2) / 8.0;
         let grown = self
@@ -263,43 +269,50 @@ impl Search<'_> {
             self.proof_world
         };
         let mut expansions = 0;
-        // A path from the heading search's pose lattice fitted; `Err(sealed)` without one.
+        // A path from the heading search's pose lattice fitted, or why there is none.
         let (start, goal) = (self.map.start, self.map.goal);
-        let mut fitted = |world: &World, turn_at_start, from_goal, budget, guide: &Guide| {
-            let (a, b) = if from_goal {
-                (goal, start)
-            } else {
-                (start, goal)
+        let mut fitted =
+            |world: &World, turn_at_start, from_goal, budget, guide: &Guide| {
+                let (a, b) = if from_goal {
+                    (goal, start)
+                } else {
+                    (start, goal)
+                };
+                let found = heading_search(world, a, b, radius, turn_at_start, budget, guide)
+                    .map_err(|e| match e {
+                        Unreached::Sealed => Miss::Sealed,
+                        Unreached::OutOfBudget => Miss::OutOfBudget,
+                    })?;
+                expansions += found.expansions;
+                let mut polygon = found.polygon;
+                if from_goal {
+                    polygon.reverse();
+                }
+                let fit = fit_flyable(
+                    &polygon,
+                    self.degree,
+                    self.kappa_max,
+                    self.proof_world,
+                    self.world,
+                );
+                if fit.is_ok() {
+                    Ok((polygon, fit))
+                } else {
+                    Err(Miss::Unfit)
+                }
             };
-            let found = heading_search(world, a, b, radius, turn_at_start, budget, guide)
-                .map_err(|e| e == Unreached::Sealed)?;
-            expansions += found.expansions;
-            let mut polygon = found.polygon;
-            if from_goal {
-                polygon.reverse();
-            }
-            let fit = fit_flyable(
-                &polygon,
-                self.degree,
-                self.kappa_max,
-                self.proof_world,
-                self.world,
-            );
-            if fit.is_ok() {
-                Ok((polygon, fit))
-            } else {
-                Err(false)
-            }
-        };
         // Leaving the start along a straight first. Where that finds no curve, a cubic (which
         // can follow an arc from its clamped end) may leave the start on a turn, or reach the
         // goal on one (searched from the goal, then reversed), in a world grown less (a start in
         // a pocket has centimetres to spare): by the chords' sagitta, then by nothing, the fit
         // proving the curve as always. Where every pose the start reaches was expanded (the
         // start is sealed in on the lattice), the search from the goal is not tried: it would
-        // spend its whole budget in the open.
+        // spend its whole budget in the open. The first try stops at a part of the budget so
+        // that the rescues come early, and runs again with the whole of it where they fail.
         let guide = guide_for(world, start, goal, radius);
-        let mut result = fitted(world, false, false, EXPANSION_BUDGET, &guide).ok();
+        let first = fitted(world, false, false, first_try, &guide);
+        let out_of_budget = matches!(first, Err(Miss::OutOfBudget));
+        let mut result = first.ok();
         if result.is_none() && self.degree == 3 {
             let thin = self.world.grown(self.proof_world.clearance() + sagitta);
             // The first search's guide serves the thinner worlds too, unless it walled the
@@ -315,8 +328,8 @@ impl Search<'_> {
             for w in [&thin, self.proof_world] {
                 result = match fitted(w, true, false, RESCUE_BUDGET, forward) {
                     Ok(r) => Some(r),
-                    Err(true) => None,
-                    Err(false) => {
+                    Err(Miss::Sealed) => None,
+                    Err(_) => {
                         let g =
                             backward.get_or_insert_with(|| guide_for(&thin, goal, start, radius));
                         fitted(w, true, true, RESCUE_BUDGET, g).ok()
@@ -326,6 +339,9 @@ impl Search<'_> {
                     break;
                 }
             }
+        }
+        if result.is_none() && out_of_budget {
+            result = fitted(world, false, false, EXPANSION_BUDGET, &guide).ok();
         }
         let (polygon, fit) = result?;
         Some(Found {
@@ -371,6 +387,17 @@ impl Search<'_> {
             heading_expansions: 0,
         }
     }
+}
+
+/// Why a heading search gave no flyable curve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Miss {
+    /// It expanded every pose the start reaches.
+    Sealed,
+    /// It spent its budget.
+    OutOfBudget,
+    /// It found a path the fit could not fly.
+    Unfit,
 }
 
 /// The margin that leaves room for the turns of a vehicle with curvature bound `kappa_max`.
@@ -489,6 +516,40 @@ mod tests {
             len > optimum * 0.98 && len < optimum * 1.03,
             "{len} vs {optimum}"
         );
+    }
+
+    #[test]
+    fn a_first_try_out_of_budget_runs_again_with_the_whole_budget() {
+        // A goal tucked beside a corner (as in tests/flyable.rs): only the heading search
+        // reaches it. A first try of one expansion runs out; without the cubic's rescues
+        // (degree 2) the search runs again with the whole budget and finds the same curve.
+        let mut m = Map::new(80.0, 60.0, Point::new(5.0, 58.0), Point::new(49.0, 54.5));
+        m.obstacles.push(Obstacle::new(0.0, 0.0, 48.0, 56.0));
+        m.obstacles.push(Obstacle::new(48.0, 0.0, 12.5, 35.0));
+        m.obstacles.push(Obstacle::new(60.5, 0.0, 19.5, 56.0));
+        let w = World::new(&m);
+        for degree in [2, 3] {
+            let s = Search {
+                degree,
+                ..search(&m, &w, &[], 0.2)
+            };
+            let whole = s
+                .turning_within(EXPANSION_BUDGET)
+                .expect("the heading search flies");
+            let staged = s
+                .turning_within(1)
+                .expect("flown after the first try ran out");
+            assert!(staged.fit.is_ok() && whole.fit.is_ok(), "degree {degree}");
+            let spline = &staged.fit.as_ref().unwrap().spline;
+            assert_eq!(first_continuous_hit(spline, &w, CONTINUOUS_TOLERANCE), None);
+            assert!(
+                curvature_violation(spline, 0.2).is_none(),
+                "degree {degree}"
+            );
+            if degree == 2 {
+                assert_eq!(staged.short, whole.short, "no rescue in between");
+            }
+        }
     }
 
     #[test]
