@@ -47,9 +47,9 @@ pub fn certainly_apart(world: &World, start: Point, goal: Point) -> bool {
     if !free[from] || !free[to] {
         return false; // not a free point after all: conclude nothing
     }
-    let mut seen = vec![false; nx * ny];
+    // The fill marks a cell it reaches as no longer free, so that it is pushed once.
     let mut stack = vec![from];
-    seen[from] = true;
+    free[from] = false;
     while let Some(c) = stack.pop() {
         if c == to {
             return false;
@@ -62,8 +62,8 @@ pub fn certainly_apart(world: &World, start: Point, goal: Point) -> bool {
             (j + 1 < ny).then(|| c + nx),
         ];
         for n in sides.into_iter().flatten() {
-            if free[n] && !seen[n] {
-                seen[n] = true;
+            if free[n] {
+                free[n] = false;
                 stack.push(n);
             }
         }
