@@ -1,11 +1,64 @@
 //! Bézier pieces by de Casteljau's algorithm: a point, and the split into two pieces that
 //! together are the same curve (what every subdivision proof here halves).
 
+use crate::curve::pieces::MAX_DEGREE;
 use crate::geometry::point::Point;
 
-/// The point at `u` of the Bézier curve with control points `ctrl`.
+/// The control points of one Bézier piece of degree at most [`MAX_DEGREE`], as a slice kept
+/// on the stack: the subdivision proofs split pieces millions of times a second, and an
+/// allocation each time would cost more than the arithmetic.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BezierSpan {
+    points: [Point; MAX_DEGREE + 1],
+    len: usize,
+}
+
+impl BezierSpan {
+    /// The piece with control points `ctrl` (at most `MAX_DEGREE + 1` of them).
+    ///
+    /// # Panics
+    /// With more than `MAX_DEGREE + 1` points.
+    pub fn new(ctrl: &[Point]) -> Self {
+        assert!(
+            ctrl.len() <= MAX_DEGREE + 1,
+            "a Bézier piece of degree {} is above MAX_DEGREE",
+            ctrl.len().saturating_sub(1)
+        );
+        let mut points = [Point::new(0.0, 0.0); MAX_DEGREE + 1];
+        points[..ctrl.len()].copy_from_slice(ctrl);
+        BezierSpan {
+            points,
+            len: ctrl.len(),
+        }
+    }
+
+    /// The first `len` points of `points`.
+    pub(crate) fn from_array(points: [Point; MAX_DEGREE + 1], len: usize) -> Self {
+        debug_assert!(len <= MAX_DEGREE + 1);
+        BezierSpan { points, len }
+    }
+}
+
+impl std::ops::Deref for BezierSpan {
+    type Target = [Point];
+
+    fn deref(&self) -> &[Point] {
+        &self.points[..self.len]
+    }
+}
+
+/// The point at `u` of the Bézier curve with control points `ctrl` (any number of them).
 pub fn de_casteljau(ctrl: &[Point], u: f64) -> Point {
-    let mut work = ctrl.to_vec();
+    if ctrl.len() > MAX_DEGREE + 1 {
+        return casteljau_in(&mut ctrl.to_vec(), u);
+    }
+    let mut work = [Point::new(0.0, 0.0); MAX_DEGREE + 1];
+    work[..ctrl.len()].copy_from_slice(ctrl);
+    casteljau_in(&mut work[..ctrl.len()], u)
+}
+
+/// De Casteljau's triangle on `work`, in place: the point at `u`.
+fn casteljau_in(work: &mut [Point], u: f64) -> Point {
     for r in 1..work.len() {
         for i in 0..work.len() - r {
             work[i] = work[i].lerp(work[i + 1], u);
@@ -14,23 +67,34 @@ pub fn de_casteljau(ctrl: &[Point], u: f64) -> Point {
     work[0]
 }
 
-/// De Casteljau at `u`: the control points of both parts.
-pub fn split(ctrl: &[Point], u: f64) -> (Vec<Point>, Vec<Point>) {
+/// De Casteljau at `u`: the control points of both parts (`ctrl` not empty and of at most
+/// `MAX_DEGREE + 1` points).
+///
+/// # Panics
+/// With no points, or more than `MAX_DEGREE + 1`.
+pub fn split(ctrl: &[Point], u: f64) -> (BezierSpan, BezierSpan) {
     let n = ctrl.len();
-    let mut work = ctrl.to_vec();
-    let mut left = Vec::with_capacity(n);
-    let mut right = Vec::with_capacity(n);
-    left.push(work[0]);
-    right.push(work[n - 1]);
+    assert!(
+        (1..=MAX_DEGREE + 1).contains(&n),
+        "split: {n} control points"
+    );
+    let mut work = [Point::new(0.0, 0.0); MAX_DEGREE + 1];
+    work[..n].copy_from_slice(ctrl);
+    let mut left = [Point::new(0.0, 0.0); MAX_DEGREE + 1];
+    let mut right = [Point::new(0.0, 0.0); MAX_DEGREE + 1];
+    left[0] = work[0];
+    right[n - 1] = work[n - 1];
     for r in 1..n {
         for i in 0..n - r {
             work[i] = work[i].lerp(work[i + 1], u);
         }
-        left.push(work[0]);
-        right.push(work[n - 1 - r]);
+        left[r] = work[0];
+        right[n - 1 - r] = work[n - 1 - r];
     }
-    right.reverse();
-    (left, right)
+    (
+        BezierSpan::from_array(left, n),
+        BezierSpan::from_array(right, n),
+    )
 }
 
 #[cfg(test)]

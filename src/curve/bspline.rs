@@ -7,6 +7,7 @@
 //! finite differences. The knot vector is the full one, so any standard evaluator
 //! (`scipy.interpolate.BSpline(knots, control_points, degree)`) reproduces the curve.
 
+pub use crate::curve::bezier::BezierSpan;
 use crate::curve::derivative::DerivativeCurve;
 pub use crate::curve::knots::clamped_uniform_knots;
 use crate::curve::knots::{de_boor, find_span};
@@ -98,22 +99,6 @@ const NEWTON_STEPS: usize = 2;
 
 /// Most table points per knot span, so a huge span cannot exhaust memory.
 const ARC_TABLE_MAX_PER_SPAN: usize = 1 << 14;
-
-/// The Bézier control points of one span of a [`BSpline`], as a slice (kept on the stack: the
-/// proofs ask for every span of every curve they check).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BezierSpan {
-    points: [Point; MAX_DEGREE + 1],
-    len: usize,
-}
-
-impl std::ops::Deref for BezierSpan {
-    type Target = [Point];
-
-    fn deref(&self) -> &[Point] {
-        &self.points[..self.len]
-    }
-}
 
 impl BSpline {
     /// The clamped uniform B-spline of `degree` with these control points (Step 6).
@@ -304,7 +289,7 @@ impl BSpline {
         for (i, p) in points.iter_mut().enumerate().take(k + 1) {
             *p = self.de_boor(j, |r| if r <= k - i { a } else { b });
         }
-        BezierSpan { points, len: k + 1 }
+        BezierSpan::from_array(points, k + 1)
     }
 
     /// The arc length, by Gauss–Legendre quadrature of `|s'(t)|`.
@@ -380,6 +365,20 @@ impl BSpline {
                 .expect("a curve has control points"),
         });
         out
+    }
+
+    /// How many points [`BSpline::points_at_spacing`] gives at `step`, from the curve's
+    /// length, without placing them (what a report of the paper's Step 7 needs where no
+    /// point is checked). Where the length is within rounding of a whole number of steps the
+    /// two can differ by one.
+    pub fn count_at_spacing(&self, step: f64) -> usize {
+        let total = self.length();
+        // The targets `k * step`, `k >= 1`, short of the end by more than rounding, then the
+        // two ends.
+        let short_of_end = total - 1e-9 * total.max(step);
+        let targets = ((short_of_end / step).ceil() - 1.0).max(0.0);
+        // Saturating: a count past `usize` is of no curve a plan could hold.
+        (targets as usize).saturating_add(2)
     }
 
     /// Evenly spaced points in the parameter, for drawing.

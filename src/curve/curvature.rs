@@ -15,6 +15,7 @@
 //! violation.
 
 use crate::curve::bezier::{de_casteljau, split};
+use crate::curve::pieces::MAX_DEGREE;
 use crate::geometry::point::{Point, Vec2};
 
 /// Deepest halving of one piece before giving up on a proof (past about 20 halvings the
@@ -128,13 +129,12 @@ pub fn bound(ctrl: &[Point]) -> f64 {
     if n < 2 {
         return 0.0;
     }
-    let h: Vec<Vec2> = ctrl.windows(2).map(|w| (w[1] - w[0]) * n as f64).collect();
-    let a: Vec<Vec2> = h
-        .windows(2)
-        .map(|w| (w[1] - w[0]) * (n - 1) as f64)
-        .collect();
-    let num = product_coefficients(&h, &a, |x, y| x.cross(y));
-    let speed2 = product_coefficients(&h, &h, |x, y| x.dot(y));
+    let (h, a) = hodographs(ctrl);
+    let (h, a) = (&h[..n], &a[..n - 1]);
+    let mut num = [0.0; 2 * MAX_DEGREE];
+    let mut speed2 = [0.0; 2 * MAX_DEGREE];
+    let num = product_coefficients(h, a, |x, y| x.cross(y), &mut num);
+    let speed2 = product_coefficients(h, h, |x, y| x.dot(y), &mut speed2);
     let min_s = speed2.iter().copied().fold(f64::INFINITY, f64::min);
     if min_s <= 0.0 {
         return f64::INFINITY;
@@ -143,11 +143,33 @@ pub fn bound(ctrl: &[Point]) -> f64 {
     max_n / (min_s * min_s.sqrt())
 }
 
+/// The Bézier control vectors of the first and second derivatives of the piece `ctrl` (of
+/// degree `n >= 2`): the first `n` and `n - 1` entries.
+fn hodographs(ctrl: &[Point]) -> ([Vec2; MAX_DEGREE], [Vec2; MAX_DEGREE]) {
+    let n = ctrl.len() - 1;
+    let mut h = [Vec2::new(0.0, 0.0); MAX_DEGREE];
+    let mut a = [Vec2::new(0.0, 0.0); MAX_DEGREE];
+    for (i, w) in ctrl.windows(2).enumerate() {
+        h[i] = (w[1] - w[0]) * n as f64;
+    }
+    for i in 0..n - 1 {
+        a[i] = (h[i + 1] - h[i]) * (n - 1) as f64;
+    }
+    (h, a)
+}
+
 /// Bernstein coefficients of the product of two Bernstein polynomials with vector
-/// coefficients, combined by `op` (a cross or a dot product).
-fn product_coefficients(f: &[Vec2], g: &[Vec2], op: impl Fn(Vec2, Vec2) -> f64) -> Vec<f64> {
+/// coefficients, combined by `op` (a cross or a dot product), written into `out` (at least
+/// `f.len() + g.len() - 1` long): the slice of them.
+fn product_coefficients<'a>(
+    f: &[Vec2],
+    g: &[Vec2],
+    op: impl Fn(Vec2, Vec2) -> f64,
+    out: &'a mut [f64],
+) -> &'a [f64] {
     let (m, n) = (f.len() - 1, g.len() - 1);
-    let mut out = vec![0.0; m + n + 1];
+    let out = &mut out[..=m + n];
+    out.fill(0.0);
     for (i, &fi) in f.iter().enumerate() {
         for (j, &gj) in g.iter().enumerate() {
             out[i + j] += binomial(m, i) * binomial(n, j) * op(fi, gj);
@@ -165,18 +187,24 @@ pub fn curvature_at(ctrl: &[Point], u: f64) -> f64 {
     if n < 2 {
         return 0.0;
     }
-    let h: Vec<Point> = ctrl
-        .windows(2)
-        .map(|w| ((w[1] - w[0]) * n as f64).to_point())
-        .collect();
-    let a: Vec<Point> = h
-        .windows(2)
-        .map(|w| ((w[1] - w[0]) * (n - 1) as f64).to_point())
-        .collect();
-    let v = de_casteljau(&h, u).to_vec2();
-    let acc = de_casteljau(&a, u).to_vec2();
+    let (h, a) = hodographs(ctrl);
+    let v = casteljau_vec(&h[..n], u);
+    let acc = casteljau_vec(&a[..n - 1], u);
     let speed = v.length();
     v.cross(acc) / (speed * speed * speed)
+}
+
+/// De Casteljau on vectors (at most `MAX_DEGREE` of them), as [`de_casteljau`] does on points.
+fn casteljau_vec(ctrl: &[Vec2], u: f64) -> Vec2 {
+    let mut work = [Vec2::new(0.0, 0.0); MAX_DEGREE];
+    let work = &mut work[..ctrl.len()];
+    work.copy_from_slice(ctrl);
+    for r in 1..work.len() {
+        for i in 0..work.len() - r {
+            work[i] = work[i] + (work[i + 1] - work[i]) * u;
+        }
+    }
+    work[0]
 }
 
 fn binomial(n: usize, k: usize) -> f64 {

@@ -11,7 +11,6 @@ use crate::planner::outcome::{Plan, PlanError, Status};
 use crate::planner::prm::{max_distance, roadmap};
 use crate::planner::request::Mode;
 use crate::planner::rrt::TreeProblem;
-use crate::world::check::check_at_spacing;
 
 impl Run<'_> {
     /// PRM (paper §1.1, eq. (1)) over start, goal and the free positions.
@@ -82,7 +81,7 @@ impl Run<'_> {
         self.rec.selected(&path);
         let spline = BSpline::clamped_uniform(path.clone(), 1).expect("two or more finite points");
         self.rec.fitted(&spline, &path);
-        self.stats.check_points = check_at_spacing(&spline, self.world, self.request.step).checked;
+        self.stats.check_points = spline.count_at_spacing(self.request.step);
         self.finish(Status::Found, Some(spline), None)
     }
 }

@@ -9,7 +9,6 @@ use crate::planner::certify::fit_certified;
 use crate::planner::flyable::{TooTight, fit_flyable};
 use crate::planner::outcome::{Plan, PlanError, Status};
 use crate::planner::search::{self, DENSIFY_BUDGET, Search, Unjoined};
-use crate::world::check::check_at_spacing;
 use crate::world::collision::World;
 use crate::world::map::Map;
 
@@ -119,7 +118,7 @@ impl Run<'_> {
     }
 
     fn finish_fit(mut self, spline: BSpline, status: Status, reason: Option<String>) -> Plan {
-        self.stats.check_points = check_at_spacing(&spline, self.world, self.request.step).checked;
+        self.stats.check_points = spline.count_at_spacing(self.request.step);
         self.rec.fitted(&spline, spline.control_points());
         self.finish(status, Some(spline), reason)
     }

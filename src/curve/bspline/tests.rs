@@ -193,6 +193,30 @@ fn points_at_spacing_are_equally_spaced_along_a_curve() {
 }
 
 #[test]
+fn the_spacing_count_is_the_number_of_points_placed() {
+    // Curves of every degree, steps from much shorter than a span to longer than the curve,
+    // and the straight 50 m segment at steps that divide it exactly.
+    for degree in 1..=5 {
+        for n in [degree + 1, 8, 13] {
+            let s = BSpline::clamped_uniform(zigzag(n), degree).unwrap();
+            for step in [0.05, 0.3, 1.0, 2.5, 7.0, 1e3] {
+                assert_eq!(
+                    s.count_at_spacing(step),
+                    s.points_at_spacing(step).len(),
+                    "degree {degree}, {n} points, step {step}"
+                );
+            }
+        }
+    }
+    let line =
+        BSpline::clamped_uniform(vec![Point::new(0.0, 0.0), Point::new(30.0, 40.0)], 3).unwrap();
+    for (step, count) in [(5.0, 11), (10.0, 6), (50.0, 2), (25.0, 3), (100.0, 2)] {
+        assert_eq!(line.count_at_spacing(step), count, "step {step}");
+        assert_eq!(line.points_at_spacing(step).len(), count, "step {step}");
+    }
+}
+
+#[test]
 fn bezier_spans_reproduce_the_curve() {
     let s = BSpline::clamped_uniform(zigzag(7), 3).unwrap();
     for j in s.spans() {
