@@ -281,15 +281,43 @@ impl BSpline {
         self.spans().map(|j| self.piece(j)).collect()
     }
 
-    /// The Bézier control points of span `j` (`degree + 1` of them).
+    /// The Bézier control points of span `j` (`degree + 1` of them): point `i` is the
+    /// span's blossom at `a` taken `degree - i` times and `b` taken `i` times (`[a, b]` the
+    /// span), de Boor's steps at `a` shared by every point that starts with them.
     pub fn bezier_span(&self, j: usize) -> BezierSpan {
         let k = self.degree;
         let (a, b) = (self.knots[j], self.knots[j + 1]);
+        let knots = &self.knots;
+        // One de Boor step `r` at parameter `t` ([`de_boor`]'s inner loop).
+        let step = |d: &mut [Point; MAX_DEGREE + 1], r: usize, t: f64| {
+            for i in (r..=k).rev() {
+                let lo = knots[j - k + i];
+                let hi = knots[j + 1 + i - r];
+                let alpha = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
+                d[i] = d[i - 1].lerp(d[i], alpha);
+            }
+        };
+        let mut at_a = [Point::new(0.0, 0.0); MAX_DEGREE + 1];
+        at_a[..=k].copy_from_slice(&self.control_points[j - k..=j]);
         let mut points = [Point::new(0.0, 0.0); MAX_DEGREE + 1];
-        for (i, p) in points.iter_mut().enumerate().take(k + 1) {
-            *p = self.de_boor(j, |r| if r <= k - i { a } else { b });
+        for m in 0..=k {
+            // `at_a` has had its first `m` steps at `a`; the rest are at `b`.
+            if m > 0 {
+                step(&mut at_a, m, a);
+            }
+            let mut d = at_a;
+            for r in m + 1..=k {
+                step(&mut d, r, b);
+            }
+            points[k - m] = d[k];
         }
         BezierSpan::from_array(points, k + 1)
+    }
+
+    /// The Bézier control points of every non-empty span, in curve order (those of
+    /// [`BSpline::spans`]): for the checks that each go over the whole curve.
+    pub fn bezier_spans(&self) -> Vec<BezierSpan> {
+        self.spans().map(|j| self.bezier_span(j)).collect()
     }
 
     /// The arc length, by Gauss–Legendre quadrature of `|s'(t)|`.
@@ -372,13 +400,7 @@ impl BSpline {
     /// point is checked). Where the length is within rounding of a whole number of steps the
     /// two can differ by one.
     pub fn count_at_spacing(&self, step: f64) -> usize {
-        let total = self.length();
-        // The targets `k * step`, `k >= 1`, short of the end by more than rounding, then the
-        // two ends.
-        let short_of_end = total - 1e-9 * total.max(step);
-        let targets = ((short_of_end / step).ceil() - 1.0).max(0.0);
-        // Saturating: a count past `usize` is of no curve a plan could hold.
-        (targets as usize).saturating_add(2)
+        spacing_count(self.length(), step)
     }
 
     /// Evenly spaced points in the parameter, for drawing.
@@ -389,6 +411,17 @@ impl BSpline {
             .map(|i| self.eval(t0 + (t1 - t0) * i as f64 / (n - 1) as f64))
             .collect()
     }
+}
+
+/// How many points [`BSpline::points_at_spacing`] places at `step` on a curve of arc length
+/// `length` ([`BSpline::count_at_spacing`]).
+pub fn spacing_count(length: f64, step: f64) -> usize {
+    // The targets `k * step`, `k >= 1`, short of the end by more than rounding, then the two
+    // ends.
+    let short_of_end = length - 1e-9 * length.max(step);
+    let targets = ((short_of_end / step).ceil() - 1.0).max(0.0);
+    // Saturating: a count past `usize` is of no curve a plan could hold.
+    (targets as usize).saturating_add(2)
 }
 
 /// First and second derivative curves of a spline.

@@ -15,7 +15,7 @@
 //! violation.
 
 use crate::curve::bezier::{de_casteljau, split};
-use crate::curve::pieces::MAX_DEGREE;
+use crate::curve::pieces::{MAX_DEGREE, binomial};
 use crate::geometry::point::{Point, Vec2};
 
 /// Deepest halving of one piece before giving up on a proof (past about 20 halvings the
@@ -205,10 +205,6 @@ fn casteljau_vec(ctrl: &[Vec2], u: f64) -> Vec2 {
         }
     }
     work[0]
-}
-
-fn binomial(n: usize, k: usize) -> f64 {
-    (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
 }
 
 #[cfg(test)]

@@ -135,6 +135,12 @@ impl Piece {
     }
 }
 
+/// The arc length of the Bézier piece `bez` ([`Piece::length`] of its piece: the same
+/// quadrature, so the same value).
+pub fn bezier_length(bez: &[Point]) -> f64 {
+    Piece::from_bezier(0, 0.0, 1.0, bez).length()
+}
+
 /// Gauss–Legendre pieces per span for [`Piece::length`].
 pub const ARC_PIECES: usize = 4;
 
@@ -147,6 +153,37 @@ pub const GAUSS_5: [(f64, f64); 5] = [
     (0.906_179_845_938_664, 0.236_926_885_056_189_1),
 ];
 
-fn binomial(n: usize, r: usize) -> f64 {
-    (0..r).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
+/// The binomial coefficient `C(n, r)`, `n <= 2 * MAX_DEGREE` (the degree of a product of two
+/// pieces' derivatives), from a table: the Bernstein conversions and bounds ask for them in
+/// their innermost loops. Every entry is an integer, exact in an `f64`.
+pub(crate) fn binomial(n: usize, r: usize) -> f64 {
+    BINOMIALS[n][r]
 }
+
+const BINOMIAL_ROWS: usize = 2 * MAX_DEGREE + 1;
+
+/// Pascal's triangle up to row `2 * MAX_DEGREE` (zero past the diagonal).
+const BINOMIALS: [[f64; BINOMIAL_ROWS]; BINOMIAL_ROWS] = {
+    let mut t = [[0u64; BINOMIAL_ROWS]; BINOMIAL_ROWS];
+    let mut n = 0;
+    while n < BINOMIAL_ROWS {
+        t[n][0] = 1;
+        let mut r = 1;
+        while r <= n {
+            t[n][r] = t[n - 1][r - 1] + t[n - 1][r];
+            r += 1;
+        }
+        n += 1;
+    }
+    let mut out = [[0.0; BINOMIAL_ROWS]; BINOMIAL_ROWS];
+    let mut n = 0;
+    while n < BINOMIAL_ROWS {
+        let mut r = 0;
+        while r < BINOMIAL_ROWS {
+            out[n][r] = t[n][r] as f64;
+            r += 1;
+        }
+        n += 1;
+    }
+    out
+};

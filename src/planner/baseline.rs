@@ -81,7 +81,6 @@ impl Run<'_> {
         self.rec.selected(&path);
         let spline = BSpline::clamped_uniform(path.clone(), 1).expect("two or more finite points");
         self.rec.fitted(&spline, &path);
-        self.stats.check_points = spline.count_at_spacing(self.request.step);
-        self.finish(Status::Found, Some(spline), None)
+        self.finish_counted(Status::Found, spline, None)
     }
 }

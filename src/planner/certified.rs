@@ -117,10 +117,9 @@ impl Run<'_> {
         }
     }
 
-    fn finish_fit(mut self, spline: BSpline, status: Status, reason: Option<String>) -> Plan {
-        self.stats.check_points = spline.count_at_spacing(self.request.step);
+    fn finish_fit(self, spline: BSpline, status: Status, reason: Option<String>) -> Plan {
         self.rec.fitted(&spline, spline.control_points());
-        self.finish(status, Some(spline), reason)
+        self.finish_counted(status, spline, reason)
     }
 
     /// No flyable curve at the requested speed: says where and how tight, finds about the

@@ -11,10 +11,10 @@
 //! (Step 8): corners too close for their fillets are merged or dropped, a corner whose arc
 //! cuts a building is pushed outward, and the fit is rebuilt.
 
-use crate::curve::bspline::BSpline;
+use crate::curve::bspline::{BSpline, BezierSpan};
 use crate::curve::curvature::{CurvatureProof, prove_curvature_within};
 use crate::geometry::point::{Point, Vec2};
-use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
+use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit_in};
 use crate::world::collision::World;
 
 /// The fillet radius is this factor above `1 / κ_max`, so that the spline's small departures
@@ -131,7 +131,8 @@ pub fn fit_flyable(
             needed: radius,
             what: Tightness::Curvature,
         })?;
-        if let Some(hit) = first_continuous_hit(&spline, world, CONTINUOUS_TOLERANCE) {
+        let spans = spline.bezier_spans();
+        if let Some(hit) = first_continuous_hit_in(&spans, world, CONTINUOUS_TOLERANCE) {
             let c = nearest_corner(&poly, hit).ok_or(TooTight {
                 at: hit,
                 needed: radius,
@@ -149,7 +150,7 @@ pub fn fit_flyable(
             repairs += 1;
             continue;
         }
-        if let Some((at, _)) = curvature_violation(&spline, kappa_max) {
+        if let Some((at, _)) = curvature_violation_in(&spans, kappa_max) {
             // Arcs squeezed together overshoot: give the nearest corner's edges more room.
             let relieved = nearest_corner(&poly, at).is_some_and(|c| {
                 repairs < MAX_REPAIRS
@@ -179,12 +180,17 @@ pub fn fit_flyable(
 
 /// The first place the curve's curvature exceeds `kappa_max`, proven span by span.
 pub fn curvature_violation(spline: &BSpline, kappa_max: f64) -> Option<(Point, f64)> {
-    spline.spans().find_map(
-        |j| match prove_curvature_within(&spline.bezier_span(j), kappa_max) {
+    curvature_violation_in(&spline.bezier_spans(), kappa_max)
+}
+
+/// [`curvature_violation`] on a curve's Bézier spans.
+fn curvature_violation_in(spans: &[BezierSpan], kappa_max: f64) -> Option<(Point, f64)> {
+    spans
+        .iter()
+        .find_map(|b| match prove_curvature_within(b, kappa_max) {
             CurvatureProof::Within => None,
             CurvatureProof::Exceeds { at, kappa } => Some((at, kappa)),
-        },
-    )
+        })
 }
 
 fn dedup(polygon: &[Point]) -> Vec<Point> {

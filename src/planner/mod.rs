@@ -47,14 +47,15 @@ pub use request::{
     PlanRequest,
 };
 
-use crate::curve::bspline::BSpline;
+use crate::curve::bspline::{BSpline, BezierSpan, spacing_count};
 use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified};
+use crate::curve::pieces::bezier_length;
 use crate::geometry::point::Point;
 use crate::planner::kept::Roadmaps;
 use crate::planner::recorder::{NoTrace, Recorder};
 use crate::planner::sampling::{grid_positions, subarea};
 use crate::planner::trace::Trace;
-use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
+use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit_in};
 use crate::world::collision::World;
 use crate::world::map::{Map, Obstacle};
 use rand::SeedableRng;
@@ -331,11 +332,22 @@ impl Run<'_> {
         self.finish(Status::NoPath, None, Some(reason.to_string()))
     }
 
+    /// [`Run::finish`] for a mode that checks no points along its curve: the report counts
+    /// those the paper's Step 7 would check at the request's `Δ`, from the curve's length.
+    fn finish_counted(self, status: Status, spline: BSpline, reason: Option<String>) -> Plan {
+        let step = self.request.step;
+        let mut plan = self.finish(status, Some(spline), reason);
+        plan.stats.check_points = spacing_count(plan.stats.length, step);
+        plan
+    }
+
     fn finish(mut self, status: Status, spline: Option<BSpline>, reason: Option<String>) -> Plan {
         if let Some(s) = &spline {
-            self.stats.length = s.length();
-            self.stats.max_curvature = max_curvature(s);
-            self.stats.corner_cut_at = first_continuous_hit(s, self.world, CONTINUOUS_TOLERANCE);
+            let spans = s.bezier_spans();
+            self.stats.length = spans.iter().map(|b| bezier_length(b)).sum();
+            self.stats.max_curvature = max_curvature_of(s.degree(), &spans);
+            self.stats.corner_cut_at =
+                first_continuous_hit_in(&spans, self.world, CONTINUOUS_TOLERANCE);
             self.stats.continuous_clear = self.stats.corner_cut_at.is_none();
             self.stats.flyable = self.stats.continuous_clear
                 && !polyline_corner(s)
@@ -356,12 +368,17 @@ impl Run<'_> {
 /// ([`crate::curve::curvature`]), so no peak between samples is missed; cusps, where the
 /// speed vanishes (sharp corners), are left out.
 pub fn max_curvature(spline: &BSpline) -> f64 {
-    if spline.degree() < 2 {
+    max_curvature_of(spline.degree(), &spline.bezier_spans())
+}
+
+/// [`max_curvature`] of a curve of `degree` given its Bézier spans.
+fn max_curvature_of(degree: usize, spans: &[BezierSpan]) -> f64 {
+    if degree < 2 {
         return 0.0;
     }
-    spline
-        .spans()
-        .map(|j| max_curvature_certified(&spline.bezier_span(j), DEFAULT_CURVATURE_ACCURACY))
+    spans
+        .iter()
+        .map(|b| max_curvature_certified(b, DEFAULT_CURVATURE_ACCURACY))
         .fold(0.0, f64::max)
 }
 

@@ -3,7 +3,7 @@
 //! check closes that gap: it subdivides each Bézier piece until every piece's control hull is
 //! provably clear (convex-hull property) or shorter than a tolerance.
 
-use crate::curve::bezier::split;
+use crate::curve::bezier::{BezierSpan, split};
 use crate::curve::bspline::{BSpline, CurvePoint};
 use crate::curve::pieces::Piece;
 use crate::geometry::point::Point;
@@ -69,6 +69,18 @@ pub fn first_continuous_hit(curve: &BSpline, world: &World, tolerance: f64) -> O
     curve
         .spans()
         .find_map(|j| bezier_hit(&curve.bezier_span(j), world, tolerance, 0))
+}
+
+/// [`first_continuous_hit`] on a curve's Bézier spans ([`BSpline::bezier_spans`]), for a
+/// caller that has them already.
+pub fn first_continuous_hit_in(
+    spans: &[BezierSpan],
+    world: &World,
+    tolerance: f64,
+) -> Option<Point> {
+    spans
+        .iter()
+        .find_map(|b| bezier_hit(b, world, tolerance, 0))
 }
 
 fn bezier_hit(ctrl: &[Point], world: &World, tolerance: f64, depth: u32) -> Option<Point> {

@@ -1,6 +1,7 @@
 //! Unit tests of the flyable fit, against closed forms (fillet distance, curvature bound).
 
 use super::*;
+use crate::world::check::first_continuous_hit;
 use crate::world::map::{Map, Obstacle};
 
 fn open_world() -> World {
