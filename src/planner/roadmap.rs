@@ -9,7 +9,6 @@
 
 use crate::geometry::point::Point;
 use crate::planner::neighbours::{LiveSet, PointGrid};
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 /// Neighbours each roadmap node is joined to (the `N_x` of eq. (1) as a k-nearest set).
@@ -35,30 +34,26 @@ pub struct RoadmapSearch {
 }
 
 /// An open-list entry of [`shortest_path`]: node `node` reached from `parent` (closed, so its
-/// cost is known: the entry's is that plus the edge's, computed again when it is taken).
-#[derive(PartialEq)]
-struct Open {
-    f: f64,
-    node: u32,
-    parent: u32,
-}
+/// cost is known: the entry's is that plus the edge's, computed again when it is taken), at
+/// priority `f`. Packed in one integer whose order is the heap's: `f` (a finite `f64` of at
+/// least `+0.0`, whose bits order as its values do), then the node, then the parent (ties
+/// broken by index, for determinism); reversed, so the max-heap gives the least.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+struct Open(std::cmp::Reverse<u128>);
 
-impl Eq for Open {}
-
-impl Ord for Open {
-    fn cmp(&self, other: &Self) -> Ordering {
-        // Min-heap on f; ties by node, then parent, for determinism.
-        other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| other.node.cmp(&self.node))
-            .then_with(|| other.parent.cmp(&self.parent))
+impl Open {
+    fn new(f: f64, node: u32, parent: u32) -> Self {
+        debug_assert!(f.is_finite() && f.is_sign_positive(), "{f}");
+        let key = (u128::from(f.to_bits()) << 64) | (u128::from(node) << 32) | u128::from(parent);
+        Open(std::cmp::Reverse(key))
     }
-}
 
-impl PartialOrd for Open {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
+    fn node(self) -> u32 {
+        (self.0.0 >> 32) as u32
+    }
+
+    fn parent(self) -> u32 {
+        self.0.0 as u32
     }
 }
 
@@ -120,18 +115,16 @@ pub fn shortest_path(
             let direct = (u != 1 && !closed[1]).then_some((0.0, 1));
             for &(_, v) in near.iter().chain(direct.iter()) {
                 let g = g + pts[u].distance(pts[v]);
-                heap.push(Open {
-                    f: g + HEURISTIC_WEIGHT * pts[v].distance(goal),
-                    node: v as u32,
-                    parent: u as u32,
-                });
+                heap.push(Open::new(
+                    g + HEURISTIC_WEIGHT * pts[v].distance(goal),
+                    v as u32,
+                    u as u32,
+                ));
             }
         };
     expand(0, 0.0, &mut heap, &closed, &mut live);
-    while let Some(Open {
-        node, parent: from, ..
-    }) = heap.pop()
-    {
+    while let Some(entry) = heap.pop() {
+        let (node, from) = (entry.node(), entry.parent());
         let v = node as usize;
         if closed[v] {
             continue;
