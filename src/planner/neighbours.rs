@@ -53,21 +53,25 @@ impl PointGrid {
             start: vec![0; nx * ny + 1],
             items: Vec::new(),
         };
-        let cells: Vec<usize> = grid.points[loose..]
+        // A counting sort: each bucket's count, then its end (a running sum), then the points
+        // placed from the last, each bucket's end moving down to its start; a bucket's points
+        // stay in index order.
+        let cells: Vec<u32> = grid.points[loose..]
             .iter()
-            .map(|&p| grid.cell_index(p))
+            .map(|&p| grid.cell_index(p) as u32)
             .collect();
         for &c in &cells {
-            grid.start[c + 1] += 1;
+            grid.start[c as usize] += 1;
         }
-        for c in 0..nx * ny {
-            grid.start[c + 1] += grid.start[c];
+        for c in 1..nx * ny {
+            grid.start[c] += grid.start[c - 1];
         }
-        let mut fill = grid.start.clone();
+        grid.start[nx * ny] = cells.len() as u32;
         grid.items = vec![0; cells.len()];
-        for (i, &c) in cells.iter().enumerate() {
-            grid.items[fill[c] as usize] = (loose + i) as u32;
-            fill[c] += 1;
+        for (i, &c) in cells.iter().enumerate().rev() {
+            let end = &mut grid.start[c as usize];
+            *end -= 1;
+            grid.items[*end as usize] = (loose + i) as u32;
         }
         grid
     }

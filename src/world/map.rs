@@ -312,9 +312,11 @@ impl Map {
             finite_non_negative("altitude", a)?;
         }
         finite_non_negative("clearance", self.clearance)?;
-        for (i, o) in self.obstacles.iter().enumerate().filter(|_| obstacles) {
-            if !o.is_valid() {
-                o.validate(&format!("obstacles[{i}]"))?;
+        if obstacles {
+            for (i, o) in self.obstacles.iter().enumerate() {
+                if !o.is_valid() {
+                    o.validate(&format!("obstacles[{i}]"))?;
+                }
             }
         }
         if let Some(b) = &self.background {
