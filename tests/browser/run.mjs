@@ -704,10 +704,12 @@ async function main() {
       seen = new Set();
       for (let i = 0; i <= max; i++) {
         await page.locator('#scrub').fill(String(i));
-        const h = await page.textContent('#explain h3');
+        // The heading and the text in one read: the panel is rendered at once, and a replan
+        // landing between two reads would pair one step's heading with another's text.
+        const [h, text] = await page.$eval('#explain', (el) => [el.querySelector('h3').textContent, el.textContent]);
         seen.add(h.split(':')[0]);
-        if (/Step 5/.test(h)) check(/eq\. \(3\)/.test(await page.textContent('#explain')), 'Step 5 lacks eq. (3)');
-        if (/Step 6/.test(h)) check(/Clamped B-spline/.test(await page.textContent('#explain')), 'Step 6 lacks the clamped B-spline');
+        if (/Step 5/.test(h)) check(/eq\. \(3\)/.test(text), 'Step 5 lacks eq. (3)');
+        if (/Step 6/.test(h)) check(/Clamped B-spline/.test(text), 'Step 6 lacks the clamped B-spline');
       }
       const stable = Number(await page.getAttribute('#scrub', 'max')) === max;
       if (stable && ['Step 3', 'Step 4', 'Step 5', 'Step 6', 'Step 7', 'Step 9', 'Flight'].every((x) => seen.has(x))) break;
