@@ -120,4 +120,48 @@ mod tests {
             assert!(de_casteljau(&r, u).distance(de_casteljau(&ctrl, 0.5 + 0.5 * u)) < 1e-12);
         }
     }
+
+    /// The point of a Bézier curve by its Bernstein sum, independently of de Casteljau.
+    fn bernstein(ctrl: &[Point], u: f64) -> Point {
+        let n = ctrl.len() - 1;
+        let mut c = 1.0; // C(n, i), built up as i grows
+        let (mut x, mut y) = (0.0, 0.0);
+        for (i, p) in ctrl.iter().enumerate() {
+            let w = c * u.powi(i as i32) * (1.0 - u).powi((n - i) as i32);
+            x += w * p.x;
+            y += w * p.y;
+            c = c * (n - i) as f64 / (i + 1) as f64;
+        }
+        Point::new(x, y)
+    }
+
+    fn wavy(count: usize) -> Vec<Point> {
+        (0..count)
+            .map(|i| Point::new(i as f64 * 1.5, ((i * 7) % 5) as f64 - 2.0))
+            .collect()
+    }
+
+    #[test]
+    fn points_and_halves_at_the_highest_degree_and_past_it() {
+        // The stack arrays hold MAX_DEGREE + 1 points: a piece of that degree splits and
+        // evaluates as its Bernstein sum says; a longer control list still evaluates.
+        let top = wavy(MAX_DEGREE + 1);
+        let (l, r) = split(&top, 0.3);
+        assert_eq!((l.len(), r.len()), (MAX_DEGREE + 1, MAX_DEGREE + 1));
+        let long = wavy(MAX_DEGREE + 5);
+        for i in 0..=20 {
+            let u = i as f64 / 20.0;
+            assert!(de_casteljau(&top, u).distance(bernstein(&top, u)) < 1e-9);
+            assert!(de_casteljau(&long, u).distance(bernstein(&long, u)) < 1e-9);
+            assert!(de_casteljau(&l, u).distance(bernstein(&top, 0.3 * u)) < 1e-9);
+            assert!(de_casteljau(&r, u).distance(bernstein(&top, 0.3 + 0.7 * u)) < 1e-9);
+        }
+        assert_eq!(BezierSpan::new(&top)[..], top[..]);
+    }
+
+    #[test]
+    #[should_panic(expected = "above MAX_DEGREE")]
+    fn a_piece_above_the_highest_degree_is_refused() {
+        let _ = BezierSpan::new(&wavy(MAX_DEGREE + 2));
+    }
 }

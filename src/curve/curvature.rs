@@ -281,4 +281,36 @@ mod tests {
             CurvatureProof::Exceeds { .. }
         ));
     }
+
+    #[test]
+    fn the_bound_holds_and_the_curvature_matches_at_the_highest_degree() {
+        // A wavy piece of degree MAX_DEGREE (the stack arrays' largest): the curvature at a
+        // point agrees with central differences of de Casteljau, no sample exceeds the
+        // certified maximum, and the bound is above both.
+        let p: Vec<Point> = (0..=MAX_DEGREE)
+            .map(|i| Point::new(i as f64 * 2.0, if i % 2 == 0 { 0.0 } else { 1.5 }))
+            .collect();
+        let h = 1e-4;
+        let mut sampled: f64 = 0.0;
+        for i in 1..100 {
+            let u = i as f64 / 100.0;
+            let (a, b, c) = (
+                de_casteljau(&p, u - h),
+                de_casteljau(&p, u),
+                de_casteljau(&p, u + h),
+            );
+            let d1 = (c - a) * (0.5 / h);
+            let d2 = (c - b - (b - a)) * (1.0 / (h * h));
+            let finite = d1.cross(d2) / d1.length().powi(3);
+            let k = curvature_at(&p, u);
+            assert!(
+                (k - finite).abs() < 1e-4 * (1.0 + k.abs()),
+                "{u}: {k} vs {finite}"
+            );
+            sampled = sampled.max(k.abs());
+        }
+        let max = max_curvature_certified(&p, 1e-4);
+        assert!(sampled <= max * (1.0 + 1e-9), "{sampled} > {max}");
+        assert!(bound(&p) >= max);
+    }
 }
