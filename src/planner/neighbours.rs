@@ -20,6 +20,8 @@ pub struct PointGrid {
     x0: f64,
     y0: f64,
     cell: f64,
+    /// `1 / cell`: a bucket index is a product, not a quotient.
+    inv_cell: f64,
     nx: usize,
     ny: usize,
     start: Vec<u32>,
@@ -48,6 +50,7 @@ impl PointGrid {
             x0: bounds.x0,
             y0: bounds.y0,
             cell,
+            inv_cell: 1.0 / cell,
             nx,
             ny,
             start: vec![0; nx * ny + 1],
@@ -95,8 +98,8 @@ impl PointGrid {
     fn cell_xy(&self, p: Point) -> (isize, isize) {
         // `floor` then clamp, without the libm call: the cast truncates (the floor of a
         // non-negative value) and saturates (NaN and negatives give 0).
-        let cx = (((p.x - self.x0) / self.cell) as usize).min(self.nx - 1) as isize;
-        let cy = (((p.y - self.y0) / self.cell) as usize).min(self.ny - 1) as isize;
+        let cx = (((p.x - self.x0) * self.inv_cell) as usize).min(self.nx - 1) as isize;
+        let cy = (((p.y - self.y0) * self.inv_cell) as usize).min(self.ny - 1) as isize;
         (cx, cy)
     }
 
