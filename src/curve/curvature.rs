@@ -13,6 +13,10 @@
 //! halves either proves `|κ| <= limit` everywhere, finds a parameter where `|κ| > limit`, or
 //! (at a depth limit) reports that it could not prove the limit, which callers treat as a
 //! violation.
+//!
+//! Every function here takes a piece of degree at most [`MAX_DEGREE`] (the splines' own
+//! limit: their work arrays live on the stack) and panics, naming the degree, on a longer
+//! control list.
 
 use crate::curve::bezier::{de_casteljau, split};
 use crate::curve::pieces::{MAX_DEGREE, binomial};
@@ -147,6 +151,10 @@ pub fn bound(ctrl: &[Point]) -> f64 {
 /// degree `n >= 2`): the first `n` and `n - 1` entries.
 fn hodographs(ctrl: &[Point]) -> ([Vec2; MAX_DEGREE], [Vec2; MAX_DEGREE]) {
     let n = ctrl.len() - 1;
+    assert!(
+        n <= MAX_DEGREE,
+        "a Bézier piece of degree {n} is above MAX_DEGREE ({MAX_DEGREE})"
+    );
     let mut h = [Vec2::new(0.0, 0.0); MAX_DEGREE];
     let mut a = [Vec2::new(0.0, 0.0); MAX_DEGREE];
     for (i, w) in ctrl.windows(2).enumerate() {
@@ -312,5 +320,14 @@ mod tests {
         let max = max_curvature_certified(&p, 1e-4);
         assert!(sampled <= max * (1.0 + 1e-9), "{sampled} > {max}");
         assert!(bound(&p) >= max);
+    }
+
+    #[test]
+    #[should_panic(expected = "above MAX_DEGREE")]
+    fn a_piece_above_the_highest_degree_is_refused_by_name() {
+        let p: Vec<Point> = (0..MAX_DEGREE + 2)
+            .map(|i| Point::new(i as f64, (i % 2) as f64))
+            .collect();
+        let _ = bound(&p);
     }
 }
