@@ -26,20 +26,18 @@ const SEEDS: usize = 3;
 fn run(dir: &Path, threads: usize) -> (String, Value) {
     let md = dir.join(format!("paper-{threads}.md"));
     let js = dir.join(format!("paper-{threads}.json"));
-    let out = Command::new(env!("CARGO_BIN_EXE_bppt"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["experiment", "paper", "--seeds", &SEEDS.to_string()])
-        .args(["--threads", &threads.to_string(), "-o"])
-        .arg(&md)
-        .arg("--json")
-        .arg(&js)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    bppt_ok(&[
+        "experiment",
+        "paper",
+        "--seeds",
+        &SEEDS.to_string(),
+        "--threads",
+        &threads.to_string(),
+        "-o",
+        md.to_str().unwrap(),
+        "--json",
+        js.to_str().unwrap(),
+    ]);
     let json = serde_json::from_str(&std::fs::read_to_string(js).unwrap()).unwrap();
     (std::fs::read_to_string(md).unwrap(), json)
 }

@@ -12,7 +12,7 @@ use crate::curve::derivative::DerivativeCurve;
 pub use crate::curve::knots::clamped_uniform_knots;
 use crate::curve::knots::{de_boor, find_span};
 pub use crate::curve::pieces::MAX_DEGREE;
-use crate::curve::pieces::Piece;
+use crate::curve::pieces::{Piece, bezier_length};
 use crate::geometry::point::{Point, Vec2};
 use serde::Serialize;
 use std::fmt;
@@ -322,7 +322,7 @@ impl BSpline {
 
     /// The arc length, by Gauss–Legendre quadrature of `|s'(t)|`.
     pub fn length(&self) -> f64 {
-        self.pieces().iter().map(Piece::length).sum()
+        spans_length(&self.bezier_spans())
     }
 
     /// Points along the curve at arc-length spacing `step`, both ends included (Step 7).
@@ -395,14 +395,6 @@ impl BSpline {
         out
     }
 
-    /// How many points [`BSpline::points_at_spacing`] gives at `step`, from the curve's
-    /// length, without placing them (what a report of the paper's Step 7 needs where no
-    /// point is checked). Where the length is within rounding of a whole number of steps the
-    /// two can differ by one.
-    pub fn count_at_spacing(&self, step: f64) -> usize {
-        spacing_count(self.length(), step)
-    }
-
     /// Evenly spaced points in the parameter, for drawing.
     pub fn polyline(&self, count: usize) -> Vec<Point> {
         let (t0, t1) = self.domain();
@@ -413,8 +405,16 @@ impl BSpline {
     }
 }
 
+/// The arc length of a curve given its Bézier spans ([`BSpline::bezier_spans`]), as
+/// [`BSpline::length`] measures it.
+pub fn spans_length(spans: &[BezierSpan]) -> f64 {
+    spans.iter().map(|b| bezier_length(b)).sum()
+}
+
 /// How many points [`BSpline::points_at_spacing`] places at `step` on a curve of arc length
-/// `length` ([`BSpline::count_at_spacing`]).
+/// `length` ([`BSpline::length`]), without placing them: what a report of the paper's Step 7
+/// needs where no point is checked. Where the length is within rounding of a whole number of
+/// steps the two can differ by one.
 pub fn spacing_count(length: f64, step: f64) -> usize {
     // The targets `k * step`, `k >= 1`, short of the end by more than rounding, then the two
     // ends.

@@ -47,9 +47,8 @@ pub use request::{
     PlanRequest,
 };
 
-use crate::curve::bspline::{BSpline, BezierSpan, spacing_count};
+use crate::curve::bspline::{BSpline, BezierSpan, spacing_count, spans_length};
 use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified};
-use crate::curve::pieces::bezier_length;
 use crate::geometry::point::Point;
 use crate::planner::kept::Roadmaps;
 use crate::planner::recorder::{NoTrace, Recorder};
@@ -344,7 +343,7 @@ impl Run<'_> {
     fn finish(mut self, status: Status, spline: Option<BSpline>, reason: Option<String>) -> Plan {
         if let Some(s) = &spline {
             let spans = s.bezier_spans();
-            self.stats.length = spans.iter().map(|b| bezier_length(b)).sum();
+            self.stats.length = spans_length(&spans);
             self.stats.max_curvature = max_curvature_of(s.degree(), &spans);
             self.stats.corner_cut_at =
                 first_continuous_hit_in(&spans, self.world, CONTINUOUS_TOLERANCE);

@@ -62,8 +62,8 @@ impl Open {
 /// set), the goal always a candidate: an edge is tested (`clear(u, v)`) only when the entry
 /// that uses it is taken from the open list, so most edges of the roadmap are never tested.
 /// Only nodes that `usable(v)` admits are neighbours (it is asked once per node at most, when
-/// it could first join a neighbourhood: a check deferred until needed). Returns a shortest path of
-/// the roadmap's clear edges.
+/// it could first join a neighbourhood: a check deferred until needed). Returns a shortest
+/// path of the roadmap's clear edges.
 pub fn shortest_path(
     grid: &PointGrid,
     k: usize,

@@ -188,8 +188,9 @@ impl Search<'_> {
             return Some(self.fly(vec![start, goal], edges, 2, path_world, margin, 0));
         }
         // The roadmap of this margin, kept from the last plan on the same obstacles and
-        // positions or built, its start and goal (two loose points) moved to this plan's. The corners are many and most lie far
-        // from the path: each is checked only when a search first meets it.
+        // positions or built, its start and goal (two loose points) moved to this plan's. The
+        // corners are many and most lie far from the path: each is checked only when a search
+        // first meets it.
         let mut roadmap = self.roadmaps.take(path_world, self.free, || {
             Roadmap::new(path_world, self.free, corner_candidates(path_world))
         });

@@ -201,7 +201,7 @@ fn the_spacing_count_is_the_number_of_points_placed() {
             let s = BSpline::clamped_uniform(zigzag(n), degree).unwrap();
             for step in [0.05, 0.3, 1.0, 2.5, 7.0, 1e3] {
                 assert_eq!(
-                    s.count_at_spacing(step),
+                    spacing_count(s.length(), step),
                     s.points_at_spacing(step).len(),
                     "degree {degree}, {n} points, step {step}"
                 );
@@ -211,7 +211,7 @@ fn the_spacing_count_is_the_number_of_points_placed() {
     let line =
         BSpline::clamped_uniform(vec![Point::new(0.0, 0.0), Point::new(30.0, 40.0)], 3).unwrap();
     for (step, count) in [(5.0, 11), (10.0, 6), (50.0, 2), (25.0, 3), (100.0, 2)] {
-        assert_eq!(line.count_at_spacing(step), count, "step {step}");
+        assert_eq!(spacing_count(line.length(), step), count, "step {step}");
         assert_eq!(line.points_at_spacing(step).len(), count, "step {step}");
     }
 }
