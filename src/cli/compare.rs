@@ -400,6 +400,41 @@ fn ratios(cases: &[Case], runs: &[Outcome]) -> String {
         s.push_str(&row("street scenarios", &|c| c.optimum.is_some()));
     }
     s.push_str(&row("all scenarios", &|_| true));
+    s.push_str(&street_table(cases, &peers, &case_ms));
+    s
+}
+
+/// The street scenarios one by one (the issue's kind, where its target is a quarter of
+/// RRT-Connect's time): bppt certified's median plan time, and each peer's with the ratio.
+fn street_table(
+    cases: &[Case],
+    peers: &[&str],
+    case_ms: &dyn Fn(usize, &str) -> Option<f64>,
+) -> String {
+    let streets: Vec<usize> = (0..cases.len())
+        .filter(|&c| cases[c].optimum.is_some())
+        .collect();
+    if streets.is_empty() {
+        return String::new();
+    }
+    let mut s = format!(
+        "\n### The street scenarios one by one\n\n\
+         Median plan time (ms) of bppt certified and of each OMPL planner on each street \
+         scenario, and their ratio (bppt's over OMPL's) in brackets: the rows the medians \
+         above are taken over.\n\n| scenario | certified ms | {} |\n|---|---|{}\n",
+        peers.join(" | "),
+        "---|".repeat(peers.len())
+    );
+    for c in streets {
+        let ours = case_ms(c, "certified");
+        let _ = write!(s, "| {} | {} |", cases[c].id, cell(ours, 3));
+        for p in peers {
+            let theirs = case_ms(c, p);
+            let ratio = ours.zip(theirs).map(|(a, b)| a / b);
+            let _ = write!(s, " {} ({}) |", cell(theirs, 3), cell(ratio, 2));
+        }
+        s.push('\n');
+    }
     s
 }
 

@@ -31,7 +31,8 @@ fn run(case: usize, planner: &str, round: usize, ms: f64) -> Outcome {
 }
 
 /// The ratio table: per scenario, bppt's median over the rounds over the peer's; per
-/// group, the street scenarios and all, the median of those ratios.
+/// group, the street scenarios and all, the median of those ratios; then each street
+/// scenario's medians and ratio.
 #[test]
 fn the_ratio_rows_are_medians_of_per_scenario_ratios() {
     let cases = [
@@ -39,6 +40,7 @@ fn the_ratio_rows_are_medians_of_per_scenario_ratios() {
         case("Town", "Town/line-2", Some(10.0)),
         case("Town", "Town/line-3", Some(10.0)),
         case("forest", "forest/1", None),
+        case("Town", "Town/line-4", Some(10.0)),
     ];
     let peer = "ompl RRTConnect";
     let mut runs = Vec::new();
@@ -60,6 +62,8 @@ fn the_ratio_rows_are_medians_of_per_scenario_ratios() {
     }
     // A case the peer never timed (a crash) has no ratio.
     runs.push(run(0, "ompl PRM", 0, f64::NAN));
+    runs.push(run(4, "certified", 0, 5.0));
+    runs.push(run(4, peer, 0, f64::NAN));
     let table = ratios(&cases, &runs);
     let cells = |label: &str| -> Vec<String> {
         let line = table
@@ -69,6 +73,18 @@ fn the_ratio_rows_are_medians_of_per_scenario_ratios() {
         line.split('|').map(|c| c.trim().to_string()).collect()
     };
     assert!(table.contains("| maps | ompl RRTConnect |"), "{table}");
+    // The street scenarios one by one: bppt's median, the peer's and the ratio; the forest
+    // image is not a street scenario.
+    assert!(
+        table.contains("| Town/line-1 | 1.000 | 4.000 (0.25) |"),
+        "{table}"
+    );
+    assert!(
+        table.contains("| Town/line-3 | 3.000 | 4.000 (0.75) |"),
+        "{table}"
+    );
+    assert!(table.contains("| Town/line-4 | 5.000 | – (–) |"), "{table}");
+    assert!(!table.contains("| forest/1 |"), "{table}");
     assert_eq!(cells("Town")[2], "0.50");
     assert_eq!(cells("forest")[2], "2.00");
     assert_eq!(cells("street scenarios")[2], "0.50");
@@ -76,7 +92,7 @@ fn the_ratio_rows_are_medians_of_per_scenario_ratios() {
     assert_eq!(cells("all scenarios")[2], "0.62");
     // Without street cases, no street row.
     let table = ratios(
-        &cases[3..],
+        &cases[3..4],
         &runs
             .iter()
             .filter(|r| r.case == 3)
@@ -87,5 +103,6 @@ fn the_ratio_rows_are_medians_of_per_scenario_ratios() {
             .collect::<Vec<_>>(),
     );
     assert!(!table.contains("street scenarios"), "{table}");
+    assert!(!table.contains("one by one"), "{table}");
     assert!(table.contains("| all scenarios | 2.00 |"), "{table}");
 }
