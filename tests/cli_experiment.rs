@@ -413,18 +413,25 @@ fn the_scenario_bench_plans_the_same_lines_warm_and_cold() {
         "{cold}"
     );
     assert!(cold.contains("# obstacle index: built 3 time(s)"), "{cold}");
-    // Every column but the plan time, line by line.
+    // Every column but the plan time, line by line (the rows of scenario lines: a line
+    // number first, not the header, the median, the 95th percentile or the worst).
     let plans = |text: &str| -> Vec<String> {
         text.lines()
             .filter(|l| {
-                l.starts_with("| ") && !l.starts_with("| line") && !l.starts_with("| median")
+                l.strip_prefix("| ")
+                    .and_then(|r| r.split(' ').next())
+                    .is_some_and(|first| first.parse::<usize>().is_ok())
             })
             .map(|l| l.rsplitn(3, '|').nth(2).unwrap().to_string())
             .collect()
     };
     let (w, c) = (plans(&warm), plans(&cold));
-    assert_eq!(w.len(), 3, "{warm}");
+    assert_eq!(w.len(), 3, "{w:?} {warm}");
     assert!(w.iter().all(|l| l.contains("| found | yes |")), "{warm}");
+    assert!(
+        warm.contains("| 95th percentile |") && warm.contains("| worst |"),
+        "{warm}"
+    );
     assert_eq!(w, c);
     std::fs::remove_dir_all(dir).unwrap();
 }

@@ -135,7 +135,21 @@ pub fn median(values: impl Iterator<Item = f64>) -> f64 {
     }
 }
 
-/// The table of [`run_scenario`] results, one row per scenario and a median row.
+/// The value at rank `⌈q n⌉` of the `n` finite values in increasing order (nearest rank:
+/// `q = 0.95` gives the 95th percentile, `q = 1` the largest; NaN when none).
+pub fn percentile(values: impl Iterator<Item = f64>, q: f64) -> f64 {
+    let mut v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let rank = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len());
+    v[rank - 1]
+}
+
+/// The table of [`run_scenario`] results: one row per scenario, then the median, the 95th
+/// percentile and the worst of each measured column (larger is worse in each: the page's
+/// user meets the slow plans, not the median one).
 pub fn table(runs: &[ScenarioRun]) -> String {
     let mut out = String::from(
         "| line | status | certified | max κ / bound | cross-track m | flown | length / octile | plan ms |\n|---|---|---|---|---|---|---|---|\n",
@@ -168,9 +182,64 @@ pub fn table(runs: &[ScenarioRun]) -> String {
         median(runs.iter().map(|r| r.length_ratio)),
         median(runs.iter().map(|r| r.plan_ms)),
     ));
+    for (label, q) in [("95th percentile", 0.95), ("worst", 1.0)] {
+        out.push_str(&format!(
+            "| {label} | | | {:.3} | {:.3} | | {:.3} | {:.2} |\n",
+            percentile(runs.iter().map(|r| r.max_curvature / r.bound), q),
+            percentile(runs.iter().map(|r| r.cross_track), q),
+            percentile(runs.iter().map(|r| r.length_ratio), q),
+            percentile(runs.iter().map(|r| r.plan_ms), q),
+        ));
+    }
     out
 }
 
 fn yes(b: bool) -> &'static str {
     if b { "yes" } else { "no" }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(line: usize, plan_ms: f64) -> ScenarioRun {
+        ScenarioRun {
+            line,
+            status: Status::Found,
+            certified: true,
+            max_curvature: 0.1,
+            bound: 0.2,
+            cross_track: line as f64 / 100.0,
+            flown: true,
+            length_ratio: 1.0,
+            plan_ms,
+            index_ms: None,
+        }
+    }
+
+    #[test]
+    fn percentiles_are_nearest_ranks_of_the_finite_values() {
+        let v = || (1..=20).map(f64::from).chain([f64::NAN]);
+        assert_eq!(percentile(v(), 0.95), 19.0);
+        assert_eq!(percentile(v(), 1.0), 20.0);
+        assert_eq!(percentile(v(), 0.5), 10.0);
+        assert_eq!(percentile([7.0].into_iter(), 0.95), 7.0);
+        assert!(percentile([f64::NAN].into_iter(), 0.95).is_nan());
+    }
+
+    /// Below the median row, the 95th percentile and the worst of every column: plan times
+    /// 1 to 20 ms give 19 and 20, cross-tracks 0.01 to 0.20 m give 0.19 and 0.20.
+    #[test]
+    fn the_table_ends_with_the_median_the_95th_percentile_and_the_worst() {
+        let runs: Vec<ScenarioRun> = (1..=20).map(|i| run(i, i as f64)).collect();
+        let t = table(&runs);
+        let rows: Vec<&str> = t.lines().collect();
+        assert_eq!(rows.len(), 2 + 20 + 3, "{t}");
+        assert!(rows[22].starts_with("| median (20/20 found"), "{t}");
+        assert_eq!(
+            rows[23],
+            "| 95th percentile | | | 0.500 | 0.190 | | 1.000 | 19.00 |"
+        );
+        assert_eq!(rows[24], "| worst | | | 0.500 | 0.200 | | 1.000 | 20.00 |");
+    }
 }
