@@ -32,6 +32,9 @@ const GUIDE_REACH: f64 = 2.0;
 /// Cells of slack past [`GUIDE_REACH`] times the start's distance.
 const GUIDE_SLACK_CELLS: f64 = 16.0;
 
+/// A blocked cell's distance while the Dijkstra runs (below any distance).
+const BLOCKED: f64 = -1.0;
+
 impl Guide {
     /// The distances to `goal` over cells of side `cell`, through cells whose centres are free
     /// in `world`, out to about twice `start`'s.
@@ -50,7 +53,15 @@ impl Guide {
             reached: 0.0,
         };
         let free = guide.free_cells(world);
-        guide.distances(&free, start, goal);
+        // A blocked cell (the border too) holds a negative distance while the walk runs, so
+        // that one comparison (`d < dist`) turns both it and a cell already as near away (a
+        // pass over the filled array: faster here than building it from `free`).
+        for (d, &f) in guide.dist.iter_mut().zip(&free) {
+            if !f {
+                *d = BLOCKED;
+            }
+        }
+        guide.distances(start, goal);
         guide
     }
 
@@ -94,11 +105,12 @@ impl Guide {
         free
     }
 
-    /// Dijkstra from the goal's cell over the free cells, moves of one cell (straight) or
+    /// Dijkstra from the goal's cell over the free cells (those whose distance is not
+    /// [`BLOCKED`]; every blocked cell reads infinity again when it returns), moves of one cell (straight) or
     /// `√2` cells (diagonal). The queue is three buckets one cell wide, used in a ring: a cell
     /// at distance `d` goes to bucket `⌊d / cell⌋`, and no move is shorter than a cell, so
     /// nothing taken from the current bucket can improve a cell still in it.
-    fn distances(&mut self, free: &[bool], start: Point, goal: Point) {
+    fn distances(&mut self, start: Point, goal: Point) {
         let cell = self.cell;
         let diagonal = cell * std::f64::consts::SQRT_2;
         let w = self.stride as isize;
@@ -126,9 +138,10 @@ impl Guide {
         while left > 0 {
             if current > last {
                 self.reached = current as f64 * cell;
-                return;
+                break;
             }
-            if last == usize::MAX && self.dist[s].is_finite() && bucket(self.dist[s]) < current {
+            let start_reached = self.dist[s].is_finite() && self.dist[s] >= 0.0;
+            if last == usize::MAX && start_reached && bucket(self.dist[s]) < current {
                 // The start is settled: go on to about twice its distance.
                 last = bucket(GUIDE_REACH * self.dist[s] + GUIDE_SLACK_CELLS * cell);
             }
@@ -141,9 +154,6 @@ impl Guide {
                 }
                 for (offset, length) in moves {
                     let n = k.wrapping_add_signed(offset);
-                    if !free[n] {
-                        continue;
-                    }
                     let d = f + length;
                     if d < self.dist[n] {
                         self.dist[n] = d;
@@ -159,6 +169,12 @@ impl Guide {
                 ring[current % 3] = here; // keep the allocation
             }
             current += 1;
+        }
+        // Blocked cells are never reached.
+        for d in &mut self.dist {
+            if *d < 0.0 {
+                *d = f64::INFINITY;
+            }
         }
     }
 
