@@ -106,10 +106,11 @@ impl Guide {
     }
 
     /// Dijkstra from the goal's cell over the free cells (those whose distance is not
-    /// [`BLOCKED`]; every blocked cell reads infinity again when it returns), moves of one cell (straight) or
-    /// `√2` cells (diagonal). The queue is three buckets one cell wide, used in a ring: a cell
-    /// at distance `d` goes to bucket `⌊d / cell⌋`, and no move is shorter than a cell, so
-    /// nothing taken from the current bucket can improve a cell still in it.
+    /// [`BLOCKED`]; every blocked cell reads infinity again when it returns), moves of one
+    /// cell (straight) or `√2` cells (diagonal). The queue is three buckets one cell wide,
+    /// used in a ring: a cell at distance `d` goes to bucket `⌊d / cell⌋`, and no move is
+    /// shorter than a cell, so nothing taken from the current bucket can improve a cell still
+    /// in it.
     fn distances(&mut self, start: Point, goal: Point) {
         let cell = self.cell;
         let diagonal = cell * std::f64::consts::SQRT_2;
