@@ -113,15 +113,49 @@ fn dir(angle: f64) -> Vec2 {
 }
 
 fn rotate(v: Vec2, angle: f64) -> Vec2 {
-    let (s, c) = angle.sin_cos();
+    rotate_by(v, angle.sin_cos())
+}
+
+/// `v` turned by the angle whose sine and cosine are `(s, c)`.
+fn rotate_by(v: Vec2, (s, c): (f64, f64)) -> Vec2 {
     Vec2::new(v.x * c - v.y * s, v.x * s + v.y * c)
 }
 
 /// Where an arc of `radius` from `p` at heading `h` turning by `phi` ends.
 fn arc_end(p: Point, h: f64, radius: f64, phi: f64) -> Point {
-    let normal = rotate(dir(h), phi.signum() * FRAC_PI_2);
+    let quarter = (phi.signum() * FRAC_PI_2).sin_cos();
+    arc_end_by(p, dir(h), radius, quarter, phi.sin_cos())
+}
+
+/// [`arc_end`] from the unit heading `d`, the quarter turn toward the arc's centre and the
+/// arc's turn given by their sines and cosines (the same arithmetic, without the calls).
+fn arc_end_by(p: Point, d: Vec2, radius: f64, quarter: (f64, f64), turn: (f64, f64)) -> Point {
+    let normal = rotate_by(d, quarter);
     let centre = p + normal * radius;
-    centre + rotate(p - centre, phi)
+    centre + rotate_by(p - centre, turn)
+}
+
+/// The sines and cosines a lattice move needs, computed once per search: each heading's unit
+/// vector, and per turn (right, left) the quarter turn toward its centre and the turn itself.
+struct Compass {
+    dirs: [Vec2; HEADINGS],
+    quarter: [(f64, f64); 2],
+    turn: [(f64, f64); 2],
+}
+
+impl Compass {
+    fn new() -> Compass {
+        let side = |turn: f64| {
+            let phi = turn * CHORD_TURN;
+            ((phi.signum() * FRAC_PI_2).sin_cos(), phi.sin_cos())
+        };
+        let (right, left) = (side(-1.0), side(1.0));
+        Compass {
+            dirs: std::array::from_fn(|psi| dir(heading_of(psi))),
+            quarter: [right.0, left.0],
+            turn: [right.1, left.1],
+        }
+    }
 }
 
 /// Whether the arc of `radius` from `p` at heading `h` turning by `phi` is clear: its chords
@@ -235,6 +269,7 @@ pub fn heading_search(
         let j = ((p.y - area.y0) / cell).floor() as i64 as u64 & 0xff_ffff;
         (i << 32) | (j << 8) | psi as u64
     };
+    let compass = Compass::new();
     let mut nodes: Vec<Node> = Vec::new();
     let mut closed: HashSet<u64> = HashSet::new();
     let mut heap = BinaryHeap::new();
@@ -279,12 +314,14 @@ pub fn heading_search(
         for &turn in turns {
             let psi =
                 (n.psi as i64 + turn * TURN_STEPS as i64).rem_euclid(HEADINGS as i64) as usize;
+            let d = compass.dirs[n.psi];
             let (p, mv, len) = if turn == 0 {
-                (n.p + dir(h) * step, Move::Straight(step), step)
+                (n.p + d * step, Move::Straight(step), step)
             } else {
                 let phi = turn as f64 * CHORD_TURN;
+                let side = usize::from(turn > 0);
                 (
-                    arc_end(n.p, h, radius, phi),
+                    arc_end_by(n.p, d, radius, compass.quarter[side], compass.turn[side]),
                     Move::Arc(phi),
                     step * TURN_COST,
                 )
