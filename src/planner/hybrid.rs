@@ -451,6 +451,30 @@ mod tests {
     use super::*;
     use crate::world::map::{Map, Obstacle};
 
+    /// The search's precomputed moves land exactly (bit for bit) where the direct formulas
+    /// put them, for every heading and both turns, so that the lattice is the one documented.
+    #[test]
+    fn the_compass_moves_are_the_direct_formulas_bit_for_bit() {
+        let c = Compass::new();
+        let p = Point::new(123.456, -78.9);
+        for psi in 0..HEADINGS {
+            let h = heading_of(psi);
+            assert_eq!(c.dirs[psi], dir(h), "heading {psi}");
+            for (side, turn) in [(0, -1.0), (1, 1.0)] {
+                let phi = turn * CHORD_TURN;
+                let by = arc_end_by(p, c.dirs[psi], 5.25, c.quarter[side], c.turn[side]);
+                let direct = arc_end(p, h, 5.25, phi);
+                assert_eq!(
+                    (by.x.to_bits(), by.y.to_bits()),
+                    (direct.x.to_bits(), direct.y.to_bits())
+                );
+                // And the arc ends where it should: a chord of 2 r sin(phi / 2) away.
+                let chord = 2.0 * 5.25 * (phi / 2.0).sin().abs();
+                assert!((p.distance(by) - chord).abs() < 1e-9, "{psi} {side}");
+            }
+        }
+    }
+
     /// The heading search from the map's start to its goal at a 5 m radius, leaving the start
     /// straight, guided by its own guide, with `budget`.
     fn search(w: &World, m: &Map, budget: usize) -> Result<HeadingPath, Unreached> {
