@@ -120,13 +120,19 @@ pub fn spread(all: &[Scenario], count: usize) -> Vec<&Scenario> {
         .collect()
 }
 
+/// The finite values, in increasing order.
+fn finite_sorted(values: impl Iterator<Item = f64>) -> Vec<f64> {
+    let mut v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    v.sort_by(f64::total_cmp);
+    v
+}
+
 /// The median of the finite values (NaN when none).
 pub fn median(values: impl Iterator<Item = f64>) -> f64 {
-    let mut v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    let v = finite_sorted(values);
     if v.is_empty() {
         return f64::NAN;
     }
-    v.sort_by(f64::total_cmp);
     let n = v.len();
     if n % 2 == 1 {
         v[n / 2]
@@ -138,11 +144,10 @@ pub fn median(values: impl Iterator<Item = f64>) -> f64 {
 /// The value at rank `⌈q n⌉` of the `n` finite values in increasing order (nearest rank:
 /// `q = 0.95` gives the 95th percentile, `q = 1` the largest; NaN when none).
 pub fn percentile(values: impl Iterator<Item = f64>, q: f64) -> f64 {
-    let mut v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    let v = finite_sorted(values);
     if v.is_empty() {
         return f64::NAN;
     }
-    v.sort_by(f64::total_cmp);
     let rank = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len());
     v[rank - 1]
 }

@@ -53,15 +53,7 @@ impl Guide {
             reached: 0.0,
         };
         let free = guide.free_cells(world);
-        // A blocked cell (the border too) holds a negative distance while the walk runs, so
-        // that one comparison (`d < dist`) turns both it and a cell already as near away (a
-        // pass over the filled array: faster here than building it from `free`).
-        for (d, &f) in guide.dist.iter_mut().zip(&free) {
-            if !f {
-                *d = BLOCKED;
-            }
-        }
-        guide.distances(start, goal);
+        guide.distances(&free, start, goal);
         guide
     }
 
@@ -105,13 +97,20 @@ impl Guide {
         free
     }
 
-    /// Dijkstra from the goal's cell over the free cells (those whose distance is not
-    /// [`BLOCKED`]; every blocked cell reads infinity again when it returns), moves of one
-    /// cell (straight) or `√2` cells (diagonal). The queue is three buckets one cell wide,
-    /// used in a ring: a cell at distance `d` goes to bucket `⌊d / cell⌋`, and no move is
-    /// shorter than a cell, so nothing taken from the current bucket can improve a cell still
-    /// in it.
-    fn distances(&mut self, start: Point, goal: Point) {
+    /// Dijkstra from the goal's cell over the `free` cells, moves of one cell (straight) or
+    /// `√2` cells (diagonal). The queue is three buckets one cell wide, used in a ring: a cell
+    /// at distance `d` goes to bucket `⌊d / cell⌋`, and no move is shorter than a cell, so
+    /// nothing taken from the current bucket can improve a cell still in it.
+    fn distances(&mut self, free: &[bool], start: Point, goal: Point) {
+        // A blocked cell (the border too) holds a negative distance while the walk runs, so
+        // that one comparison (`d < dist`) turns both it and a cell already as near away; it
+        // reads infinity again at the end (a pass over the filled array: faster here than
+        // building it from `free`).
+        for (d, &f) in self.dist.iter_mut().zip(free) {
+            if !f {
+                *d = BLOCKED;
+            }
+        }
         let cell = self.cell;
         let diagonal = cell * std::f64::consts::SQRT_2;
         let w = self.stride as isize;
