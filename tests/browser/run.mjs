@@ -577,7 +577,13 @@ async function main() {
       return s.dataset.map === document.getElementById('map-name').textContent.trim()
         && s.dataset.status === 'found' && !/Replanning/.test(s.textContent);
     }, null, { timeout: 20000 }).catch(() => {});
-    check(await settled(page) === 'found', 'picking a map from the collection did not plan it');
+    const picked = await settled(page);
+    // What was shown instead, so that a failure here says which result the page held.
+    const held = await page.evaluate(() => {
+      const s = document.getElementById('status');
+      return `status ${s.dataset.status} for map "${s.dataset.map}": ${s.textContent.trim()}`;
+    });
+    check(picked === 'found', `picking a map from the collection did not plan it (${held})`);
     const first = await page.textContent('#status');
     await page.fill('#p-seed', '7');
     await page.waitForFunction(() => document.getElementById('status').dataset.seed === '7');
