@@ -8,6 +8,7 @@
 mod common;
 
 use bppt::io::import::{DroppedFileOptions, import_by_name, import_movingai, parse_scenarios};
+use bppt::planner::hybrid::FIRST_TRY_BUDGET;
 use bppt::{FlightRequest, Map, Obstacle, PlanRequest, Point, Status, World, fly, plan};
 use common::independent::{dense, eval, free};
 use rand::SeedableRng;
@@ -334,18 +335,27 @@ fn city_lines_the_roadmap_could_not_turn_are_flown() {
 }
 
 /// The Paris lines whose start or goal sits in a pocket of the narrow diagonal streets, where
-/// the curve must turn as it leaves (or reaches) it: flown, near the grid optimum.
+/// the curve must turn as it leaves (or reaches) it: flown, near the grid optimum. On 655 and
+/// 921 only the heading search's rescues (turning out of the pocket) find the curve: they run
+/// early, before the first try (which leaves the start straight) has spent its part of the
+/// budget, 50,000 poses, as it did when the rescues came only after it.
 #[test]
 fn city_lines_that_turn_out_of_a_pocket_are_flown() {
     for line in [655, 721, 866, 921] {
         let Some((map, optimum)) = city_line("Paris_0_256", line) else {
             return;
         };
-        let len = assert_flyable(&map, &PlanRequest::default(), &format!("Paris {line}"));
+        let req = PlanRequest::default();
+        let len = assert_flyable(&map, &req, &format!("Paris {line}"));
         let ratio = len / optimum;
         assert!(
             ratio < 1.10,
             "Paris line {line}: {ratio} of the octile optimum"
+        );
+        let spent = plan(&map, &req).unwrap().stats.heading_expansions;
+        assert!(
+            spent > 0 && spent < FIRST_TRY_BUDGET,
+            "Paris line {line}: the heading search expanded {spent} poses"
         );
     }
 }

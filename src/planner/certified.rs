@@ -167,7 +167,7 @@ impl Run<'_> {
                 kappa_max: u / v,
                 ..*search
             }
-            .turning()
+            .turning_unprobed()
             .and_then(|f| f.fit.ok())
         };
         let mut above = req.speed;

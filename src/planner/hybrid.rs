@@ -39,6 +39,13 @@ pub const EXPANSION_BUDGET: usize = 200_000;
 /// turning on the way out: [`crate::planner::search`]).
 pub const RESCUE_BUDGET: usize = EXPANSION_BUDGET / 8;
 
+/// Most poses each of the heading search's tries expands in its first round (a try finds the
+/// same curve within it as with more). On the 2,750 Moving AI lines of Berlin, Boston and
+/// Paris, every first try that finds its curve needs fewer but one (Paris 973: 37,429; the
+/// next 1,590), and the rescues of a start or goal in a pocket need fewer too (Paris 655 and
+/// 921, where the first try finds nothing in its 50,000).
+pub const PROBE_BUDGET: usize = EXPANSION_BUDGET / 64;
+
 /// Most poses the heading search's first try expands before the rescues have their turn
 /// (where they find nothing either, it runs again with the whole [`EXPANSION_BUDGET`]): a start
 /// in a pocket is then rescued in tens of milliseconds, not after the whole budget.
@@ -241,6 +248,24 @@ pub enum Unreached {
     OutOfBudget,
 }
 
+/// A heading search that found no path: why, and how many poses it expanded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Missed {
+    /// Why.
+    pub why: Unreached,
+    /// Poses expanded.
+    pub expanded: usize,
+}
+
+impl Unreached {
+    fn after(self, expanded: usize) -> Missed {
+        Missed {
+            why: self,
+            expanded,
+        }
+    }
+}
+
 /// Searches position and heading from `start` (any heading) to `goal` (any heading) with
 /// arcs of `radius`, every move clear in `world`, expanding at most `budget` poses, guided by
 /// `guide` ([`guide_for`] this world, or one with more obstacles, and this goal). The path
@@ -254,15 +279,15 @@ pub fn heading_search(
     turn_at_start: bool,
     budget: usize,
     guide: &Guide,
-) -> Result<HeadingPath, Unreached> {
+) -> Result<HeadingPath, Missed> {
     if !world.point_free(start) || !world.point_free(goal) {
-        return Err(Unreached::Sealed);
+        return Err(Unreached::Sealed.after(0));
     }
     let step = radius * CHORD_TURN;
     let cell = lattice_cell(radius);
     let area = world.area();
     if guide.walled_off(start) {
-        return Err(Unreached::Sealed);
+        return Err(Unreached::Sealed.after(0));
     }
     let key = |p: Point, psi: usize| -> u64 {
         let i = ((p.x - area.x0) / cell).floor() as i64 as u64 & 0xff_ffff;
@@ -295,7 +320,7 @@ pub fn heading_search(
         }
         expansions += 1;
         if expansions > budget {
-            return Err(Unreached::OutOfBudget);
+            return Err(Unreached::OutOfBudget.after(budget));
         }
         let h = heading_of(n.psi);
         // From the start (any heading) the first moves go straight, as the last ones do: a
@@ -346,7 +371,7 @@ pub fn heading_search(
             });
         }
     }
-    Err(Unreached::Sealed)
+    Err(Unreached::Sealed.after(expansions))
 }
 
 /// The moves from a start pose to node `last_node`, then `last`, as a [`HeadingPath`].
@@ -479,7 +504,7 @@ mod tests {
     /// straight, guided by its own guide, with `budget`.
     fn search(w: &World, m: &Map, budget: usize) -> Result<HeadingPath, Unreached> {
         let guide = guide_for(w, m.start, m.goal, 5.0);
-        heading_search(w, m.start, m.goal, 5.0, false, budget, &guide)
+        heading_search(w, m.start, m.goal, 5.0, false, budget, &guide).map_err(|e| e.why)
     }
 
     #[test]

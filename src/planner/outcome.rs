@@ -123,7 +123,8 @@ pub struct Stats {
     /// Densification rounds the certified mode needed (0: the first roadmap had a path).
     pub densify_rounds: usize,
     /// Poses the heading search (Hybrid A*, [`crate::planner::hybrid`]) expanded because the
-    /// roadmap's polygon could not be flown (0 when it was not needed).
+    /// roadmap's polygon could not be flown, over all its tries, those that found no curve
+    /// included (0 when it was not needed).
     pub heading_expansions: usize,
 }
 

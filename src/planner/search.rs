@@ -18,8 +18,8 @@
 use crate::geometry::point::Point;
 use crate::planner::flyable::{FlyableFit, RADIUS_SAFETY, TooTight, fit_flyable};
 use crate::planner::hybrid::{
-    CHORD_TURN, EXPANSION_BUDGET, FIRST_TRY_BUDGET, Guide, RESCUE_BUDGET, Unreached, guide_for,
-    heading_search,
+    CHORD_TURN, EXPANSION_BUDGET, FIRST_TRY_BUDGET, Guide, PROBE_BUDGET, RESCUE_BUDGET, Unreached,
+    guide_for, heading_search,
 };
 use crate::planner::kept::{Roadmap, Roadmaps};
 use crate::planner::neighbours::PointGrid;
@@ -106,7 +106,7 @@ pub struct Found {
     pub nodes: usize,
     /// Densification rounds run.
     pub densify_rounds: usize,
-    /// Poses the heading search expanded (0: the roadmap's path was flown).
+    /// Poses the heading search expanded over all its tries (0: the roadmap's path was flown).
     pub heading_expansions: usize,
 }
 
@@ -254,11 +254,19 @@ impl Search<'_> {
     /// proof world grown by the search's chords' sagitta and a skin, then the flyable fit of
     /// its polygon (whose fillets are the search's arcs).
     pub(super) fn turning(&self) -> Option<Found> {
-        self.turning_within(FIRST_TRY_BUDGET)
+        self.turning_within(FIRST_TRY_BUDGET, PROBE_BUDGET)
     }
 
-    /// [`Search::turning`] with a first try of at most `first_try` expansions.
-    fn turning_within(&self, first_try: usize) -> Option<Found> {
+    /// [`Search::turning`] without its first round of small budgets, for the speeds a report
+    /// of a plan not flyable tries: most of them fly nowhere, and where the first try seals the
+    /// start in, the first round's searches from the goal and their guide are work for nothing.
+    pub(super) fn turning_unprobed(&self) -> Option<Found> {
+        self.turning_within(FIRST_TRY_BUDGET, FIRST_TRY_BUDGET)
+    }
+
+    /// [`Search::turning`] with a first try of at most `first_try` expansions, every try first
+    /// run with at most `probe` (no such round when `probe` is at least `first_try`).
+    fn turning_within(&self, first_try: usize, probe: usize) -> Option<Found> {
         let radius = RADIUS_SAFETY / self.kappa_max;
         let sagitta = radius * CHORD_TURN.powi(2) / 8.0;
         let grown = self
@@ -272,76 +280,109 @@ impl Search<'_> {
         let mut expansions = 0;
         // A path from the heading search's pose lattice fitted, or why there is none.
         let (start, goal) = (self.map.start, self.map.goal);
-        let mut fitted =
-            |world: &World, turn_at_start, from_goal, budget, guide: &Guide| {
-                let (a, b) = if from_goal {
-                    (goal, start)
-                } else {
-                    (start, goal)
-                };
-                let found = heading_search(world, a, b, radius, turn_at_start, budget, guide)
-                    .map_err(|e| match e {
+        let mut fitted = |world: &World, turn_at_start, from_goal, budget, guide: &Guide| {
+            let (a, b) = if from_goal {
+                (goal, start)
+            } else {
+                (start, goal)
+            };
+            let found =
+                heading_search(world, a, b, radius, turn_at_start, budget, guide).map_err(|e| {
+                    expansions += e.expanded;
+                    match e.why {
                         Unreached::Sealed => Miss::Sealed,
                         Unreached::OutOfBudget => Miss::OutOfBudget,
-                    })?;
-                expansions += found.expansions;
-                let mut polygon = found.polygon;
-                if from_goal {
-                    polygon.reverse();
-                }
-                let fit = fit_flyable(
-                    &polygon,
-                    self.degree,
-                    self.kappa_max,
-                    self.proof_world,
-                    self.world,
-                );
-                if fit.is_ok() {
-                    Ok((polygon, fit))
-                } else {
-                    Err(Miss::Unfit)
-                }
-            };
+                    }
+                })?;
+            expansions += found.expansions;
+            let mut polygon = found.polygon;
+            if from_goal {
+                polygon.reverse();
+            }
+            let fit = fit_flyable(
+                &polygon,
+                self.degree,
+                self.kappa_max,
+                self.proof_world,
+                self.world,
+            );
+            if fit.is_ok() {
+                Ok((polygon, fit))
+            } else {
+                Err(Miss::Unfit)
+            }
+        };
         // Leaving the start along a straight first. Where that finds no curve, a cubic (which
         // can follow an arc from its clamped end) may leave the start on a turn, or reach the
         // goal on one (searched from the goal, then reversed), in a world grown less (a start in
         // a pocket has centimetres to spare): by the chords' sagitta, then by nothing, the fit
         // proving the curve as always. Where every pose the start reaches was expanded (the
         // start is sealed in on the lattice), the search from the goal is not tried: it would
-        // spend its whole budget in the open. The first try stops at a part of the budget so
-        // that the rescues come early, and runs again with the whole of it where they fail.
+        // spend its whole budget in the open.
+        //
+        // The tries run in rounds of growing budgets: first each with `probe` (a search that
+        // finds its curve within it finds the same one with more), then the first try with
+        // `first_try` and the rescues with [`RESCUE_BUDGET`], then the first try with the whole
+        // budget. A start or goal in a pocket is so rescued in milliseconds, where the first try
+        // would spend its whole part of the budget before the rescues had their turn. The curve
+        // differs from that of the rounds without the probe only where the first try or an
+        // earlier rescue needs more than the probe and a later rescue less (on none of the
+        // 2,750 city lines of Berlin, Boston and Paris).
         let guide = guide_for(world, start, goal, radius);
-        let first = fitted(world, false, false, first_try, &guide);
-        let out_of_budget = matches!(first, Err(Miss::OutOfBudget));
-        let mut result = first.ok();
-        if result.is_none() && self.degree == 3 {
-            let thin = self.world.grown(self.proof_world.clearance() + sagitta);
-            // The first search's guide serves the thinner worlds too, unless it walled the
-            // start off; the search from the goal has its own, built when first needed.
-            let own;
+        // The world the rescues search first, the first search's guide serving it too unless it
+        // walled the start off; the search from the goal has its own; each is made when first
+        // needed.
+        let mut thin = None;
+        let mut own = None;
+        let mut backward = None;
+        let probe = probe.min(first_try);
+        let rounds: &[(usize, usize)] = if probe < first_try {
+            &[(probe, probe), (first_try, RESCUE_BUDGET)]
+        } else {
+            &[(first_try, RESCUE_BUDGET)]
+        };
+        let mut result = None;
+        // Why the first try found nothing, so far.
+        let mut first_miss = Miss::OutOfBudget;
+        for (round, &(first_budget, rescue_budget)) in rounds.iter().enumerate() {
+            if round == 0 || first_miss == Miss::OutOfBudget {
+                match fitted(world, false, false, first_budget, &guide) {
+                    Ok(found) => {
+                        result = Some(found);
+                        break;
+                    }
+                    Err(miss) => first_miss = miss,
+                }
+            }
+            if self.degree != 3 {
+                continue;
+            }
+            let thin = &*thin
+                .get_or_insert_with(|| self.world.grown(self.proof_world.clearance() + sagitta));
             let forward = if guide.walled_off(start) {
-                own = guide_for(&thin, start, goal, radius);
-                &own
+                &*own.get_or_insert_with(|| guide_for(thin, start, goal, radius))
             } else {
                 &guide
             };
-            let mut backward = None;
-            for w in [&thin, self.proof_world] {
-                result = match fitted(w, true, false, RESCUE_BUDGET, forward) {
+            for w in [thin, self.proof_world] {
+                result = match fitted(w, true, false, rescue_budget, forward) {
                     Ok(r) => Some(r),
                     Err(Miss::Sealed) => None,
                     Err(_) => {
                         let g =
-                            backward.get_or_insert_with(|| guide_for(&thin, goal, start, radius));
-                        fitted(w, true, true, RESCUE_BUDGET, g).ok()
+                            backward.get_or_insert_with(|| guide_for(thin, goal, start, radius));
+                        fitted(w, true, true, rescue_budget, g).ok()
                     }
                 };
                 if result.is_some() {
                     break;
                 }
             }
+            if result.is_some() {
+                break;
+            }
         }
-        if result.is_none() && out_of_budget {
+        if result.is_none() && first_miss == Miss::OutOfBudget {
             result = fitted(world, false, false, EXPANSION_BUDGET, &guide).ok();
         }
         let (polygon, fit) = result?;
@@ -535,10 +576,10 @@ mod tests {
                 ..search(&m, &w, &[], 0.2)
             };
             let whole = s
-                .turning_within(EXPANSION_BUDGET)
+                .turning_within(EXPANSION_BUDGET, PROBE_BUDGET)
                 .expect("the heading search flies");
             let staged = s
-                .turning_within(1)
+                .turning_within(1, PROBE_BUDGET)
                 .expect("flown after the first try ran out");
             assert!(staged.fit.is_ok() && whole.fit.is_ok(), "degree {degree}");
             let spline = &staged.fit.as_ref().unwrap().spline;
