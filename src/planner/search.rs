@@ -364,8 +364,8 @@ impl Search<'_> {
             } else {
                 &guide
             };
-            for w in [thin, self.proof_world] {
-                result = match fitted(w, true, false, rescue_budget, forward) {
+            result = [thin, self.proof_world].into_iter().find_map(|w| {
+                match fitted(w, true, false, rescue_budget, forward) {
                     Ok(r) => Some(r),
                     Err(Miss::Sealed) => None,
                     Err(_) => {
@@ -373,11 +373,8 @@ impl Search<'_> {
                             backward.get_or_insert_with(|| guide_for(thin, goal, start, radius));
                         fitted(w, true, true, rescue_budget, g).ok()
                     }
-                };
-                if result.is_some() {
-                    break;
                 }
-            }
+            });
             if result.is_some() {
                 break;
             }
