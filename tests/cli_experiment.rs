@@ -404,15 +404,21 @@ fn the_scenario_bench_plans_the_same_lines_warm_and_cold() {
     };
     let (warm, cold) = (bench(&[]), bench(&["--cold"]));
     assert!(
-        warm.contains("# roadmaps: kept from line to line"),
+        warm.contains("# obstacle index and corner indices: kept from line to line"),
         "{warm}"
     );
-    assert!(warm.contains("# obstacle index: built 1 time(s)"), "{warm}");
     assert!(
-        cold.contains("# roadmaps: built in every plan (--cold)"),
+        warm.contains("# obstacle index (with the corner indices): built 1 time(s)"),
+        "{warm}"
+    );
+    assert!(
+        cold.contains("# obstacle index and corner indices: built for every line (--cold)"),
         "{cold}"
     );
-    assert!(cold.contains("# obstacle index: built 3 time(s)"), "{cold}");
+    assert!(
+        cold.contains("# obstacle index (with the corner indices): built 3 time(s)"),
+        "{cold}"
+    );
     // Every column but the plan time, line by line (the rows of scenario lines: a line
     // number first, not the header, the median, the 95th percentile or the worst).
     let plans = |text: &str| -> Vec<String> {

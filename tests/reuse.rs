@@ -111,9 +111,9 @@ fn a_bad_obstacle_is_refused_after_a_good_plan_on_the_same_map() {
     }
 }
 
-/// While the page's user drags the start or the goal, the planner keeps each margin's roadmap
-/// (its positions and obstacle corners) and moves only its two ends: every plan must still be
-/// exactly a fresh one, whichever ends, seed or sample count came before.
+/// While the page's user drags the start or the goal, the planner keeps each margin's clear
+/// obstacle corners, bucketed, and joins each plan's ends and positions to them: every plan
+/// must still be exactly a fresh one, whichever ends, seed or sample count came before.
 #[test]
 fn kept_roadmaps_plan_exactly_as_fresh_ones_while_the_ends_move() {
     use rand::RngExt;
@@ -150,10 +150,39 @@ fn kept_roadmaps_plan_exactly_as_fresh_ones_while_the_ends_move() {
         }
     }
     assert!(detours > 20, "the roadmap was searched: {detours} plans");
-    // And the roadmaps were kept: most plans after a map's first found theirs.
+    // And the corners were kept: most plans after a map's first found theirs.
     assert!(
         planner.roadmap_hits() > 40,
         "kept roadmaps used: {}",
         planner.roadmap_hits()
     );
+}
+
+/// `prepare` builds each margin's corner index with the obstacle index, seed-free: every
+/// later plan on the map, whatever its seed, vehicle or ends, finds its indices built and plans
+/// exactly as a fresh `plan`.
+#[test]
+fn prepared_corner_indices_serve_every_seed_and_plan_as_fresh_ones() {
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    let mut detours = 0;
+    for case in 0..6 {
+        let map = random_map(&mut rng, 80.0..160.0, 20..40);
+        let d = PlanRequest::default();
+        let mut planner = Planner::default();
+        planner.prepare(&map, &d).unwrap();
+        for seed in 1..=4 {
+            let req = PlanRequest { seed, ..d.clone() };
+            let hits = planner.roadmap_hits();
+            let kept = planner.plan(&map, &req).unwrap();
+            assert_eq!(kept, plan(&map, &req).unwrap(), "map {case}, seed {seed}");
+            if kept.stats.roadmap_nodes > 2 {
+                detours += 1;
+                assert!(
+                    planner.roadmap_hits() > hits,
+                    "map {case}, seed {seed}: the prepared corners were not found"
+                );
+            }
+        }
+    }
+    assert!(detours > 8, "the roadmap was searched: {detours} plans");
 }

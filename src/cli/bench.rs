@@ -50,9 +50,9 @@ pub struct BenchArgs {
     /// Scenario lines, spread evenly over the file
     #[arg(long, value_name = "N", default_value_t = 20, requires = "scenarios")]
     count: usize,
-    /// A new planner for every scenario line: each plan builds the certified search's
-    /// roadmaps (by default they are kept from line to line, as while the page's start and
-    /// goal are dragged; the obstacle index is prepared before the clock either way)
+    /// A new planner for every scenario line: the obstacle index and the certified search's
+    /// corner indices are built again for each line (by default they are kept from line to
+    /// line, as while the page's start and goal are dragged), before the clock either way
     #[arg(long, requires = "scenarios")]
     cold: bool,
     #[command(flatten)]
@@ -172,16 +172,16 @@ fn cmd_bench_scenarios(args: &BenchArgs, map_path: &str, scen_path: &str) -> Res
     );
     let builds: Vec<f64> = runs.iter().filter_map(|r| r.index_ms).collect();
     out!(
-        "# obstacle index: built {} time(s), {:.2} ms the first, before the plans it serves (not in plan ms)",
+        "# obstacle index (with the corner indices): built {} time(s), {:.2} ms the first, before the plans it serves (not in plan ms)",
         builds.len(),
         builds.first().copied().unwrap_or(0.0)
     );
     out!(
-        "# roadmaps: {}",
+        "# obstacle index and corner indices: {}",
         if args.cold {
-            "built in every plan (--cold)"
+            "built for every line (--cold)"
         } else {
-            "kept from line to line (a map's first plan builds them, in its time)"
+            "kept from line to line"
         }
     );
     out!("{}", scenarios::table(&runs));

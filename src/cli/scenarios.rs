@@ -55,9 +55,8 @@ impl std::fmt::Display for ScenarioError {
 /// Plans scenario `s` on `map_text` at `cell` metres per cell with `request` by `planner`,
 /// timing the plan with `clock` (milliseconds), and flies the result with eq. (10) at the
 /// request's vehicle. The obstacle index is prepared before the clock starts (as the OMPL
-/// harness indexes its obstacles once per map); [`Planner`] keeps it from line to line, and
-/// with it the certified search's roadmaps (the first plan on a map builds them, in its time;
-/// the lines after it move their start and goal).
+/// harness indexes its obstacles once per map), with the certified search's corner indices
+/// (each margin's clear obstacle corners, bucketed); [`Planner`] keeps them from line to line.
 pub fn run_scenario(
     planner: &mut Planner,
     map_text: &str,

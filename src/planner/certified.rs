@@ -64,7 +64,7 @@ impl Run<'_> {
             world: self.world,
             proof_world,
             free: &free,
-            roadmaps: self.roadmaps,
+            corner_indices: self.corner_indices,
             degree: req.degree,
             neighbours: req.neighbours,
             margin: req.margin,

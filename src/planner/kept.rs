@@ -1,137 +1,119 @@
-//! The roadmaps the certified search keeps between plans on the same obstacles: a margin's
-//! free positions and obstacle corners, bucketed, with what is known of the corners'
-//! clearance. Only the start and the goal change while the page's user drags them, and they
-//! are the roadmap's two loose points ([`PointGrid::set_loose`]); the positions are those of
-//! the same seed, so a kept roadmap gives exactly the plan a new one would.
+//! The corner indices the certified search keeps between plans on the same obstacles: for one
+//! margin's world, the obstacle corner candidates that are clear in it, bucketed. They depend
+//! on the obstacles alone (not on the seed, the positions, the start or the goal), so each
+//! plan's roadmap joins its own start, goal and free positions to a kept index
+//! ([`PointGrid::joined`]) instead of bucketing every corner again, and the plan is exactly the
+//! one a new index would give. [`crate::Planner::prepare`] builds them with the obstacle index.
 
 use crate::geometry::point::Point;
 use crate::planner::neighbours::PointGrid;
 use crate::world::collision::World;
-use std::ops::Range;
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
-/// Most roadmaps kept: one per margin the search tries, and a few more for other vehicles.
+/// Most corner indices kept: one per margin the search tries, and a few more for other
+/// vehicles.
 const KEPT: usize = 8;
 
-/// Most roadmap nodes kept in all (about 40 bytes each): a request for millions of positions
-/// plans as always, but its roadmaps are not kept.
-const KEPT_NODES: usize = 1_000_000;
+/// Most corners kept in all (about 20 bytes each): a map of millions of obstacles plans as
+/// always, but its indices are not kept.
+const KEPT_CORNERS: usize = 1_000_000;
 
-/// One margin's roadmap, start and goal loose.
+/// One margin's corner candidates that are clear in its world, bucketed.
 #[derive(Debug)]
-pub struct Roadmap {
+pub struct CornerIndex {
     /// The world of the margin it was built in (its obstacle lists kept alive with it, so that
     /// no other world can be taken for it).
     world: World,
-    /// The request's free positions it was built from.
-    free: Vec<Point>,
-    /// Start, goal, the free positions clear in `world`, then the corner candidates.
+    /// The clear corners, in the order of [`crate::planner::search::corner_candidates`], in
+    /// buckets sized for [`CornerIndex::sized_for`] points.
     pub grid: PointGrid,
-    /// The corner candidates among its nodes.
-    pub corners: Corners,
+    /// How many points (corners and a plan's positions) its buckets were sized for.
+    sized_for: usize,
 }
 
-/// Where a roadmap's corner candidates are, and what is known of their clearance.
-#[derive(Debug)]
-pub struct Corners {
-    at: Range<usize>,
-    /// Per corner candidate: 0 not asked yet, 1 clear, 2 not.
-    clear: Vec<u8>,
-}
-
-impl Roadmap {
-    /// Builds the roadmap of `world` on the request's `free` positions and the `corners`.
-    pub fn new(world: &World, free: &[Point], corners: Vec<Point>) -> Roadmap {
-        let area = world.area();
-        let mut nodes = vec![area.center(), area.center()];
-        nodes.extend(free.iter().copied().filter(|&p| world.point_free(p)));
-        let at = nodes.len()..nodes.len() + corners.len();
-        nodes.extend(corners);
-        Roadmap {
+impl CornerIndex {
+    /// The index of `corners` (those clear in `world`), its buckets sized for them and about
+    /// `positions` more points.
+    pub fn new(world: &World, corners: Vec<Point>, positions: usize) -> CornerIndex {
+        let clear: Vec<Point> = corners
+            .into_iter()
+            .filter(|&p| world.point_free(p))
+            .collect();
+        let sized_for = clear.len() + positions + 2;
+        CornerIndex {
             world: world.clone(),
-            free: free.to_vec(),
-            grid: PointGrid::with_loose(nodes, area, 2),
-            corners: Corners {
-                clear: vec![0; at.len()],
-                at,
-            },
+            grid: PointGrid::sized_for(clear, world.area(), 0, sized_for),
+            sized_for,
+        }
+    }
+
+    /// The roadmap of a plan: `front` (the plan's start, goal and free positions, the first
+    /// two loose) then the corners, each point keeping its index whichever way it is built.
+    /// Joined to the kept buckets when they suit that many points (a few per bucket), else
+    /// bucketed anew.
+    pub fn roadmap(&self, front: Vec<Point>) -> PointGrid {
+        let total = front.len() + self.grid.points().len();
+        if total <= 2 * self.sized_for {
+            PointGrid::joined(front, 2, &self.grid)
+        } else {
+            let mut nodes = front;
+            nodes.extend_from_slice(self.grid.points());
+            PointGrid::with_loose(nodes, self.world.area(), 2)
         }
     }
 }
 
-impl Corners {
-    /// Whether node `v`, at `p`, may join a search in `world` (the roadmap's): a corner
-    /// candidate only when it is clear (asked of the world once over all the plans that keep
-    /// the roadmap), every other node always.
-    pub fn usable(&mut self, v: usize, p: Point, world: &World) -> bool {
-        if !self.at.contains(&v) {
-            return true;
-        }
-        let known = &mut self.clear[v - self.at.start];
-        if *known == 0 {
-            *known = if world.point_free(p) { 1 } else { 2 };
-        }
-        *known == 1
-    }
-}
-
-/// The kept roadmaps of a [`crate::Planner`].
+/// The kept corner indices of a [`crate::Planner`].
 #[derive(Debug, Default)]
-pub struct Roadmaps {
-    kept: Mutex<Vec<Roadmap>>,
-    /// Plans that found their roadmap kept.
+pub struct CornerIndices {
+    kept: Mutex<Vec<Arc<CornerIndex>>>,
+    /// Plans that found their corner index kept.
     hits: AtomicUsize,
 }
 
-impl Roadmaps {
-    /// The kept roadmap of `world` (same obstacles, area and clearance) on `free`, taken out
-    /// until [`Roadmaps::put`] gives it back, or one built by `build`.
-    pub fn take(&self, world: &World, free: &[Point], build: impl FnOnce() -> Roadmap) -> Roadmap {
-        let found = {
-            let mut kept = self.kept();
-            kept.iter()
-                .position(|r| r.world.same_as(world) && r.free == free)
-                .map(|i| kept.remove(i))
-        };
-        match found {
-            Some(r) => {
-                self.hits.fetch_add(1, Ordering::Relaxed);
-                r
-            }
-            None => build(),
+impl CornerIndices {
+    /// The kept corner index of `world` (same obstacles, area and clearance), or the one
+    /// `build` gives, then kept.
+    pub fn index(&self, world: &World, build: impl FnOnce() -> CornerIndex) -> Arc<CornerIndex> {
+        if let Some(found) = self.kept().iter().find(|r| r.world.same_as(world)) {
+            self.hits.fetch_add(1, Ordering::Relaxed);
+            return Arc::clone(found);
         }
+        let built = Arc::new(build());
+        self.put(Arc::clone(&built));
+        built
     }
 
-    /// Keeps `roadmap` (the most recent first), dropping the oldest past [`KEPT`] roadmaps
-    /// or [`KEPT_NODES`] nodes.
-    pub fn put(&self, roadmap: Roadmap) {
+    /// Keeps `index` (the most recent first), dropping the oldest past [`KEPT`] indices or
+    /// [`KEPT_CORNERS`] corners.
+    fn put(&self, index: Arc<CornerIndex>) {
         let mut kept = self.kept();
-        kept.insert(0, roadmap);
-        let mut nodes = 0;
+        kept.insert(0, index);
+        let mut corners = 0;
         let keep = kept
             .iter()
             .take(KEPT)
             .take_while(|r| {
-                nodes += r.grid.points().len();
-                nodes <= KEPT_NODES
+                corners += r.grid.points().len();
+                corners <= KEPT_CORNERS
             })
             .count();
         kept.truncate(keep);
     }
 
-    /// Forgets every roadmap (the obstacles changed).
+    /// Forgets every index (the obstacles changed).
     pub fn clear(&self) {
         self.kept().clear();
     }
 
-    /// How many plans found their roadmap kept, so far.
+    /// How many plans found their corner index kept, so far.
     pub fn hits(&self) -> usize {
         self.hits.load(Ordering::Relaxed)
     }
 
     /// The list (a plan that panicked while holding it left it as it was: still usable).
-    fn kept(&self) -> std::sync::MutexGuard<'_, Vec<Roadmap>> {
+    fn kept(&self) -> std::sync::MutexGuard<'_, Vec<Arc<CornerIndex>>> {
         self.kept.lock().unwrap_or_else(|e| e.into_inner())
     }
 }

@@ -50,9 +50,10 @@ pub use request::{
 use crate::curve::bspline::{BSpline, BezierSpan, spacing_count, spans_length};
 use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified};
 use crate::geometry::point::Point;
-use crate::planner::kept::Roadmaps;
+use crate::planner::kept::CornerIndices;
 use crate::planner::recorder::{NoTrace, Recorder};
 use crate::planner::sampling::{grid_positions, subarea};
+use crate::planner::search::Search;
 use crate::planner::trace::Trace;
 use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit_in};
 use crate::world::collision::World;
@@ -73,17 +74,17 @@ pub fn plan(map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
 
 /// A planner that keeps the obstacle index of the last map it planned on, so that the next
 /// plan on the same obstacles (a new start, goal, seed or vehicle, as while the page's user
-/// drags the start) does not build it again, and the certified search's roadmaps on them
-/// ([`kept`]: the positions and obstacle corners of each margin, whose start and goal are
-/// moved). Its plans are exactly those of [`plan`]: the index is a pure function of the
-/// obstacles, the area, the clearance and the altitude, and it is rebuilt when any of them
-/// changes or a request needs it to reach farther; a roadmap is kept for one world and one
-/// set of positions.
+/// drags the start) does not build it again, nor the certified search's corner indices on them
+/// ([`kept`]: each margin's clear obstacle corners, bucketed, to which a plan joins its start,
+/// goal and positions). Its plans are exactly those of [`plan`]: the index is a pure function
+/// of the obstacles, the area, the clearance and the altitude, and it is rebuilt when any of
+/// them changes or a request needs it to reach farther; a corner index is kept for one world
+/// (one margin).
 #[derive(Debug, Default)]
 pub struct Planner {
     kept: Option<(ObstacleKey, World)>,
-    /// The certified search's roadmaps on the kept obstacles ([`kept`]).
-    roadmaps: Roadmaps,
+    /// The certified search's corner indices on the kept obstacles ([`kept`]).
+    corner_indices: CornerIndices,
 }
 
 /// What a world's obstacle index depends on, besides the reach it was built for: the area,
@@ -150,10 +151,11 @@ impl ObstacleKey {
 }
 
 impl Planner {
-    /// How many plans so far found their roadmap kept (for tests and benchmarks).
+    /// How many of the certified search's roadmaps so far found their corner index kept (for
+    /// tests and benchmarks).
     #[doc(hidden)]
     pub fn roadmap_hits(&self) -> usize {
-        self.roadmaps.hits()
+        self.corner_indices.hits()
     }
 
     /// Plans like [`plan`], reusing the kept obstacle index when the map's obstacles are the
@@ -170,7 +172,7 @@ impl Planner {
         let run = Run {
             map,
             world,
-            roadmaps: &self.roadmaps,
+            corner_indices: &self.corner_indices,
             request,
             stats: Stats {
                 curvature_bound: request.max_turn_rate / request.speed,
@@ -182,10 +184,25 @@ impl Planner {
     }
 
     /// Builds the obstacle index `request` needs on `map` now, so that a timed [`Planner::plan`]
-    /// that follows does not (as a benchmark of another planner builds its index untimed).
-    /// Returns whether it built one (`false`: the kept one serves); errors as [`plan`] would.
+    /// that follows does not (as a benchmark of another planner builds its index untimed): the
+    /// obstacle lists and, in the certified mode, each margin's clear obstacle corners
+    /// (bucketed for the roadmap, [`kept`]). Neither depends on the seed, the positions, the
+    /// start or the goal. Returns whether it built the obstacle lists (`false`: the kept ones
+    /// serve); errors as [`plan`] would.
     pub fn prepare(&mut self, map: &Map, request: &PlanRequest) -> Result<bool, PlanError> {
-        Ok(self.validated_world(map, request)?.1)
+        let built = self.validated_world(map, request)?.1;
+        if request.mode == Mode::Certified {
+            let world = &self.kept.as_ref().expect("validated just above").1;
+            let kappa_max = request.max_turn_rate / request.speed;
+            Search::prepare(
+                world,
+                &self.corner_indices,
+                request.margin,
+                kappa_max,
+                request.samples,
+            );
+        }
+        Ok(built)
     }
 
     /// The obstacle index of a validated `map` at its own clearance (what a flight over it is
@@ -194,7 +211,7 @@ impl Planner {
         if !self.kept.as_ref().is_some_and(|(key, _)| key.matches(map)) {
             let validated = map.validate().is_ok();
             self.kept = Some((ObstacleKey::of(map, validated), World::new(map)));
-            self.roadmaps.clear();
+            self.corner_indices.clear();
         }
         &self.kept.as_ref().expect("kept just above").1
     }
@@ -221,7 +238,7 @@ impl Planner {
         let built = !(known && self.kept.as_ref().is_some_and(|(_, w)| w.reach() >= reach));
         if built {
             self.kept = Some((ObstacleKey::of(map, true), World::with_reach(map, reach)));
-            self.roadmaps.clear();
+            self.corner_indices.clear();
         }
         Ok((&self.kept.as_ref().expect("kept just above").1, built))
     }
@@ -284,8 +301,8 @@ fn blocked_reason(what: &str, p: Point, map: &Map, world: &World) -> String {
 struct Run<'a> {
     map: &'a Map,
     world: &'a World,
-    /// The certified search's roadmaps kept between plans.
-    roadmaps: &'a Roadmaps,
+    /// The certified search's corner indices kept between plans.
+    corner_indices: &'a CornerIndices,
     request: &'a PlanRequest,
     stats: Stats,
     rec: &'a mut dyn Recorder,

@@ -10,9 +10,8 @@ const POINTS_PER_BUCKET: f64 = 2.0;
 /// Most buckets along one side, so that a huge sparse area stays small in memory.
 const MAX_BUCKETS_PER_SIDE: usize = 2048;
 
-/// A fixed set of points in buckets of a uniform grid; the first [`PointGrid::loose`] of them
-/// are outside the buckets, every query looks at them one by one, and they can be moved
-/// ([`PointGrid::set_loose`]): a roadmap's start and goal, the rest kept between plans.
+/// A fixed set of points in buckets of a uniform grid; the first `loose` of them (a roadmap's
+/// start and goal) are outside the buckets, and every query looks at them one by one.
 #[derive(Clone, Debug)]
 pub struct PointGrid {
     points: Vec<Point>,
@@ -36,8 +35,15 @@ impl PointGrid {
 
     /// Buckets `points[loose..]`; the first `loose` points stay out of the buckets.
     pub fn with_loose(points: Vec<Point>, bounds: Rect, loose: usize) -> Self {
+        let n = points.len();
+        Self::sized_for(points, bounds, loose, n)
+    }
+
+    /// [`PointGrid::with_loose`] with buckets sized for `n` points (so that points can be
+    /// joined to them later, [`PointGrid::joined`]). Answers do not depend on the bucket size.
+    pub fn sized_for(points: Vec<Point>, bounds: Rect, loose: usize, n: usize) -> Self {
         let loose = loose.min(points.len());
-        let n = points.len().max(1) as f64;
+        let n = n.max(1) as f64;
         let extent = bounds.width().max(bounds.height()).max(1e-9);
         let cell = ((bounds.area().max(1e-18) * POINTS_PER_BUCKET / n).sqrt())
             .max(extent / MAX_BUCKETS_PER_SIDE as f64)
@@ -79,20 +85,57 @@ impl PointGrid {
         grid
     }
 
+    /// `front` then the points of `back` (which has no loose points), in `back`'s buckets:
+    /// what [`PointGrid::with_loose`] of them all would answer (each bucket in index order,
+    /// `front`'s points first), without bucketing `back`'s points again.
+    pub fn joined(front: Vec<Point>, loose: usize, back: &PointGrid) -> PointGrid {
+        debug_assert_eq!(back.loose, 0, "joined onto loose points");
+        let f = front.len();
+        let loose = loose.min(f);
+        let buckets = back.nx * back.ny;
+        let mut grid = PointGrid {
+            points: front,
+            loose,
+            start: Vec::with_capacity(buckets + 1),
+            items: vec![0; f - loose + back.items.len()],
+            ..*back
+        };
+        grid.points.extend_from_slice(&back.points);
+        // Each bucket's count of `front`'s points, then the buckets' starts: `back`'s moved up
+        // by the points of `front` in the buckets before.
+        let cells: Vec<u32> = grid.points[loose..f]
+            .iter()
+            .map(|&p| grid.cell_index(p) as u32)
+            .collect();
+        let mut fill = vec![0u32; buckets];
+        for &c in &cells {
+            fill[c as usize] += 1;
+        }
+        let mut before = 0;
+        for (c, count) in fill.iter_mut().enumerate() {
+            grid.start.push(back.start[c] + before);
+            before += *count;
+            *count = grid.start[c];
+        }
+        grid.start.push(back.items.len() as u32 + before);
+        for (i, &c) in cells.iter().enumerate() {
+            let at = &mut fill[c as usize];
+            grid.items[*at as usize] = (loose + i) as u32;
+            *at += 1;
+        }
+        let shift = f as u32;
+        for (c, &at) in fill.iter().enumerate() {
+            let from = &back.items[back.start[c] as usize..back.start[c + 1] as usize];
+            for (slot, &i) in grid.items[at as usize..].iter_mut().zip(from) {
+                *slot = i + shift;
+            }
+        }
+        grid
+    }
+
     /// The points, in the order given.
     pub fn points(&self) -> &[Point] {
         &self.points
-    }
-
-    /// How many of the first points are outside the buckets.
-    pub fn loose(&self) -> usize {
-        self.loose
-    }
-
-    /// Moves loose point `i` (`i < loose`) to `p`.
-    pub fn set_loose(&mut self, i: usize, p: Point) {
-        assert!(i < self.loose, "point {i} is in a bucket");
-        self.points[i] = p;
     }
 
     fn cell_xy(&self, p: Point) -> (isize, isize) {
@@ -347,38 +390,42 @@ mod tests {
     }
 
     #[test]
-    fn loose_points_moved_answer_as_a_grid_built_with_them() {
-        // A roadmap's start and goal are the loose points, moved for every plan.
+    fn points_joined_to_kept_buckets_answer_as_a_grid_built_with_them() {
+        // A plan's start, goal and positions joined to a margin's kept corners.
         let bounds = Rect::from_origin_size(0.0, 0.0, 200.0, 150.0);
-        let mut pts = cloud(1500);
-        let mut grid = PointGrid::with_loose(pts.clone(), bounds, 2);
+        let corners = cloud(1500);
+        let back = PointGrid::sized_for(corners.clone(), bounds, 0, 1800);
         let (mut a, mut b, mut c, mut d) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for (round, q) in cloud(40).into_iter().enumerate() {
-            let (s, g) = (
+            // Ends and positions of their own, some on top of a corner (a tie broken by index).
+            let mut front = vec![
                 Point::new(q.y, q.x * 0.7),
                 q.lerp(Point::new(100.0, 75.0), 0.9),
-            );
-            grid.set_loose(0, s);
-            grid.set_loose(1, g);
-            pts[0] = s;
-            pts[1] = g;
-            let built = PointGrid::new(pts.clone(), bounds);
-            grid.k_nearest(q, 6, |i| i % 5 != 1, &mut a);
+            ];
+            front.extend(cloud(round * 7).iter().map(|p| Point::new(p.y, p.x * 0.75)));
+            front.push(corners[round * 31]);
+            let mut all = front.clone();
+            all.extend_from_slice(&corners);
+            let joined = PointGrid::joined(front.clone(), 2, &back);
+            let built = PointGrid::with_loose(all.clone(), bounds, 2);
+            assert_eq!(joined.points(), built.points());
+            joined.k_nearest(q, 6, |i| i % 5 != 1, &mut a);
             built.k_nearest(q, 6, |i| i % 5 != 1, &mut b);
             assert_eq!(a, b, "round {round}");
-            grid.k_nearest(s, 3, |_| true, &mut a);
-            assert_eq!(a[0], (0.0, 0), "the moved start is its own nearest");
-            grid.within(q, 20.0, &mut c);
+            let on_corner = front.len() - 1;
+            joined.k_nearest(all[on_corner], 2, |_| true, &mut a);
+            assert_eq!(a[0], (0.0, on_corner), "the lower index first");
+            joined.within(q, 20.0, &mut c);
             built.within(q, 20.0, &mut d);
             assert_eq!(c, d, "round {round}");
-            let mut live = grid.live();
+            let mut live = joined.live();
             let mut built_live = built.live();
-            for i in [0, 7, 1, round + 2] {
+            for i in [0, 7, 1, round + 2, front.len() + round] {
                 live.remove(i);
                 built_live.remove(i);
             }
-            live.k_nearest(g, 4, |_| true, &mut a);
-            built_live.k_nearest(g, 4, |_| true, &mut b);
+            live.k_nearest(front[1], 4, |_| true, &mut a);
+            built_live.k_nearest(front[1], 4, |_| true, &mut b);
             assert_eq!(a, b, "round {round}, live");
         }
     }

@@ -61,14 +61,11 @@ impl Open {
 /// over the `k`-nearest roadmap on `grid`'s points (eq. (1)'s neighbourhood as a k-nearest
 /// set), the goal always a candidate: an edge is tested (`clear(u, v)`) only when the entry
 /// that uses it is taken from the open list, so most edges of the roadmap are never tested.
-/// Only nodes that `usable(v)` admits are neighbours (it is asked once per node at most, when
-/// it could first join a neighbourhood: a check deferred until needed). Returns a shortest
-/// path of the roadmap's clear edges.
+/// Returns a shortest path of the roadmap's clear edges.
 pub fn shortest_path(
     grid: &PointGrid,
     k: usize,
     record: bool,
-    mut usable: impl FnMut(usize) -> bool,
     mut clear: impl FnMut(usize, usize) -> bool,
 ) -> RoadmapSearch {
     let pts = grid.points();
@@ -81,37 +78,14 @@ pub fn shortest_path(
     let mut heap = BinaryHeap::new();
     let mut search = RoadmapSearch::default();
     let mut near = Vec::with_capacity(k + 1);
-    // Per node: 0 not asked yet, 1 usable, 2 not.
-    let mut admitted = vec![0u8; n];
-    let mut admit = |v: usize| {
-        if admitted[v] == 0 {
-            admitted[v] = if usable(v) { 1 } else { 2 };
-        }
-        admitted[v] == 1
-    };
-    // The neighbour queries walk only over the nodes still open and not refused.
+    // The neighbour queries walk only over the nodes still open.
     let mut live = grid.live();
-    let mut refused = Vec::new();
     closed[0] = true;
     live.remove(0);
     // Every way into an open node stays an entry (none is pruned before its edge is tested).
     let mut expand =
-        |u: usize, g: f64, heap: &mut BinaryHeap<Open>, closed: &[bool], live: &mut LiveSet| {
-            live.k_nearest(
-                pts[u],
-                k + 1,
-                |v| {
-                    let ok = admit(v);
-                    if !ok {
-                        refused.push(v);
-                    }
-                    ok
-                },
-                &mut near,
-            );
-            for v in refused.drain(..) {
-                live.remove(v);
-            }
+        |u: usize, g: f64, heap: &mut BinaryHeap<Open>, closed: &[bool], live: &LiveSet| {
+            live.k_nearest(pts[u], k + 1, |_| true, &mut near);
             let direct = (u != 1 && !closed[1]).then_some((0.0, 1));
             for &(_, v) in near.iter().chain(direct.iter()) {
                 let g = g + pts[u].distance(pts[v]);
@@ -122,7 +96,7 @@ pub fn shortest_path(
                 ));
             }
         };
-    expand(0, 0.0, &mut heap, &closed, &mut live);
+    expand(0, 0.0, &mut heap, &closed, &live);
     while let Some(entry) = heap.pop() {
         let (node, from) = (entry.node(), entry.parent());
         let v = node as usize;
@@ -144,7 +118,7 @@ pub fn shortest_path(
         if v == 1 {
             break;
         }
-        expand(v, g, &mut heap, &closed, &mut live);
+        expand(v, g, &mut heap, &closed, &live);
     }
     if parent[1] != u32::MAX {
         let mut v = 1u32;
@@ -197,13 +171,9 @@ mod tests {
 
     fn search(grid: &PointGrid, w: &World, record: bool) -> RoadmapSearch {
         let pts = grid.points();
-        shortest_path(
-            grid,
-            DEFAULT_NEIGHBOURS,
-            record,
-            |_| true,
-            |u, v| w.segment_free(pts[u], pts[v]),
-        )
+        shortest_path(grid, DEFAULT_NEIGHBOURS, record, |u, v| {
+            w.segment_free(pts[u], pts[v])
+        })
     }
 
     fn wall_world() -> (Map, World) {

@@ -21,7 +21,7 @@ use crate::planner::hybrid::{
     CHORD_TURN, EXPANSION_BUDGET, FIRST_TRY_BUDGET, Guide, PROBE_BUDGET, RESCUE_BUDGET, Unreached,
     guide_for, heading_search,
 };
-use crate::planner::kept::{Roadmap, Roadmaps};
+use crate::planner::kept::{CornerIndex, CornerIndices};
 use crate::planner::neighbours::PointGrid;
 use crate::planner::roadmap::{shortcut, shortest_path};
 use crate::planner::sampling::grid_positions;
@@ -30,6 +30,7 @@ use crate::world::collision::World;
 use crate::world::map::Map;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use std::sync::Arc;
 
 /// Most positions the densification may draw in all (on top of the request's `L`).
 pub const DENSIFY_BUDGET: usize = 64_000;
@@ -61,8 +62,8 @@ pub struct Search<'a> {
     pub proof_world: &'a World,
     /// Free positions of Steps 3 and 4.
     pub free: &'a [Point],
-    /// The roadmaps kept from earlier plans on the same obstacles.
-    pub roadmaps: &'a Roadmaps,
+    /// The margins' clear obstacle corners kept from earlier plans on the same obstacles.
+    pub corner_indices: &'a CornerIndices,
     /// Spline degree.
     pub degree: usize,
     /// Roadmap neighbours per node.
@@ -155,25 +156,32 @@ impl Search<'_> {
 
     /// The margins tried, widest first, ending with none.
     fn margins(&self) -> Vec<f64> {
-        let turn = turn_margin(self.kappa_max);
-        let mut out = vec![self.margin];
-        if turn > self.margin {
-            out.push(turn);
+        margins(self.margin, self.kappa_max)
+    }
+
+    /// The world of each margin the search tries, and its clear obstacle corners
+    /// ([`CornerIndex`]), built now and kept (as [`crate::Planner::prepare`] builds the obstacle
+    /// index), for about `positions` free positions.
+    pub fn prepare(
+        world: &World,
+        corner_indices: &CornerIndices,
+        margin: f64,
+        kappa_max: f64,
+        positions: usize,
+    ) {
+        for m in margins(margin, kappa_max) {
+            let wide = margin_world(world, m);
+            let path_world = wide.as_ref().unwrap_or(world);
+            corner_indices.index(path_world, || {
+                CornerIndex::new(path_world, corner_candidates(path_world), positions)
+            });
         }
-        out.extend([self.margin / 2.0, 0.0]);
-        let mut seen: Vec<f64> = Vec::new();
-        out.retain(|&m| {
-            let fresh = m.is_finite() && m >= 0.0 && !seen.iter().any(|&s| (s - m).abs() < 1e-9);
-            seen.push(m);
-            fresh
-        });
-        out
     }
 
     /// One margin: roadmap (densified while it has no path, when `densify`), shortcut,
     /// flyable fit.
     fn attempt(&self, margin: f64, densify: bool, edges_tested: &mut usize) -> Option<Found> {
-        let wide = (margin > 0.0).then(|| self.world.grown(self.world.clearance() + margin));
+        let wide = margin_world(self.world, margin);
         let path_world = wide.as_ref().unwrap_or(self.world);
         let (start, goal) = (self.map.start, self.map.goal);
         // The straight move is the shortest path whenever it is clear: the search's first
@@ -187,20 +195,23 @@ impl Search<'_> {
             };
             return Some(self.fly(vec![start, goal], edges, 2, path_world, margin, 0));
         }
-        // The roadmap of this margin, kept from the last plan on the same obstacles and
-        // positions or built, its start and goal (two loose points) moved to this plan's. The
-        // corners are many and most lie far from the path: each is checked only when a search
-        // first meets it.
-        let mut roadmap = self.roadmaps.take(path_world, self.free, || {
-            Roadmap::new(path_world, self.free, corner_candidates(path_world))
-        });
-        roadmap.grid.set_loose(0, start);
-        roadmap.grid.set_loose(1, goal);
+        // The roadmap of this margin: start, goal (two loose points) and the free positions
+        // clear in it, joined to the margin's clear obstacle corners, bucketed once for the
+        // obstacles and kept ([`CornerIndices`]).
+        let corners = self.corner_index(path_world);
+        let mut front = vec![start, goal];
+        front.extend(
+            self.free
+                .iter()
+                .copied()
+                .filter(|&p| path_world.point_free(p)),
+        );
+        let roadmap = corners.roadmap(front);
         let mut drawn = self.free.len().max(64);
         let mut rounds = 0;
         let mut dense: Option<PointGrid> = None;
-        let found = loop {
-            let grid = dense.as_ref().unwrap_or(&roadmap.grid);
+        loop {
+            let grid = dense.as_ref().unwrap_or(&roadmap);
             let clear = |u: usize, v: usize| {
                 let (a, b) = (grid.points()[u], grid.points()[v]);
                 match (u < 2, v < 2) {
@@ -209,10 +220,7 @@ impl Search<'_> {
                     (false, true) => end_edge_free(b, a, margin, path_world, self.world),
                 }
             };
-            // The densified roadmaps keep the kept one's nodes first.
-            let corners = &mut roadmap.corners;
-            let usable = |v: usize| corners.usable(v, grid.points()[v], path_world);
-            let search = shortest_path(grid, self.neighbours, self.record, usable, clear);
+            let search = shortest_path(grid, self.neighbours, self.record, clear);
             // The straight edge, tested above, is the search's first too.
             *edges_tested += search.tested.saturating_sub(1);
             if !search.path.is_empty() {
@@ -245,9 +253,14 @@ impl Search<'_> {
             dense = Some(PointGrid::new(nodes, path_world.area()));
             drawn *= 2;
             rounds += 1;
-        };
-        self.roadmaps.put(roadmap);
-        found
+        }
+    }
+
+    /// The clear obstacle corners of `path_world` (a margin's world), kept or built.
+    fn corner_index(&self, path_world: &World) -> Arc<CornerIndex> {
+        self.corner_indices.index(path_world, || {
+            CornerIndex::new(path_world, corner_candidates(path_world), self.free.len())
+        })
     }
 
     /// The heading search ([`crate::planner::hybrid`]) with arcs of the fit's radius, in the
@@ -439,6 +452,29 @@ enum Miss {
     Unfit,
 }
 
+/// The margins a search keeping `margin` for a vehicle of curvature bound `kappa_max` tries,
+/// widest first, ending with none.
+fn margins(margin: f64, kappa_max: f64) -> Vec<f64> {
+    let turn = turn_margin(kappa_max);
+    let mut out = vec![margin];
+    if turn > margin {
+        out.push(turn);
+    }
+    out.extend([margin / 2.0, 0.0]);
+    let mut seen: Vec<f64> = Vec::new();
+    out.retain(|&m| {
+        let fresh = m.is_finite() && m >= 0.0 && !seen.iter().any(|&s| (s - m).abs() < 1e-9);
+        seen.push(m);
+        fresh
+    });
+    out
+}
+
+/// The world that keeps `margin` more than `world` (`None`: `world` itself, no margin).
+fn margin_world(world: &World, margin: f64) -> Option<World> {
+    (margin > 0.0).then(|| world.grown(world.clearance() + margin))
+}
+
 /// The margin that leaves room for the turns of a vehicle with curvature bound `kappa_max`.
 pub fn turn_margin(kappa_max: f64) -> f64 {
     TURN_MARGIN_PER_RADIUS / kappa_max
@@ -509,8 +545,8 @@ mod tests {
             world,
             proof_world: world,
             free,
-            // A test's few searches keep their roadmaps for the test's whole run.
-            roadmaps: Box::leak(Box::default()),
+            // A test's few searches keep their corners for the test's whole run.
+            corner_indices: Box::leak(Box::default()),
             degree: 3,
             neighbours: 12,
             margin: 2.0,
