@@ -6,7 +6,7 @@ use super::Run;
 use crate::curve::bspline::BSpline;
 use crate::geometry::point::Point;
 use crate::planner::certify::fit_certified;
-use crate::planner::flyable::{TooTight, fit_flyable};
+use crate::planner::flyable::{FlyableFit, TooTight, fit_flyable};
 use crate::planner::outcome::{Plan, PlanError, Status};
 use crate::planner::search::{self, DENSIFY_BUDGET, Search, Unjoined};
 use crate::world::collision::World;
@@ -111,7 +111,7 @@ impl Run<'_> {
             Ok(fit) => {
                 self.stats.iterations = 1 + fit.repairs;
                 self.stats.positions_used = fit.polygon.len();
-                Ok(self.finish_fit(fit.spline, Status::Found, None))
+                Ok(self.finish_flyable(fit, Status::Found, None))
             }
             Err(tight) => Ok(self.too_tight(&found.short, tight, &search)),
         }
@@ -120,6 +120,13 @@ impl Run<'_> {
     fn finish_fit(self, spline: BSpline, status: Status, reason: Option<String>) -> Plan {
         self.rec.fitted(&spline, spline.control_points());
         self.finish_counted(status, spline, reason)
+    }
+
+    /// [`Run::finish_fit`] of a flyable fit, proven clear in the search's proof world (the
+    /// map's world, or grown from it by [`FLIGHT_SKIN`]).
+    fn finish_flyable(self, fit: FlyableFit, status: Status, reason: Option<String>) -> Plan {
+        self.rec.fitted(&fit.spline, fit.spline.control_points());
+        self.finish_counted_with(status, fit.spline, Some(fit.spans), reason)
     }
 
     /// No flyable curve at the requested speed: says where and how tight, finds about the
@@ -139,7 +146,7 @@ impl Run<'_> {
             match fit_flyable(polygon, req.degree, u / v, world, world) {
                 Ok(fit) => {
                     lo = v;
-                    slower = Some(fit.spline);
+                    slower = Some(fit);
                 }
                 Err(_) => hi = v,
             }
@@ -152,7 +159,7 @@ impl Run<'_> {
             && let Ok(fit) = fit_flyable(polygon, req.degree, u / named, world, world)
         {
             lo = named;
-            slower = Some(fit.spline);
+            slower = Some(fit);
         }
         // The heading search, which turns where the polygon cannot, failed at the speed asked
         // (it ran before this report): it is tried on a ladder of slower speeds down to the
@@ -201,7 +208,7 @@ impl Run<'_> {
             }
             lo = v;
             used = fit.polygon.len();
-            slower = Some(fit.spline);
+            slower = Some(fit);
         }
         self.stats.positions_used = used;
         self.stats.tight_at = Some(tight.at);
@@ -214,7 +221,7 @@ impl Run<'_> {
             tight.what.describe(),
             tight.needed
         );
-        let Some(spline) = slower else {
+        let Some(fit) = slower else {
             reason.push_str("; no slower speed helps: move the start or the goal into the open");
             return self.finish(Status::NotFlyable, None, Some(reason));
         };
@@ -232,6 +239,6 @@ impl Run<'_> {
             // Rounded up: the bound it gives is at least the shown curve's.
             (u * req.speed / lo * 100.0).ceil() / 100.0
         ));
-        self.finish_fit(spline, Status::NotFlyable, Some(reason))
+        self.finish_flyable(fit, Status::NotFlyable, Some(reason))
     }
 }

@@ -56,6 +56,9 @@ pub struct FlyableFit {
     pub radius: f64,
     /// Repairs made (merged, dropped or pushed corners).
     pub repairs: usize,
+    /// The curve's Bézier spans, proven clear in the fit's world (its `world` argument) by
+    /// [`first_continuous_hit_in`] at [`CONTINUOUS_TOLERANCE`].
+    pub spans: Vec<BezierSpan>,
 }
 
 /// Why no flyable curve was found through a polygon.
@@ -174,6 +177,7 @@ pub fn fit_flyable(
             polygon: poly,
             radius,
             repairs,
+            spans,
         });
     }
 }

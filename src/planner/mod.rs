@@ -351,19 +351,48 @@ impl Run<'_> {
     /// [`Run::finish`] for a mode that checks no points along its curve: the report counts
     /// those the paper's Step 7 would check at the request's `Δ`, from the curve's length.
     fn finish_counted(self, status: Status, spline: BSpline, reason: Option<String>) -> Plan {
+        self.finish_counted_with(status, spline, None, reason)
+    }
+
+    /// [`Run::finish_counted`] of a curve whose Bézier spans `proven_clear` (when given) were
+    /// proven clear by [`first_continuous_hit_in`] in this run's world or a grown one (the
+    /// same obstacles kept farther): the check in the run's world would find nothing either
+    /// (whatever a piece's box clears at the wider clearance it clears at the narrower), so
+    /// it is not run again.
+    fn finish_counted_with(
+        self,
+        status: Status,
+        spline: BSpline,
+        proven_clear: Option<Vec<BezierSpan>>,
+        reason: Option<String>,
+    ) -> Plan {
         let step = self.request.step;
-        let mut plan = self.finish(status, Some(spline), reason);
+        let mut plan = self.finish_with(status, Some(spline), proven_clear, reason);
         plan.stats.check_points = spacing_count(plan.stats.length, step);
         plan
     }
 
-    fn finish(mut self, status: Status, spline: Option<BSpline>, reason: Option<String>) -> Plan {
+    fn finish(self, status: Status, spline: Option<BSpline>, reason: Option<String>) -> Plan {
+        self.finish_with(status, spline, None, reason)
+    }
+
+    fn finish_with(
+        mut self,
+        status: Status,
+        spline: Option<BSpline>,
+        proven_clear: Option<Vec<BezierSpan>>,
+        reason: Option<String>,
+    ) -> Plan {
         if let Some(s) = &spline {
-            let spans = s.bezier_spans();
+            let proven = proven_clear.is_some();
+            let spans = proven_clear.unwrap_or_else(|| s.bezier_spans());
             self.stats.length = spans_length(&spans);
             self.stats.max_curvature = max_curvature_of(s.degree(), &spans);
-            self.stats.corner_cut_at =
-                first_continuous_hit_in(&spans, self.world, CONTINUOUS_TOLERANCE);
+            self.stats.corner_cut_at = if proven {
+                None
+            } else {
+                first_continuous_hit_in(&spans, self.world, CONTINUOUS_TOLERANCE)
+            };
             self.stats.continuous_clear = self.stats.corner_cut_at.is_none();
             self.stats.flyable = self.stats.continuous_clear
                 && !polyline_corner(s)
