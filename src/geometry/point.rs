@@ -43,6 +43,11 @@ impl Point {
 
     /// Distance to the closed segment `a b`.
     pub fn distance_to_segment(self, a: Point, b: Point) -> f64 {
+        self.distance_squared_to_segment(a, b).sqrt()
+    }
+
+    /// The square of [`Point::distance_to_segment`].
+    pub fn distance_squared_to_segment(self, a: Point, b: Point) -> f64 {
         let d = b - a;
         let len2 = d.length_squared();
         let t = if len2 > 0.0 {
@@ -50,7 +55,7 @@ impl Point {
         } else {
             0.0
         };
-        self.distance(a + d * t)
+        self.distance_squared(a + d * t)
     }
 
     /// The point `t` of the way from `self` to `other`.

@@ -167,6 +167,33 @@ impl Rect {
             .fold(ends, |m, &c| m.min(c.distance_to_segment(a, b)))
     }
 
+    /// The closed segment `a b` comes within `c >= 0` of the rectangle
+    /// (`distance_to_segment(a, b) <= c`, without a root): it meets the rectangle grown by `c`
+    /// along one axis or the other, or passes within `c` of a corner (the rounded corners of
+    /// the rectangle grown by `c` in every direction).
+    pub fn segment_within(self, a: Point, b: Point, c: f64) -> bool {
+        if !self.inflate(c).intersects_segment(a, b) {
+            return false;
+        }
+        let wide = Rect {
+            x0: self.x0 - c,
+            x1: self.x1 + c,
+            ..self
+        };
+        let tall = Rect {
+            y0: self.y0 - c,
+            y1: self.y1 + c,
+            ..self
+        };
+        if wide.intersects_segment(a, b) || tall.intersects_segment(a, b) {
+            return true;
+        }
+        let c2 = c * c;
+        self.corners()
+            .iter()
+            .any(|&p| p.distance_squared_to_segment(a, b) <= c2)
+    }
+
     /// The four corners, counter-clockwise from south-west.
     pub fn corners(self) -> [Point; 4] {
         [
@@ -186,6 +213,7 @@ impl Rect {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::point::Vec2;
 
     fn unit() -> Rect {
         Rect::from_origin_size(0.0, 0.0, 1.0, 1.0)
@@ -228,6 +256,41 @@ mod tests {
         // The segment x + y = 3 passes sqrt(2)/2 from the corner (1, 1).
         let d = unit().distance_to_segment(Point::new(3.0, 0.0), Point::new(0.0, 3.0));
         assert!((d - 0.5_f64.sqrt()).abs() < 1e-12, "{d}");
+    }
+
+    #[test]
+    fn segment_within_a_clearance_agrees_with_the_distance() {
+        // Segments all round a rectangle, many grazing its rounded corners.
+        let r = Rect::from_origin_size(2.0, 1.0, 3.0, 1.5);
+        let mut s = 5u64;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut near, mut far) = (0, 0);
+        for _ in 0..20_000 {
+            let a = Point::new(next() * 9.0 - 1.0, next() * 6.0 - 2.0);
+            let b = Point::new(next() * 9.0 - 1.0, next() * 6.0 - 2.0);
+            let c = next() * 1.5;
+            let d = r.distance_to_segment(a, b);
+            if (d - c).abs() < 1e-9 {
+                continue;
+            }
+            assert_eq!(r.segment_within(a, b, c), d <= c, "{a:?} {b:?} {c}: {d}");
+            if d <= c { near += 1 } else { far += 1 }
+        }
+        assert!(near > 5_000 && far > 2_000, "{near} {far}");
+        // A segment that passes a corner diagonally, just outside and just inside.
+        let corner = Point::new(5.0, 2.5);
+        let (a, b) = (
+            corner + Vec2::new(-1.0, 1.0 + 0.72),
+            corner + Vec2::new(1.0 + 0.72, -1.0),
+        );
+        // Its distance to the corner is 0.72 / sqrt(2) = 0.5091...
+        assert!(r.segment_within(a, b, 0.51));
+        assert!(!r.segment_within(a, b, 0.509));
     }
 
     #[test]

@@ -199,7 +199,7 @@ impl World {
         if c == 0.0 {
             r.intersects_segment(a, b)
         } else {
-            r.distance_to_segment(a, b) <= self.clearance
+            r.segment_within(a, b, c)
         }
     }
 
