@@ -313,16 +313,23 @@ fn nearer(a: &(f64, usize), b: &(f64, usize)) -> bool {
     a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
 }
 
+/// Puts `item` into the nearest-first answer `out` of at most `k` (`k >= 1`), dropping the
+/// farthest past `k`: an insertion from the far end, where most new items land (the rings are
+/// walked outward).
 fn insert_bounded(out: &mut Vec<(f64, usize)>, k: usize, item: (f64, usize)) {
-    if out.len() == k && !nearer(&item, &out[k - 1]) {
-        return;
+    if out.len() >= k {
+        if !nearer(&item, &out[k - 1]) {
+            return;
+        }
+        out.truncate(k - 1);
     }
-    let pos = out
-        .iter()
-        .position(|e| nearer(&item, e))
-        .unwrap_or(out.len());
-    out.insert(pos, item);
-    out.truncate(k);
+    let mut i = out.len();
+    out.push(item);
+    while i > 0 && nearer(&item, &out[i - 1]) {
+        out[i] = out[i - 1];
+        i -= 1;
+    }
+    out[i] = item;
 }
 
 #[cfg(test)]
