@@ -87,15 +87,25 @@ fn prove(
 /// piece has its bound within that of the value returned, down to the depth limit, below
 /// which bounds are rounding noise and only evaluated curvatures count.
 pub fn max_curvature_certified(ctrl: &[Point], accuracy: f64) -> f64 {
+    max_curvature_certified_above(ctrl, accuracy, 0.0)
+}
+
+/// The larger of `floor` (a curvature evaluated elsewhere, as on the pieces before this one)
+/// and the largest `|κ|` on the piece, to [`max_curvature_certified`]'s accuracy: the parts of
+/// the piece whose bound is within it of `floor` are not searched, so the largest over many
+/// pieces costs little more than over the one that holds it.
+pub fn max_curvature_certified_above(ctrl: &[Point], accuracy: f64, floor: f64) -> f64 {
     if ctrl.len() < 3 {
-        return 0.0;
+        return floor;
     }
-    let mut best = curvature_at(ctrl, 0.0)
+    let ends = curvature_at(ctrl, 0.0)
         .abs()
         .max(curvature_at(ctrl, 1.0).abs());
-    if !best.is_finite() {
-        best = 0.0;
-    }
+    let mut best = if ends.is_finite() {
+        floor.max(ends)
+    } else {
+        floor
+    };
     branch(ctrl, ctrl, (0.0, 1.0), accuracy, 0, &mut best);
     best
 }

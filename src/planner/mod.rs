@@ -48,7 +48,7 @@ pub use request::{
 };
 
 use crate::curve::bspline::{BSpline, BezierSpan, spacing_count, spans_length};
-use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified};
+use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified_above};
 use crate::geometry::point::Point;
 use crate::planner::kept::CornerIndices;
 use crate::planner::recorder::{NoTrace, Recorder};
@@ -421,10 +421,9 @@ fn max_curvature_of(degree: usize, spans: &[BezierSpan]) -> f64 {
     if degree < 2 {
         return 0.0;
     }
-    spans
-        .iter()
-        .map(|b| max_curvature_certified(b, DEFAULT_CURVATURE_ACCURACY))
-        .fold(0.0, f64::max)
+    spans.iter().fold(0.0, |best, b| {
+        max_curvature_certified_above(b, DEFAULT_CURVATURE_ACCURACY, best)
+    })
 }
 
 /// A degree-1 curve turns somewhere (a corner: no curvature bound holds there). Corners of
