@@ -97,39 +97,41 @@ impl PointGrid {
             points: front,
             loose,
             start: Vec::with_capacity(buckets + 1),
-            items: vec![0; f - loose + back.items.len()],
+            items: Vec::with_capacity(f - loose + back.items.len()),
             ..*back
         };
         grid.points.extend_from_slice(&back.points);
-        // Each bucket's count of `front`'s points, then the buckets' starts: `back`'s moved up
-        // by the points of `front` in the buckets before.
-        let cells: Vec<u32> = grid.points[loose..f]
-            .iter()
-            .map(|&p| grid.cell_index(p) as u32)
+        // `front`'s bucketed points by bucket, then index: between two buckets that hold some,
+        // `back`'s buckets are copied as one block, their starts moved up by the points of
+        // `front` placed before them and their points' indices by `front`'s length.
+        let mut placed: Vec<u64> = (loose..f)
+            .map(|i| (grid.cell_index(grid.points[i]) as u64) << 32 | i as u64)
             .collect();
-        let mut fill = vec![0u32; buckets];
-        for &c in &cells {
-            fill[c as usize] += 1;
+        placed.sort_unstable();
+        let (shift, mut added, mut from) = (f as u32, 0u32, 0usize);
+        let mut rest = &placed[..];
+        while let Some(&first) = rest.first() {
+            let c = (first >> 32) as usize;
+            let here = rest
+                .iter()
+                .take_while(|&&e| (e >> 32) as usize == c)
+                .count();
+            grid.start
+                .extend(back.start[from..=c].iter().map(|&s| s + added));
+            let (b0, b1) = (back.start[c] as usize, back.start[c + 1] as usize);
+            let before = &back.items[back.start[from] as usize..b0];
+            grid.items.extend(before.iter().map(|&i| i + shift));
+            grid.items.extend(rest[..here].iter().map(|&e| e as u32));
+            grid.items
+                .extend(back.items[b0..b1].iter().map(|&i| i + shift));
+            added += here as u32;
+            rest = &rest[here..];
+            from = c + 1;
         }
-        let mut before = 0;
-        for (c, count) in fill.iter_mut().enumerate() {
-            grid.start.push(back.start[c] + before);
-            before += *count;
-            *count = grid.start[c];
-        }
-        grid.start.push(back.items.len() as u32 + before);
-        for (i, &c) in cells.iter().enumerate() {
-            let at = &mut fill[c as usize];
-            grid.items[*at as usize] = (loose + i) as u32;
-            *at += 1;
-        }
-        let shift = f as u32;
-        for (c, &at) in fill.iter().enumerate() {
-            let from = &back.items[back.start[c] as usize..back.start[c + 1] as usize];
-            for (slot, &i) in grid.items[at as usize..].iter_mut().zip(from) {
-                *slot = i + shift;
-            }
-        }
+        grid.start
+            .extend(back.start[from..].iter().map(|&s| s + added));
+        let tail = &back.items[back.start[from] as usize..];
+        grid.items.extend(tail.iter().map(|&i| i + shift));
         grid
     }
 
