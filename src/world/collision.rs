@@ -171,20 +171,30 @@ impl World {
 
     /// The closed segment stays inside the area and clear of every obstacle.
     pub fn segment_free(&self, a: Point, b: Point) -> bool {
-        if !(self.area.contains(a) && self.area.contains(b)) {
-            return false;
-        }
-        let mut free = true;
-        self.grid.walk_segment(a, b, |items| {
-            free = items
-                .iter()
-                .all(|&i| !self.rect_hits_segment(i as usize, a, b));
-            free
-        });
-        free
+        self.segment_hit(a, b).is_none()
     }
 
-    fn rect_hits_segment(&self, i: usize, a: Point, b: Point) -> bool {
+    /// What the closed segment hits, as [`World::point_hit`] tells it: `None` nothing,
+    /// `Some(None)` the area's edge, `Some(Some(i))` obstacle `i` (an index into
+    /// [`World::obstacles`]), the first found walking from `a`.
+    pub fn segment_hit(&self, a: Point, b: Point) -> Option<Option<usize>> {
+        if !(self.area.contains(a) && self.area.contains(b)) {
+            return Some(None);
+        }
+        let mut hit = None;
+        self.grid.walk_segment(a, b, |items| {
+            hit = items
+                .iter()
+                .map(|&i| i as usize)
+                .find(|&i| self.rect_hits_segment(i, a, b));
+            hit.is_none()
+        });
+        hit.map(Some)
+    }
+
+    /// The closed segment comes within the clearance of obstacle `i` (an index into
+    /// [`World::obstacles`]).
+    pub fn rect_hits_segment(&self, i: usize, a: Point, b: Point) -> bool {
         let r = self.rects[i];
         let c = self.clearance;
         // The segment's box farther than the clearance from the rectangle along an axis: clear
