@@ -227,8 +227,8 @@ fn run_all(cases: &[Case], seeds: u64, round: usize) -> Result<Vec<Outcome>, Str
                 seed,
                 ..PlanRequest::default()
             };
-            // The obstacle index is built before the clock starts, as the OMPL harness builds
-            // its own once per map.
+            // The obstacle index (and the certified search's corner indices) is built before
+            // the clock starts, as the OMPL harness builds its own once per map.
             let fail = |e: bppt::PlanError| format!("{}: {e}", cases[case].id);
             let mut planner = Planner::default();
             planner.prepare(&cases[case].map, &req).map_err(fail)?;
@@ -516,7 +516,9 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
          - **certified**: runs whose result is proven clear everywhere and within the \
            vehicle's curvature bound (`stats.flyable`).\n\
          - **plan ms**: median wall-clock time of one run ({} run at a time; OMPL's one at a \
-           time), the obstacle index built before the clock starts for bppt as for OMPL.\n\
+           time), the obstacle index built before the clock starts for bppt as for OMPL \
+           (bppt's with its corner indices: each margin's clear obstacle corners, bucketed; \
+           `Planner::prepare`).\n\
          - **positions used**: median control points (bppt) or path vertices (OMPL).\n\n\
          The maps: `maps/paper-area-1.json`, `paper-area-2.json`; Moving AI street grids \
          (`movingai-street`, 2 m cells, {} scenarios per city spread over the difficulty \
