@@ -214,6 +214,8 @@ impl Rect {
 mod tests {
     use super::*;
     use crate::geometry::point::Vec2;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
 
     fn unit() -> Rect {
         Rect::from_origin_size(0.0, 0.0, 1.0, 1.0)
@@ -262,13 +264,8 @@ mod tests {
     fn segment_within_a_clearance_agrees_with_the_distance() {
         // Segments all round a rectangle, many grazing its rounded corners.
         let r = Rect::from_origin_size(2.0, 1.0, 3.0, 1.5);
-        let mut s = 5u64;
-        let mut next = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut next = || rng.random_range(0.0..1.0);
         let (mut near, mut far) = (0, 0);
         for _ in 0..20_000 {
             let a = Point::new(next() * 9.0 - 1.0, next() * 6.0 - 2.0);

@@ -602,6 +602,7 @@ mod tests {
     use crate::planner::flyable::curvature_violation;
     use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
     use crate::world::map::Obstacle;
+    use rand::RngExt;
 
     fn search<'a>(map: &'a Map, world: &'a World, free: &'a [Point], kappa_max: f64) -> Search<'a> {
         Search {
@@ -635,13 +636,8 @@ mod tests {
         }
         let world = World::new(&m);
         let wide = world.grown(1.5);
-        let mut s = 3u64;
-        let mut next = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut next = || rng.random_range(0.0..1.0);
         let (mut kept, mut hits, mut blocked) = (Blockers::default(), 0, 0);
         let mut a = Point::new(2.0, 2.0);
         for step in 0..4000 {
