@@ -186,3 +186,26 @@ fn prepared_corner_indices_serve_every_seed_and_plan_as_fresh_ones() {
     }
     assert!(detours > 8, "the roadmap was searched: {detours} plans");
 }
+
+/// A corner index sized for the request it was prepared for still serves one with many more
+/// positions (its buckets then too full to join to, the roadmap bucketed anew): the same plans.
+#[test]
+fn a_prepared_corner_index_serves_far_more_positions() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut detours = 0;
+    for case in 0..4 {
+        let map = random_map(&mut rng, 80.0..120.0, 5..12);
+        let mut planner = Planner::default();
+        planner.prepare(&map, &PlanRequest::default()).unwrap();
+        for samples in [2_000, 200] {
+            let req = PlanRequest {
+                samples,
+                ..PlanRequest::default()
+            };
+            let kept = planner.plan(&map, &req).unwrap();
+            assert_eq!(kept, plan(&map, &req).unwrap(), "map {case}, L = {samples}");
+            detours += usize::from(kept.stats.roadmap_nodes > 2);
+        }
+    }
+    assert!(detours >= 4, "the roadmap was searched: {detours} plans");
+}
