@@ -26,7 +26,7 @@ pub struct CornerIndex {
     /// no other world can be taken for it).
     world: World,
     /// The clear corners, in the order of [`crate::planner::search::corner_candidates`], in
-    /// buckets sized for [`CornerIndex::sized_for`] points.
+    /// buckets sized for `sized_for` points.
     pub grid: PointGrid,
     /// How many points (corners and a plan's positions) its buckets were sized for.
     sized_for: usize,

@@ -563,7 +563,8 @@ fn densify_step(world: &World) -> f64 {
 }
 
 /// The four corners of every inflated obstacle of `world`, pushed [`CORNER_OFFSET`] outward
-/// along the diagonal, inside the area; whether each is free is left to the search.
+/// along the diagonal, inside the area; whether each is free is left to its index
+/// ([`CornerIndex::new`]).
 pub fn corner_candidates(world: &World) -> Vec<Point> {
     let d = world.clearance() + CORNER_OFFSET;
     let area = world.area();
