@@ -57,6 +57,9 @@ impl Open {
     }
 }
 
+/// A node not closed yet, in [`shortest_path`]'s table of closed nodes.
+const OPEN: u32 = u32::MAX;
+
 /// Lazy weighted A* (Cohen, Phillips & Likhachev, 2014) from node 0 (start) to node 1 (goal)
 /// over the `k`-nearest roadmap on `grid`'s points (eq. (1)'s neighbourhood as a k-nearest
 /// set), the goal always a candidate: an edge is tested (`clear(u, v)`) only when the entry
@@ -71,22 +74,23 @@ pub fn shortest_path(
     let pts = grid.points();
     let n = pts.len();
     let goal = pts[1];
-    let mut parent = vec![u32::MAX; n];
-    let mut closed = vec![false; n];
-    // The cost of each closed node from the start.
-    let mut cost = vec![0.0; n];
+    // Per node, its place among the closed nodes (`OPEN` while open), and per closed node its
+    // parent and cost from the start: a search closes a few hundred of thousands of nodes.
+    let mut slot = vec![OPEN; n];
+    let mut closed_nodes: Vec<(u32, f64)> = Vec::new();
     let mut heap = BinaryHeap::new();
     let mut search = RoadmapSearch::default();
     let mut near = Vec::with_capacity(k + 1);
     // The neighbour queries walk only over the nodes still open.
     let mut live = grid.live();
-    closed[0] = true;
+    slot[0] = 0;
+    closed_nodes.push((u32::MAX, 0.0));
     live.remove(0);
     // Every way into an open node stays an entry (none is pruned before its edge is tested).
     let mut expand =
-        |u: usize, g: f64, heap: &mut BinaryHeap<Open>, closed: &[bool], live: &LiveSet| {
+        |u: usize, g: f64, heap: &mut BinaryHeap<Open>, goal_open: bool, live: &LiveSet| {
             live.k_nearest(pts[u], k + 1, |_| true, &mut near);
-            let direct = (u != 1 && !closed[1]).then_some((0.0, 1));
+            let direct = (u != 1 && goal_open).then_some((0.0, 1));
             for &(_, v) in near.iter().chain(direct.iter()) {
                 let g = g + pts[u].distance(pts[v]);
                 heap.push(Open::new(
@@ -96,14 +100,14 @@ pub fn shortest_path(
                 ));
             }
         };
-    expand(0, 0.0, &mut heap, &closed, &live);
+    expand(0, 0.0, &mut heap, true, &live);
     while let Some(entry) = heap.pop() {
         let (node, from) = (entry.node(), entry.parent());
         let v = node as usize;
-        if closed[v] {
+        if slot[v] != OPEN {
             continue;
         }
-        let g = cost[from as usize] + pts[from as usize].distance(pts[v]);
+        let g = closed_nodes[slot[from as usize] as usize].1 + pts[from as usize].distance(pts[v]);
         search.tested += 1;
         if record {
             search.edges_tested.push((from, node));
@@ -111,20 +115,19 @@ pub fn shortest_path(
         if !clear(from as usize, v) {
             continue; // this way in is blocked; `v`'s other entries (other parents) remain
         }
-        closed[v] = true;
+        slot[v] = closed_nodes.len() as u32;
+        closed_nodes.push((from, g));
         live.remove(v);
-        parent[v] = from;
-        cost[v] = g;
         if v == 1 {
             break;
         }
-        expand(v, g, &mut heap, &closed, &live);
+        expand(v, g, &mut heap, slot[1] == OPEN, &live);
     }
-    if parent[1] != u32::MAX {
+    if slot[1] != OPEN {
         let mut v = 1u32;
         search.path.push(v);
         while v != 0 {
-            v = parent[v as usize];
+            v = closed_nodes[slot[v as usize] as usize].0;
             search.path.push(v);
         }
         search.path.reverse();
