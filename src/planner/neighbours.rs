@@ -297,16 +297,10 @@ impl LiveSet<'_> {
         }
     }
 
-    /// [`PointGrid::k_nearest`] among the points not removed.
-    pub fn k_nearest(
-        &self,
-        q: Point,
-        k: usize,
-        accept: impl FnMut(usize) -> bool,
-        out: &mut Vec<(f64, usize)>,
-    ) {
+    /// [`PointGrid::k_nearest`] among the points not removed (every one accepted).
+    pub fn k_nearest(&self, q: Point, k: usize, out: &mut Vec<(f64, usize)>) {
         self.grid
-            .k_nearest_in(&self.items, &self.end, &self.loose, q, k, accept, out);
+            .k_nearest_in(&self.items, &self.end, &self.loose, q, k, |_| true, out);
     }
 }
 
@@ -384,7 +378,7 @@ mod tests {
             // Take out the answer of each query (as a search closes the nodes it reaches),
             // some twice, and a stride of others.
             grid.k_nearest(q, 9, |i| !removed[i], &mut a);
-            live.k_nearest(q, 9, |_| true, &mut b);
+            live.k_nearest(q, 9, &mut b);
             assert_eq!(a, b, "round {round}");
             for &(_, i) in a.iter().take(5) {
                 live.remove(i);
@@ -433,8 +427,8 @@ mod tests {
                 live.remove(i);
                 built_live.remove(i);
             }
-            live.k_nearest(front[1], 4, |_| true, &mut a);
-            built_live.k_nearest(front[1], 4, |_| true, &mut b);
+            live.k_nearest(front[1], 4, &mut a);
+            built_live.k_nearest(front[1], 4, &mut b);
             assert_eq!(a, b, "round {round}, live");
         }
     }

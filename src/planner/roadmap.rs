@@ -89,7 +89,7 @@ pub fn shortest_path(
     // Every way into an open node stays an entry (none is pruned before its edge is tested).
     let mut expand =
         |u: usize, g: f64, heap: &mut BinaryHeap<Open>, goal_open: bool, live: &LiveSet| {
-            live.k_nearest(pts[u], k + 1, |_| true, &mut near);
+            live.k_nearest(pts[u], k + 1, &mut near);
             let direct = (u != 1 && goal_open).then_some((0.0, 1));
             for &(_, v) in near.iter().chain(direct.iter()) {
                 let g = g + pts[u].distance(pts[v]);

@@ -23,11 +23,12 @@ use crate::planner::hybrid::{
 };
 use crate::planner::kept::{CornerIndex, CornerIndices};
 use crate::planner::neighbours::PointGrid;
-use crate::planner::roadmap::{shortcut, shortest_path};
+use crate::planner::roadmap::shortest_path;
 use crate::planner::sampling::grid_positions;
 use crate::planner::walled::certainly_apart;
 use crate::world::collision::World;
 use crate::world::map::Map;
+use edges::{EdgeTests, shortcut_ends};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
@@ -186,8 +187,9 @@ impl Search<'_> {
         let (start, goal) = (self.map.start, self.map.goal);
         // The straight move is the shortest path whenever it is clear: the search's first
         // entry is that edge (no other has a lower cost), so the roadmap need not be built.
+        let mut tests = EdgeTests::new(margin, path_world, self.world);
         *edges_tested += 1;
-        if end_edge_free(start, goal, margin, path_world, self.world) {
+        if tests.clear(start, goal, true, false) {
             let edges = if self.record {
                 vec![[start, goal]]
             } else {
@@ -210,18 +212,12 @@ impl Search<'_> {
         let mut drawn = self.free.len().max(64);
         let mut rounds = 0;
         let mut dense: Option<PointGrid> = None;
-        // The buildings that blocked the latest edges, in each world an edge is tested in.
-        let (mut blocked_wide, mut blocked_near) = (Blockers::default(), Blockers::default());
         loop {
             let grid = dense.as_ref().unwrap_or(&roadmap);
+            // Nodes 0 and 1 are the start and the goal.
             let clear = |u: usize, v: usize| {
-                let (a, b) = (grid.points()[u], grid.points()[v]);
-                let near = &mut blocked_near;
-                match (u < 2, v < 2) {
-                    (false, false) => blocked_wide.segment_free(path_world, a, b),
-                    (true, _) => end_edge_free_with(a, b, margin, path_world, self.world, near),
-                    (false, true) => end_edge_free_with(b, a, margin, path_world, self.world, near),
-                }
+                let pts = grid.points();
+                tests.clear(pts[u], pts[v], u < 2, v < 2)
             };
             let search = shortest_path(grid, self.neighbours, self.record, clear);
             // The straight edge, tested above, is the search's first too.
@@ -422,7 +418,7 @@ impl Search<'_> {
         margin: f64,
         rounds: usize,
     ) -> Found {
-        let short = shortcut_ends(&path, margin, path_world, self.world);
+        let short = shortcut_ends(&path, EdgeTests::new(margin, path_world, self.world));
         let fit = fit_flyable(
             &short,
             self.degree,
@@ -483,78 +479,6 @@ pub fn turn_margin(kappa_max: f64) -> f64 {
     TURN_MARGIN_PER_RADIUS / kappa_max
 }
 
-/// An edge from the start or to the goal (`end`): clear in `world`, and keeping the margin
-/// (clear in `wide`) past the first `2 × margin` metres from the end, where the end's own
-/// neighbourhood may be narrower than the margin.
-fn end_edge_free(end: Point, other: Point, margin: f64, wide: &World, world: &World) -> bool {
-    end_edge_free_with(end, other, margin, wide, world, &mut Blockers::default())
-}
-
-/// [`end_edge_free`], trying the edge first against the buildings `blocked` in `world` lately
-/// (blocked in `world`, it is blocked in `wide`, which keeps more) and noting the one that
-/// blocks it there.
-fn end_edge_free_with(
-    end: Point,
-    other: Point,
-    margin: f64,
-    wide: &World,
-    world: &World,
-    blocked: &mut Blockers,
-) -> bool {
-    if blocked.blocks(world, end, other) {
-        return false;
-    }
-    if wide.segment_free(end, other) {
-        return true;
-    }
-    let len = end.distance(other);
-    let reach = 2.0 * margin;
-    if !blocked.segment_free(world, end, other) {
-        return false;
-    }
-    len <= reach || wide.segment_free(end.lerp(other, reach / len), other)
-}
-
-/// How many of the buildings that blocked a search's latest edges [`Blockers`] keeps.
-const BLOCKERS_KEPT: usize = 4;
-
-/// The obstacles that blocked a search's latest edges in one world, the most recent first.
-/// The edges a search tests one after another often meet the same building (the edges
-/// toward the goal from one neighbourhood, a corner's edges across its own block): an edge
-/// is tried against these before its walk through the grid. Exact: an edge within the
-/// clearance of any obstacle is blocked.
-#[derive(Default)]
-struct Blockers {
-    recent: [usize; BLOCKERS_KEPT],
-    len: usize,
-}
-
-impl Blockers {
-    /// One of the kept obstacles blocks `a b` in `world`.
-    fn blocks(&self, world: &World, a: Point, b: Point) -> bool {
-        self.recent[..self.len]
-            .iter()
-            .any(|&i| world.rect_hits_segment(i, a, b))
-    }
-
-    /// [`World::segment_free`], the kept obstacles tried first, the one found blocking kept.
-    fn segment_free(&mut self, world: &World, a: Point, b: Point) -> bool {
-        if self.blocks(world, a, b) {
-            return false;
-        }
-        match world.segment_hit(a, b) {
-            None => true,
-            Some(None) => false,
-            Some(Some(i)) => {
-                self.recent.copy_within(..BLOCKERS_KEPT - 1, 1);
-                self.recent[0] = i;
-                self.len = (self.len + 1).min(BLOCKERS_KEPT);
-                false
-            }
-        }
-    }
-}
-
 /// The grid of densification positions: fine enough for narrow passages (an eighth of the
 /// area's shorter side over 64, at least a centimetre).
 fn densify_step(world: &World) -> f64 {
@@ -582,20 +506,7 @@ pub fn corner_candidates(world: &World) -> Vec<Point> {
     out
 }
 
-/// [`shortcut`] where every new edge is clear in `wide` (the margin kept), edges that leave
-/// the start or reach the goal as in [`end_edge_free`].
-pub fn shortcut_ends(polygon: &[Point], margin: f64, wide: &World, world: &World) -> Vec<Point> {
-    let n = polygon.len();
-    let (mut blocked_wide, mut near) = (Blockers::default(), Blockers::default());
-    shortcut(polygon, |i, j| {
-        let (a, b) = (polygon[i], polygon[j]);
-        match (i == 0, j + 1 == n) {
-            (true, _) => end_edge_free_with(a, b, margin, wide, world, &mut near),
-            (false, true) => end_edge_free_with(b, a, margin, wide, world, &mut near),
-            _ => blocked_wide.segment_free(wide, a, b),
-        }
-    })
-}
+mod edges;
 
 #[cfg(test)]
 mod tests {
@@ -603,7 +514,6 @@ mod tests {
     use crate::planner::flyable::curvature_violation;
     use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit};
     use crate::world::map::Obstacle;
-    use rand::RngExt;
 
     fn search<'a>(map: &'a Map, world: &'a World, free: &'a [Point], kappa_max: f64) -> Search<'a> {
         Search {
@@ -621,46 +531,6 @@ mod tests {
             seed: 1,
             record: false,
         }
-    }
-
-    /// The kept blockers change no answer: every edge of a walk over a city of blocks, near
-    /// and far, answers as the world's own test, and the kept ones do block some.
-    #[test]
-    fn kept_blockers_answer_as_the_world() {
-        let mut m = Map::new(200.0, 150.0, Point::new(2.0, 2.0), Point::new(198.0, 148.0));
-        m.clearance = 0.5;
-        for i in 0..8 {
-            for j in 0..6 {
-                let o = Obstacle::new(8.0 + 24.0 * i as f64, 6.0 + 24.0 * j as f64, 14.0, 12.0);
-                m.obstacles.push(o);
-            }
-        }
-        let world = World::new(&m);
-        let wide = world.grown(1.5);
-        let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let mut next = || rng.random_range(0.0..1.0);
-        let (mut kept, mut hits, mut blocked) = (Blockers::default(), 0, 0);
-        let mut a = Point::new(2.0, 2.0);
-        for step in 0..4000 {
-            // A walk that stays in one neighbourhood for a while, as a search does.
-            if step % 50 == 0 {
-                a = Point::new(next() * 200.0, next() * 150.0);
-            }
-            let reach = if step % 3 == 0 { 150.0 } else { 25.0 };
-            let b = Point::new(
-                (a.x + (next() - 0.5) * reach).clamp(-1.0, 201.0),
-                (a.y + (next() - 0.5) * reach).clamp(-1.0, 151.0),
-            );
-            let w = if step % 2 == 0 { &world } else { &wide };
-            hits += usize::from(kept.blocks(w, a, b));
-            let free = w.segment_free(a, b);
-            blocked += usize::from(!free);
-            assert_eq!(kept.segment_free(w, a, b), free, "{a:?} {b:?}");
-        }
-        assert!(
-            blocked > 1000 && hits > 300,
-            "{blocked} blocked, {hits} by a kept one"
-        );
     }
 
     #[test]
