@@ -808,6 +808,87 @@ fn issue30_special_files_are_refused_on_every_path() {
     refused_within(&["plan", s(&dir)], 10, "it is a directory");
 }
 
+/// Issue 30, files that block: `-o FILE` naming a FIFO blocked in `open()` until someone
+/// read it, and one naming a device wrote into it. Every output path must be new or a
+/// regular file, checked before any work.
+#[test]
+fn issue30_outputs_that_are_special_files_are_refused() {
+    let dir = temp_dir("i30-out");
+    let fifo = dir.join("out.fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|st| st.success()) {
+        eprintln!("skipped: mkfifo is not available");
+        return;
+    }
+    let f = s(&fifo);
+    let map = write(&dir, "m.json", map_json(100.0, 100.0, ""));
+    let m = s(&map);
+    let grid = write(
+        &dir,
+        "g.map",
+        "type octile\nheight 2\nwidth 2\nmap\n..\n..\n",
+    );
+    let tif = dir.join("t.tif");
+    geotiff(&tif, 8, 8, 1.0, tiff::encoder::Compression::Uncompressed);
+    let labels = write(
+        &dir,
+        "l.geojson",
+        r#"{"type": "FeatureCollection", "features": []}"#,
+    );
+    // A .tif import writes its PNG beside the map: a FIFO there is refused too, and the map
+    // is not written without it.
+    let beside = dir.join("tile.png");
+    assert!(
+        Command::new("mkfifo")
+            .arg(&beside)
+            .status()
+            .unwrap()
+            .success()
+    );
+    let tile = dir.join("tile.json");
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["import", s(&grid), "-o", f], f),
+        (vec!["import", s(&grid), "-o", "/dev/null"], "/dev/null"),
+        (vec!["export", m, "--format", "svg", "-o", f], f),
+        (
+            vec!["export", m, "--format", "png", "-o", "/dev/null"],
+            "/dev/null",
+        ),
+        (
+            vec!["export", m, "--format", "geojson", "-o", s(&dir)],
+            s(&dir),
+        ),
+        (
+            vec!["import", s(&tif), "--labels", s(&labels), "-o", s(&tile)],
+            s(&beside),
+        ),
+        (vec!["experiment", "compare", "-o", f], f),
+        (vec!["experiment", "compare", "--export-cases", f], f),
+        (vec!["experiment", "paper", "-o", f], f),
+        (vec!["experiment", "paper", "--json", f], f),
+    ];
+    for (args, path) in &cases {
+        let (code, _, err) = bppt_within(args, 10);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        // Where the shared data is absent, its "skipped" notes may come first.
+        let last = err.trim_end().lines().last().unwrap_or_default();
+        assert!(
+            last.starts_with(&format!("bppt: cannot write {path}: it is ")),
+            "{args:?}: {err}"
+        );
+        assert!(
+            last.contains("(name a new or a regular file)"),
+            "{args:?}: {err}"
+        );
+    }
+    assert!(!tile.exists());
+    // A regular file is overwritten, and a new one created.
+    let old = write(&dir, "old.svg", "old");
+    let (code, _, err) = bppt_within(&["export", m, "--format", "svg", "-o", s(&old)], 30);
+    assert_eq!(code, 0, "{err}");
+    assert!(std::fs::read_to_string(&old).unwrap().contains("<svg"));
+}
+
 /// Issue 30, work without a bound: options that asked for a billion images, a million
 /// threads or an OMPL run of 10^9 seconds were taken.
 #[test]

@@ -450,10 +450,12 @@ fn street_table(
 
 /// `bppt experiment compare`.
 pub fn experiment_compare(opts: &CompareOptions) -> Result<(), String> {
+    for o in std::iter::once(&opts.out).chain(&opts.export) {
+        super::files::output_file(o)?;
+    }
     let cases = cases(opts)?;
     if let Some(path) = &opts.export {
-        std::fs::write(path, export_cases(&cases))
-            .map_err(|e| format!("cannot write {path}: {e}"))?;
+        super::files::write_file(path, export_cases(&cases).as_bytes())?;
         eprintln!("bppt: wrote {} cases to {path}", cases.len());
         return Ok(());
     }
@@ -468,7 +470,7 @@ pub fn experiment_compare(opts: &CompareOptions) -> Result<(), String> {
         }
     };
     let md = report(opts, &cases, &runs);
-    std::fs::write(&opts.out, md).map_err(|e| format!("cannot write {}: {e}", opts.out))?;
+    super::files::write_file(&opts.out, md.as_bytes())?;
     eprintln!("bppt: wrote {}", opts.out);
     Ok(())
 }

@@ -227,6 +227,9 @@ fn paper_map(area: u8) -> Result<Map, String> {
 }
 
 fn experiment_paper(opts: &Options) -> Result<(), String> {
+    for o in std::iter::once(&opts.out).chain(&opts.json) {
+        super::files::output_file(o)?;
+    }
     let maps = [paper_map(1)?, paper_map(2)?];
     let out = Path::new(&opts.out);
     let fig_dir = out.with_extension("");
@@ -315,7 +318,7 @@ fn slug(name: &str) -> String {
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), String> {
-    std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    super::files::write_file(&path.to_string_lossy(), text.as_bytes())
 }
 
 fn header(seeds: u64) -> String {

@@ -131,7 +131,29 @@ pub fn write_stdout(bytes: &[u8]) -> Result<(), String> {
     }
 }
 
-/// Writes `bytes` to the file `path`.
+/// `Ok` when `path` may be written as an output: it does not exist yet, or it is a regular
+/// file (after following links). A FIFO would block the write until someone reads it, and
+/// a device (`/dev/sda`, `/dev/zero`) is no place for a map or a report; checked before
+/// any work, so a long run is not lost on a bad output path.
+pub fn output_file(path: &str) -> Result<(), String> {
+    let refuse = |kind: &str| {
+        Err(format!(
+            "cannot write {}: it is {kind} (name a new or a regular file)",
+            path.escape_debug()
+        ))
+    };
+    match std::fs::metadata(path) {
+        Ok(meta) if meta.is_file() => Ok(()),
+        Ok(meta) if meta.is_dir() => refuse("a directory"),
+        Ok(_) => refuse("not a regular file (a pipe, a device or a socket)"),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(format!("cannot write {}: {e}", path.escape_debug())),
+    }
+}
+
+/// Writes `bytes` to the file `path`, which must be new or a regular file
+/// ([`output_file`]).
 pub fn write_file(path: &str, bytes: &[u8]) -> Result<(), String> {
-    std::fs::write(path, bytes).map_err(|e| format!("cannot write {path}: {e}"))
+    output_file(path)?;
+    std::fs::write(path, bytes).map_err(|e| format!("cannot write {}: {e}", path.escape_debug()))
 }

@@ -80,6 +80,9 @@ pub fn cmd_import(args: ImportArgs) -> Result<(), String> {
     let path = &args.file;
     let ext = extension(path);
     args.only_for(&ext)?;
+    if let Some(o) = &args.out {
+        files::output_file(o)?;
+    }
     let cell = args.cell;
     // A .tif's background image, written only once the map is known to be good.
     let mut image = None;
@@ -211,6 +214,7 @@ fn import_geotiff(path: &str, opts: &ImportArgs) -> Result<(Map, (PathBuf, Vec<u
         Some(o) => Path::new(o).with_extension("png"),
         None => PathBuf::from(format!("{}.png", file_stem(path))),
     };
+    files::output_file(&image_path.to_string_lossy())?;
     let pixels = stretch_to_u8(
         &tile.samples,
         STRETCH_LOW_PERCENTILE,
@@ -357,6 +361,9 @@ impl MissionArgs {
 
 /// `bppt export`: plan on a map, then write the path (or the view) in another format.
 pub fn cmd_export(args: ExportArgs) -> Result<(), String> {
+    if let Some(o) = &args.out {
+        files::output_file(o)?;
+    }
     if args.format != Format::Png {
         for (given, name) in [
             (args.scale.is_some(), "--scale"),
