@@ -18,7 +18,7 @@
 //! limit: their work arrays live on the stack) and panics, naming the degree, on a longer
 //! control list.
 
-use crate::curve::bezier::{de_casteljau, split};
+use crate::curve::bezier::de_casteljau;
 use crate::curve::pieces::{MAX_DEGREE, binomial};
 use crate::geometry::point::{Point, Vec2};
 
@@ -52,19 +52,19 @@ pub fn prove_curvature_within(ctrl: &[Point], limit: f64) -> CurvatureProof {
     if ctrl.len() < 3 {
         return CurvatureProof::Within; // a line segment has no curvature
     }
-    prove(ctrl, ctrl, (0.0, 1.0), limit, 0)
+    prove(ctrl, &Bernstein::of(ctrl), (0.0, 1.0), limit, 0)
 }
 
-/// The proof on the part `(u0, u1)` of the piece `whole`, whose control points are `part`.
-/// Curvatures are evaluated on `whole`, where rounding is smallest.
+/// The proof on the part `(u0, u1)` of the piece `whole`, whose curvature polynomials there
+/// are `part`. Curvatures are evaluated on `whole`, where rounding is smallest.
 fn prove(
     whole: &[Point],
-    part: &[Point],
+    part: &Bernstein,
     (u0, u1): (f64, f64),
     limit: f64,
     depth: u32,
 ) -> CurvatureProof {
-    if bound(part) <= limit {
+    if part.bound() <= limit {
         return CurvatureProof::Within;
     }
     let mid = 0.5 * (u0 + u1);
@@ -76,85 +76,249 @@ fn prove(
             kappa,
         };
     }
-    let (left, right) = split(part, 0.5);
+    let (left, right) = part.halves();
     match prove(whole, &left, (u0, mid), limit, depth + 1) {
         CurvatureProof::Within => prove(whole, &right, (mid, u1), limit, depth + 1),
         found => found,
     }
 }
 
-/// The largest `|κ|` on the piece, to relative `accuracy` (and 1e-6 1/m): every part of the
-/// piece has its bound within that of the value returned, down to the depth limit, below
-/// which bounds are rounding noise and only evaluated curvatures count.
-pub fn max_curvature_certified(ctrl: &[Point], accuracy: f64) -> f64 {
-    max_curvature_certified_above(ctrl, accuracy, 0.0)
+/// The largest `|κ|` of a curve: the largest evaluated, and a proven upper bound on all of it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CurvatureMax {
+    /// The largest `|κ|` evaluated at a point of the curve, 1/m: a lower bound of the maximum.
+    pub seen: f64,
+    /// Above `|κ|` everywhere, rounding included (cusps, where the speed vanishes, left
+    /// out), and within the search's accuracy of `seen`, 1/m.
+    pub bound: f64,
 }
 
-/// The larger of `floor` (a curvature evaluated elsewhere, as on the pieces before this one)
-/// and the largest `|κ|` on the piece, to [`max_curvature_certified`]'s accuracy: the parts of
-/// the piece whose bound is within it of `floor` are not searched, so the largest over many
-/// pieces costs little more than over the one that holds it.
-pub fn max_curvature_certified_above(ctrl: &[Point], accuracy: f64, floor: f64) -> f64 {
+/// The largest `|κ|` on the piece, to relative `accuracy` (and 1e-6 1/m): a proven upper
+/// bound ([`CurvatureMax::bound`]), every part of the piece having its bound within that
+/// accuracy of a curvature evaluated on it, down to the depth limit.
+pub fn max_curvature_certified(ctrl: &[Point], accuracy: f64) -> f64 {
+    max_curvature_certified_above(ctrl, accuracy, CurvatureMax::default()).bound
+}
+
+/// `floor` (the largest curvature over the pieces before this one) joined with the piece's
+/// own, to [`max_curvature_certified`]'s accuracy: the parts of the piece whose bound is
+/// within it of `floor.seen` are not searched (their bounds are kept), so the largest over
+/// many pieces costs little more than over the one that holds it.
+pub fn max_curvature_certified_above(
+    ctrl: &[Point],
+    accuracy: f64,
+    floor: CurvatureMax,
+) -> CurvatureMax {
     if ctrl.len() < 3 {
         return floor;
     }
     let ends = curvature_at(ctrl, 0.0)
         .abs()
         .max(curvature_at(ctrl, 1.0).abs());
-    let mut best = if ends.is_finite() {
-        floor.max(ends)
-    } else {
-        floor
-    };
-    branch(ctrl, ctrl, (0.0, 1.0), accuracy, 0, &mut best);
+    let mut best = floor;
+    if ends.is_finite() {
+        best.seen = best.seen.max(ends);
+    }
+    branch(
+        ctrl,
+        &Bernstein::of(ctrl),
+        (0.0, 1.0),
+        accuracy,
+        0,
+        &mut best,
+    );
+    best.bound = best.bound.max(best.seen);
     best
 }
 
-/// Branch and bound on the part `(u0, u1)` of `whole`: `best` is the largest value seen.
+/// Branch and bound on the part `(u0, u1)` of `whole`: `best` holds the largest value seen
+/// and the largest bound of the parts not searched further.
 fn branch(
     whole: &[Point],
-    part: &[Point],
+    part: &Bernstein,
     (u0, u1): (f64, f64),
     accuracy: f64,
     depth: u32,
-    best: &mut f64,
+    best: &mut CurvatureMax,
 ) {
-    let b = bound(part);
-    if b <= *best * (1.0 + accuracy) + ABSOLUTE_ACCURACY {
+    let b = part.bound();
+    if b <= best.seen * (1.0 + accuracy) + ABSOLUTE_ACCURACY {
+        best.bound = best.bound.max(b);
         return;
     }
     let mid = 0.5 * (u0 + u1);
     let kappa = curvature_at(whole, mid).abs();
     if kappa.is_finite() {
-        *best = best.max(kappa);
+        best.seen = best.seen.max(kappa);
     }
     if depth >= MAX_DEPTH {
-        // So deep, the bound is rounding noise (and a cusp has none): keep what was evaluated.
+        // So deep, only a cusp (no bound at all) or a peak far steeper than the rest is
+        // left: keep the bound where there is one.
+        if b.is_finite() {
+            best.bound = best.bound.max(b);
+        }
         return;
     }
-    let (left, right) = split(part, 0.5);
+    let (left, right) = part.halves();
     branch(whole, &left, (u0, mid), accuracy, depth + 1, best);
     branch(whole, &right, (mid, u1), accuracy, depth + 1, best);
 }
 
-/// The Bernstein bound on `|κ|` over the whole piece (infinite when the speed may vanish).
+/// The Bernstein bound on `|κ|` over the whole piece, rounding included (infinite when the
+/// speed may vanish).
 pub fn bound(ctrl: &[Point]) -> f64 {
-    let n = ctrl.len() - 1;
-    if n < 2 {
+    if ctrl.len() < 3 {
         return 0.0;
     }
-    let (h, a) = hodographs(ctrl);
-    let (h, a) = (&h[..n], &a[..n - 1]);
-    let mut num = [0.0; 2 * MAX_DEGREE];
-    let mut speed2 = [0.0; 2 * MAX_DEGREE];
-    let num = product_coefficients(h, a, |x, y| x.cross(y), &mut num);
-    let speed2 = product_coefficients(h, h, |x, y| x.dot(y), &mut speed2);
-    let min_s = speed2.iter().copied().fold(f64::INFINITY, f64::min);
-    if min_s <= 0.0 {
-        return f64::INFINITY;
+    Bernstein::of(ctrl).bound()
+}
+
+/// The unit roundoff of `f64` arithmetic, doubled for slack (the error bounds below take
+/// first-order terms only).
+const EPS: f64 = f64::EPSILON;
+
+/// The curvature's polynomials on a part of a piece, in the Bernstein basis: the numerator
+/// `N = p' × p''` and the squared speed `S = |p'|²`, each with a bound on the rounding its
+/// coefficients carry. Parts are cut from these scalar polynomials, not from control points:
+/// halving control points rounds them by their coordinates' size, which past a few
+/// halvings swamps the small part's own shape, while a halving of coefficients only adds
+/// `degree` roundings of the largest of them.
+#[derive(Clone, Copy, Debug)]
+struct Bernstein {
+    num: [f64; 2 * MAX_DEGREE],
+    speed2: [f64; 2 * MAX_DEGREE],
+    num_len: usize,
+    speed2_len: usize,
+    /// Bounds on `|computed - exact|` of every coefficient.
+    num_error: f64,
+    speed2_error: f64,
+}
+
+impl Bernstein {
+    /// The polynomials of the piece `ctrl` (degree 2 to `MAX_DEGREE`), with the rounding of
+    /// the hodographs and of the products bounded to first order.
+    fn of(ctrl: &[Point]) -> Bernstein {
+        let n = ctrl.len() - 1;
+        let (h, a) = hodographs(ctrl);
+        let (h, a) = (&h[..n], &a[..n - 1]);
+        // h_i = n (P_{i+1} - P_i): one rounding in the difference, one in the product.
+        let mut dh = [0.0; MAX_DEGREE];
+        for (d, v) in dh.iter_mut().zip(h) {
+            *d = 2.0 * EPS * v.length();
+        }
+        // a_i = (n - 1) (h_{i+1} - h_i): the errors of both, then two roundings.
+        let mut da = [0.0; MAX_DEGREE];
+        for (i, d) in da.iter_mut().enumerate().take(n - 1) {
+            *d = (n - 1) as f64 * (dh[i] + dh[i + 1]) + 2.0 * EPS * a[i].length();
+        }
+        let mut num = [0.0; 2 * MAX_DEGREE];
+        let mut speed2 = [0.0; 2 * MAX_DEGREE];
+        let num_len = product_coefficients(h, a, |x, y| x.cross(y), &mut num).len();
+        let speed2_len = product_coefficients(h, h, |x, y| x.dot(y), &mut speed2).len();
+        // Each product's error (of its inputs, and its own rounding), weighted as the
+        // coefficients weigh the products; the sums' rounding is a few more EPS of the
+        // magnitudes summed.
+        let terms = (2 * n + 4) as f64 * EPS;
+        let (mut hs, mut as_) = ([(0.0, 0.0); MAX_DEGREE], [(0.0, 0.0); MAX_DEGREE]);
+        for (i, v) in h.iter().enumerate() {
+            hs[i] = (v.length(), dh[i]);
+        }
+        for (i, v) in a.iter().enumerate() {
+            as_[i] = (v.length(), da[i]);
+        }
+        let (hs, as_) = (&hs[..n], &as_[..n - 1]);
+        let mut num_err = [0.0; 2 * MAX_DEGREE];
+        let num_err = product_coefficients_abs(hs, as_, terms, &mut num_err);
+        let mut speed2_err = [0.0; 2 * MAX_DEGREE];
+        let speed2_err = product_coefficients_abs(hs, hs, terms, &mut speed2_err);
+        Bernstein {
+            num,
+            speed2,
+            num_len,
+            speed2_len,
+            num_error: num_err.iter().copied().fold(0.0, f64::max),
+            speed2_error: speed2_err.iter().copied().fold(0.0, f64::max),
+        }
     }
-    let max_n = num.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-    max_n / (min_s * min_s.sqrt())
+
+    /// `max |N_k| / (min S_k)^(3/2)` with the coefficients' errors against the bound: above
+    /// `|κ|` on the part (infinite when the speed may vanish).
+    fn bound(&self) -> f64 {
+        let min_s = self.speed2[..self.speed2_len]
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min)
+            - self.speed2_error;
+        if min_s.is_nan() || min_s <= 0.0 {
+            return f64::INFINITY;
+        }
+        let max_n = self.num[..self.num_len]
+            .iter()
+            .fold(0.0f64, |m, c| m.max(c.abs()))
+            + self.num_error;
+        // The division, the square root and the products round a few times more.
+        max_n / (min_s * min_s.sqrt()) * (1.0 + 8.0 * EPS)
+    }
+
+    /// The two halves (de Casteljau at 1/2), each halving adding `degree` roundings of
+    /// the largest coefficient to the error.
+    fn halves(&self) -> (Bernstein, Bernstein) {
+        let (mut l, mut r) = (*self, *self);
+        let num_grow = halve(&self.num[..self.num_len], &mut l.num, &mut r.num);
+        let speed2_grow = halve(
+            &self.speed2[..self.speed2_len],
+            &mut l.speed2,
+            &mut r.speed2,
+        );
+        for part in [&mut l, &mut r] {
+            part.num_error += num_grow;
+            part.speed2_error += speed2_grow;
+        }
+        (l, r)
+    }
+}
+
+/// De Casteljau at 1/2 of the scalar coefficients `c` into `left` and `right`; the bound on
+/// the rounding it adds to any coefficient.
+fn halve(c: &[f64], left: &mut [f64], right: &mut [f64]) -> f64 {
+    let n = c.len();
+    let mut work = [0.0; 2 * MAX_DEGREE];
+    work[..n].copy_from_slice(c);
+    let largest = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    left[0] = work[0];
+    right[n - 1] = work[n - 1];
+    for r in 1..n {
+        for i in 0..n - r {
+            work[i] = 0.5 * (work[i] + work[i + 1]);
+        }
+        left[r] = work[0];
+        right[n - 1 - r] = work[n - 1 - r];
+    }
+    // Each level is a mean of two values no larger than the largest: one rounding of it.
+    n as f64 * EPS * largest
+}
+
+/// The error bound of [`product_coefficients`] given each input's magnitude and error
+/// (`(|v|, δ)`): `Σ c_ij (|f_i| δg_j + δf_i |g_j| + δf_i δg_j + terms |f_i| |g_j|)`.
+fn product_coefficients_abs<'a>(
+    f: &[(f64, f64)],
+    g: &[(f64, f64)],
+    terms: f64,
+    out: &'a mut [f64],
+) -> &'a [f64] {
+    let (m, n) = (f.len() - 1, g.len() - 1);
+    let out = &mut out[..=m + n];
+    out.fill(0.0);
+    for (i, &(fv, fd)) in f.iter().enumerate() {
+        for (j, &(gv, gd)) in g.iter().enumerate() {
+            let e = fv * gd + fd * gv + fd * gd + terms * fv * gv;
+            out[i + j] += binomial(m, i) * binomial(n, j) * e;
+        }
+    }
+    for (k, c) in out.iter_mut().enumerate() {
+        *c = *c / binomial(m + n, k) * (1.0 + 4.0 * EPS);
+    }
+    out
 }
 
 /// The Bézier control vectors of the first and second derivatives of the piece `ctrl` (of
@@ -248,7 +412,8 @@ mod tests {
             Point::new(2.0, 2.0),
             Point::new(4.0, 4.0),
         ];
-        assert_eq!(bound(&line), 0.0);
+        // Zero but for the rounding the bound must allow for.
+        assert!(bound(&line) < 1e-13, "{}", bound(&line));
         assert_eq!(prove_curvature_within(&line, 1e-9), CurvatureProof::Within);
     }
 
@@ -284,6 +449,28 @@ mod tests {
             .fold(0.0, f64::max);
         assert!(sampled <= k * (1.0 + 1e-12), "{sampled} > {k}");
         assert!(k <= sampled * (1.0 + 2e-4));
+    }
+
+    #[test]
+    fn the_maximum_is_an_upper_bound_far_from_the_origin() {
+        // A quarter circle 100 km out, searched to 1e-9: halving its control points would
+        // round them by their coordinates (1e-11 m) against a shape of metres; the bound is
+        // still above every sample and within the accuracy of the largest.
+        for r in [0.5, 5.0, 500.0] {
+            let q = quarter(r).map(|p| Point::new(p.x + 1e5, p.y - 1e5));
+            let accuracy = 1e-9;
+            let k = max_curvature_certified(&q, accuracy);
+            let sampled = (0..=20_000)
+                .map(|i| curvature_at(&q, i as f64 / 20_000.0).abs())
+                .fold(0.0, f64::max);
+            assert!(sampled <= k, "r {r}: {sampled} > {k}");
+            assert!(
+                k <= sampled * (1.0 + 1e-6) + ABSOLUTE_ACCURACY,
+                "r {r}: {k} vs {sampled}"
+            );
+            let found = max_curvature_certified_above(&q, accuracy, CurvatureMax::default());
+            assert!(found.seen <= found.bound && found.bound == k);
+        }
     }
 
     #[test]

@@ -36,7 +36,10 @@ pub use outcome::{Plan, PlanError, Stats, Status};
 pub use request::{DEFAULT_MARGIN, MAX_TOTAL_SAMPLES, MIN_STEP, Mode, PlanRequest};
 
 use crate::curve::bspline::{BSpline, BezierSpan, spacing_count, spans_length};
-use crate::curve::curvature::{DEFAULT_CURVATURE_ACCURACY, max_curvature_certified_above};
+use crate::curve::curvature::{
+    CurvatureMax, CurvatureProof, DEFAULT_CURVATURE_ACCURACY, max_curvature_certified_above,
+    prove_curvature_within,
+};
 use crate::geometry::point::Point;
 use crate::planner::certified::corners::CornerIndices;
 use crate::planner::certified::search::Search;
@@ -417,17 +420,30 @@ fn measure(
         stats.flight_time_s = Some(p.duration());
         stats.min_profile_speed = Some(p.min_speed());
     }
+    let top = vehicle.top_curvature() * (1.0 + CURVATURE_SLACK);
+    // The bound is within the search's accuracy of the curvature, so a curve fitted up to
+    // the vehicle's limit may have its bound a little above it: the limit itself is then
+    // proven on every span (as the fit proved it), and is the tighter bound.
+    if stats.max_curvature > top
+        && s.degree() >= 2
+        && spans
+            .iter()
+            .all(|b| prove_curvature_within(b, top) == CurvatureProof::Within)
+    {
+        stats.max_curvature = top;
+    }
     stats.flyable = stats.continuous_clear
         && !polyline_corner(s)
         && profile.is_ok()
-        && stats.max_curvature <= vehicle.top_curvature() * (1.0 + CURVATURE_SLACK);
+        && stats.max_curvature <= top;
     if !curve.points_checked {
         stats.check_points = spacing_count(stats.length, inputs.request.step);
     }
     (stats.length > 0.0).then_some(profile)
 }
 
-/// The largest `|κ|` along the curve, proven span by span to [`DEFAULT_CURVATURE_ACCURACY`]
+/// An upper bound of `|κ|` along the curve, rounding included, proven span by span and
+/// within [`DEFAULT_CURVATURE_ACCURACY`] of the largest curvature on it
 /// ([`crate::curve::curvature`]), so no peak between samples is missed; cusps, where the
 /// speed vanishes (sharp corners), are left out.
 pub fn max_curvature(spline: &BSpline) -> f64 {
@@ -439,10 +455,20 @@ fn max_curvature_of(degree: usize, spans: &[BezierSpan]) -> f64 {
     if degree < 2 {
         return 0.0;
     }
-    spans.iter().fold(0.0, |best, b| {
+    let found = spans.iter().fold(CurvatureMax::default(), |best, b| {
         max_curvature_certified_above(b, DEFAULT_CURVATURE_ACCURACY, best)
-    })
+    });
+    // A straight curve's bound is its rounding alone (about 1e-16 1/m): shown as straight.
+    if found.bound < STRAIGHT_CURVATURE {
+        0.0
+    } else {
+        found.bound
+    }
 }
+
+/// Curvature bounds below this (1/m, a turn radius of 10^12 m, a million times the largest
+/// flight area) are rounding on a straight curve, and reported as 0.
+const STRAIGHT_CURVATURE: f64 = 1e-12;
 
 /// A degree-1 curve turns somewhere (a corner: no curvature bound holds there). Corners of
 /// less than [`STRAIGHT_TOLERANCE`] radians do not count.

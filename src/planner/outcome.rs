@@ -92,7 +92,10 @@ pub struct Stats {
     pub check_points: usize,
     /// Arc length of the final curve, metres (0 without one).
     pub length: f64,
-    /// Largest curvature `|κ|` along the final curve, 1/m.
+    /// Largest curvature `|κ|` along the final curve, 1/m: a proven upper bound, rounding
+    /// included, within 0.1 % (and 1e-6 1/m) of the curvature's maximum, or the vehicle's
+    /// limit where the curve is proven within it (0 for a straight curve: bounds under
+    /// 1e-12 1/m are its rounding).
     pub max_curvature: f64,
     /// The final curve is clear everywhere, to 1 mm, not only at the check points.
     pub continuous_clear: bool,
