@@ -28,6 +28,7 @@ fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
         "iterations",
         "length",
         "max_curvature",
+        "clearance_kept",
         "plan_ms",
     ] {
         assert!(v["stats"][key].is_number(), "stats.{key} missing");

@@ -210,9 +210,10 @@ fn max_curvature_bounds_the_sampled_curvature_on_real_maps() {
             let s = p.spline.as_ref().unwrap();
             let sampled = sampled_max_curvature(s, 64);
             let proven = p.stats.max_curvature;
-            // The independent evaluator's own rounding is far below a part in 10^11.
+            // The independent evaluator's own rounding is far below a part in 10^11; a
+            // straight curve's bound (its rounding alone, under 1e-12 1/m) is reported as 0.
             assert!(
-                sampled <= proven * (1.0 + 1e-11),
+                sampled <= proven * (1.0 + 1e-11) + 1e-12,
                 "{what}: sampled {sampled} above the proven {proven} (by {:e})",
                 sampled - proven
             );
@@ -226,4 +227,66 @@ fn max_curvature_bounds_the_sampled_curvature_on_real_maps() {
     }
     eprintln!("max_curvature checked on {checked} plans");
     assert!(checked >= 6, "only {checked} plans found");
+}
+
+/// The least distance from `p` to a footprint of `map` that blocks its flight altitude,
+/// by brute force over every obstacle (`None` without one).
+fn brute_distance(map: &Map, p: Point) -> Option<f64> {
+    let alt = map.altitude.unwrap_or(0.0);
+    map.obstacles
+        .iter()
+        .filter(|o| o.height.is_none_or(|h| h >= alt))
+        .map(|o| {
+            let dx = (o.x - p.x).max(p.x - (o.x + o.w)).max(0.0);
+            let dy = (o.y - p.y).max(p.y - (o.y + o.h)).max(0.0);
+            dx.hypot(dy)
+        })
+        .reduce(f64::min)
+}
+
+#[test]
+fn clearance_kept_is_the_distance_measured_apart_on_real_maps() {
+    let mut checked = 0;
+    let mut closer = 0;
+    for (name, map) in maps() {
+        for mode in [Mode::Certified, Mode::Paper, Mode::Rrt] {
+            let req = PlanRequest {
+                mode,
+                ..PlanRequest::default()
+            };
+            let what = format!("{name}, {mode:?}");
+            let Some(p) = found(&map, &req, &what) else {
+                continue;
+            };
+            let s = p.spline.as_ref().unwrap();
+            // Points 2 cm apart on the curve by the textbook evaluator: the distance changes
+            // by at most 1 cm between them.
+            let n = ((p.stats.length / 0.02) as usize).clamp(1000, 200_000);
+            let sampled = common::independent::dense(s, n)
+                .into_iter()
+                .filter_map(|q| brute_distance(&map, q))
+                .reduce(f64::min);
+            let (Some(kept), Some(sampled)) = (p.stats.clearance_kept, sampled) else {
+                assert_eq!(p.stats.clearance_kept, sampled, "{what}");
+                continue;
+            };
+            let spacing = p.stats.length / n as f64;
+            assert!(
+                kept <= sampled + 1e-9,
+                "{what}: clearance {kept} m above the sampled {sampled} m"
+            );
+            assert!(
+                kept >= sampled - 0.5 * spacing - 1e-3,
+                "{what}: clearance {kept} m far below the sampled {sampled} m"
+            );
+            if kept < p.stats.margin_used - 1e-3 {
+                closer += 1;
+            }
+            checked += 1;
+        }
+    }
+    eprintln!(
+        "clearance_kept checked on {checked} plans; {closer} pass closer than the search margin"
+    );
+    assert!(checked >= 8, "only {checked} plans found");
 }

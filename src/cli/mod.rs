@@ -290,7 +290,12 @@ fn print_summary(path: &str, result: &Plan, request: &PlanRequest, plan_ms: f64)
             request.step
         );
         match s.corner_cut_at {
-            None => out!("  clear everywhere (continuous check to 1 mm)"),
+            None => match s.clearance_kept {
+                Some(d) => out!(
+                    "  clear everywhere (continuous check to 1 mm), {d:.3} m from the nearest obstacle at least (proven)"
+                ),
+                None => out!("  clear everywhere (continuous check to 1 mm)"),
+            },
             Some(p) => out!(
                 "  WARNING: clear at every check point, but the curve cuts an obstacle between them near [{:.2}, {:.2}]: do not fly it",
                 p.x,
@@ -338,7 +343,7 @@ fn print_summary(path: &str, result: &Plan, request: &PlanRequest, plan_ms: f64)
     }
     if request.mode == bppt::Mode::Certified && s.roadmap_nodes > 0 {
         out!(
-            "  roadmap: {} positions (with obstacle corners), {} edges tested, {} densification round(s), margin kept {} m",
+            "  roadmap: {} positions (with obstacle corners), {} edges tested, {} densification round(s), search margin {} m",
             s.roadmap_nodes,
             s.roadmap_edges,
             s.densify_rounds,

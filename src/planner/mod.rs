@@ -49,6 +49,7 @@ use crate::planner::sampling::{grid_positions, subarea};
 use crate::planner::trace::Trace;
 use crate::vehicle::profile::{ProfileError, SpeedProfile};
 use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit_in};
+use crate::world::clearance::{CLEARANCE_TOLERANCE, least_clearance};
 use crate::world::collision::World;
 use crate::world::map::{Map, Obstacle};
 use rand::SeedableRng;
@@ -406,6 +407,7 @@ fn measure(
         }
     };
     stats.length = spans_length(spans);
+    stats.clearance_kept = least_clearance(spans, inputs.world, CLEARANCE_TOLERANCE);
     stats.max_curvature = max_curvature_of(s.degree(), spans);
     stats.corner_cut_at = if proven {
         None

@@ -106,9 +106,16 @@ pub struct Stats {
     pub roadmap_edges: usize,
     /// Corners the certified fit had to make sharp.
     pub sharp_corners: usize,
-    /// The margin the certified path keeps from obstacles (the request's, or less where the
-    /// map is narrower).
+    /// The margin the certified search asked of its roadmap (the request's, or less where
+    /// the map is narrower): a setting of the search, not a distance the curve keeps (the
+    /// fitted curve may pass closer; see [`Stats::clearance_kept`]). 0 in the other modes.
     pub margin_used: f64,
+    /// The least distance from the final curve to an obstacle footprint that blocks the
+    /// flight altitude, metres: proven by Bézier subdivision of the curve, never above the
+    /// true distance and within 1 mm of it
+    /// ([`crate::world::clearance::least_clearance`]). `None` without a curve or without
+    /// such obstacles.
+    pub clearance_kept: Option<f64>,
     /// The vehicle's curvature bound at cruise speed, `max_turn_rate / speed`, 1/m (a vehicle
     /// that may slow flies tighter corners slower, down to its least turn radius).
     pub curvature_bound: f64,

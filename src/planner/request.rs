@@ -164,7 +164,8 @@ pub struct PlanRequest {
     pub neighbours: usize,
     /// Extra distance, metres, the certified mode first keeps its path from obstacles, so
     /// that corners can be rounded widely; where the map is narrower it gives way (a margin
-    /// for the turn radius, half, none) and the plan reports the margin kept.
+    /// for the turn radius, half, none) and the plan reports the margin its search used
+    /// (`stats.margin_used`; the distance the curve keeps is `stats.clearance_kept`).
     pub margin: f64,
     /// Record a [`Trace`] for animation.
     pub trace: bool,

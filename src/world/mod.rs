@@ -2,6 +2,7 @@
 //! built from it, and the collision checks of a curve against that world.
 
 pub mod check;
+pub mod clearance;
 pub mod collision;
 pub mod endpoints;
 pub mod map;
