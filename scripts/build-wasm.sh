@@ -3,7 +3,7 @@
 # worker) and reports its size; runs npm binaryen's wasm-opt (never Debian's: its binaryen 108
 # emits wasm that browsers reject).
 # --if-changed skips the build when www/pkg was built from the same sources (a hash of src/,
-# Cargo.toml, Cargo.lock and this script, kept in www/pkg/.sources) and profile.
+# Cargo.toml, Cargo.lock, .cargo/config.toml and this script, kept in www/pkg/.sources) and profile.
 #   scripts/build-wasm.sh [--dev] [--if-changed]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +19,7 @@ for arg in "$@"; do
 done
 wasm=www/pkg/bppt_bg.wasm
 stamp=www/pkg/.sources
-sources=$( { find src -type f -print0 | sort -z | xargs -0 sha256sum; sha256sum Cargo.toml Cargo.lock scripts/build-wasm.sh; echo "$profile"; if [ -x node_modules/.bin/wasm-opt ]; then echo wasm-opt; fi; } | sha256sum | cut -d' ' -f1)
+sources=$( { find src -type f -print0 | sort -z | xargs -0 sha256sum; sha256sum Cargo.toml Cargo.lock .cargo/config.toml scripts/build-wasm.sh; echo "$profile"; if [ -x node_modules/.bin/wasm-opt ]; then echo wasm-opt; fi; } | sha256sum | cut -d' ' -f1)
 if [ "$if_changed" = 1 ] && [ -f "$wasm" ] && [ -f www/pkg/bppt.js ] && [ "$(cat "$stamp" 2>/dev/null)" = "$sources" ]; then
   echo "[build-wasm] $wasm is up to date (same sources)"
   exit 0

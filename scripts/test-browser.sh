@@ -15,6 +15,8 @@ fi
 node tests/browser/run.mjs
 # Issue 31: the page as a lesson (first screen, layers, playground, bugs, drag latency).
 node tests/browser/lesson.mjs
+# Issue 30: hostile files through the page's Import (a message, the map kept, the page live).
+node tests/browser/hostile.mjs
 # The single-file page, opened from file:// as course material would be.
 node scripts/build-single.mjs
 node tests/browser/single.mjs

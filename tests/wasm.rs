@@ -452,3 +452,143 @@ fn a_loaded_map_edited_plans_and_flies_as_the_whole_edited_map_does() {
         num(&get(&a, "stats"), "length")
     );
 }
+
+/// The message a call threw.
+fn thrown(r: Result<JsValue, wasm_bindgen::JsError>) -> String {
+    error_message(r.map_err(JsValue::from).unwrap_err())
+}
+
+/// The wasm core's memory now, bytes.
+fn wasm_memory_bytes() -> f64 {
+    let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().dyn_into().unwrap();
+    let buffer: js_sys::ArrayBuffer = memory.buffer().dyn_into().unwrap();
+    f64::from(buffer.byte_length())
+}
+
+/// The cap `.cargo/config.toml` sets on the wasm memory (`--max-memory`), bytes.
+const WASM_MEMORY_CAP: f64 = 1024.0 * 1024.0 * 1024.0;
+
+/// `side x side` cells of a checkerboard as `.map` rows.
+fn checker_rows(side: usize) -> String {
+    (0..side)
+        .map(|r| {
+            (0..side)
+                .map(|c| if (r + c) % 2 == 0 { '.' } else { '@' })
+                .collect::<String>()
+                + "\n"
+        })
+        .collect()
+}
+
+/// Issue 30 through the page's Import (`importFile`, `parseMap`, as the worker calls them):
+/// small files that caused huge work (a checkerboard PNG of 25 kB and its `.map`, a long
+/// label over many polygons, a count over the limit, a cover of too many cells) each throw
+/// one line, and the core's memory stays far below its cap.
+#[wasm_bindgen_test]
+fn hostile_imports_throw_one_line_in_bounded_memory() {
+    use bppt::io::import::imagery::encode_gray_png;
+    let one_line = |what: &str, e: String, needle: &str| {
+        assert!(e.contains(needle), "{what}: {e}");
+        assert!(!e.contains('\n'), "{what}: {e}");
+    };
+    let side = 1500;
+    let px: Vec<u8> = (0..side * side)
+        .map(|i| {
+            if (i % side + i / side) % 2 == 0 {
+                0
+            } else {
+                255
+            }
+        })
+        .collect();
+    let png = encode_gray_png(side as u32, side as u32, &px).unwrap();
+    assert!(png.len() < 100_000);
+    let rectangles = "need more than 1000000 rectangles, the limit of obstacles in a map";
+    let e = thrown(bppt::wasm::import_file("c.png", &png, JsValue::UNDEFINED));
+    one_line("checkerboard PNG", e, rectangles);
+    let grid = format!(
+        "type octile\nheight {side}\nwidth {side}\nmap\n{}",
+        checker_rows(side)
+    );
+    let e = thrown(bppt::wasm::import_file(
+        "c.map",
+        grid.as_bytes(),
+        JsValue::UNDEFINED,
+    ));
+    one_line("checkerboard .map", e, rectangles);
+    let squares: Vec<String> = (0..400)
+        .map(|i| {
+            let (x, y) = (
+                24.94 + (i % 20) as f64 * 1e-4,
+                60.17 + (i / 20) as f64 * 1e-4,
+            );
+            let (x1, y1) = (x + 5e-5, y + 5e-5);
+            format!("[[[{x}, {y}], [{x1}, {y}], [{x1}, {y1}], [{x}, {y1}], [{x}, {y}]]]")
+        })
+        .collect();
+    let label = format!(
+        r#"{{"type": "Feature", "properties": {{"name": "{}"}}, "geometry": {{"type": "MultiPolygon", "coordinates": [{}]}}}}"#,
+        "x".repeat(200_000),
+        squares.join(", ")
+    );
+    for cover in ["bbox", "cells"] {
+        let options = JSON::parse(&format!(r#"{{"cover": "{cover}"}}"#)).unwrap();
+        let e = thrown(bppt::wasm::import_file(
+            "label.geojson",
+            label.as_bytes(),
+            options,
+        ));
+        one_line("long label", e, "the labels' bytes");
+    }
+    let footprints: Vec<String> = (0..100)
+        .map(|i| {
+            let (x, y) = (24.0 + (i % 10) as f64 * 0.03, 60.0 + (i / 10) as f64 * 0.015);
+            let (x1, y1) = (x + 0.026, y + 0.013);
+            format!(
+                r#"{{"type": "Feature", "properties": {{}}, "geometry": {{"type": "Polygon", "coordinates": [[[{x}, {y}], [{x1}, {y}], [{x1}, {y1}], [{x}, {y1}], [{x}, {y}]]]}}}}"#
+            )
+        })
+        .collect();
+    let big = format!(
+        r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+        footprints.join(", ")
+    );
+    let e = thrown(bppt::wasm::import_file(
+        "big.geojson",
+        big.as_bytes(),
+        JSON::parse(r#"{"cover": "cells"}"#).unwrap(),
+    ));
+    one_line("cover cells", e, "use a larger cell or the bbox cover");
+    let n = bppt::limits::MAX_OBSTACLES + 1;
+    let mut many = String::from(
+        r#"{"version":1,"width":1000,"height":1000,"start":[1,1],"goal":[999,999],"obstacles":["#,
+    );
+    many.push_str(&vec![r#"{"x":5,"y":5,"w":1,"h":1}"#; n].join(","));
+    many.push_str("]}");
+    let e = thrown(bppt::wasm::parse_map(&many));
+    one_line("count", e, "over the limit of 1000000");
+    drop(many);
+    let used = wasm_memory_bytes();
+    assert!(
+        used < WASM_MEMORY_CAP / 2.0,
+        "the core grew to {used} bytes of memory"
+    );
+}
+
+/// The wasm memory cannot grow past its cap: an allocation of the whole cap fails (without
+/// the cap, wasm32 grows to 4 GiB and this succeeds), and the core still answers after it.
+#[wasm_bindgen_test]
+fn the_wasm_memory_is_capped_at_one_gibibyte() {
+    let mut v: Vec<u8> = Vec::new();
+    assert!(
+        v.try_reserve_exact(WASM_MEMORY_CAP as usize).is_err(),
+        "an allocation of 1 GiB succeeded: the memory is not capped"
+    );
+    let mut w: Vec<u8> = Vec::new();
+    assert!(w.try_reserve_exact(64 << 20).is_ok(), "64 MiB must fit");
+    drop(w);
+    let result = bppt::wasm::plan(map(), request(""))
+        .map_err(JsValue::from)
+        .unwrap();
+    assert_eq!(get(&result, "status").as_string().unwrap(), "found");
+}

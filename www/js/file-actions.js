@@ -7,7 +7,7 @@ import { notify } from './notice.js';
 import { humanize } from './words.js';
 import { encodeScenario, shareUrl } from './storage.js';
 import { scenarioForLink } from './share.js';
-import { parseMapText, readPhoto, download, fileName } from './maps.js';
+import { readPhoto, download, fileName } from './maps.js';
 import { PlannerClient } from './planner-client.js';
 
 /** File types the core imports into a new map (GeoJSON footprints, Moving AI grids,
@@ -37,14 +37,10 @@ export class FileActions {
       // The core's limit, checked before the browser reads the file into memory.
       const max = wasm.limits().maxInputBytes;
       if (file.size > max) throw new Error(`the file is ${file.size} bytes, over the limit of ${max} bytes`);
-      let map;
-      const text = IMPORTED_BY_CORE.test(file.name) ? null : await file.text();
-      if (text !== null && !/"type"\s*:\s*"(FeatureCollection|Feature)"/.test(text.slice(0, 4096))) {
-        map = parseMapText(wasm, text);
-      } else {
-        const name = text !== null ? file.name.replace(/\.json$/i, '.geojson') : file.name;
-        map = await this.convert(file, name);
-      }
+      // Every file is read in the import worker, a bppt map as well (a large one would
+      // hold the page's thread, and a hostile one its memory): the page stays live.
+      const name = IMPORTED_BY_CORE.test(file.name) ? file.name : file.name.replace(/\.[^.]*$|$/, '.json');
+      const map = await this.convert(file, name);
       this.page.forgetSource();
       model.replace(map, null);
       notify(`Imported ${file.name}: ${map.obstacles.length} buildings.`);

@@ -81,6 +81,8 @@ export class PlannerClient {
     else {
       // The worker kept the map it had before the one refused: send the next one whole.
       this.sent = null;
+      // A trapped core closed its worker: the next request starts a new one.
+      if (msg.fatal) { this.worker?.terminate(); this.worker = null; }
       p.reject(new Error(msg.error));
     }
   }
@@ -108,8 +110,8 @@ export class PlannerClient {
     return this.send({ kind: 'batch', map, request, first, count }, onProgress);
   }
 
-  /** Converts a file (`name` says its kind: .geojson, .map, .png) into a validated map in the
-   *  worker; resolves to `{map}`. `bytes` (a Uint8Array) moves to the worker. */
+  /** Converts a file (`name` says its kind: .json, .geojson, .map, .png) into a validated map
+   *  in the worker; resolves to `{map}`. `bytes` (a Uint8Array) moves to the worker. */
   importFile(name, bytes) {
     return this.send({ kind: 'import', name, bytes }, null, [bytes.buffer]);
   }

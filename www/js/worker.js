@@ -5,11 +5,15 @@
 //! seed, no trace).
 //! Messages out: `{id, ok: true, result, trajectory?, flyError?}`, for a batch
 //! `{id, progress: {done, runs}}` slices then `{id, ok: true, done}`, for an import
-//! `{id, ok: true, map}`; or `{id, ok: false, error}`.
+//! `{id, ok: true, map}`; or `{id, ok: false, error}` (with `fatal: true` when the core trapped,
+//! out of its capped memory: the worker then closes).
 
 import init, * as wasm from '../pkg/bppt.js';
 
 const ready = init();
+
+/** The wasm memory's cap, MB (`--max-memory` in .cargo/config.toml). */
+const MEMORY_CAP_MB = 1024;
 
 /** Every typed array of a result, so they move to the page without a copy. */
 function buffers(result) {
@@ -60,8 +64,17 @@ self.onmessage = async (event) => {
     await ready;
     if (kind === 'batch') { runBatch(event.data); return; }
     if (kind === 'import') {
-      // A large occupancy PNG takes seconds to convert: here, not on the page's thread.
-      const imported = wasm.validateMap(wasm.importFile(event.data.name, event.data.bytes, {}));
+      // A large occupancy PNG takes seconds to convert, a large map file to read: here, not
+      // on the page's thread. A .json file is a bppt map unless it is GeoJSON.
+      const { name, bytes } = event.data;
+      let imported;
+      const text = /\.json$/i.test(name) ? new TextDecoder().decode(bytes) : null;
+      if (text !== null && !/"type"\s*:\s*"(FeatureCollection|Feature)"/.test(text.slice(0, 4096))) {
+        // The core reads the text itself: JSON.parse would keep the last of two keys silently.
+        imported = wasm.parseMap(text);
+      } else {
+        imported = wasm.validateMap(wasm.importFile(text !== null ? name.replace(/\.json$/i, '.geojson') : name, bytes, {}));
+      }
       self.postMessage({ id, ok: true, map: imported });
       return;
     }
@@ -72,6 +85,13 @@ self.onmessage = async (event) => {
     const reply = { id, ok: true, result, ...extra };
     self.postMessage(reply, buffers(reply));
   } catch (e) {
+    // A trap (out of the core's capped memory, or a bug) leaves the core in no state to go
+    // on: say so, and the page starts a new worker for the next request.
+    if (e instanceof WebAssembly.RuntimeError) {
+      self.postMessage({ id, ok: false, fatal: true, error: `the planner ran out of its memory (at most ${MEMORY_CAP_MB} MB) or stopped (${e.message}); it starts anew for the next request` });
+      self.close();
+      return;
+    }
     self.postMessage({ id, ok: false, error: String(e?.message ?? e) });
   }
 };
