@@ -57,7 +57,7 @@ if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $WASM_BINDGEN_VERS
 fi
 
 need_npm=0
-[ -x node_modules/.bin/wasm-opt ] && [ -x node_modules/.bin/esbuild ] || need_npm=1
+[ -x node_modules/.bin/wasm-opt ] && [ -x node_modules/.bin/esbuild ] && [ -x node_modules/.bin/tsc ] || need_npm=1
 if [ "${1:-}" = "--browser" ]; then
   if ! command -v chromium >/dev/null 2>&1; then
     log "installing Debian's chromium (about 1 minute)"

@@ -2,7 +2,8 @@
 # Sets up what is missing and runs every check: format and lints (`cargo fmt --check`,
 # `cargo clippy`), native tests (`cargo test`), the exported missions in real ground-station
 # parsers (`scripts/test-missions.sh`), the wasm API in Node
-# (`wasm-pack test --node -- --test wasm`) and the page in headless Chromium.
+# (`wasm-pack test --node -- --test wasm`), the page in headless Chromium and the npm package
+# (`scripts/test-npm.sh`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
@@ -25,4 +26,7 @@ if [ -f scripts/test-browser.sh ]; then
   echo "[test] browser tests (headless Chromium)"
   bash scripts/test-browser.sh
 fi
+# After the browser tests, which built www/pkg: the package reuses that build.
+echo "[test] npm package: Node, tsc --strict, Chromium (scripts/test-npm.sh)"
+bash scripts/test-npm.sh
 echo "[test] all passed"
