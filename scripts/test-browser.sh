@@ -20,3 +20,8 @@ node tests/browser/hostile.mjs
 # The single-file page, opened from file:// as course material would be.
 node scripts/build-single.mjs
 node tests/browser/single.mjs
+# <bppt-planner> in a long course page with hostile CSS, its plans compared with the native
+# CLI's (built here when missing; scripts/test.sh's cargo test built it already).
+cargo build --quiet --bin bppt
+BPPT_BIN="$(cargo metadata --format-version 1 --no-deps | node -e 'let s="";process.stdin.on("data",d=>s+=d).on("end",()=>console.log(JSON.parse(s).target_directory))')/debug/bppt" \
+  node tests/element/run.mjs
