@@ -199,6 +199,23 @@ pub fn parse_map(text: &str) -> Result<JsValue, JsError> {
     to_js(&map)
 }
 
+/// The vehicles offered by name, each with its limits as a plan request takes them:
+/// `{multirotor: {speed, max_turn_rate, min_speed, max_accel, max_lateral_accel},
+/// "fixed-wing": {...}, constant: {...}}` (the CLI's `--vehicle` presets).
+#[wasm_bindgen]
+pub fn vehicles() -> Result<JsValue, JsError> {
+    use crate::vehicle::VehicleKind;
+    let out = Object::new();
+    for kind in [
+        VehicleKind::Multirotor,
+        VehicleKind::FixedWing,
+        VehicleKind::Constant,
+    ] {
+        set(&out, &kind.to_string(), &to_js(&kind.vehicle())?)?;
+    }
+    Ok(out.into())
+}
+
 /// The core's resource limits (the CLI's too), for the page to check a size before it reads
 /// or sends anything: `{maxInputBytes, maxObstacles, maxImagePixels, maxGridCells,
 /// maxAreaSide}`.

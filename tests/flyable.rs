@@ -521,3 +521,57 @@ fn random_city_pairs_are_flown_exactly_when_joined() {
         eprintln!("{city}: {flown} flown, {walled} walled off");
     }
 }
+
+/// A fixed wing keeps the guarantees of one speed: it may slow only to its stall margin, so
+/// its curves stay within `u_max / v_min` and every found curve is flown within its limits; a
+/// corner too tight at the stall margin is `not_flyable`, naming where.
+#[test]
+fn a_fixed_wing_never_flies_below_its_stall_margin_and_says_where_it_cannot_turn() {
+    let wing = PlanRequest {
+        vehicle: bppt::VehicleKind::FixedWing.vehicle(),
+        ..PlanRequest::default()
+    };
+    let v = wing.vehicle;
+    assert!((v.top_curvature() - v.max_turn_rate / v.min_speed).abs() < 1e-12);
+    let mut rng = ChaCha8Rng::seed_from_u64(1227);
+    let (mut found, mut tight) = (0, 0);
+    for i in 0..40 {
+        // Open maps of a few buildings: room for a 15 m turn radius.
+        let map = common::random_map(&mut rng, 200.0..400.0, 0..8);
+        let req = PlanRequest { seed: i, ..wing };
+        let p = plan(&map, &req).unwrap();
+        match p.status {
+            Status::Found => {
+                assert_flyable(&map, &req, &format!("fixed wing, random map {i}"));
+                let profile = p.profile.as_ref().unwrap();
+                assert!(profile.min_speed() >= v.min_speed * (1.0 - 1e-9));
+                found += 1;
+            }
+            Status::NotFlyable => {
+                assert!(p.stats.tight_at.is_some(), "map {i}: no place named");
+                tight += 1;
+            }
+            _ => {}
+        }
+    }
+    assert!(found >= 25, "found {found}, not flyable {tight}");
+    // The L corridor of the test above: 3 m wide, far under the 15 m stall-margin radius.
+    let mut m = Map::new(
+        120.0,
+        120.0,
+        Point::new(5.0, 10.0),
+        Point::new(110.0, 115.0),
+    );
+    m.obstacles.push(Obstacle::new(0.0, 11.5, 107.0, 108.5));
+    m.obstacles.push(Obstacle::new(0.0, 0.0, 120.0, 8.5));
+    m.obstacles.push(Obstacle::new(113.0, 8.5, 7.0, 111.5));
+    let p = plan(&m, &wing).unwrap();
+    assert_eq!(p.status, Status::NotFlyable, "{:?}", p.reason);
+    let at = p.stats.tight_at.unwrap();
+    assert!(
+        at.distance(Point::new(110.0, 10.0)) < 15.0,
+        "the bend, not {at:?}"
+    );
+    // The multirotor flies the same corridor, slower at the bend.
+    assert_flyable(&m, &PlanRequest::default(), "multirotor in the L corridor");
+}

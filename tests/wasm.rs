@@ -591,4 +591,32 @@ fn the_wasm_memory_is_capped_at_one_gibibyte() {
         .map_err(JsValue::from)
         .unwrap();
     assert_eq!(get(&result, "status").as_string().unwrap(), "found");
+
+#[wasm_bindgen_test]
+fn the_vehicle_presets_are_the_cli_kinds_and_each_plans_as_its_request() {
+    let presets = bppt::wasm::vehicles().unwrap();
+    for kind in [
+        bppt::VehicleKind::Multirotor,
+        bppt::VehicleKind::FixedWing,
+        bppt::VehicleKind::Constant,
+    ] {
+        let v = get(&presets, &kind.to_string());
+        let want = kind.vehicle();
+        assert_eq!(num(&v, "speed"), want.speed);
+        assert_eq!(num(&v, "max_turn_rate"), want.max_turn_rate);
+        assert_eq!(num(&v, "min_speed"), want.min_speed);
+        assert_eq!(num(&v, "max_accel"), want.max_accel);
+        assert_eq!(num(&v, "max_lateral_accel"), want.max_lateral_accel);
+        // A preset is a plan request's vehicle as it stands: it plans, and the plan's profile
+        // keeps its least speed.
+        let plan = bppt::wasm::plan(
+            JSON::parse(PAPER_AREA_1).unwrap(),
+            JSON::parse(&JSON::stringify(&v).unwrap().as_string().unwrap()).unwrap(),
+        )
+        .unwrap();
+        let profile = get(&plan, "profile");
+        if !profile.is_null() && !profile.is_undefined() {
+            assert!(num(&profile, "min_speed") >= want.min_speed * (1.0 - 1e-9));
+        }
+    }
 }

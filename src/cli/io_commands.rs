@@ -338,11 +338,15 @@ struct MissionArgs {
 impl MissionArgs {
     /// The mission flown by `vehicle` (the core's one mapping of the options given).
     fn options(&self, vehicle: &VehicleOptions) -> Result<MissionOptions, String> {
+        let v = vehicle.vehicle();
         MissionChoices {
             spacing: self.spacing,
             tolerance: self.tolerance,
-            speed: Some(vehicle.vehicle().speed),
-            max_turn_rate: Some(vehicle.vehicle().max_turn_rate),
+            speed: Some(v.speed),
+            max_turn_rate: Some(v.max_turn_rate),
+            min_speed: Some(v.min_speed),
+            max_accel: Some(v.max_accel),
+            max_lateral_accel: Some(v.max_lateral_accel),
             // The airframe the autopilot is told of follows the vehicle planned for.
             vehicle: Some(match vehicle.vehicle {
                 VehicleKind::FixedWing => Airframe::FixedWing,

@@ -29,7 +29,7 @@
 use serde::Serialize;
 use std::fmt;
 
-mod stretches;
+pub mod stretches;
 pub use stretches::curvature_stretches;
 
 /// Relative accuracy of each stretch's speed cap: a stretch is halved until the cap its proven
@@ -379,6 +379,17 @@ impl SpeedProfile {
             .iter()
             .map(|p| p.v0.min(p.v1()))
             .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The least speed over arc lengths `[a, b]` (clamped to the curve), m/s: within a phase
+    /// `v²` is linear in `s`, so the least is at `a`, `b` or a phase boundary between them.
+    pub fn least_speed_between(&self, a: f64, b: f64) -> f64 {
+        let (a, b) = (a.min(b), a.max(b));
+        self.phases
+            .iter()
+            .filter(|p| p.s0 > a && p.s0 < b)
+            .map(|p| p.v0)
+            .fold(self.speed_at(a).min(self.speed_at(b)), f64::min)
     }
 
     /// The stretches where the curve's curvature caps the speed below cruise, merged where

@@ -1195,14 +1195,18 @@ async function main() {
     check(plan.fileType === 'Plan' && items.length >= 3, 'not a QGC plan with a mission');
     const [takeoff, speed, last] = [items[0], items[1], items[items.length - 1]];
     check(takeoff.command === 22 && takeoff.frame === 3 && takeoff.params[6] === 30 && Math.abs(takeoff.params[4] - 33.637) < 0.01 && Math.abs(takeoff.params[5] + 84.479) < 0.01, `no takeoff to 30 m at Atlanta: ${JSON.stringify(takeoff.params)}`);
-    check(speed.command === 178 && speed.params[1] === 5 && plan.mission.hoverSpeed === 5, `no DO_CHANGE_SPEED at the page's 5 m/s: ${JSON.stringify(speed.params)}`);
+    check(speed.command === 178 && speed.params[1] > 0 && speed.params[1] <= 5 && plan.mission.hoverSpeed === 5, `no DO_CHANGE_SPEED within the page's 5 m/s: ${JSON.stringify(speed.params)}`);
+    check(items.filter((it) => it.command === 178).every((it) => it.params[1] > 0 && it.params[1] <= 5), 'a speed change above cruise');
     check(last.command === 21, `the mission does not land: ${last.command}`);
     const fence = plan.geoFence?.polygons ?? [];
     check(fence.length > 0 && fence.reduce((n, p) => n + p.polygon.length, 0) <= 64, 'the fence is missing or over the 64-vertex budget');
     const notes = await page.textContent('#mission-notes');
     check(/Takes off/.test(notes) && /Lands at the goal/.test(notes) && /Geofence/.test(notes), `the panel does not say what the autopilot will do: ${notes}`);
-    // The choices reach the mission and the sentences.
-    await page.selectOption('#mission-vehicle', 'fixed_wing');
+    // The choices reach the mission and the sentences; the mission flies the vehicle planned
+    // for (a fixed wing here: its 12 m/s cruise, never below its 9 m/s stall margin).
+    await page.selectOption('#p-vehicle', 'fixed-wing');
+    check(await page.inputValue('#p-speed') === '12' && await page.inputValue('#p-vmin') === '9', 'the fixed wing preset did not fill its limits');
+    check(await settled(page) === 'found', `no fixed-wing plan on Atlanta: ${await page.textContent('#status')}`);
     await page.selectOption('#mission-end', 'loiter');
     await page.selectOption('#mission-yaw', 'heading');
     await page.fill('#mission-fence', '8');
@@ -1215,7 +1219,8 @@ async function main() {
     await dl2.saveAs(file2);
     const fw = JSON.parse(await readFile(file2, 'utf8'));
     const fwItems = fw.mission.items;
-    check(fw.mission.vehicleType === 1 && fwItems[fwItems.length - 1].command === 17, 'the fixed-wing loiter choice is not in the .plan');
+    check(fw.mission.vehicleType === 1 && fw.mission.cruiseSpeed === 12 && fwItems[fwItems.length - 1].command === 17, 'the fixed-wing loiter choice is not in the .plan');
+    check(fwItems.filter((it) => it.command === 178).every((it) => it.params[0] === 0 && it.params[1] >= 9 && it.params[1] <= 12), 'a fixed-wing speed change off airspeed or outside 9..12 m/s');
     check(fwItems.every((it) => it.frame !== 3 || typeof it.params[3] === 'number'), 'yaw is not the heading everywhere');
     check(fw.geoFence.polygons.reduce((n, p) => n + p.polygon.length, 0) <= 8, 'the fence is over the chosen 8 vertices');
     const [wdl] = await Promise.all([page.waitForEvent('download'), page.click('#path-export button[data-format="wpl"]')]);
@@ -1223,7 +1228,9 @@ async function main() {
     await wdl.saveAs(wfile);
     const rows = (await readFile(wfile, 'utf8')).trim().split('\n');
     check(rows[0] === 'QGC WPL 110' && rows.length === fwItems.length + 2 && rows[rows.length - 1].split('\t')[3] === '17', 'the WPL does not hold the same items');
-    for (const [id, v] of [['#mission-vehicle', 'multirotor'], ['#mission-end', 'land'], ['#mission-yaw', 'unchanged']]) await page.selectOption(id, v);
+    for (const [id, v] of [['#mission-end', 'land'], ['#mission-yaw', 'unchanged']]) await page.selectOption(id, v);
+    await page.selectOption('#p-vehicle', 'multirotor');
+    check(await settled(page) === 'found', 'no multirotor plan on Atlanta again');
     await page.fill('#mission-fence', '64');
     await page.dispatchEvent('#mission-fence', 'change');
     const [shot] = await Promise.all([page.waitForEvent('download'), page.click('#path-export button[data-format="png"]')]);
@@ -1242,6 +1249,8 @@ async function main() {
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
     // The paper's method knows nothing of the turn limit, so its curve can be too tight to fly.
     await page.selectOption('#p-mode', 'paper');
+    // Eq. (10) as printed: one speed, so a tight curve is flown wide (a multirotor would slow).
+    await page.selectOption('#p-vehicle', 'constant');
     await page.fill('#p-samples', '200');
     await page.fill('#p-step', '5');
     await page.fill('#p-seed', '1');
@@ -1263,13 +1272,16 @@ async function main() {
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-flight.png') });
     await page.fill('#p-speed', '5');
     await page.fill('#p-turn', '1');
+    await page.selectOption('#p-vehicle', 'multirotor');
   });
 
   await test('not flyable, shown plainly: a narrow L corridor at 20 m/s says where and how fast, and "fly at" flies it', async () => {
     const fc = await browser.newContext({ viewport: DESKTOP });
     const p = await openPage(fc, server.url, 'not-flyable');
-    // A first visit opens the lesson (paper method, 2 m/s): this test is of the defaults.
+    // A first visit opens the lesson (paper method, 2 m/s): this test is of the defaults, for
+    // the constant-speed vehicle of eq. (10) (a multirotor slows for the corner instead).
     await p.selectOption('#p-mode', 'certified');
+    await p.selectOption('#p-vehicle', 'constant');
     await p.fill('#p-speed', '5');
     await p.selectOption('#map-select', '../fixtures/l-corridor.json');
     await p.waitForFunction(() => /L corridor/.test(document.getElementById('map-name').textContent));
@@ -1311,8 +1323,10 @@ async function main() {
   await test('the heading search: a goal tucked beside a corner is flown, and the stats say the heading search found it', async () => {
     const fc = await browser.newContext({ viewport: DESKTOP });
     const p = await openPage(fc, server.url, 'heading-search');
-    // A first visit opens the lesson (paper method, 2 m/s): this test is of the defaults.
+    // A first visit opens the lesson (paper method, 2 m/s): this test is of the defaults, for
+    // the constant-speed vehicle (a multirotor takes the corner slower, without the search).
     await p.selectOption('#p-mode', 'certified');
+    await p.selectOption('#p-vehicle', 'constant');
     await p.fill('#p-speed', '5');
     await p.selectOption('#map-select', '../fixtures/pocket.json');
     await p.waitForFunction(() => /tucked/.test(document.getElementById('map-name').textContent));
@@ -1330,6 +1344,8 @@ async function main() {
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
     await page.selectOption('#p-mode', 'certified');
+    // The paper's eq. (8) autopilot holds one commanded speed: the constant-speed vehicle.
+    await page.selectOption('#p-vehicle', 'constant');
     await page.fill('#p-speed', '5');
     await page.fill('#p-turn', '1');
     await page.selectOption('#p-model', 'eq8');
@@ -1351,6 +1367,49 @@ async function main() {
     await page.selectOption('#p-model', 'eq10');
     await settled(page);
     check(!(await page.isVisible('#plot-speed-fig')), 'the speed plot stays for eq. (10)');
+    await page.selectOption('#p-vehicle', 'multirotor');
+    await settled(page);
+  });
+
+  await test('a multirotor slows where it must: the L corridor at 20 m/s is flown, the speed plot and the flight time show where and how long', async () => {
+    const fc = await browser.newContext({ viewport: DESKTOP });
+    const p = await openPage(fc, server.url, 'speed-profile');
+    await p.selectOption('#p-mode', 'certified');
+    await p.selectOption('#p-vehicle', 'multirotor');
+    check(await p.inputValue('#p-vmin') === '0' && await p.inputValue('#p-accel') === '3' && await p.inputValue('#p-alat') === '4', 'the multirotor preset did not fill its limits');
+    // The page's presets are the core's (the CLI's --vehicle kinds).
+    const same = await p.evaluate(async () => {
+      const core = (await import('/pkg/bppt.js'));
+      await core.default();
+      const { VEHICLES } = await import('/js/methods.js');
+      const presets = core.vehicles();
+      return VEHICLES.every((v) => Object.entries(v.limits).every(([k, x]) => Math.abs(presets[v.id][k] - x) < 1e-12));
+    });
+    check(same, 'the page\'s vehicle presets differ from the core\'s');
+    await p.selectOption('#map-select', '../fixtures/l-corridor.json');
+    await p.waitForFunction(() => /L corridor/.test(document.getElementById('map-name').textContent));
+    await p.fill('#p-speed', '20');
+    check(await settled(p) === 'found', `a multirotor at 20 m/s: ${await p.textContent('#status')}`);
+    const stats = await p.textContent('#stats');
+    const planned = Number(/Planned flight time\s*([0-9.]+) s at up to 20\.0 m\/s/.exec(stats)?.[1]);
+    const length = Number(/Length\s*([0-9.]+) m/.exec(stats)?.[1]);
+    // From a hover to a hover, slower at the corner: more than length / v_max, and the ramps
+    // alone (v_max² / a_max = 133 m of 20 m/s) are longer than the corridor: it never cruises.
+    check(planned > length / 20 && planned > 2 * Math.sqrt(length / 3) * 0.999, `planned ${planned} s for ${length} m`);
+    check(/Where it slows\s*slows at \d+ corners?, to [0-9.]+ m\/s at the tightest/.test(stats), `no where it slows: ${stats}`);
+    const flown = Number(/Flown in\s*([0-9.]+) s, following the planned speed/.exec(stats)?.[1]);
+    check(Math.abs(flown - planned) <= 0.05 * planned + 0.5, `flown in ${flown} s against the planned ${planned} s`);
+    check(await p.isVisible('#plot-vprof-fig'), 'no speed plot along the path');
+    const max = Number(await p.getAttribute('#scrub', 'max'));
+    await p.locator('#scrub').fill(String(max));
+    check(/along the planned speed \(up to 20\.0 m\/s, slower where it turns tight\)/.test(await p.textContent('#caption')), `flight caption: ${await p.textContent('#caption')}`);
+    await p.locator('#plot-vprof-fig').scrollIntoViewIfNeeded();
+    await p.screenshot({ path: join(SHOTS, 'bppt-desktop-speed-profile.png'), fullPage: true });
+    // The constant-speed vehicle, one choice away, cannot fly that corner at 20 m/s.
+    await p.selectOption('#p-vehicle', 'constant');
+    await p.fill('#p-speed', '20');
+    check(await settled(p) === 'not_flyable', `eq. (10) at 20 m/s: ${await p.textContent('#status')}`);
+    await fc.close();
   });
 
   await test('no console errors and no page errors', async () => {

@@ -154,9 +154,19 @@ class Missions(unittest.TestCase):
                 self.assertEqual(cmds[1:3], [TAKEOFF, CHANGE_SPEED])
                 ending = {"land": [LAND], "rtl": [NAV_WAYPOINT, RTL], "loiter": [LOITER_UNLIM]}[end]
                 self.assertEqual(cmds[-len(ending):], ending)
-                self.assertTrue(all(c == NAV_WAYPOINT for c in cmds[3:n - len(ending)]))
-                self.assertEqual(items[2].param2, speed)
-                self.assertEqual(items[2].param1, 1.0 if vehicle == "multirotor" else 0.0)
+                self.assertTrue(all(c in (NAV_WAYPOINT, CHANGE_SPEED) for c in cmds[3:n - len(ending)]))
+                # Speed changes sit between waypoints, never two in a row, each a new speed
+                # on the vehicle's kind of speed, at most the cruise speed and above 0.
+                changes = [w for w in items if w.command == CHANGE_SPEED]
+                for a, b in zip(cmds, cmds[1:]):
+                    self.assertFalse(a == b == CHANGE_SPEED)
+                for a, b in zip(changes, changes[1:]):
+                    self.assertNotEqual(a.param2, b.param2)
+                for w in changes:
+                    self.assertEqual(w.param1, 1.0 if vehicle == "multirotor" else 0.0)
+                    self.assertTrue(0 < w.param2 <= speed, w.param2)
+                    if vehicle == "fixed_wing":
+                        self.assertGreaterEqual(w.param2, 9.0, "above the stall margin")
                 m = files["map"]
                 frame = LocalFrame(m["origin"])
                 sx, sy = frame.to_local(items[1].x, items[1].y)
@@ -250,9 +260,15 @@ class Missions(unittest.TestCase):
                 m = files["map"]
                 last = rows[-1]
                 self.assertLess(math.hypot(float(last["x"]) - m["goal"][0], float(last["y"]) - m["goal"][1]), 0.05)
-                xy = [(float(r["x"]), float(r["y"])) for r in rows[:41]]
-                travelled = sum(math.dist(a, b) for a, b in zip(xy, xy[1:]))
-                self.assertLess(abs(travelled / (t[40] - t[0]) / speed - 1), 1e-3)
+                # Flown along the plan's speed profile: never above cruise, and a multirotor
+                # starts from a hover and ends in one.
+                xy = [(float(r["x"]), float(r["y"])) for r in rows]
+                v = [math.dist(a, b) / (tb - ta) for a, b, ta, tb in zip(xy, xy[1:], t, t[1:])]
+                self.assertLess(max(v), speed * 1.01)
+                self.assertGreater(max(v), speed * 0.9)
+                if vehicle == "multirotor":
+                    self.assertLess(v[0], 0.5 * speed)
+                    self.assertLess(v[-1], 0.5 * speed)
 
 
 if __name__ == "__main__":

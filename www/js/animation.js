@@ -3,6 +3,7 @@
 
 import { method } from './methods.js';
 import { speedText } from './words.js';
+import { speedAtTime } from './profile.js';
 
 /** Length of a stage at speed 1, milliseconds. */
 export const STAGE_MS = { samples: 1800, classify: 900, subareas: 1000, roadmap: 1200, grow: 3200, chain: 1400, shortcut: 900, fit: 900, check: 700, remove: 800, final: 1100, flight: 7000 };
@@ -154,14 +155,16 @@ function addFinalStages(add, t, result, request, background, flight) {
   add('9', 'final', `<strong>Step 9</strong> · the curve: ${fmt(s.length)} m long, ${plural(s.check_points, 'check point')} clear; ${clear}.`,
     (p) => ({ ...background, samples: { ...background.samples, alpha: 0.2 }, curve: { points: t.curve, progress: 1 }, cornerCut: s.corner_cut_at ?? null, crash }));
   if (flight) {
+    const pace = flight.followsProfile ? `along the planned speed (up to ${fmt(flight.speed)} m/s, slower where it turns tight)` : `at ${fmt(flight.speed)} m/s`;
     const what = flight.kind === 'trajectory'
-      ? `the eq. (${(flight.model || 'eq10').slice(2)}) trajectory at ${fmt(flight.speed)} m/s${flight.model === 'eq8' ? ' (the autopilot brings speed and height to their commands, plotted beside)' : ''}, turn rate limited to ${fmt(flight.maxTurnRate, 2)} rad/s; largest cross-track error ${fmt(flight.maxCrossTrack, 2)} m`
+      ? `the eq. (${(flight.model || 'eq10').slice(2)}) trajectory ${pace}${flight.model === 'eq8' ? ' (the autopilot brings speed and height to their commands, plotted beside)' : ''}, turn rate limited to ${fmt(flight.maxTurnRate, 2)} rad/s; largest cross-track error ${fmt(flight.maxCrossTrack, 2)} m`
       : `curve at constant speed ${fmt(flight.speed)} m/s, heading along the tangent (UAV dynamics not simulated)`;
     const hit = crash ? `; <span class="bad-text">the flown track (blue, dashed) hits a building at t = ${fmt(crash.t)} s (red cross)</span>` : '';
     add('fly', 'flight', `<strong>Flight</strong> · ${what}${hit}.`,
       (p) => {
         const st = flight.at(p);
-        const label = `t = ${fmt(st.t)} s of ${fmt(flight.duration)} s · ${fmt(flight.speed)} m/s`;
+        const v = flight.followsProfile ? speedAtTime(result.profile, st.t) : flight.speed;
+        const label = `t = ${fmt(st.t)} s of ${fmt(flight.duration)} s · ${fmt(v)} m/s`;
         return { samples: { ...background.samples, alpha: 0.12 }, curve: { points: t.curve, width: 3 }, cornerCut: s.corner_cut_at ?? null, trail: flight.trail(p), uav: st, clock: st.t, clockLabel: label, crash };
       });
   }

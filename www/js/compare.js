@@ -2,13 +2,13 @@
 //! in this panel (another method, seed or parameter set), planned in their own worker, each
 //! drawn finished on its own small map, their numbers in one table.
 
-import { PARAMS, METHODS, method, describeChange, requestFrom } from './methods.js';
+import { PARAMS, METHODS, method, describeChange, requestFrom, vehicleKind } from './methods.js';
 import { Renderer } from './renderer.js';
 import { PlannerClient } from './planner-client.js';
 import { humanize } from './words.js';
 
 /** The parameters run B may change (the method list and the parameters are data: methods.js). */
-export const COMPARE_KEYS = ['mode', 'seed', 'samples', 'step', 'degree', 'criterion', 'subarea_samples', 'margin'];
+export const COMPARE_KEYS = ['mode', 'seed', 'samples', 'step', 'degree', 'criterion', 'subarea_samples', 'margin', 'vehicle'];
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v, d) => (Number.isFinite(v) ? Number(v).toFixed(d) : '–');
@@ -25,6 +25,8 @@ const ROWS = [
   ['Clear between checks', (r) => (r.result.status === 'found' ? (r.result.stats.continuous_clear ? 'yes' : 'no, cuts a corner') : '–')],
   ['Positions used', (r) => r.result.stats.positions_used],
   ['Control points removed', (r) => r.result.stats.removed],
+  ['Vehicle', (r) => vehicleKind(r.params?.vehicle).label],
+  ['Flight time (planned)', (r) => (Number.isFinite(r.result.stats.flight_time_s) ? `${fmt(r.result.stats.flight_time_s, 1)} s` : '–')],
   ['Plan time', (r) => `${fmt(r.result.stats.plan_ms, 1)} ms`],
 ];
 
@@ -49,7 +51,7 @@ export class ComparePanel {
       const control = main.tagName === 'SELECT'
         ? `<select id="${id}">${[...main.options].map((o) => `<option value="${o.value}">${o.textContent}</option>`).join('')}</select>`
         : `<input id="${id}" type="number" step="any" inputmode="decimal">`;
-      const name = key === 'mode' ? 'Method' : key === 'criterion' ? 'Selection' : `${p.label}${p.unit ? ` (${p.unit})` : ''}`;
+      const name = key === 'mode' ? 'Method' : key === 'criterion' ? 'Selection' : key === 'vehicle' ? 'Vehicle' : `${p.label}${p.unit ? ` (${p.unit})` : ''}`;
       return `<div class="field"><label for="${id}">B: ${name}</label>${control}</div>`;
     }).join('');
   }
@@ -87,7 +89,11 @@ export class ComparePanel {
   /** B's parameters: A's, with B's changes; until B's method is chosen, the other method than A's. */
   paramsB(a) {
     const other = METHODS.find((m) => m.id !== a.mode)?.id ?? a.mode;
-    return { ...a, mode: other, ...this.changes };
+    const b = { ...a, mode: other, ...this.changes };
+    // Another vehicle is that vehicle with its own limits (the constant-speed one keeps A's
+    // speed and turn rate, so B is A's curve flown as eq. (10) prints it).
+    if (b.vehicle !== a.vehicle && b.vehicle !== 'constant') Object.assign(b, vehicleKind(b.vehicle).limits);
+    return b;
   }
 
   async run() {

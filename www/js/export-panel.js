@@ -1,5 +1,5 @@
-// The path export panel: the mission choices (vehicle, end, yaw, chord tolerance, fence
-// budget), the files written by the core (`exportPath`), and what the autopilot will do with
+// The path export panel: the mission choices (end, yaw, chord tolerance, fence budget; the
+// vehicle is the one the shown plan was made for), the files written by the core (`exportPath`), and what the autopilot will do with
 // the mission, in the core's own sentences (the same the CLI prints).
 
 import { download, fileName } from './maps.js';
@@ -15,7 +15,10 @@ export const PATH_EXPORTS = {
 };
 
 /** The choices' defaults: the core's (`MissionOptions::default`). */
-export const MISSION_DEFAULTS = { vehicle: 'multirotor', end: 'land', yaw: 'unchanged', tolerance: 0.5, fence_vertices: 64 };
+export const MISSION_DEFAULTS = { end: 'land', yaw: 'unchanged', tolerance: 0.5, fence_vertices: 64 };
+
+/** The plan request's vehicle fields, which the mission flies. */
+export const VEHICLE_KEYS = ['speed', 'max_turn_rate', 'min_speed', 'max_accel', 'max_lateral_accel'];
 
 /** While a drag goes on, the mission notes wait this long and look again, ms. */
 export const NOTES_DELAY_MS = 150;
@@ -26,14 +29,13 @@ const MISSION_FORMATS = new Set(['plan', 'wpl']);
 export class ExportPanel {
   /**
    * @param {object} wasm the core's bindings
-   * @param {() => {map: object, spline: object, stale: boolean} | null} current the plan to export
-   * @param {() => {speed?: number, max_turn_rate?: number}} vehicle the page's vehicle limits
+   * @param {() => {map: object, spline: object, stale: boolean, request: object, params: object} | null} current
+   *   the plan to export, with the request and parameters it was planned with
    * @param {(format: string) => void} exportView exports what the page draws (PNG)
    */
-  constructor(wasm, current, vehicle, exportView) {
+  constructor(wasm, current, exportView) {
     this.wasm = wasm;
     this.current = current;
-    this.vehicle = vehicle;
     this.exportView = exportView;
     this.box = document.getElementById('path-export');
     this.notes = document.getElementById('mission-notes');
@@ -44,23 +46,25 @@ export class ExportPanel {
     }
   }
 
-  /** The options the core reads, from the choices and the page's vehicle. */
+  /** The options the core reads: the choices, and the vehicle the shown plan was made for. */
   options() {
     const v = (id) => document.getElementById(id).value;
     const number = (id, fallback) => {
       const n = Number(v(id));
       return v(id) !== '' && Number.isFinite(n) ? n : fallback;
     };
-    const limits = this.vehicle() || {};
+    const run = this.current();
     const out = {
-      vehicle: v('mission-vehicle'),
+      // The autopilot's airframe follows the vehicle planned for, as on the command line.
+      vehicle: run?.params?.vehicle === 'fixed-wing' ? 'fixed_wing' : 'multirotor',
       end: v('mission-end'),
       yaw: v('mission-yaw'),
       tolerance: number('mission-tolerance', MISSION_DEFAULTS.tolerance),
       fence_vertices: Math.round(number('mission-fence', MISSION_DEFAULTS.fence_vertices)),
     };
-    if (Number(limits.speed) > 0) out.speed = Number(limits.speed);
-    if (Number(limits.max_turn_rate) > 0) out.max_turn_rate = Number(limits.max_turn_rate);
+    for (const key of VEHICLE_KEYS) {
+      if (Number.isFinite(run?.request?.[key])) out[key] = run.request[key];
+    }
     return out;
   }
 

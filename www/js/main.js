@@ -11,6 +11,7 @@ import { ParamsPanel, DEFAULT_PARAMS } from './params.js';
 import { PlannerClient } from './planner-client.js';
 import { Replanner } from './replan.js';
 import { FIRST_STEPS } from './lessons.js';
+import { arcAtTime, follows, profileSeries } from './profile.js';
 import { Explainer } from './explain.js';
 import { ComparePanel } from './compare.js';
 import { SeedsPanel } from './seeds.js';
@@ -107,7 +108,8 @@ function drawFrame(stage, index, progress) {
   const flying = stage?.kind === 'flight';
   if (flying || run.marked) {
     const t = scene?.clock ?? null;
-    drawPlots(run.series, flying ? { s: progress * run.result.stats.length, t } : null);
+    const along = run.flight?.followsProfile && t != null ? arcAtTime(run.result.profile, t) : progress * run.result.stats.length;
+    drawPlots(run.series, flying ? { s: along, t } : null);
     run.marked = flying;
   }
 }
@@ -141,7 +143,12 @@ function fitCanvas() {
 function makeFlight(reply, flightParams) {
   const r = reply.result;
   if (r.status !== 'found' || !r.spline) return null;
-  if (reply.trajectory) return trajectoryFlight(reply.trajectory, flightParams.speed, flightParams.max_turn_rate);
+  if (reply.trajectory) {
+    const f = trajectoryFlight(reply.trajectory, flightParams.speed, flightParams.max_turn_rate);
+    // The core flies the plan's speed profile when asked for its cruise speed.
+    f.followsProfile = follows(r.profile, flightParams.speed);
+    return f;
+  }
   return constantSpeedFlight(wasm, r.spline, r.stats.length, flightParams.speed);
 }
 
@@ -254,6 +261,7 @@ function applyResult(reply, snap) {
   const flight = makeFlight(reply, params);
   const series = {};
   if (result.status === 'found') series.curvature = curvatureSeries(wasm, result.spline);
+  if (result.status === 'found' && result.profile) series.profile = profileSeries(result.profile);
   if (flight?.turnRate) series.turn = flight.turnRate();
   const autopilot = flight?.speedHeight?.();
   if (autopilot) series.autopilot = autopilot;
@@ -367,7 +375,7 @@ function refreshPathExport() {
 }
 
 function wirePathExport() {
-  app.exportPanel = new ExportPanel(wasm, () => app.run.exportable(), () => app.params.flight?.(), () => app.files.exportView());
+  app.exportPanel = new ExportPanel(wasm, () => app.run.exportable(), () => app.files.exportView());
   app.exportPanel.held = (format) => !app.run.mayExport(format);
   app.exportPanel.busy = () => app.editor.dragging;
   $('btn-export-anyway').onclick = () => {

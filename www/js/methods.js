@@ -57,9 +57,14 @@ export const PARAMS = [
   { key: 'criterion', id: 'p-criterion', kind: 'choice', label: 'Selection', default: 'nearest' },
   { key: 'margin', id: 'p-margin', kind: 'number', label: 'margin', unit: 'm', default: 2 },
   { key: 'seed', id: 'p-seed', kind: 'int', label: 'seed', default: 1 },
-  // 5 m/s and 1 rad/s (turn radius 5 m) make every map of the collection flyable.
+  // The vehicle: a kind (the page's only; it fills the limits below from its preset) and the
+  // limits the plan keeps. The multirotor's are the defaults (the core's `Vehicle::default()`).
+  { key: 'vehicle', id: 'p-vehicle', kind: 'choice', label: 'vehicle', default: 'multirotor', preset: true },
   { key: 'speed', id: 'p-speed', kind: 'positive', label: 'speed', unit: 'm/s', default: 5, vehicle: true },
   { key: 'max_turn_rate', id: 'p-turn', kind: 'positive', label: 'turn rate', unit: 'rad/s', default: 1, vehicle: true },
+  { key: 'min_speed', id: 'p-vmin', kind: 'number', label: 'least speed', unit: 'm/s', default: 0, vehicle: true, limit: true },
+  { key: 'max_accel', id: 'p-accel', kind: 'positive', label: 'acceleration', unit: 'm/s²', default: 3, vehicle: true, limit: true },
+  { key: 'max_lateral_accel', id: 'p-alat', kind: 'positive', label: 'lateral acceleration', unit: 'm/s²', default: 4, vehicle: true, limit: true },
   { key: 'model', id: 'p-model', kind: 'choice', label: 'UAV model', default: 'eq10', flight: true },
 ];
 
@@ -70,10 +75,44 @@ export const FLIGHT_MODELS = [
   { id: 'eq8', label: 'Eq. (8): + speed and height' },
 ];
 
+/**
+ * The vehicles the panel offers, as the core's `vehicles()` has them (a browser test holds the
+ * two equal): `limits` are the plan request's vehicle fields; the constant-speed vehicle's
+ * least speed, acceleration and lateral acceleration follow from its speed and turn rate.
+ */
+export const VEHICLES = [
+  {
+    id: 'multirotor', label: 'Helicopter or multirotor',
+    help: 'Slows for a tight corner and speeds up on the straight, starts from a hover and ends in one: every clear path can be flown, a little slower where it turns tight.',
+    limits: { speed: 5, max_turn_rate: 1, min_speed: 0, max_accel: 3, max_lateral_accel: 4 },
+  },
+  {
+    id: 'fixed-wing', label: 'Fixed wing',
+    help: 'Never flies below its stall margin, so a corner tighter than that speed allows cannot be flown: the plan says where.',
+    limits: { speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 9.80665 * Math.tan(Math.PI / 6) },
+  },
+  {
+    id: 'constant', label: 'Constant speed: eq. (10) as printed',
+    help: 'The paper\'s UAV: one speed from start to goal, turning at most at its turn rate, so every turn must be at least speed ÷ turn rate in radius.',
+    limits: { speed: 5, max_turn_rate: 1 },
+  },
+];
+
+/** The vehicle kind `id`, or the first. */
+export function vehicleKind(id) {
+  return VEHICLES.find((v) => v.id === id) || VEHICLES[0];
+}
+
 /** Defaults of a new scenario. */
 export const DEFAULT_PARAMS = Object.fromEntries(PARAMS.map((p) => [p.key, p.default]));
-/** The keys that go to the planner (the rest are for the flight only). */
-export const REQUEST_KEYS = PARAMS.filter((p) => !p.flight).map((p) => p.key);
+/** The keys that go to the planner (the flight's own and the vehicle kind stay on the page). */
+export const REQUEST_KEYS = PARAMS.filter((p) => !p.flight && !p.preset).map((p) => p.key);
+
+/** The least speed, acceleration and lateral acceleration of the constant-speed vehicle of
+ *  `speed` and `turn` (the core's `Vehicle::constant`: only the turn rate binds). */
+export function constantLimits(speed, turn) {
+  return { min_speed: speed, max_accel: 100, max_lateral_accel: Math.min(speed * turn, 100) };
+}
 
 /** Seeds the "New seed" button draws lie in 1..NEW_SEED_MAX: short enough to read out in class. */
 export const NEW_SEED_MAX = 99999;
@@ -87,13 +126,10 @@ export function shortSeed(wasm) {
 export function requestFrom(v, trace = true) {
   const req = { trace };
   for (const key of REQUEST_KEYS) req[key] = v[key];
-  // The page flies eq. (10) as printed, one constant speed (the core's `constant` vehicle),
-  // until its vehicle panel offers the multirotor's speed profile.
+  // Eq. (10) as printed: one constant speed, whatever the limit fields hold.
   const [speed, turn] = [req.speed, req.max_turn_rate];
-  if (typeof speed === 'number' && typeof turn === 'number' && speed > 0 && turn > 0) {
-    req.min_speed = speed;
-    req.max_accel = 100;
-    req.max_lateral_accel = Math.min(speed * turn, 100);
+  if (v.vehicle === 'constant' && typeof speed === 'number' && typeof turn === 'number' && speed > 0 && turn > 0) {
+    Object.assign(req, constantLimits(speed, turn));
   }
   return req;
 }
@@ -104,6 +140,7 @@ export function describeChange(v, base) {
   for (const p of PARAMS) {
     if (p.flight || v[p.key] === base[p.key]) continue;
     if (p.key === 'mode') parts.push(method(v.mode).short);
+    else if (p.key === 'vehicle') parts.push(vehicleKind(v.vehicle).label.toLowerCase());
     else parts.push(`${p.label} = ${v[p.key]}${p.unit ? ` ${p.unit}` : ''}`);
   }
   return parts.join(', ') || 'same parameters';

@@ -1,7 +1,7 @@
 //! The parameters panel: reads and checks L, Δ, degree, criterion, seed, M, mode and the UAV's
 //! limits; invalid values are refused at the input (message beside the field, Plan disabled).
 
-import { METHODS, FLIGHT_MODELS, PARAMS, DEFAULT_PARAMS, REQUEST_KEYS, method, requestFrom } from './methods.js';
+import { METHODS, FLIGHT_MODELS, PARAMS, DEFAULT_PARAMS, REQUEST_KEYS, VEHICLES, method, requestFrom, vehicleKind } from './methods.js';
 
 export { DEFAULT_PARAMS, REQUEST_KEYS };
 /** Largest seed JavaScript holds exactly. */
@@ -56,6 +56,11 @@ export class ParamsPanel {
     for (const m of FLIGHT_MODELS) model.add(new Option(m.label, m.id));
     // Without the core's `fly` the flight is drawn along the curve: no model to choose.
     document.getElementById('model-field').hidden = !flyAvailable;
+    const kind = this.el('vehicle');
+    kind.innerHTML = '';
+    for (const v of VEHICLES) kind.add(new Option(v.label, v.id));
+    // Choosing a vehicle fills in its limits (then any of them may be changed).
+    kind.addEventListener('change', () => this.fillVehicle(kind.value));
     form.addEventListener('input', () => this.changed());
     form.addEventListener('change', () => this.changed());
   }
@@ -70,6 +75,14 @@ export class ParamsPanel {
     const p = { ...DEFAULT_PARAMS, ...params };
     for (const key of Object.keys(FIELDS)) this.el(key).value = String(p[key]);
     this.validate();
+  }
+
+  /** Sets the limits of vehicle kind `id` (the constant-speed vehicle keeps only speed and
+   *  turn rate: its other limits follow from them). */
+  fillVehicle(id) {
+    const v = vehicleKind(id);
+    for (const [key, value] of Object.entries(v.limits)) this.el(key).value = String(Number(value.toPrecision(6)));
+    this.changed();
   }
 
   setSeed(seed) {
@@ -119,12 +132,18 @@ export class ParamsPanel {
     document.getElementById('p-mode-help').textContent = m.help;
     // Parameters the chosen method does not read are hidden, so nobody tunes a dead knob.
     for (const p of PARAMS) {
-      if (p.flight || p.vehicle || p.key === 'mode') continue;
+      if (p.flight || p.vehicle || p.preset || p.key === 'mode') continue;
       const box = this.el(p.key).closest('.field');
       if (box) box.hidden = !m.uses.includes(p.key);
     }
+    // The constant-speed vehicle has one speed: its other limits are not asked.
+    const kind = vehicleKind(this.el('vehicle').value);
+    document.getElementById('p-vehicle-help').textContent = kind.help;
+    const constant = kind.id === 'constant';
+    for (const box of this.form.querySelectorAll('.vehicle-limit')) box.hidden = constant;
     let ok = true;
     for (const [key, spec] of Object.entries(FIELDS)) {
+      if (constant && spec.limit) { this.showError(key, ''); continue; }
       const r = parseField(spec, this.el(key).value);
       const error = r.error ?? methodRefuses(m, key, r.value);
       this.showError(key, error);

@@ -1,5 +1,5 @@
-//! Small line plots for the result panel (curvature along the path, turn rate over time, the
-//! eq. 8 speed and height over time).
+//! Small line plots for the result panel (the planned speed and the curvature along the path,
+//! turn rate over time, the eq. 8 speed and height over time).
 
 /** Plot padding in CSS pixels: left, right, top, bottom. */
 export const PLOT_PAD = [38, 8, 8, 18];
@@ -59,9 +59,11 @@ function yRange(ys, fromZero, reference) {
 /**
  * Draws `ys` against `xs` (typed arrays) into `canvas`, with y from `yMin` (0 unless negative
  * values, or around the data when `fromZero` is false), an optional vertical `marker` at x
- * and an optional dashed horizontal `reference` at y (a commanded value).
+ * and an optional dashed horizontal `reference` at y (a commanded value). `overlays` are more
+ * lines, `{xs, ys, colour, dash}` (a limit), drawn under the data and within the y range;
+ * a `NaN` in them breaks the line.
  */
-export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fill = true, fromZero = true, reference = null } = {}) {
+export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fill = true, fromZero = true, reference = null, overlays = [] } = {}) {
   const dpr = Math.min(window.devicePixelRatio || 1, 2);
   const cssW = canvas.clientWidth || 300, cssH = canvas.clientHeight || 120;
   if (canvas.width !== Math.round(cssW * dpr)) canvas.width = Math.round(cssW * dpr);
@@ -72,7 +74,8 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
   const [, pr, pt, pb] = PLOT_PAD;
   let xMax = 0;
   for (let i = 0; i < xs.length; i++) xMax = Math.max(xMax, xs[i]);
-  const [yMin, yMax, yLo, yHi] = yRange(ys, fromZero, reference);
+  const all = overlays.length ? [...ys, ...overlays.flatMap((o) => [...o.ys])] : ys;
+  const [yMin, yMax, yLo, yHi] = yRange(all, fromZero, reference);
   ctx.font = '10px system-ui, sans-serif';
   // Around the data, the ticks are its lowest and highest values (4 → 5 m/s reads as such).
   const yTicks = !fromZero ? [yLo, yHi] : yMin < 0 ? [yMin, 0, yMax] : niceTicks(yMax);
@@ -104,6 +107,20 @@ export function linePlot(canvas, xs, ys, { colour = '#ff7a00', marker = null, fi
     ctx.strokeStyle = '#5d6778';
     ctx.setLineDash([4, 3]);
     ctx.beginPath(); ctx.moveTo(pl, Y(reference)); ctx.lineTo(pl + w, Y(reference)); ctx.stroke();
+    ctx.setLineDash([]);
+  }
+  for (const o of overlays) {
+    ctx.strokeStyle = o.colour || '#5d6778';
+    ctx.lineWidth = 1.2;
+    ctx.setLineDash(o.dash || [4, 3]);
+    ctx.beginPath();
+    let pen = false;
+    for (let i = 0; i < o.xs.length; i++) {
+      if (!Number.isFinite(o.ys[i])) { pen = false; continue; }
+      if (pen) ctx.lineTo(X(o.xs[i]), Y(o.ys[i])); else ctx.moveTo(X(o.xs[i]), Y(o.ys[i]));
+      pen = true;
+    }
+    ctx.stroke();
     ctx.setLineDash([]);
   }
   ctx.beginPath();

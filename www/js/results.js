@@ -2,6 +2,7 @@
 //! act on, and the plots.
 
 import { linePlot, denoise } from './plots.js';
+import { slowText } from './profile.js';
 import { humanize, speedText } from './words.js';
 
 /** Parameters at which the curvature is evaluated for the plot. */
@@ -37,7 +38,7 @@ function setStats(rows, inner = []) {
 }
 
 function hidePlots() {
-  for (const id of ['plot-curv-fig', 'plot-turn-fig', 'plot-heading-fig', 'plot-speed-fig', 'plot-alt-fig']) document.getElementById(id).hidden = true;
+  for (const id of ['plot-vprof-fig', 'plot-curv-fig', 'plot-turn-fig', 'plot-heading-fig', 'plot-speed-fig', 'plot-alt-fig']) document.getElementById(id).hidden = true;
 }
 
 /** The speed the "fly at" button sets: the highest flyable speed rounded down, so it stays
@@ -132,7 +133,7 @@ export function flaw(result, flight, flyError) {
 const count = (n) => Number(n ?? 0).toLocaleString('en');
 
 /** The rows a student reads: what was drawn, what the path is, whether it can be flown. */
-function plainRows(s, request, flight, found, tight) {
+function plainRows(s, request, flight, found, tight, profile) {
   const rows = [
     ['Random positions drawn', count(s.samples)],
     ['… of them in free space', count(s.free_samples)],
@@ -152,7 +153,11 @@ function plainRows(s, request, flight, found, tight) {
       ['Tightest turn of the path', s.max_curvature > 0 ? `radius ${fmt(1 / s.max_curvature, 1)} m` : 'none: a straight line'],
       ['Check points, every Δ', `${count(s.check_points)}, all clear`],
       ['Clear between check points', s.continuous_clear ? 'yes' : `<span class="bad-text">no, cuts a building${s.corner_cut_at ? ` near ${xy(s.corner_cut_at)}` : ''}</span>`]);
-    if (flight) rows.push(['Flight time', `${fmt(flight.duration, 1)} s at ${fmt(flight.speed, 1)} m/s${flight.model ? `, ${MODEL_NAMES[flight.model] || flight.model}` : ''}`]);
+    if (profile) {
+      rows.push(['Planned flight time', `<span data-stat="flight-time">${fmt(s.flight_time_s, 1)}</span> s at up to ${fmt(profile.limits.max_speed, 1)} m/s`],
+        ['Where it slows', slowText(profile)]);
+    }
+    if (flight) rows.push(['Flown in', `${fmt(flight.duration, 1)} s${flight.followsProfile ? ', following the planned speed' : ` at ${fmt(flight.speed, 1)} m/s`}${flight.model ? `, ${MODEL_NAMES[flight.model] || flight.model}` : ''}`]);
     if (flight?.kind === 'trajectory') {
       rows.push(['Flown clear of buildings', flight.collisionFree ? 'yes' : `<span class="bad-text">no, at t = ${fmt(flight.collisionAt, 1)} s</span>`],
         ['Curve flyable at this speed', flight.feasible ? 'yes' : `<span class="bad-text">no, ${flight.tightSections} tight section${flight.tightSections === 1 ? '' : 's'}</span>`],
@@ -206,7 +211,7 @@ export function showResult(result, { request, flight, flyError, map }) {
   } else if (flyError) setMessage(`<p>The flight could not be simulated: ${esc(flyError)}. The animation shows the curve at constant speed instead.</p>`, 'warn');
   else if (flight?.kind === 'trajectory' && (!flight.feasible || !flight.collisionFree)) setMessage(flightMessage(flight, s.max_curvature), 'warn');
   else setMessage('');
-  setStats(plainRows(s, request, flight, found, tight), implementationRows(result, request, flight, found));
+  setStats(plainRows(s, request, flight, found, tight, found ? result.profile : null), implementationRows(result, request, flight, found));
   hidePlots();
 }
 
@@ -247,6 +252,19 @@ export function curvatureSeries(wasm, spline) {
 
 /** Draws the plots; `marker` (metres along the path, seconds of flight) follows the UAV. */
 export function drawPlots(series, marker = null) {
+  if (series.profile) {
+    const p = series.profile;
+    const end = p.s[p.s.length - 1];
+    const flat = (v) => ({ xs: [0, end], ys: [v, v], dash: [5, 3] });
+    // What each tight corner allows, a dotted step over it (NaN breaks the line between them).
+    const caps = { xs: [], ys: [], dash: [1.5, 2.5], colour: '#b42318' };
+    for (const c of p.slow) caps.xs.push(c.s_start, c.s_end, c.s_end), caps.ys.push(c.speed, c.speed, NaN);
+    const overlays = [flat(p.maxSpeed), caps];
+    if (p.minSpeed > 0) overlays.push({ ...flat(p.minSpeed), colour: '#b42318' });
+    document.getElementById('plot-vprof-min').textContent = p.minSpeed > 0 ? ' and the least speed' : '';
+    document.getElementById('plot-vprof-fig').hidden = false;
+    linePlot(document.getElementById('plot-vprof'), p.s, p.v, { colour: '#0f7b4f', marker: marker?.s ?? null, overlays });
+  }
   if (series.curvature) {
     document.getElementById('plot-curv-fig').hidden = false;
     linePlot(document.getElementById('plot-curv'), series.curvature.s, series.curvature.kappa, { marker: marker?.s ?? null });

@@ -22,7 +22,9 @@ use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 
 pub mod choices;
+pub mod speeds;
 pub use choices::MissionChoices;
+use speeds::{LegSpeeds, leg_speeds};
 
 /// `MAV_CMD_NAV_WAYPOINT`.
 pub const MAV_CMD_NAV_WAYPOINT: u16 = 16;
@@ -266,6 +268,8 @@ pub struct Mission {
     pub deviation_bound: f64,
     /// The geofence.
     pub fence: Fence,
+    /// The speed commanded on each leg: the plan's speed profile, read leg by leg.
+    pub speeds: LegSpeeds,
     /// What the autopilot will do, in plain sentences, then any warnings.
     pub notes: Vec<String>,
 }
@@ -301,6 +305,8 @@ pub fn build_mission(
     let altitude = options.altitude_for(map);
     let returns = (options.end == MissionEnd::Rtl).then(|| (path[path.len() - 1], path[0]));
     let fence = fence(map, altitude, &path, returns, &options.fence);
+    let speeds = leg_speeds(spline, &wps, &options.vehicle)
+        .map_err(|e| ExportError::Speed(e.to_string()))?;
     let items = Items {
         spline,
         frame,
@@ -308,7 +314,7 @@ pub fn build_mission(
         options,
         altitude,
     }
-    .build(&wps, &acceptance);
+    .build(&wps, &acceptance, &speeds.legs);
     let mut mission = Mission {
         home: frame.to_geo(path[0]),
         home_altitude: options.home_altitude,
@@ -320,6 +326,7 @@ pub fn build_mission(
         chord_error: chord,
         deviation_bound: chord + cut,
         fence,
+        speeds,
         notes: Vec::new(),
     };
     mission.notes = describe(&mission, map, &world);
@@ -336,7 +343,9 @@ struct Items<'a> {
 }
 
 impl Items<'_> {
-    fn build(&self, wps: &[CurvePoint], acceptance: &[f64]) -> Vec<MissionItem> {
+    /// The items flying through `wps`, accepting each within `acceptance`, at `legs[i]` m/s
+    /// from waypoint `i` to `i + 1` (a `DO_CHANGE_SPEED` after takeoff and wherever it changes).
+    fn build(&self, wps: &[CurvePoint], acceptance: &[f64], legs: &[f64]) -> Vec<MissionItem> {
         let o = self.options;
         let (first, last) = (wps[0], wps[wps.len() - 1]);
         let pitch = match o.airframe {
@@ -353,12 +362,13 @@ impl Items<'_> {
             Airframe::Multirotor => SPEED_TYPE_GROUNDSPEED,
             Airframe::FixedWing => SPEED_TYPE_AIRSPEED,
         };
-        items.push(MissionItem {
+        let change = |v: f64| MissionItem {
             command: MAV_CMD_DO_CHANGE_SPEED,
             frame: MAV_FRAME_MISSION,
-            params: [speed_type, o.vehicle.speed, -1.0, 0.0],
+            params: [speed_type, v, -1.0, 0.0],
             position: None,
-        });
+        };
+        items.push(change(legs[0]));
         // The goal is a waypoint only when the end item does not fly to it itself.
         let through = if o.end == MissionEnd::Rtl {
             wps.len()
@@ -368,6 +378,10 @@ impl Items<'_> {
         for i in 1..through {
             let params = [0.0, acceptance[i], 0.0, self.yaw(wps[i].t)];
             items.push(self.at(MAV_CMD_NAV_WAYPOINT, params, wps[i].point, self.altitude));
+            // The leg after waypoint i, when its speed differs from the leg before.
+            if i < legs.len() && legs[i] != legs[i - 1] {
+                items.push(change(legs[i]));
+            }
         }
         let yaw = self.yaw(last.t);
         items.push(match o.end {
@@ -449,14 +463,15 @@ pub fn describe(m: &Mission, map: &Map, world: &World) -> Vec<String> {
     )];
     out.push(match o.airframe {
         Airframe::Multirotor => format!(
-            "Flies at {} m/s ground speed (DO_CHANGE_SPEED; hoverSpeed {} m/s for a multirotor).",
+            "Flies at up to {} m/s ground speed (DO_CHANGE_SPEED; hoverSpeed {} m/s for a multirotor).",
             o.vehicle.speed, o.vehicle.speed
         ),
         Airframe::FixedWing => format!(
-            "Flies at {} m/s airspeed (DO_CHANGE_SPEED; cruiseSpeed {} m/s for a fixed wing).",
+            "Flies at up to {} m/s airspeed (DO_CHANGE_SPEED; cruiseSpeed {} m/s for a fixed wing).",
             o.vehicle.speed, o.vehicle.speed
         ),
     });
+    out.push(speed_sentence(&m.speeds, &o.vehicle));
     let (lo, hi) = m
         .acceptance
         .iter()
@@ -493,6 +508,34 @@ pub fn describe(m: &Mission, map: &Map, world: &World) -> Vec<String> {
         ));
     }
     out
+}
+
+/// Where the mission slows, and what the autopilot must do for it to hold.
+fn speed_sentence(sp: &LegSpeeds, v: &Vehicle) -> String {
+    let slow = sp.slow_legs();
+    let mut s = if slow == 0 {
+        format!(
+            "Holds {} m/s on every leg: no corner of the curve needs less (the plan's speed profile, {:.1} s along the curve).",
+            sp.cruise, sp.duration
+        )
+    } else {
+        format!(
+            "Slows where the plan does: {slow} of {} legs are commanded below cruise, down to {} m/s, by a DO_CHANGE_SPEED at the waypoint before each (each leg's speed is the plan's least on it, rounded down to a step of {} m/s; {:.1} s along the curve at the plan's speed). An autopilot that brakes at {} m/s² or harder then never takes a corner faster than planned.",
+            sp.legs.len(),
+            sp.least(),
+            speeds::SPEED_STEP,
+            sp.duration,
+            v.max_accel
+        )
+    };
+    if !sp.below_step.is_empty() {
+        s += &format!(
+            " Warning: on {} legs the curve allows less than {} m/s, the least speed a mission commands; the vehicle must slow further there by itself.",
+            sp.below_step.len(),
+            speeds::FINE_SPEED_STEP
+        );
+    }
+    s
 }
 
 fn end_sentence(m: &Mission, world: &World) -> String {

@@ -29,7 +29,8 @@ pub use waypoints::{
 use crate::curve::bspline::BSpline;
 use crate::io::geo::LocalFrame;
 use crate::limits;
-use crate::uav::flight::{FlightRequest, fly};
+use crate::uav::flight::{FlightRequest, fly_profiled};
+use crate::vehicle::profile::SpeedProfile;
 use crate::world::collision::World;
 use crate::world::map::Map;
 use std::fmt;
@@ -91,8 +92,8 @@ pub struct PathExport {
 
 /// A planned curve on `map` in a [`TextFormat`]: the mission (`.plan`, WPL), the mission's
 /// waypoints as GeoJSON, the map and curve as SVG, or the eq. (10) flight of the same vehicle
-/// (speed and turn rate of `options`) as CSV. The CLI and the wasm bindings both write
-/// through here.
+/// (its limits in `options`, along its speed profile) as CSV. The CLI and the wasm bindings
+/// both write through here.
 pub fn path_export(
     map: &Map,
     spline: &BSpline,
@@ -138,15 +139,19 @@ pub fn path_export(
             notes: Vec::new(),
         }),
         (TextFormat::Csv, _) => {
-            let request = FlightRequest::of(options.vehicle);
-            let flight = fly(spline, &World::new(map), &request)
+            // Flown as planned: the vehicle's speed profile along the curve, from rest to rest
+            // for a vehicle that hovers (a constant-speed vehicle's profile is one speed).
+            let v = &options.vehicle;
+            let rest = v.hovers().then_some(0.0);
+            let profile =
+                SpeedProfile::of_pieces(&spline.bezier_spans(), v.speed_limits(), rest, rest)
+                    .map_err(|e| ExportError::Speed(e.to_string()))?;
+            let request = FlightRequest::of(*v);
+            let flight = fly_profiled(spline, &World::new(map), &request, Some(&profile))
                 .map_err(|e| ExportError::Flight(e.to_string()))?;
             let notes = vec![format!(
-                "The eq. (10) flight at {} m/s, turn rate up to {} rad/s: {:.1} s, ends {:.3} m from the goal.",
-                options.vehicle.speed,
-                options.vehicle.max_turn_rate,
-                flight.duration_s,
-                flight.final_distance_to_goal
+                "The eq. (10) flight at up to {} m/s (the plan's speed profile), turn rate up to {} rad/s: {:.1} s, ends {:.3} m from the goal.",
+                v.speed, v.max_turn_rate, flight.duration_s, flight.final_distance_to_goal
             )];
             Ok(PathExport {
                 text: trajectory_csv(&flight.trajectory, map.origin),
@@ -199,6 +204,8 @@ pub enum ExportError {
     Image(String),
     /// The trajectory for the CSV could not be flown.
     Flight(String),
+    /// The vehicle cannot fly the curve at any speed it may hold (a fixed wing's stall).
+    Speed(String),
 }
 
 impl fmt::Display for ExportError {
@@ -214,6 +221,7 @@ impl fmt::Display for ExportError {
             ExportError::BadOption { option, message } => write!(f, "{option} {message}"),
             ExportError::Image(m) => write!(f, "image: {m}"),
             ExportError::Flight(m) => write!(f, "flight: {m}"),
+            ExportError::Speed(m) => write!(f, "speed: {m}"),
         }
     }
 }

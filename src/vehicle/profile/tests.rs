@@ -102,6 +102,21 @@ fn the_vehicle_brakes_before_a_slow_stretch_and_accelerates_after() {
         (slow[0].s_start, slow[0].s_end, slow[0].speed),
         (50.0, 60.0, 1.0)
     );
+    // The least speed over a span: at a boundary inside it, at its ends on a ramp, and the
+    // same as a fine sampling of speed_at anywhere.
+    assert!((p.least_speed_between(0.0, 110.0) - 1.0).abs() < 1e-9);
+    assert!((p.least_speed_between(46.0, 47.0) - p.speed_at(47.0)).abs() < 1e-12);
+    assert!((p.least_speed_between(62.0, 40.0) - 1.0).abs() < 1e-9);
+    for (a, b) in [(0.0, 45.0), (30.0, 55.0), (58.0, 70.0), (61.0, 110.0)] {
+        let sampled = (0..=1000)
+            .map(|k| p.speed_at(a + (b - a) * k as f64 / 1000.0))
+            .fold(f64::INFINITY, f64::min);
+        let least = p.least_speed_between(a, b);
+        assert!(
+            least <= sampled + 1e-12 && least >= sampled - 1e-3,
+            "{a}..{b}"
+        );
+    }
 }
 
 #[test]

@@ -21,6 +21,12 @@ pub struct MissionChoices {
     pub speed: Option<f64>,
     /// The vehicle's largest turn rate, rad/s.
     pub max_turn_rate: Option<f64>,
+    /// The vehicle's least speed, m/s.
+    pub min_speed: Option<f64>,
+    /// The vehicle's acceleration and braking limit, m/s².
+    pub max_accel: Option<f64>,
+    /// The vehicle's lateral acceleration limit, m/s².
+    pub max_lateral_accel: Option<f64>,
     /// The kind of vehicle (`multirotor`, `fixed_wing`).
     pub vehicle: Option<Airframe>,
     /// How the mission ends.
@@ -55,7 +61,11 @@ impl MissionChoices {
             vehicle: Vehicle {
                 speed: self.speed.unwrap_or(d.vehicle.speed),
                 max_turn_rate: self.max_turn_rate.unwrap_or(d.vehicle.max_turn_rate),
-                ..d.vehicle
+                min_speed: self.min_speed.unwrap_or(d.vehicle.min_speed),
+                max_accel: self.max_accel.unwrap_or(d.vehicle.max_accel),
+                max_lateral_accel: self
+                    .max_lateral_accel
+                    .unwrap_or(d.vehicle.max_lateral_accel),
             },
             airframe: self.vehicle.unwrap_or(d.airframe),
             end: self.end.unwrap_or(d.end),

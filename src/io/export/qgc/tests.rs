@@ -208,3 +208,75 @@ fn compass_heading_turns_with_the_maps_rotation() {
         BSpline::clamped_uniform(vec![Point::new(0.0, 10.0), Point::new(0.0, 0.0)], 1).unwrap();
     assert!((compass_heading(&south, 0.5, 0.0) - 180.0).abs() < 1e-9);
 }
+
+#[test]
+fn a_tight_corner_is_flown_slower_by_speed_changes_at_the_waypoints_before_it() {
+    // Along the bottom, a turn of a few metres' radius at (300, 10), then straight up.
+    let cps = [
+        (10.0, 10.0),
+        (290.0, 10.0),
+        (300.0, 10.0),
+        (300.0, 20.0),
+        (300.0, 440.0),
+    ]
+    .map(|(x, y)| Point::new(x, y));
+    let spline = BSpline::clamped_uniform(cps.to_vec(), 3).unwrap();
+    let o = MissionOptions {
+        waypoints: crate::io::export::Waypoints::Spacing(5.0),
+        ..MissionOptions::default()
+    };
+    let m = build_mission(&atlanta_like(), &spline, &o, "test").unwrap();
+    let legs = &m.speeds.legs;
+    assert_eq!(legs.len(), m.path.len() - 1);
+    assert!(m.speeds.least() < 3.0, "least {}", m.speeds.least());
+    assert_eq!((legs[0], legs[legs.len() - 1]), (5.0, 5.0));
+    // Replay the items as an autopilot does: each NAV item is flown at the speed last set.
+    let (mut speed, mut flown, mut changes) = (f64::NAN, Vec::new(), 0);
+    for it in &m.items {
+        match it.command {
+            MAV_CMD_DO_CHANGE_SPEED => {
+                speed = it.params[1];
+                changes += 1;
+            }
+            MAV_CMD_NAV_WAYPOINT | MAV_CMD_NAV_LAND => flown.push(speed),
+            _ => {}
+        }
+    }
+    assert_eq!(&flown, legs, "each leg at its commanded speed");
+    let distinct = 1 + legs.windows(2).filter(|w| w[0] != w[1]).count();
+    assert_eq!(changes, distinct, "a change only where the speed changes");
+    // The .plan and the WPL carry them too, and the notes say where it slows.
+    let plan: Value = serde_json::from_str(&qgc_plan(&m, &frame())).unwrap();
+    let n = plan["mission"]["items"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|i| i["command"] == 178)
+        .count();
+    assert_eq!(n, changes);
+    assert_eq!(
+        qgc_wpl(&m)
+            .lines()
+            .filter(|l| l.split('\t').nth(3) == Some("178"))
+            .count(),
+        changes
+    );
+    assert!(
+        m.notes
+            .iter()
+            .any(|s| s.starts_with("Slows where the plan does")),
+        "{:?}",
+        m.notes
+    );
+    // A fixed wing cannot take that corner above its stall margin: the export says so.
+    let fw = MissionOptions {
+        vehicle: crate::vehicle::VehicleKind::FixedWing.vehicle(),
+        airframe: Airframe::FixedWing,
+        ..o
+    };
+    let e = build_mission(&atlanta_like(), &spline, &fw, "test").unwrap_err();
+    assert!(
+        e.to_string().starts_with("speed: the curve is too tight"),
+        "{e}"
+    );
+}
