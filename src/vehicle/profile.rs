@@ -385,9 +385,11 @@ impl SpeedProfile {
     /// `v²` is linear in `s`, so the least is at `a`, `b` or a phase boundary between them.
     pub fn least_speed_between(&self, a: f64, b: f64) -> f64 {
         let (a, b) = (a.min(b), a.max(b));
-        self.phases
+        // Phases are in order of `s0`: only those starting inside `(a, b)` are read.
+        let first = self.phases.partition_point(|p| p.s0 <= a);
+        self.phases[first..]
             .iter()
-            .filter(|p| p.s0 > a && p.s0 < b)
+            .take_while(|p| p.s0 < b)
             .map(|p| p.v0)
             .fold(self.speed_at(a).min(self.speed_at(b)), f64::min)
     }

@@ -240,8 +240,8 @@ async function main() {
     check(/^Flyable \(default/.test(first), `the first method is "${first}"`);
     check(await page.inputValue('#p-speed') === '5' && await page.inputValue('#p-turn') === '1', 'the vehicle defaults are not 5 m/s and 1 rad/s');
     check(await settled(page) === 'found', 'the default plan is not found');
-    check(/Flyable at this speed\s*yes/.test(await page.textContent('#stats')), `the default plan is not flyable: ${await page.textContent('#stats')}`);
-    check(/turn radius ≥ 5\.0 m/.test(await page.textContent('#stats')), 'the curvature bound is not shown as a 5 m turn radius');
+    check(/Flyable by this vehicle\s*yes/.test(await page.textContent('#stats')), `the default plan is not flyable: ${await page.textContent('#stats')}`);
+    check(/radius ≥ 5\.0 m/.test(await page.textContent('#stats')), 'the curvature bound is not shown as a 5 m turn radius');
   });
 
   await test('every collection map is found and flyable with the page defaults (certified, 5 m/s, 1 rad/s)', async () => {
@@ -1183,6 +1183,7 @@ async function main() {
   await test('exports a found path on the Atlanta map as a QGroundControl mission', async () => {
     await page.selectOption('#map-select', 'atlanta.json');
     await page.waitForFunction(() => /Atlanta/.test(document.getElementById('map-name').textContent));
+    await page.selectOption('#p-mode', 'certified');
     await page.fill('#p-seed', '1');
     const status = await planAndWait(page);
     check(status === 'found', `Atlanta planned ${status}`);
@@ -1396,8 +1397,8 @@ async function main() {
     // From a hover to a hover, slower at the corner: more than length / v_max, and the ramps
     // alone (v_max² / a_max = 133 m of 20 m/s) are longer than the corridor: it never cruises.
     check(planned > length / 20 && planned > 2 * Math.sqrt(length / 3) * 0.999, `planned ${planned} s for ${length} m`);
-    check(/Where it slows\s*slows at \d+ corners?, to [0-9.]+ m\/s at the tightest/.test(stats), `no where it slows: ${stats}`);
-    const flown = Number(/Flown in\s*([0-9.]+) s, following the planned speed/.exec(stats)?.[1]);
+    check(/Where it slows\s*\d+ corners?, down to [0-9.]+ m\/s \((turn rate|lateral acceleration)\)/.test(stats), `no where it slows: ${stats}`);
+    const flown = Number(/Flown in\s*([0-9.]+) s along the planned speed/.exec(stats)?.[1]);
     check(Math.abs(flown - planned) <= 0.05 * planned + 0.5, `flown in ${flown} s against the planned ${planned} s`);
     check(await p.isVisible('#plot-vprof-fig'), 'no speed plot along the path');
     const max = Number(await p.getAttribute('#scrub', 'max'));

@@ -90,7 +90,9 @@ export function trajectoryFlight(out, speed, maxTurnRate) {
     },
     /** Eq. (8): time, speed and height columns with their commands, for the plots; else null. */
     speedHeight() {
-      if (stride !== EQ8_STRIDE) return null;
+      // A flight along a speed profile carries its speed and height for any model; only
+      // eq. (8)'s autopilot has them as states worth plotting.
+      if (stride !== EQ8_STRIDE || (out.model ?? 'eq10') !== 'eq8') return null;
       const ts = new Float64Array(rows), vs = new Float64Array(rows), hs = new Float64Array(rows);
       for (let i = 0; i < rows; i++) {
         ts[i] = tr[i * EQ8_STRIDE];

@@ -264,7 +264,7 @@ function applyResult(reply, snap) {
   if (result.status === 'found' && result.profile) series.profile = profileSeries(result.profile);
   if (flight?.turnRate) series.turn = flight.turnRate();
   const autopilot = flight?.speedHeight?.();
-  if (autopilot) series.autopilot = autopilot;
+  if (autopilot) series.autopilot = { ...autopilot, followsProfile: flight.followsProfile };
   app.run.set({ result, request, flight, series, map, params });
   app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError, map });

@@ -5,16 +5,40 @@
 /** Points per accelerating or braking phase in the plot (the speed is `sqrt(v0² + 2 a x)`). */
 export const RAMP_POINTS = 16;
 
-/** The speed along the path: `{s, v}` typed arrays through every phase, and the limits. */
+/** Most points of the speed plot: a profile of more phases (a wiggly curve has thousands) is
+ *  read at this many evenly spaced arc lengths, the least speed in each gap kept. */
+export const MAX_PLOT_POINTS = 2000;
+
+/** The speed along the path: `{s, v}` typed arrays through every phase (or at most
+ *  `MAX_PLOT_POINTS` of them, each the least speed near it), and the limits. */
 export function profileSeries(profile) {
+  const phases = profile.phases;
+  const speed = (p, x) => Math.sqrt(Math.max(0, p.v0 * p.v0 + 2 * p.accel * x));
   const s = [], v = [];
-  for (const p of profile.phases) {
-    const n = p.accel === 0 ? 1 : RAMP_POINTS;
-    for (let i = 0; i <= n; i++) {
-      if (i === 0 && s.length) continue;
-      const x = (p.length * i) / n;
-      s.push(p.s0 + x);
-      v.push(Math.sqrt(Math.max(0, p.v0 * p.v0 + 2 * p.accel * x)));
+  const exact = phases.reduce((n, p) => n + (p.accel === 0 ? 1 : RAMP_POINTS), 1) <= MAX_PLOT_POINTS;
+  if (exact) {
+    for (const p of phases) {
+      const n = p.accel === 0 ? 1 : RAMP_POINTS;
+      for (let i = s.length ? 1 : 0; i <= n; i++) {
+        const x = (p.length * i) / n;
+        s.push(p.s0 + x);
+        v.push(speed(p, x));
+      }
+    }
+  } else {
+    // Each bin takes the least of the phase ends in it and the speed at its edges (v² is
+    // linear within a phase, so the least is at one of them): a slow corner never vanishes.
+    const total = profile.length;
+    const bins = MAX_PLOT_POINTS - 1;
+    let k = 0;
+    for (let b = 0; b <= bins; b++) {
+      const at = (total * b) / bins;
+      while (k + 1 < phases.length && phases[k + 1].s0 <= at) k++;
+      const p = phases[k];
+      let least = speed(p, Math.min(Math.max(0, at - p.s0), p.length));
+      for (let j = k + 1; j < phases.length && phases[j].s0 < at + total / bins; j++) least = Math.min(least, phases[j].v0);
+      s.push(at);
+      v.push(least);
     }
   }
   return {
@@ -41,13 +65,13 @@ export function follows(profile, speed) {
   return Boolean(profile) && profile.limits.max_speed === speed && profile.limits.min_speed < profile.limits.max_speed;
 }
 
-/** "slows to 2.3 m/s at 4 corners (turn rate)": where and why the UAV slows, in words. */
+/** "4 corners, down to 2.30 m/s (turn rate)": where and why the UAV slows, in words. */
 export function slowText(profile) {
   const slow = profile.slow_sections || [];
   if (!slow.length) return `never slows below ${profile.limits.max_speed} m/s for a corner`;
   const least = slow.reduce((a, b) => (b.speed < a.speed ? b : a));
-  const why = { turn_rate: 'the turn rate', lateral_accel: 'the lateral acceleration', corner: 'a sharp corner: it stops to turn' }[least.why] || least.why;
-  return `slows at ${slow.length} corner${slow.length === 1 ? '' : 's'}, to ${least.speed.toFixed(2)} m/s at the tightest (set by ${why})`;
+  const why = { turn_rate: 'turn rate', lateral_accel: 'lateral acceleration', corner: 'a sharp corner: it stops' }[least.why] || least.why;
+  return `${slow.length} corner${slow.length === 1 ? '' : 's'}, down to ${least.speed.toFixed(2)} m/s (${why})`;
 }
 
 /** Speed at time `t` of a flight that follows `profile` (clamped), m/s. */

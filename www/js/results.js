@@ -140,8 +140,11 @@ function plainRows(s, request, flight, found, tight, profile) {
     ['… used by the path', count(s.positions_used)],
   ];
   if (request.mode === 'certified') {
-    rows.push(['Tightest turn allowed', `turn radius ≥ ${s.curvature_bound > 0 ? fmt(1 / s.curvature_bound, 1) : '–'} m (speed ÷ turn rate)`],
-      ['Flyable at this speed', s.flyable ? 'yes' : '<span class="bad-text">no</span>']);
+    const radius = s.curvature_bound > 0 ? fmt(1 / s.curvature_bound, 1) : '–';
+    // A vehicle that may slow (any but the constant-speed one) flies a tighter corner slower.
+    const slows = request.min_speed < request.speed;
+    rows.push(['Tightest turn allowed', slows ? `radius ≥ ${radius} m at cruise; tighter ones slower` : `turn radius ≥ ${radius} m (speed ÷ turn rate)`],
+      [slows ? 'Flyable by this vehicle' : 'Flyable at this speed', s.flyable ? 'yes' : '<span class="bad-text">no</span>']);
   }
   if (tight) {
     if (s.tight_at) rows.push(['Too tight near', xy(s.tight_at)]);
@@ -157,7 +160,7 @@ function plainRows(s, request, flight, found, tight, profile) {
       rows.push(['Planned flight time', `<span data-stat="flight-time">${fmt(s.flight_time_s, 1)}</span> s at up to ${fmt(profile.limits.max_speed, 1)} m/s`],
         ['Where it slows', slowText(profile)]);
     }
-    if (flight) rows.push(['Flown in', `${fmt(flight.duration, 1)} s${flight.followsProfile ? ', following the planned speed' : ` at ${fmt(flight.speed, 1)} m/s`}${flight.model ? `, ${MODEL_NAMES[flight.model] || flight.model}` : ''}`]);
+    if (flight) rows.push(['Flown in', `${fmt(flight.duration, 1)} s ${flight.followsProfile ? 'along the planned speed' : `at ${fmt(flight.speed, 1)} m/s`}${flight.model ? `, ${MODEL_NAMES[flight.model] || flight.model}` : ''}`]);
     if (flight?.kind === 'trajectory') {
       rows.push(['Flown clear of buildings', flight.collisionFree ? 'yes' : `<span class="bad-text">no, at t = ${fmt(flight.collisionAt, 1)} s</span>`],
         ['Curve flyable at this speed', flight.feasible ? 'yes' : `<span class="bad-text">no, ${flight.tightSections} tight section${flight.tightSections === 1 ? '' : 's'}</span>`],
@@ -165,7 +168,8 @@ function plainRows(s, request, flight, found, tight, profile) {
       const sh = flight.speedHeight?.();
       if (sh) {
         const n = sh.ts.length - 1;
-        rows.push(['Speed start → end', `${fmt(sh.vs[0], 2)} → ${fmt(sh.vs[n], 2)} m/s (commanded ${fmt(sh.speed, 1)})`],
+        const commanded = flight.followsProfile ? `commanded: the planned speed, up to ${fmt(sh.speed, 1)}` : `commanded ${fmt(sh.speed, 1)}`;
+        rows.push(['Speed start → end', `${fmt(sh.vs[0], 2)} → ${fmt(sh.vs[n], 2)} m/s (${commanded})`],
           ['Height start → end', `${fmt(sh.hs[0], 1)} → ${fmt(sh.hs[n], 2)} m (commanded ${fmt(sh.altitude, 1)})`]);
       }
     }
@@ -280,7 +284,7 @@ export function drawPlots(series, marker = null) {
   if (series.autopilot) {
     const a = series.autopilot;
     document.getElementById('plot-speed-fig').hidden = false;
-    linePlot(document.getElementById('plot-speed'), a.ts, a.vs, { colour: '#0f7b4f', marker: marker?.t ?? null, fill: false, fromZero: false, reference: a.speed });
+    linePlot(document.getElementById('plot-speed'), a.ts, a.vs, { colour: '#0f7b4f', marker: marker?.t ?? null, fill: false, fromZero: false, reference: a.followsProfile ? null : a.speed });
     document.getElementById('plot-alt-fig').hidden = false;
     linePlot(document.getElementById('plot-alt'), a.ts, a.hs, { colour: '#7b3fbf', marker: marker?.t ?? null, fill: false, fromZero: false, reference: a.altitude });
   }

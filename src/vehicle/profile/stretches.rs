@@ -10,6 +10,17 @@ use crate::geometry::point::{Point, Vec2};
 /// Deepest halving of one Bézier piece into stretches (a cusp's bound never tightens).
 const MAX_STRETCH_DEPTH: u32 = 10;
 
+/// Most stretches a curve is cut into: a curve of many pieces halves each less deeply (its
+/// bounds, still proven, are looser there and its profile a little slower), so that a
+/// wiggly curve of thousands of pieces keeps its profile, and the plan's JSON, small.
+pub const STRETCH_BUDGET: usize = 65_536;
+
+/// The deepest halving of each of `pieces` pieces within [`STRETCH_BUDGET`].
+fn depth_for(pieces: usize) -> u32 {
+    let per_piece = STRETCH_BUDGET / pieces.max(1);
+    per_piece.max(1).ilog2().min(MAX_STRETCH_DEPTH)
+}
+
 /// Relative inflation of every proven curvature bound: the bound's own rounding (a few
 /// ulps of each Bernstein coefficient) must not make it a hair below the true curvature.
 const BOUND_ROUNDING: f64 = 1e-12;
@@ -64,7 +75,7 @@ fn end_tangent(piece: &[Point], at_end: bool) -> Vec2 {
 /// The stretches of a curve given by its Bézier pieces, each with a proven bound of `|κ|`:
 /// every piece is halved (de Casteljau) until the cap its bound gives is cruise, or within
 /// `accuracy` of the cap of the curvature evaluated at its ends and middle, or the depth
-/// limit is reached (the bound stays, a cusp's infinite).
+/// limit is reached (the bound stays, a cusp's infinite): at most [`STRETCH_BUDGET`] in all.
 pub fn curvature_stretches(
     pieces: &[BezierSpan],
     limits: &SpeedLimits,
@@ -73,6 +84,10 @@ pub fn curvature_stretches(
     let mut out = Vec::with_capacity(pieces.len());
     let mut s = 0.0;
     let cruise = limits.cruise_curvature();
+    let depth = Depth {
+        now: 0,
+        most: depth_for(pieces.len()),
+    };
     for piece in pieces {
         halve(
             piece,
@@ -81,12 +96,28 @@ pub fn curvature_stretches(
             limits,
             cruise,
             accuracy,
-            0,
+            depth,
             &mut s,
             &mut out,
         );
     }
     out
+}
+
+/// How deep a halving is, and how deep it may go.
+#[derive(Clone, Copy)]
+struct Depth {
+    now: u32,
+    most: u32,
+}
+
+impl Depth {
+    fn deeper(self) -> Depth {
+        Depth {
+            now: self.now + 1,
+            ..self
+        }
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -97,7 +128,7 @@ fn halve(
     limits: &SpeedLimits,
     cruise: f64,
     accuracy: f64,
-    depth: u32,
+    depth: Depth,
     s: &mut f64,
     out: &mut Vec<Stretch>,
 ) {
@@ -106,7 +137,7 @@ fn halve(
     } else {
         bound(part) * (1.0 + BOUND_ROUNDING)
     };
-    let leaf = kappa <= cruise || depth >= MAX_STRETCH_DEPTH || {
+    let leaf = kappa <= cruise || depth.now >= depth.most || {
         let seen = [u0, 0.5 * (u0 + u1), u1]
             .iter()
             .map(|&u| curvature_at(whole, u).abs())
@@ -135,7 +166,7 @@ fn halve(
         limits,
         cruise,
         accuracy,
-        depth + 1,
+        depth.deeper(),
         s,
         out,
     );
@@ -146,7 +177,7 @@ fn halve(
         limits,
         cruise,
         accuracy,
-        depth + 1,
+        depth.deeper(),
         s,
         out,
     );

@@ -319,3 +319,37 @@ fn stretches_of_a_curve_bound_its_curvature_and_sum_to_its_length() {
     assert!(coarse.duration() >= finer.duration() * (1.0 - 1e-9));
     assert!(coarse.duration() <= finer.duration() * (1.0 + DEFAULT_CAP_ACCURACY));
 }
+
+#[test]
+fn a_wiggly_curve_of_thousands_of_pieces_keeps_to_the_stretch_budget_and_its_bounds() {
+    use super::stretches::STRETCH_BUDGET;
+    // A zigzag of 3,000 control points 1 m apart: every piece turns hard.
+    let pts: Vec<Point> = (0..3_000)
+        .map(|i| Point::new(i as f64, if i % 2 == 0 { 0.0 } else { 0.8 }))
+        .collect();
+    let spline = BSpline::clamped_uniform(pts, 3).unwrap();
+    let spans = spline.bezier_spans();
+    let lim = limits();
+    let stretches = curvature_stretches(&spans, &lim, DEFAULT_CAP_ACCURACY);
+    assert!(stretches.len() <= STRETCH_BUDGET, "{}", stretches.len());
+    assert!(stretches.len() >= spans.len());
+    // Still bounds: the curvature at the middle of every piece is under its stretch's bound.
+    let mut s = 0.0;
+    let mut k = 0;
+    for span in &spans {
+        let mid = s + bezier_length(&split(span, 0.5).0);
+        while stretches[k].s1 < mid {
+            k += 1;
+        }
+        let seen = curvature_at(span, 0.5).abs();
+        assert!(
+            seen <= stretches[k].kappa,
+            "{seen} over {}",
+            stretches[k].kappa
+        );
+        s += bezier_length(span);
+    }
+    // And the profile over it is as small.
+    let p = SpeedProfile::new(stretches, lim, Some(0.0), Some(0.0), &[]).unwrap();
+    assert!(p.phases().len() <= 3 * STRETCH_BUDGET);
+}
