@@ -22,7 +22,7 @@ use crate::uav::guidance::{FollowGains, Tracker, turn_rate_command};
 use crate::uav::models::{
     AutopilotCommand, CourseModel, PathGenerator, Pose, SixState, SixStateModel,
 };
-use crate::uav::timing::{PathTiming, timing_of};
+use crate::uav::timing::{PathTiming, timing_along, timing_of};
 use crate::vehicle::profile::SpeedProfile;
 use crate::world::collision::World;
 use serde::Serialize;
@@ -247,7 +247,10 @@ fn fly_checked(
     start: Pose,
     profile: Option<&SpeedProfile>,
 ) -> Flight {
-    let timing = timing_of(curve, request.speed, request.turn_rate_limit());
+    let timing = match profile {
+        Some(p) => timing_along(curve, p, request.turn_rate_limit()),
+        None => timing_of(curve, request.speed, request.turn_rate_limit()),
+    };
     let mut tracker = Tracker::new(curve);
     let mut sim = Simulation::new(request, start, world.altitude(), profile);
     let goal = curve.point(curve.spline().domain().1);

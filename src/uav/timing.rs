@@ -1,5 +1,6 @@
-//! The constant-speed timing law of a planned curve: arc-length reparametrisation, the
-//! speed and acceleration it asks of the UAV, and where the curve is too tight to fly.
+//! The timing law of a planned curve: arc-length reparametrisation, the speed and
+//! acceleration it asks of the UAV, and where the curve is too tight to fly; at constant
+//! speed ([`timing_of`]) or along a speed profile ([`timing_along`]).
 //!
 //! Paper §3, assumption 4: the path is a cubic B-spline "which allows you to calculate air
 //! speed along the path". Flown at constant speed `v` the arc length is `s = v τ` (`τ` is
@@ -11,11 +12,19 @@
 //! velocity = v T,   acceleration = κ v² N            (tangential 0, normal κ v²)
 //! turn rate ψ' = κ v,   feasible where |κ(s)| <= u_max / v
 //! ```
+//!
+//! Along a speed profile `v(s)` with acceleration `a(s)`, `dt/dτ = v / |s'|` still, and
+//! `d²t/dτ² = a / |s'| - v² (s'·s'') / |s'|⁴`; feasible where `|κ(s)| v(s) <= u_max`.
 
 use crate::curve::bspline::{BSpline, signed_curvature};
 use crate::geometry::point::Point;
 use crate::uav::flight_curve::{FlightCurve, MIN_PARAMETRIC_SPEED};
+use crate::vehicle::profile::SpeedProfile;
 use serde::Serialize;
+
+/// Relative slack of the turn-rate check along a profile: the profile's arc length and the
+/// table's are two quadratures of the same integral, and its caps are proven from bounds.
+const PROFILE_TURN_SLACK: f64 = 1e-6;
 
 /// Default arc-length spacing of the timing table and of the feasibility check, metres.
 pub const DEFAULT_TIMING_SPACING: f64 = 0.5;
@@ -41,7 +50,7 @@ pub struct TimingSample {
     pub normal_acceleration: f64,
 }
 
-/// An arc-length interval where `|κ(s)| > u_max / v`.
+/// An arc-length interval where `|κ(s)| > u_max / v(s)`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct TightSection {
     /// Arc length where it starts, metres (the first table point over the limit).
@@ -54,22 +63,23 @@ pub struct TightSection {
     pub at: Point,
 }
 
-/// The constant-speed timing law of a curve and its feasibility for the UAV.
+/// The timing law of a curve and its feasibility for the UAV.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PathTiming {
-    /// The constant speed `v`, m/s.
+    /// The constant speed `v`, m/s (along a profile: its cruise speed).
     pub speed: f64,
     /// The turn-rate limit `u_max`, rad/s.
     pub max_turn_rate: f64,
     /// Arc length, metres.
     pub length: f64,
-    /// Flight time at `v`: `length / v`, seconds.
+    /// Flight time at `v`: `length / v`, seconds (along a profile: its duration).
     pub duration_s: f64,
-    /// The tightest curvature the UAV can fly, `u_max / v`, 1/m.
+    /// The tightest curvature the UAV can fly at `v`, `u_max / v`, 1/m (along a profile
+    /// tighter curvatures are flown slower: the check is `|κ| v(s) <= u_max`).
     pub curvature_limit: f64,
     /// The largest `|κ|` at the table points, 1/m.
     pub max_curvature: f64,
-    /// `|κ| <= u_max / v` at every table point.
+    /// `|κ| v <= u_max` at every table point.
     pub feasible: bool,
     /// Where the curve is too tight, in order.
     pub tight_sections: Vec<TightSection>,
@@ -88,15 +98,83 @@ pub fn timing_law(spline: &BSpline, speed: f64, max_turn_rate: f64, spacing: f64
 pub fn timing_of(curve: &FlightCurve, speed: f64, max_turn_rate: f64) -> PathTiming {
     let table = curve.table();
     let profile: Vec<TimingSample> = (0..table.points.len())
-        .map(|i| sample(curve, i, speed))
+        .map(|i| {
+            let s = table.s_at(i);
+            sample(
+                curve,
+                i,
+                Pace {
+                    v: speed,
+                    a: 0.0,
+                    time: s / speed,
+                },
+            )
+        })
         .collect();
+    let limit = max_turn_rate / speed;
+    let tight = |p: &TimingSample| p.curvature.abs() > limit;
+    timing_from(
+        curve,
+        profile,
+        speed,
+        max_turn_rate,
+        table.length / speed,
+        tight,
+    )
+}
+
+/// The timing law of a curve prepared once, flown along `speed` (a profile of this curve) with
+/// turn rate limit `max_turn_rate`: each table point at the profile's speed, acceleration and
+/// time there, too tight where `|κ| v(s) > u_max`.
+pub fn timing_along(curve: &FlightCurve, speed: &SpeedProfile, max_turn_rate: f64) -> PathTiming {
+    let table = curve.table();
+    let scale = speed.length() / table.length;
+    let profile: Vec<TimingSample> = (0..table.points.len())
+        .map(|i| {
+            let s = table.s_at(i) * scale;
+            let pace = Pace {
+                v: speed.speed_at(s),
+                a: speed.accel_at(s),
+                time: speed.time_at(s),
+            };
+            sample(curve, i, pace)
+        })
+        .collect();
+    let tight = |p: &TimingSample| p.turn_rate.abs() > max_turn_rate * (1.0 + PROFILE_TURN_SLACK);
+    let cruise = speed.limits().max_speed;
+    timing_from(
+        curve,
+        profile,
+        cruise,
+        max_turn_rate,
+        speed.duration(),
+        tight,
+    )
+}
+
+/// The speed, acceleration and time at one table point.
+struct Pace {
+    v: f64,
+    a: f64,
+    time: f64,
+}
+
+/// The [`PathTiming`] of the samples `profile`, too tight where `tight(sample)`.
+fn timing_from(
+    curve: &FlightCurve,
+    profile: Vec<TimingSample>,
+    speed: f64,
+    max_turn_rate: f64,
+    duration_s: f64,
+    tight: impl Fn(&TimingSample) -> bool,
+) -> PathTiming {
     let curvature_limit = max_turn_rate / speed;
-    let tight_sections = tight_sections(curve, &profile, curvature_limit);
+    let tight_sections = tight_sections(curve, &profile, tight);
     PathTiming {
         speed,
         max_turn_rate,
-        length: table.length,
-        duration_s: table.length / speed,
+        length: curve.table().length,
+        duration_s,
         curvature_limit,
         max_curvature: profile
             .iter()
@@ -108,7 +186,7 @@ pub fn timing_of(curve: &FlightCurve, speed: f64, max_turn_rate: f64) -> PathTim
     }
 }
 
-fn sample(curve: &FlightCurve, i: usize, v: f64) -> TimingSample {
+fn sample(curve: &FlightCurve, i: usize, Pace { v, a, time }: Pace) -> TimingSample {
     let table = curve.table();
     let t = table.points[i].t;
     let (_, d1, d2) = curve.jet(t);
@@ -118,23 +196,27 @@ fn sample(curve: &FlightCurve, i: usize, v: f64) -> TimingSample {
     let s = table.s_at(i);
     TimingSample {
         s,
-        time: s / v,
+        time,
         t,
         param_rate: moving.then(|| v / speed),
-        param_acceleration: moving.then(|| -v * v * d1.dot(d2) / speed.powi(4)),
+        param_acceleration: moving.then(|| a / speed - v * v * d1.dot(d2) / speed.powi(4)),
         curvature,
         turn_rate: curvature * v,
         normal_acceleration: curvature * v * v,
     }
 }
 
-/// The runs of consecutive samples over `limit`, merged into sections.
-fn tight_sections(curve: &FlightCurve, profile: &[TimingSample], limit: f64) -> Vec<TightSection> {
+/// The runs of consecutive samples that are `tight`, merged into sections.
+fn tight_sections(
+    curve: &FlightCurve,
+    profile: &[TimingSample],
+    tight: impl Fn(&TimingSample) -> bool,
+) -> Vec<TightSection> {
     let mut out: Vec<TightSection> = Vec::new();
     let mut open = false;
     for p in profile {
         let k = p.curvature.abs();
-        if k <= limit {
+        if !tight(p) {
             open = false;
             continue;
         }
@@ -232,5 +314,58 @@ mod tests {
             tight.profile.iter().all(|p| p.turn_rate > 0.0),
             "turns left"
         );
+    }
+
+    #[test]
+    fn along_a_profile_an_arc_too_tight_at_cruise_is_flown_slower_and_feasible() {
+        use crate::vehicle::VehicleKind;
+        // A 4 m arc: at 5 m/s it needs 1.25 rad/s; the multirotor's profile slows to 4 m/s.
+        let spline = arc(4.0, 2.0, 40);
+        let curve = FlightCurve::new(&spline, 0.1);
+        let v = VehicleKind::Multirotor.vehicle();
+        assert!(!timing_of(&curve, v.speed, v.max_turn_rate).feasible);
+        let p = SpeedProfile::of_pieces(
+            &spline.bezier_spans(),
+            v.speed_limits(),
+            Some(0.0),
+            Some(0.0),
+        )
+        .unwrap();
+        let tl = timing_along(&curve, &p, v.max_turn_rate);
+        assert!(tl.feasible, "{:?}", tl.tight_sections.first());
+        assert!((tl.duration_s - p.duration()).abs() < 1e-12 && tl.speed == v.speed);
+        let peak = tl
+            .profile
+            .iter()
+            .map(|q| q.turn_rate.abs())
+            .fold(0.0, f64::max);
+        assert!(
+            peak <= v.max_turn_rate * (1.0 + 1e-6) && peak > 0.9 * v.max_turn_rate,
+            "{peak}"
+        );
+        // Times are the profile's, and dt/dτ integrates to them: its central difference over
+        // time is the parameter acceleration (the profile's a included).
+        let scale = p.length() / curve.table().length;
+        let mut checked = 0;
+        for w in tl.profile.windows(3).step_by(3) {
+            assert!(w[2].time > w[0].time);
+            // Not across a change of acceleration, where d²t/dτ² jumps, nor within a metre of
+            // either end, where the speed leaves or reaches rest as sqrt(s): a difference there
+            // is coarse.
+            let near_rest = w[0].s < 1.0 || w[2].s > tl.length - 1.0;
+            if near_rest || p.accel_at(w[0].s * scale) != p.accel_at(w[2].s * scale) {
+                continue;
+            }
+            checked += 1;
+            let fd =
+                (w[2].param_rate.unwrap() - w[0].param_rate.unwrap()) / (w[2].time - w[0].time);
+            let exact = w[1].param_acceleration.unwrap();
+            assert!(
+                (fd - exact).abs() < 2e-2 * (1.0 + exact.abs()),
+                "{fd} against {exact} at s {}",
+                w[1].s
+            );
+        }
+        assert!(checked > 10, "{checked}");
     }
 }

@@ -354,6 +354,11 @@ impl SpeedProfile {
         (p.v0 * p.v0 + 2.0 * p.accel * x).max(0.0).sqrt()
     }
 
+    /// The acceleration along the path at arc length `s`, m/s² (`+a_max`, 0 or `-a_max`).
+    pub fn accel_at(&self, s: f64) -> f64 {
+        self.phase_at_arc(s).accel
+    }
+
     /// The time at which arc length `s` is reached.
     pub fn time_at(&self, s: f64) -> f64 {
         let p = self.phase_at_arc(s);
