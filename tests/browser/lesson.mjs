@@ -378,6 +378,9 @@ async function main() {
 
   await test('a found but flawed result (paper mode on Atlanta) is never plain green', async () => {
     await page.selectOption('#p-mode', 'paper');
+    // Eq. (10) as printed, one speed: a paper curve too tight for it is flown wide (a
+    // multirotor would slow for the turn instead, and fly it clean).
+    await page.selectOption('#p-vehicle', 'constant');
     let flawed = 0;
     for (let seed = 1; seed <= 12; seed++) {
       await page.fill('#p-seed', String(seed));
@@ -392,6 +395,7 @@ async function main() {
     check(flawed > 0, 'no flawed paper result on Atlanta in seeds 1 to 12 to look at');
     await page.screenshot({ path: join(SHOTS, 'bppt-lesson-flawed.png') });
     await page.selectOption('#p-mode', 'certified');
+    await page.selectOption('#p-vehicle', 'multirotor');
     await page.fill('#p-seed', '1');
   });
 
