@@ -591,6 +591,7 @@ fn the_wasm_memory_is_capped_at_one_gibibyte() {
         .map_err(JsValue::from)
         .unwrap();
     assert_eq!(get(&result, "status").as_string().unwrap(), "found");
+}
 
 #[wasm_bindgen_test]
 fn the_vehicle_presets_are_the_cli_kinds_and_each_plans_as_its_request() {
