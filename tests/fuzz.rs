@@ -585,3 +585,213 @@ fn fuzz_huge_counts_in_small_files() {
         panic!("fuzz huge counts: {e}");
     }
 }
+
+/// A file of one of issue 30's classes, written into a scratch folder at test time, and the
+/// `bppt` command that reads it (`FILE` stands for its path).
+#[derive(Clone, Debug)]
+struct HostileFile {
+    name: &'static str,
+    bytes: Vec<u8>,
+    args: Vec<&'static str>,
+}
+
+/// The CRC of PNG chunks (ISO 3309), for a header rewritten to claim another size.
+fn png_crc(bytes: &[u8]) -> u32 {
+    let mut c = !0u32;
+    for &b in bytes {
+        c ^= u32::from(b);
+        for _ in 0..8 {
+            c = if c & 1 == 1 {
+                0xEDB8_8320 ^ (c >> 1)
+            } else {
+                c >> 1
+            };
+        }
+    }
+    !c
+}
+
+/// A cell of a `side x side` grid is blocked: a checkerboard, isolated dots (every other
+/// row and column), or a checkerboard in patches of random blocks.
+fn blocked(pattern: u8, seed: u64, side: usize, i: usize) -> bool {
+    let (r, c) = (i / side, i % side);
+    match pattern {
+        0 => (r + c) % 2 == 1,
+        1 => r % 2 == 1 && c % 2 == 1,
+        _ => {
+            let block = ((r / 64) * 97 + (c / 64) * 31) as u64 ^ seed;
+            block.is_multiple_of(3) && (r + c) % 2 == 1
+        }
+    }
+}
+
+fn hostile_file() -> impl Strategy<Value = HostileFile> {
+    let png = (200usize..1600, 0u8..3, any::<u64>()).prop_map(|(side, pattern, seed)| {
+        let px: Vec<u8> = (0..side * side)
+            .map(|i| {
+                if blocked(pattern, seed, side, i) {
+                    0
+                } else {
+                    255
+                }
+            })
+            .collect();
+        HostileFile {
+            name: "grid.png",
+            bytes: encode_gray_png(side as u32, side as u32, &px).unwrap(),
+            args: vec!["import", "FILE", "-o", "OUT"],
+        }
+    });
+    let grid =
+        (200usize..1600, 0u8..3, any::<u64>(), -2i64..3).prop_map(|(side, pattern, seed, lie)| {
+            let rows: String = (0..side)
+                .map(|r| {
+                    (0..side)
+                        .map(|c| {
+                            if blocked(pattern, seed, side, r * side + c) {
+                                '@'
+                            } else {
+                                '.'
+                            }
+                        })
+                        .collect::<String>()
+                        + "\n"
+                })
+                .collect();
+            // The header may claim a row or two more or fewer than there are.
+            let height = (side as i64 + lie).max(1);
+            HostileFile {
+                name: "grid.map",
+                bytes: format!("type octile\nheight {height}\nwidth {side}\nmap\n{rows}")
+                    .into_bytes(),
+                args: vec!["import", "FILE", "-o", "OUT"],
+            }
+        });
+    let labels = (
+        prop_oneof![Just(1usize), Just(1_000), Just(100_000), Just(1_000_000)],
+        1usize..400,
+        any::<bool>(),
+    )
+        .prop_map(|(len, parts, cells)| {
+            let squares: Vec<String> = (0..parts)
+                .map(|i| {
+                    let (x, y) = (
+                        24.94 + (i % 20) as f64 * 1e-4,
+                        60.17 + (i / 20) as f64 * 1e-4,
+                    );
+                    let (x1, y1) = (x + 5e-5, y + 5e-5);
+                    format!("[[[{x}, {y}], [{x1}, {y}], [{x1}, {y1}], [{x}, {y1}], [{x}, {y}]]]")
+                })
+                .collect();
+            HostileFile {
+                name: "labels.geojson",
+                bytes: format!(
+                    r#"{{"type": "Feature", "properties": {{"name": "{}"}}, "geometry": {{"type": "MultiPolygon", "coordinates": [{}]}}}}"#,
+                    "n".repeat(len),
+                    squares.join(", ")
+                )
+                .into_bytes(),
+                args: if cells {
+                    vec!["import", "FILE", "--cover", "cells", "-o", "OUT"]
+                } else {
+                    vec!["import", "FILE", "-o", "OUT"]
+                },
+            }
+        });
+    let claims = (1u32..2_000_000_000, 1u32..2_000_000_000).prop_map(|(w, h)| {
+        // A real 8 x 8 PNG whose header is rewritten to claim w x h pixels.
+        let mut bytes = encode_gray_png(8, 8, &[255; 64]).unwrap();
+        bytes[16..20].copy_from_slice(&w.to_be_bytes());
+        bytes[20..24].copy_from_slice(&h.to_be_bytes());
+        let crc = png_crc(&bytes[12..29]);
+        bytes[29..33].copy_from_slice(&crc.to_be_bytes());
+        HostileFile {
+            name: "claims.png",
+            bytes,
+            args: vec!["import", "FILE", "-o", "OUT"],
+        }
+    });
+    let count = (0usize..3).prop_map(|extra| {
+        // Just over (or at) the obstacle limit, in a map file of about 26 MB.
+        let n = bppt::limits::MAX_OBSTACLES - 1 + extra;
+        let mut text = String::from(
+            r#"{"version":1,"width":1000,"height":1000,"start":[1,1],"goal":[999,999],"obstacles":["#,
+        );
+        text.push_str(&vec![r#"{"x":5,"y":5,"w":1,"h":1}"#; n].join(","));
+        text.push_str("]}");
+        HostileFile {
+            name: "count.json",
+            bytes: text.into_bytes(),
+            args: vec!["plan", "FILE", "--samples", "10"],
+        }
+    });
+    prop_oneof![3 => png, 3 => grid, 3 => labels, 2 => claims, 1 => count]
+}
+
+/// Issue 30's classes as files, through the `bppt` command: each answers (exit 0) or refuses
+/// with one line (exit 2) within 20 s, never panics (101) or aborts (134).
+#[test]
+fn fuzz_hostile_files_through_the_cli() {
+    let mut runner = runner();
+    let config = Config {
+        cases: (cases() / 20).max(6),
+        ..runner.config().clone()
+    };
+    runner = TestRunner::new_with_rng(config, runner.new_rng());
+    let dir = std::env::temp_dir().join(format!("bppt-fuzz-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let count = std::cell::Cell::new(0u64);
+    let result = runner.run(&hostile_file(), |f| {
+        count.set(count.get() + 1);
+        let path = dir.join(f.name);
+        let out = dir.join("out.json");
+        std::fs::write(&path, &f.bytes).unwrap();
+        let args: Vec<&str> = f
+            .args
+            .iter()
+            .map(|&a| match a {
+                "FILE" => path.to_str().unwrap(),
+                "OUT" => out.to_str().unwrap(),
+                a => a,
+            })
+            .collect();
+        let started = std::time::Instant::now();
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_bppt"))
+            .args(&args)
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut stderr = child.stderr.take().unwrap();
+        let reader = std::thread::spawn(move || {
+            let mut s = String::new();
+            let _ = std::io::Read::read_to_string(&mut stderr, &mut s);
+            s
+        });
+        let status = loop {
+            if let Some(st) = child.try_wait().unwrap() {
+                break st;
+            }
+            if started.elapsed().as_secs() >= 20 {
+                let _ = child.kill();
+                let _ = child.wait();
+                panic!("{args:?} ({} bytes) ran past 20 s", f.bytes.len());
+            }
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        };
+        let err = reader.join().unwrap();
+        let code = status.code().unwrap_or(-1);
+
+        prop_assert!(code == 0 || code == 2, "{:?}: exit {}: {}", args, code, err);
+        if code == 2 {
+            prop_assert_eq!(err.trim_end().lines().count(), 1, "{:?}: {}", args, err);
+        }
+        Ok(())
+    });
+    eprintln!("fuzz hostile files through the CLI: {} files", count.get());
+    let _ = std::fs::remove_dir_all(&dir);
+    if let Err(e) = result {
+        panic!("fuzz hostile files through the CLI: {e}");
+    }
+}

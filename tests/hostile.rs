@@ -889,6 +889,27 @@ fn issue30_outputs_that_are_special_files_are_refused() {
     assert!(std::fs::read_to_string(&old).unwrap().contains("<svg"));
 }
 
+/// Issue 30, found by `tests/fuzz.rs`: obstacles stacked on one spot (30,000 copies of one
+/// building, a 780 kB map) took the certified mode 22 s in the release build, each of their
+/// 120,000 corners checked against all of the others; stacked corners are one position now.
+#[test]
+fn issue30_stacked_obstacles_plan_quickly() {
+    let dir = temp_dir("i30-stacked");
+    let one = r#"{"x": 5, "y": 5, "w": 1, "h": 1}"#;
+    let map = write(
+        &dir,
+        "m.json",
+        map_json(1000.0, 1000.0, &vec![one; 30_000].join(",")),
+    );
+    let (code, out, err) = bppt_within(&["plan", s(&map), "--samples", "10", "--json"], 20);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["status"], "found", "{out}");
+    // The curve keeps its distance from the stack, proven and measured the same.
+    let kept = v["stats"]["clearance_kept"].as_f64().unwrap();
+    assert!(kept > 0.0 && kept < 1000.0, "{kept}");
+}
+
 /// Issue 30, work without a bound: options that asked for a billion images, a million
 /// threads or an OMPL run of 10^9 seconds were taken.
 #[test]

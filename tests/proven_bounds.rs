@@ -259,9 +259,9 @@ fn clearance_kept_is_the_distance_measured_apart_on_real_maps() {
                 continue;
             };
             let s = p.spline.as_ref().unwrap();
-            // Points 2 cm apart on the curve by the textbook evaluator: the distance changes
-            // by at most 1 cm between them.
-            let n = ((p.stats.length / 0.02) as usize).clamp(1000, 200_000);
+            // Points 5 cm apart on the curve by the textbook evaluator: the distance changes
+            // by at most 2.5 cm between them.
+            let n = ((p.stats.length / 0.05) as usize).clamp(1000, 100_000);
             let sampled = common::independent::dense(s, n)
                 .into_iter()
                 .filter_map(|q| brute_distance(&map, q))

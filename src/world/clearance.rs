@@ -18,10 +18,15 @@ pub const CLEARANCE_TOLERANCE: f64 = 1e-3;
 /// Deepest halving of one span (a piece of 2^-40 of a span is far below the tolerance).
 const MAX_DEPTH: u32 = 40;
 
+/// Most obstacle visits of the search before it cuts no piece further (a fraction of a
+/// second): past it the answer is still a lower bound, only no longer within the tolerance.
+/// Only obstacles stacked on one spot (a million copies of one building) reach it.
+const MAX_VISITS: u64 = 20_000_000;
+
 /// The least distance from the curve whose Bézier spans are `spans` to the footprints of
 /// the obstacles that block the flight altitude (the footprints themselves, not grown by the
-/// map's clearance): a proven lower bound within `tolerance` of it. `None` without spans or
-/// without such obstacles.
+/// map's clearance): a proven lower bound within `tolerance` of it (looser only on maps that
+/// take the search past [`MAX_VISITS`]). `None` without spans or without such obstacles.
 pub fn least_clearance(spans: &[BezierSpan], world: &World, tolerance: f64) -> Option<f64> {
     if world.obstacles().is_empty() {
         return None;
@@ -32,6 +37,7 @@ pub fn least_clearance(spans: &[BezierSpan], world: &World, tolerance: f64) -> O
         tolerance,
         upper: nearest(world, first),
         lower: f64::INFINITY,
+        visits: 0,
     };
     for b in spans {
         search.descend(b, 0);
@@ -52,12 +58,12 @@ fn nearest(world: &World, p: Point) -> f64 {
     let at = Rect::from_points(p, p);
     let mut r = side / 256.0;
     loop {
-        let d = world.least_distance_near(at, r, |o| o.distance_to_point(p));
+        let d = world.least_distance_near(at, r, |o, _| o.distance_to_point(p));
         if d < r || r > 4.0 * side {
             return if d < r {
                 d
             } else {
-                world.least_distance_near(at, f64::INFINITY, |o| o.distance_to_point(p))
+                world.least_distance_near(at, f64::INFINITY, |o, _| o.distance_to_point(p))
             };
         }
         r *= 2.0;
@@ -71,6 +77,8 @@ struct Search<'a> {
     upper: f64,
     /// The least lower bound of the pieces left so far.
     lower: f64,
+    /// Obstacles visited so far.
+    visits: u64,
 }
 
 impl Search<'_> {
@@ -83,12 +91,23 @@ impl Search<'_> {
             .iter()
             .map(|p| p.distance_to_segment(a, b))
             .fold(0.0, f64::max);
-        let piece_lower = self.world.least_distance_near(bounds, self.upper, |o| {
-            o.distance_to_rect(bounds)
-                .max(o.distance_to_segment(a, b) - bulge)
-        });
+        let mut visits = 0;
+        let piece_lower = self
+            .world
+            .least_distance_near(bounds, self.upper, |o, least| {
+                visits += 1;
+                // The box's distance is cheap; the chord's only matters when it could be less.
+                let boxed = o.distance_to_rect(bounds);
+                if boxed >= least {
+                    boxed
+                } else {
+                    boxed.max(o.distance_to_segment(a, b) - bulge)
+                }
+            });
+        self.visits += visits;
         let small = bounds.width().max(bounds.height()) <= 0.5 * self.tolerance;
-        if piece_lower >= self.upper - self.tolerance || small || depth >= MAX_DEPTH {
+        let spent = self.visits >= MAX_VISITS;
+        if piece_lower >= self.upper - self.tolerance || small || spent || depth >= MAX_DEPTH {
             self.lower = self.lower.min(piece_lower);
             return;
         }
@@ -96,7 +115,7 @@ impl Search<'_> {
         let at = Rect::from_points(mid, mid);
         self.upper = self
             .world
-            .least_distance_near(at, self.upper, |o| o.distance_to_point(mid));
+            .least_distance_near(at, self.upper, |o, _| o.distance_to_point(mid));
         let (left, right) = split(piece, 0.5);
         self.descend(&left, depth + 1);
         self.descend(&right, depth + 1);

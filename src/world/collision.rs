@@ -253,20 +253,22 @@ impl World {
     }
 
     /// The least distance from `bounds` to an obstacle footprint that blocks the flight
-    /// altitude, by `distance` (a lower bound of the true one, as the caller needs), among
-    /// the footprints within `cap` of `bounds`; `cap` itself (or more) when none is. Only
-    /// the grid cells within `cap` are visited: the caller grows `cap` when it needs more.
+    /// altitude, by `distance(footprint, least so far)` (a lower bound of the true one, as
+    /// the caller needs; it may answer any value at least the least so far when it can tell
+    /// the footprint is no nearer, and skip the rest of its work), among the footprints
+    /// within `cap` of `bounds`; `cap` itself (or more) when none is. Only the grid cells
+    /// within `cap` are visited: the caller grows `cap` when it needs more.
     pub fn least_distance_near(
         &self,
         bounds: Rect,
         cap: f64,
-        mut distance: impl FnMut(Rect) -> f64,
+        mut distance: impl FnMut(Rect, f64) -> f64,
     ) -> f64 {
         let mut best = cap;
         let near = bounds.inflate(cap);
         // A footprint within `cap` of `bounds` meets `near`, so the cells meeting `near` list it.
         self.candidates_near(near, |i| {
-            best = best.min(distance(self.rects[i]));
+            best = best.min(distance(self.rects[i], best));
             true
         });
         best

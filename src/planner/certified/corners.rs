@@ -6,6 +6,7 @@
 //! one a new index would give. [`crate::Planner::prepare`] builds them with the obstacle index.
 
 use crate::geometry::point::Point;
+use crate::planner::certified::reach::CORNER_OFFSET;
 use crate::planner::neighbours::PointGrid;
 use crate::world::collision::World;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -36,7 +37,9 @@ impl CornerIndex {
     /// The index of `corners` (those clear in `world`), its buckets sized for them and about
     /// `positions` more points.
     pub fn new(world: &World, corners: Vec<Point>, positions: usize) -> CornerIndex {
-        let clear: Vec<Point> = corners
+        // Made distinct first: each corner's check scans the obstacles near it, which for
+        // stacked obstacles are all of them.
+        let clear: Vec<Point> = distinct(corners)
             .into_iter()
             .filter(|&p| world.point_free(p))
             .collect();
@@ -62,6 +65,34 @@ impl CornerIndex {
             PointGrid::with_loose(nodes, self.world.area(), 2)
         }
     }
+}
+
+/// Corners in one square of this side (metres) are one roadmap position: obstacles stacked
+/// on one spot (30,000 copies of one building, a 780 kB map, took 22 s to plan) give one
+/// corner there, not thousands in one bucket, each searched against all the others.
+const CORNER_CELL: f64 = CORNER_OFFSET / 2.0;
+
+/// `points` less those in a [`CORNER_CELL`] square that an earlier point holds, in order.
+fn distinct(points: Vec<Point>) -> Vec<Point> {
+    let cell = |v: f64| (v / CORNER_CELL).floor() as i64;
+    let mut keyed: Vec<(i64, i64, usize)> = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (cell(p.x), cell(p.y), i))
+        .collect();
+    // Sorted by square, then by position in `points`: the first of each square is kept.
+    keyed.sort_unstable();
+    let mut keep = vec![false; points.len()];
+    for (j, k) in keyed.iter().enumerate() {
+        if j == 0 || (keyed[j - 1].0, keyed[j - 1].1) != (k.0, k.1) {
+            keep[k.2] = true;
+        }
+    }
+    points
+        .into_iter()
+        .zip(keep)
+        .filter_map(|(p, k)| k.then_some(p))
+        .collect()
 }
 
 /// The kept corner indices of a [`crate::Planner`].
