@@ -242,6 +242,7 @@ async function main() {
     check(await settled(page) === 'found', 'the default plan is not found');
     check(/Flyable by this vehicle\s*yes/.test(await page.textContent('#stats')), `the default plan is not flyable: ${await page.textContent('#stats')}`);
     check(/radius ≥ 5\.0 m/.test(await page.textContent('#stats')), 'the curvature bound is not shown as a 5 m turn radius');
+    check(/Clearance kept\s*[0-9.]+ m from the nearest building/.test(await page.textContent('#stats')), 'the clearance the curve keeps is not shown');
   });
 
   await test('every collection map is found and flyable with the page defaults (certified, 5 m/s, 1 rad/s)', async () => {

@@ -188,11 +188,13 @@ function implementationRows(result, request, flight, found) {
   ];
   if (request.mode === 'certified') {
     rows.push(['Roadmap positions', count(s.roadmap_nodes)], ['Roadmap edges tested', count(s.roadmap_edges)],
-      ['Densification rounds', s.densify_rounds ?? 0], ['Sharp corners', s.sharp_corners], ['Margin kept', `${fmt(s.margin_used, 2)} m`],
+      ['Densification rounds', s.densify_rounds ?? 0], ['Sharp corners', s.sharp_corners], ['Margin asked of the search', `${fmt(s.margin_used, 2)} m`],
       ['Heading search', s.heading_expansions > 0 ? `${count(s.heading_expansions)} poses (the roadmap's corners could not be turned)` : 'not needed'],
       ['Curvature bound u / v', `${fmt(s.curvature_bound, 4)} 1/m`]);
   }
   if (found) rows.push(['Max curvature', `${fmt(s.max_curvature, 4)} 1/m`]);
+  // The least distance the curve keeps from a building, proven (never above the truth).
+  if (found && Number.isFinite(s.clearance_kept)) rows.push(['Clearance kept', `${fmt(s.clearance_kept, 2)} m from the nearest building`]);
   if (flight?.kind === 'trajectory') rows.push(['Turn rate used / limit', `${fmt(flight.maxTurnRateUsed, 2)} / ${fmt(flight.turnRateLimit, 2)} rad/s`]);
   return rows;
 }
