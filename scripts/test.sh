@@ -2,8 +2,9 @@
 # Sets up what is missing and runs every check: format and lints (`cargo fmt --check`,
 # `cargo clippy`), native tests (`cargo test`), the exported missions in real ground-station
 # parsers (`scripts/test-missions.sh`), the wasm API in Node
-# (`wasm-pack test --node -- --test wasm`), the page in headless Chromium and the npm package
-# (`scripts/test-npm.sh`).
+# (`wasm-pack test --node -- --test wasm`), the page and the <bppt-planner> element in headless
+# Chromium, the npm package (`scripts/test-npm.sh`) and the Python package
+# (`scripts/test-python.sh`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
@@ -29,4 +30,6 @@ fi
 # After the browser tests, which built www/pkg: the package reuses that build.
 echo "[test] npm package: Node, tsc --strict, Chromium (scripts/test-npm.sh)"
 bash scripts/test-npm.sh
+echo "[test] Python package: the wheel built and installed into target/python-venv, pytest (scripts/test-python.sh)"
+bash scripts/test-python.sh
 echo "[test] all passed"
