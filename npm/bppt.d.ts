@@ -363,8 +363,14 @@ export interface ExportOptions {
   spacing?: number;
   /** Waypoints as few as keep every chord within so many metres of the curve. */
   tolerance?: number;
+  /** The vehicle's limits (as a plan request's; the default multirotor's where left out): the
+   *  mission commands each leg at the speed its profile allows. */
   speed?: number;
   max_turn_rate?: number;
+  min_speed?: number;
+  max_accel?: number;
+  max_lateral_accel?: number;
+  /** The airframe the mission is for. */
   vehicle?: 'multirotor' | 'fixed_wing';
   end?: 'land' | 'rtl' | 'loiter';
   yaw?: 'unchanged' | 'heading';

@@ -107,6 +107,9 @@ test('another vehicle plans as the native CLI\'s, and a curve too tight says so 
   assertSamePlan(t, nativePlan('paper-area-1.json', targs));
   assert.equal(t.status, 'not_flyable');
   assert.ok(t.stats.flyable_speed > 0 && t.stats.flyable_speed < 40 && t.reason.includes('not flyable'));
+  // The fixed wing's mission: its five limits are export options too.
+  const csv = bppt.exportPath(mapText('paper-area-2.json'), r.spline, 'csv', { ...fixed, vehicle: 'fixed_wing' });
+  assert.ok(csv.text.split('\n').length > 10, csv.text.slice(0, 200));
   // The eq. (8) flight of another speed: a constant-speed flight with speed and height columns.
   const f8 = keep('Flight', bppt.fly(r.spline, mapText('paper-area-2.json'), { model: 'eq8', speed: 10 }));
   assert.equal(f8.columns, 7);

@@ -15,6 +15,7 @@ const map: BpptMap = {
 const r: PlanResult = plan(map, { mode: 'certified', seed: 7, speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 5.7, end_speed: null });
 const fixedWing: Vehicle = { speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 5.7 };
 plan(map, { ...fixedWing, seed: 2 });
+if (r.spline) exportPath(map, r.spline, 'csv', { ...fixedWing, vehicle: 'fixed_wing' });
 const flightTime: number | undefined = r.stats.flight_time_s;
 const clearance: number | null = r.stats.clearance_kept;
 const slowBecause: Cap | undefined = r.profile?.slow_sections[0]?.why;
