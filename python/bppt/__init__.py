@@ -115,8 +115,8 @@ def plan(map: MapLike, **request: Any) -> dict[str, Any]:
 
 def fly(spline: Mapping[str, Any], map: MapLike, **flight: Any) -> dict[str, Any]:
     """Flies ``spline`` over ``map``'s buildings with the UAV model of eq. (8), (9) or (10)
-    (``model="eq10"``, the default; ``speed``, ``max_turn_rate``, ``dt``, ...). A flight of the
-    last plan's curve at that plan's cruise speed follows its speed profile.
+    (``model="eq10"``, the default; ``speed``, ``max_turn_rate``, ``dt``, ...). A flight of one
+    of the last 16 plans' curves at its plan's cruise speed follows that plan's speed profile.
 
     Returns the flight with ``trajectory`` as an array of rows ``[t, x, y, psi, u]`` (then
     ``v, h`` for eq. (8) and a profiled flight), ``columns`` naming them, and

@@ -19,17 +19,22 @@ create_exception!(
 );
 
 /// The planner, which keeps the last map's obstacle index (its plans are a fresh one's), and
-/// the last plan's curve and speed profile: a flight of that curve at that plan's cruise
-/// speed follows the profile, as the wasm core's does.
+/// the last plans' curves and speed profiles: a flight of one of those curves at its plan's
+/// cruise speed follows its profile (the wasm core keeps only the last; a notebook plans
+/// several vehicles, then flies each).
 struct State {
     planner: Planner,
-    last_profile: Option<LastProfile>,
+    last_profiles: std::collections::VecDeque<LastProfile>,
     /// The last map read and its text: a notebook plans many seeds on one city, whose text
     /// is then read once (Helsinki's 5,105 rectangles: most of a plan's time).
     last_map: Option<(String, Map)>,
 }
 
-/// The last plan's curve, as a flight request will bring it back, and its profile.
+/// Plans whose profile a flight may follow (a few MB at most: a profile holds at most
+/// 65,536 stretches).
+const KEPT_PROFILES: usize = 16;
+
+/// A plan's curve, as a flight request will bring it back, and its profile.
 struct LastProfile {
     /// The curve read back from the JSON it was returned as: serde_json's float parser (not
     /// correctly rounded, as `float_roundtrip` would make it) may read a printed coordinate
@@ -43,7 +48,7 @@ struct LastProfile {
 static STATE: LazyLock<Mutex<State>> = LazyLock::new(|| {
     Mutex::new(State {
         planner: Planner::default(),
-        last_profile: None,
+        last_profiles: std::collections::VecDeque::new(),
         last_map: None,
     })
 });
@@ -109,14 +114,16 @@ fn plan(map: &str, request: &str) -> PyResult<String> {
     let result = st.planner.plan(&map, &request).map_err(err)?;
     let plan_ms = started.elapsed().as_secs_f64() * 1e3;
     let text = to_json(&result.report(plan_ms))?;
-    st.last_profile = match (&result.spline, &result.profile) {
-        (Some(curve), Some(profile)) => Some(LastProfile {
+    if let (Some(curve), Some(profile)) = (&result.spline, &result.profile) {
+        if st.last_profiles.len() == KEPT_PROFILES {
+            st.last_profiles.pop_front();
+        }
+        st.last_profiles.push_back(LastProfile {
             read_back: read_spline(&to_json(curve)?)?,
             curve: curve.clone(),
             profile: profile.clone(),
-        }),
-        _ => None,
-    };
+        });
+    }
     Ok(text)
 }
 
@@ -130,9 +137,10 @@ fn fly(spline: &str, map: &str, request: &str) -> PyResult<String> {
     let map = read_map(&mut st, map)?;
     let request: FlightRequest = read_options(request, "flight")?;
     let last = st
-        .last_profile
-        .as_ref()
-        .filter(|l| l.read_back == s && l.profile.limits().max_speed == request.speed)
+        .last_profiles
+        .iter()
+        .rev()
+        .find(|l| l.read_back == s && l.profile.limits().max_speed == request.speed)
         .map(|l| (l.curve.clone(), l.profile.clone()));
     let (s, profile) = match last {
         Some((curve, profile)) => (curve, Some(profile)),

@@ -121,6 +121,7 @@ def test_curve_points_is_de_boor_on_a_closed_form():
 def test_fly_follows_the_profile_and_returns_the_trajectory_as_an_array():
     path = MAPS / "paper-area-2.json"
     r = bppt.plan(path, seed=7)
+    bppt.plan(path, seed=7, vehicle="fixed-wing")   # another plan between: r's profile is kept
     f = bppt.fly(r["spline"], path, speed=5)
     assert f["trajectory"].shape[1] == len(f["columns"]) == 7
     assert f["reached_goal"] and f["collision_free"]
