@@ -6,11 +6,12 @@
 //! one a new index would give. [`crate::Planner::prepare`] builds them with the obstacle index.
 
 use crate::geometry::point::Point;
+use crate::planner::certified::parts::Parts;
 use crate::planner::certified::reach::CORNER_OFFSET;
 use crate::planner::neighbours::PointGrid;
 use crate::world::collision::World;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Most corner indices kept: one per margin the search tries, and a few more for other
 /// vehicles.
@@ -31,6 +32,8 @@ pub struct CornerIndex {
     pub grid: PointGrid,
     /// How many points (corners and a plan's positions) its buckets were sized for.
     sized_for: usize,
+    /// The connected parts of the margin's free area, built when a search first needs them.
+    parts: OnceLock<Option<Parts>>,
 }
 
 impl CornerIndex {
@@ -48,7 +51,19 @@ impl CornerIndex {
             world: world.clone(),
             grid: PointGrid::sized_for(clear, world.area(), 0, sized_for),
             sized_for,
+            parts: OnceLock::new(),
         }
+    }
+
+    /// The connected parts of the margin's free area ([`Parts`]), built on the first call
+    /// (`None`: the map's grid of edges is too large for them).
+    pub fn parts(&self) -> Option<&Parts> {
+        self.parts.get_or_init(|| Parts::new(&self.world)).as_ref()
+    }
+
+    /// [`CornerIndex::parts`] if an earlier search built them, without building them.
+    pub fn parts_built(&self) -> Option<&Parts> {
+        self.parts.get().and_then(Option::as_ref)
     }
 
     /// The roadmap of a plan: `front` (the plan's start, goal and free positions, the first

@@ -62,9 +62,15 @@ impl<'w> EdgeTests<'w> {
             return false;
         }
         let len = end.distance(other);
-        let reach = 2.0 * self.margin;
+        let reach = end_reach(self.margin);
         len <= reach || self.wide.segment_free(end.lerp(other, reach / len), other)
     }
+}
+
+/// How far from the start or the goal an edge of a search keeping `margin` may come nearer
+/// the buildings than the margin ([`EdgeTests::end_edge_free`]), metres.
+pub(super) fn end_reach(margin: f64) -> f64 {
+    2.0 * margin
 }
 
 /// [`shortcut`] of a path from the start to the goal, every new edge tested by `tests`.

@@ -8,6 +8,7 @@ pub mod corners;
 pub mod edges;
 pub mod fit;
 pub mod heading;
+pub mod parts;
 pub mod reach;
 pub mod roadmap;
 pub mod search;

@@ -1,0 +1,262 @@
+//! The connected parts of one margin's free area, so that a margin whose world walls the goal
+//! off from the start is given up in microseconds, not after a roadmap search that closes
+//! every position it reaches (5 to 25 ms on the Moving AI city lines whose streets are
+//! narrower than the margin: issue 32's tail).
+//!
+//! The grid is that of [`crate::planner::certified::walled_off`] (its lines the blocked
+//! rectangles' own edges, so each rectangle is a union of whole cells), over rectangles that
+//! lie inside the margin world's blocked area: each obstacle grown by the clearance along `x`
+//! and, separately, along `y` (the rounded corners left out). The blocked area so taken is
+//! smaller than the world's, so two points joined in the world are joined on the grid: parts
+//! apart on the grid are apart in the world.
+
+use crate::geometry::point::Point;
+use crate::geometry::rect::Rect;
+use crate::world::collision::World;
+
+/// Most cells of a grid (4 bytes each); a map with more distinct edges gets no parts.
+const MAX_CELLS: usize = 1 << 21;
+
+/// A cell inside a blocked rectangle.
+const BLOCKED: u32 = 0;
+
+/// The free cells of a margin's world, each labelled with its connected part (from 1).
+#[derive(Debug)]
+pub struct Parts {
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    label: Vec<u32>,
+}
+
+impl Parts {
+    /// The parts of `world`'s free area (its obstacles at its clearance); `None` where the grid
+    /// would have more than [`MAX_CELLS`] cells.
+    pub fn new(world: &World) -> Option<Parts> {
+        let area = world.area();
+        let blocked = inner_blocked(world);
+        let xs = lines(blocked.iter().flat_map(|r| [r.x0, r.x1]), area.x0, area.x1);
+        let ys = lines(blocked.iter().flat_map(|r| [r.y0, r.y1]), area.y0, area.y1);
+        let (nx, ny) = (xs.len() - 1, ys.len() - 1);
+        if nx == 0 || ny == 0 || nx.saturating_mul(ny) > MAX_CELLS {
+            return None;
+        }
+        let at = |v: &[f64], e: f64| v.partition_point(|&l| l < e);
+        // Free cells hold `u32::MAX` until labelled.
+        let mut label = vec![u32::MAX; nx * ny];
+        for r in &blocked {
+            let (i0, i1) = (at(&xs, r.x0), at(&xs, r.x1));
+            let (j0, j1) = (at(&ys, r.y0), at(&ys, r.y1));
+            for j in j0..j1 {
+                label[j * nx + i0..j * nx + i1.max(i0)].fill(BLOCKED);
+            }
+        }
+        let mut next = 1;
+        let mut stack = Vec::new();
+        for first in 0..label.len() {
+            if label[first] != u32::MAX {
+                continue;
+            }
+            label[first] = next;
+            stack.push(first);
+            while let Some(c) = stack.pop() {
+                let (i, j) = (c % nx, c / nx);
+                let sides = [
+                    (i > 0).then(|| c - 1),
+                    (i + 1 < nx).then(|| c + 1),
+                    (j > 0).then(|| c - nx),
+                    (j + 1 < ny).then(|| c + nx),
+                ];
+                for n in sides.into_iter().flatten() {
+                    if label[n] == u32::MAX {
+                        label[n] = next;
+                        stack.push(n);
+                    }
+                }
+            }
+            next += 1;
+        }
+        Some(Parts { xs, ys, label })
+    }
+
+    /// Whether no path through the free area joins a point within `reach` of `start` (along
+    /// either axis) to a point within `reach` of `goal`: no free cell touching the first square
+    /// shares a part with a free cell touching the second.
+    pub fn apart(&self, start: Point, goal: Point, reach: f64) -> bool {
+        let near_start = self.labels_near(start, reach);
+        let near_goal = self.labels_near(goal, reach);
+        !near_start.iter().any(|l| near_goal.contains(l))
+    }
+
+    /// The parts of the free cells whose closures meet the square of half-side `reach` round
+    /// `p` (each once).
+    fn labels_near(&self, p: Point, reach: f64) -> Vec<u32> {
+        let (nx, ny) = (self.xs.len() - 1, self.ys.len() - 1);
+        // Cell `i` spans `[xs[i], xs[i + 1]]`: it meets `[lo, hi]` when `xs[i] <= hi` and
+        // `xs[i + 1] >= lo`.
+        let span = |v: &[f64], n: usize, lo: f64, hi: f64| {
+            let first = v.partition_point(|&l| l < lo).saturating_sub(1).min(n - 1);
+            let last = v.partition_point(|&l| l <= hi).saturating_sub(1).min(n - 1);
+            first..=last.max(first)
+        };
+        let mut out = Vec::new();
+        for j in span(&self.ys, ny, p.y - reach, p.y + reach) {
+            for i in span(&self.xs, nx, p.x - reach, p.x + reach) {
+                let l = self.label[j * nx + i];
+                if l != BLOCKED && !out.contains(&l) {
+                    out.push(l);
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Rectangles inside `world`'s blocked area, clamped to the area: each obstacle bare, or
+/// grown by the clearance `c` along `x` and along `y` (every point of them within `c` of the
+/// obstacle as [`Rect::within`] computes it, so within its blocked area).
+fn inner_blocked(world: &World) -> Vec<Rect> {
+    let c = world.clearance();
+    let area = world.area();
+    let clamp = |r: Rect| {
+        let r = Rect {
+            x0: r.x0.max(area.x0),
+            y0: r.y0.max(area.y0),
+            x1: r.x1.min(area.x1),
+            y1: r.y1.min(area.y1),
+        };
+        (r.x0 < r.x1 && r.y0 < r.y1).then_some(r)
+    };
+    let mut out = Vec::with_capacity(world.obstacles().len() * 2);
+    for &r in world.obstacles() {
+        if c <= 0.0 {
+            out.extend(clamp(r));
+            continue;
+        }
+        let (x0, x1) = (grown_below(r.x0, c), grown_above(r.x1, c));
+        let (y0, y1) = (grown_below(r.y0, c), grown_above(r.y1, c));
+        out.extend(clamp(Rect { x0, x1, ..r }));
+        out.extend(clamp(Rect { y0, y1, ..r }));
+    }
+    out
+}
+
+/// The least `v` with `edge - v <= c` as computed (at most `c` below `edge`).
+fn grown_below(edge: f64, c: f64) -> f64 {
+    let mut v = edge - c;
+    while edge - v > c {
+        v = v.next_up();
+    }
+    v
+}
+
+/// The largest `v` with `v - edge <= c` as computed (at most `c` above `edge`).
+fn grown_above(edge: f64, c: f64) -> f64 {
+    let mut v = edge + c;
+    while v - edge > c {
+        v = v.next_down();
+    }
+    v
+}
+
+/// The grid's lines along one axis: the edges and `lo` and `hi`, sorted, each once.
+fn lines(edges: impl Iterator<Item = f64>, lo: f64, hi: f64) -> Vec<f64> {
+    let mut v: Vec<f64> = edges.chain([lo, hi]).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::map::{Map, Obstacle};
+    use rand::{RngExt, SeedableRng};
+
+    #[test]
+    fn a_street_narrower_than_twice_the_clearance_parts_the_two_sides() {
+        // Two blocks across the map 2 m apart, the street between them the only way: a world
+        // keeping 1 m closes it, one keeping 0.9 m does not.
+        let mut m = Map::new(60.0, 40.0, Point::new(5.0, 20.0), Point::new(55.0, 20.0));
+        m.obstacles.push(Obstacle::new(20.0, 0.0, 20.0, 19.0));
+        m.obstacles.push(Obstacle::new(20.0, 21.0, 20.0, 19.0));
+        let world = World::new(&m);
+        let parts = |c: f64| Parts::new(&world.grown(c)).unwrap();
+        assert!(parts(1.0).apart(m.start, m.goal, 0.0));
+        assert!(!parts(0.9).apart(m.start, m.goal, 0.0));
+        // A point in the closed street whose square reaches both sides joins them; one whose
+        // square meets no free cell is joined to nothing.
+        let mid = Point::new(30.0, 20.0);
+        assert!(!parts(1.0).apart(mid, m.goal, 11.0));
+        assert!(!parts(1.0).apart(m.start, mid, 11.0));
+        assert!(parts(1.0).apart(mid, mid, 5.0));
+        assert!(parts(1.0).apart(m.start, m.goal, 5.0));
+    }
+
+    #[test]
+    fn parts_apart_have_no_free_segment_chain_between_them() {
+        // Random blocks at random clearances: whenever the parts say apart, a witness (free
+        // points every 0.25 m joined by free segments, from every free point near the start)
+        // reaches no point near the goal.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut apart = 0;
+        for _ in 0..120 {
+            let mut m = Map::new(40.0, 40.0, Point::new(2.0, 2.0), Point::new(38.0, 38.0));
+            for _ in 0..rng.random_range(5..30) {
+                let (x, y) = (rng.random_range(0.0..36.0), rng.random_range(0.0..36.0));
+                let (w, h) = (rng.random_range(0.5..12.0), rng.random_range(0.5..12.0));
+                m.obstacles.push(Obstacle::new(x, y, w, h));
+            }
+            let c = rng.random_range(0.0..1.5);
+            let world = World::new(&m).grown(c);
+            let reach = rng.random_range(0.0..2.0);
+            if Parts::new(&world).unwrap().apart(m.start, m.goal, reach) {
+                apart += 1;
+                assert!(!witness(&world, m.start, m.goal, reach), "{c} {reach}");
+            }
+        }
+        assert!(apart > 10, "{apart}");
+    }
+
+    /// Free lattice points within `reach` of `a` along both axes, grown through free segments
+    /// to their eight neighbours: whether one comes within `reach` of `b`.
+    fn witness(w: &World, a: Point, b: Point, reach: f64) -> bool {
+        let (step, n) = (0.25, 160);
+        let at =
+            |k: usize| Point::new((k % n) as f64 * step + 0.125, (k / n) as f64 * step + 0.125);
+        let near = |p: Point, q: Point| (p.x - q.x).abs() <= reach && (p.y - q.y).abs() <= reach;
+        let mut seen = vec![false; n * n];
+        let mut stack: Vec<usize> = (0..n * n)
+            .filter(|&k| near(at(k), a) && w.point_free(at(k)))
+            .collect();
+        for &k in &stack {
+            seen[k] = true;
+        }
+        while let Some(c) = stack.pop() {
+            if near(at(c), b) {
+                return true;
+            }
+            let (i, j) = ((c % n) as i64, (c / n) as i64);
+            for (di, dj) in [
+                (1, 0),
+                (-1, 0),
+                (0, 1),
+                (0, -1),
+                (1, 1),
+                (1, -1),
+                (-1, 1),
+                (-1, -1),
+            ] {
+                let (x, y) = (i + di, j + dj);
+                if x < 0 || y < 0 || x >= n as i64 || y >= n as i64 {
+                    continue;
+                }
+                let k = y as usize * n + x as usize;
+                if !seen[k] && w.segment_free(at(c), at(k)) {
+                    seen[k] = true;
+                    stack.push(k);
+                }
+            }
+        }
+        false
+    }
+}
