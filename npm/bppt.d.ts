@@ -103,6 +103,18 @@ export interface Vehicle {
   max_accel: number;
   /** The lateral acceleration limit a_lat, m/s²: |κ| v² <= a_lat. */
   max_lateral_accel: number;
+  /** The largest climb rate, m/s. Multirotor default 3. */
+  max_climb_rate: number;
+  /** The largest descent rate, m/s (positive). Multirotor default 2. */
+  max_descent_rate: number;
+  /** The largest vertical acceleration, m/s². Multirotor default 2. */
+  max_vertical_accel: number;
+  /** The altitude band's floor, metres above the ground. Multirotor default 10. */
+  min_altitude: number;
+  /** The altitude band's ceiling, metres above the ground (120 by default; equal to the floor: never climbs). */
+  max_altitude: number;
+  /** The height kept above a roof flown over, metres. Multirotor default 5. */
+  roof_clearance: number;
 }
 
 /** The named vehicles (the CLI's `--vehicle`). */
@@ -370,6 +382,12 @@ export interface ExportOptions {
   min_speed?: number;
   max_accel?: number;
   max_lateral_accel?: number;
+  max_climb_rate?: number;
+  max_descent_rate?: number;
+  max_vertical_accel?: number;
+  min_altitude?: number;
+  max_altitude?: number;
+  roof_clearance?: number;
   /** The airframe the mission is for. */
   vehicle?: 'multirotor' | 'fixed_wing';
   end?: 'land' | 'rtl' | 'loiter';

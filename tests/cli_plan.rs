@@ -121,3 +121,32 @@ fn a_bad_vehicle_is_named_with_its_limits() {
         String::from_utf8_lossy(&out.stderr).contains("speed must be a speed in [0.01, 1000] m/s")
     );
 }
+
+/// The vertical limits and the band are checked like the others, each named in one line.
+#[test]
+fn a_bad_band_or_vertical_limit_is_named_in_one_line() {
+    for (args, want) in [
+        (
+            &["--max-altitude", "5"][..],
+            "max_altitude must be a height in [10, 10000] m (at or above min_altitude), got 5",
+        ),
+        (
+            &["--max-climb-rate", "0"][..],
+            "max_climb_rate must be a vertical speed in [0.01, 1000] m/s, got 0",
+        ),
+        (
+            &["--roof-clearance", "-1"][..],
+            "roof_clearance must be a height in [0, 1000] m, got -1",
+        ),
+        (
+            &["--vehicle", "fixed-wing", "--min-altitude", "NaN"][..],
+            "min_altitude must be a height in [0, 10000] m, got NaN",
+        ),
+    ] {
+        let out = bppt(&[&["plan", "maps/paper-area-1.json"][..], args].concat());
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(want), "{err}");
+    }
+}

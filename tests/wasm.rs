@@ -608,6 +608,12 @@ fn the_vehicle_presets_are_the_cli_kinds_and_each_plans_as_its_request() {
         assert_eq!(num(&v, "min_speed"), want.min_speed);
         assert_eq!(num(&v, "max_accel"), want.max_accel);
         assert_eq!(num(&v, "max_lateral_accel"), want.max_lateral_accel);
+        assert_eq!(num(&v, "max_climb_rate"), want.max_climb_rate);
+        assert_eq!(num(&v, "max_descent_rate"), want.max_descent_rate);
+        assert_eq!(num(&v, "max_vertical_accel"), want.max_vertical_accel);
+        assert_eq!(num(&v, "min_altitude"), want.min_altitude);
+        assert_eq!(num(&v, "max_altitude"), want.max_altitude);
+        assert_eq!(num(&v, "roof_clearance"), want.roof_clearance);
         // A preset is a plan request's vehicle as it stands: it plans, and the plan's profile
         // keeps its least speed.
         let plan = bppt::wasm::plan(

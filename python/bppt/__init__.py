@@ -92,7 +92,8 @@ def plan(map: MapLike, **request: Any) -> dict[str, Any]:
     """Plans on ``map`` (a path, a dict or JSON text) with the request's fields as keywords
     (``samples, step, seed, degree, criterion, subarea_samples, mode, max_iterations,
     neighbours, margin, speed, max_turn_rate, min_speed, max_accel, max_lateral_accel,
-    start_speed, end_speed``; ``vehicle="fixed-wing"`` takes a named vehicle's limits,
+    max_climb_rate, max_descent_rate, max_vertical_accel, min_altitude, max_altitude,
+    roof_clearance, start_speed, end_speed``; ``vehicle="fixed-wing"`` takes a named vehicle's limits,
     keywords given beside it override them). Unknown keywords are refused.
 
     Returns the ``bppt plan --json`` contract: ``status``, ``reason`` (when not found),

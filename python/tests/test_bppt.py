@@ -90,6 +90,11 @@ def test_paper_mode_and_a_named_vehicle_plan_as_the_cli():
     assert_same_plan(f, native("paper-area-2.json", "--seed", "2", "--vehicle", "fixed-wing"))
     assert f["profile"]["min_speed"] >= 9 - 1e-9
     assert bppt.vehicles()["fixed-wing"]["min_speed"] == 9
+    # The vertical limits and the band map as the CLI's options do.
+    fw = bppt.vehicles()["fixed-wing"]
+    assert (fw["max_climb_rate"], fw["min_altitude"], fw["max_altitude"], fw["roof_clearance"]) == (2.5, 30, 120, 10)
+    with pytest.raises(bppt.BpptError, match=r"max_altitude must be a height in \[30, 10000\] m"):
+        bppt.plan(MAPS / "paper-area-2.json", vehicle="fixed-wing", max_altitude=20)
 
 
 def test_the_curve_from_the_arrays_starts_and_ends_at_start_and_goal_and_has_the_reported_length():

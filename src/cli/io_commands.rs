@@ -347,6 +347,12 @@ impl MissionArgs {
             min_speed: Some(v.min_speed),
             max_accel: Some(v.max_accel),
             max_lateral_accel: Some(v.max_lateral_accel),
+            max_climb_rate: Some(v.max_climb_rate),
+            max_descent_rate: Some(v.max_descent_rate),
+            max_vertical_accel: Some(v.max_vertical_accel),
+            min_altitude: Some(v.min_altitude),
+            max_altitude: Some(v.max_altitude),
+            roof_clearance: Some(v.roof_clearance),
             // The airframe the autopilot is told of follows the vehicle planned for.
             vehicle: Some(match vehicle.vehicle {
                 VehicleKind::FixedWing => Airframe::FixedWing,

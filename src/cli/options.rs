@@ -85,6 +85,24 @@ pub struct VehicleOptions {
     /// The lateral acceleration limit a_lat (|κ| v² <= a_lat), m/s² [default: 4]
     #[arg(long, value_name = "A", allow_hyphen_values = true)]
     pub max_lateral_accel: Option<f64>,
+    /// The largest climb rate, m/s [default: 3 for a multirotor, 2.5 for a fixed wing]
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
+    pub max_climb_rate: Option<f64>,
+    /// The largest descent rate, m/s [default: 2]
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
+    pub max_descent_rate: Option<f64>,
+    /// The largest vertical acceleration, m/s² [default: 2 for a multirotor, 1 for a fixed wing]
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
+    pub max_vertical_accel: Option<f64>,
+    /// The altitude band's floor, metres above the ground [default: 10 for a multirotor, 30 for a fixed wing]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub min_altitude: Option<f64>,
+    /// The altitude band's ceiling, metres above the ground (equal to the floor: never climb) [default: 120]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub max_altitude: Option<f64>,
+    /// The height kept above a roof flown over, metres [default: 5 for a multirotor, 10 for a fixed wing]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub roof_clearance: Option<f64>,
     /// The speed at the start, m/s [default: at rest for a vehicle that hovers, else free]
     #[arg(long, value_name = "V", allow_hyphen_values = true)]
     pub start_speed: Option<f64>,
@@ -112,6 +130,12 @@ impl VehicleOptions {
             min_speed: self.min_speed.unwrap_or(base.min_speed),
             max_accel: self.max_accel.unwrap_or(base.max_accel),
             max_lateral_accel: self.max_lateral_accel.unwrap_or(base.max_lateral_accel),
+            max_climb_rate: self.max_climb_rate.unwrap_or(base.max_climb_rate),
+            max_descent_rate: self.max_descent_rate.unwrap_or(base.max_descent_rate),
+            max_vertical_accel: self.max_vertical_accel.unwrap_or(base.max_vertical_accel),
+            min_altitude: self.min_altitude.unwrap_or(base.min_altitude),
+            max_altitude: self.max_altitude.unwrap_or(base.max_altitude),
+            roof_clearance: self.roof_clearance.unwrap_or(base.roof_clearance),
             ..base
         }
     }

@@ -1,7 +1,9 @@
 //! The vehicle a plan is made for and a flight or a mission flies: its cruise speed, turn
-//! rate, accelerations and least speed, and ([`profile`]) the speed it flies along a curve.
+//! rate, accelerations and least speed, ([`profile`]) the speed it flies along a curve, and
+//! ([`vertical`]) its climb, descent and altitude band.
 
 pub mod profile;
+pub mod vertical;
 
 use crate::error::RequestError;
 use crate::limits::{MAX_SPEED, MIN_SPEED, Num};
@@ -41,6 +43,19 @@ pub struct Vehicle {
     pub max_accel: f64,
     /// The lateral acceleration limit `a_lat`, m/s²: `|κ| v² <= a_lat`.
     pub max_lateral_accel: f64,
+    /// The largest climb rate, m/s.
+    pub max_climb_rate: f64,
+    /// The largest descent rate, m/s (positive).
+    pub max_descent_rate: f64,
+    /// The largest vertical acceleration, m/s².
+    pub max_vertical_accel: f64,
+    /// The altitude band's floor, metres above the ground.
+    pub min_altitude: f64,
+    /// The altitude band's ceiling, metres above the ground (120 by default, as the EU and US
+    /// rules for small UAVs have it); a band of one altitude never climbs.
+    pub max_altitude: f64,
+    /// The height kept above a roof flown over, metres (beside the horizontal margin).
+    pub roof_clearance: f64,
 }
 
 impl Default for Vehicle {
@@ -50,19 +65,37 @@ impl Default for Vehicle {
     }
 }
 
+/// The multirotor's vertical limits and band (its other fields are placeholders, replaced
+/// wherever this is used).
+const MULTIROTOR_VERTICAL: Vehicle = Vehicle {
+    speed: 0.0,
+    max_turn_rate: 0.0,
+    min_speed: 0.0,
+    max_accel: 0.0,
+    max_lateral_accel: 0.0,
+    max_climb_rate: 3.0,
+    max_descent_rate: 2.0,
+    max_vertical_accel: 2.0,
+    min_altitude: 10.0,
+    max_altitude: vertical::DEFAULT_CEILING,
+    roof_clearance: 5.0,
+};
+
 /// The vehicles offered by name.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum VehicleKind {
     /// A small multirotor or helicopter: 5 m/s cruise, 1 rad/s, 3 m/s² along the path, 4 m/s²
-    /// across it, and it may slow to a hover.
+    /// across it, and it may slow to a hover; it climbs at 3 m/s, descends at 2 m/s, 2 m/s²
+    /// vertically, in a band of 10 to 120 m, 5 m above roofs.
     #[default]
     Multirotor,
     /// A small fixed wing: 12 m/s cruise, a 9 m/s stall margin, 0.6 rad/s, 1.5 m/s² along the
-    /// path, `g tan 30°` across it (a 30° bank).
+    /// path, `g tan 30°` across it (a 30° bank); it climbs at 2.5 m/s, descends at 2 m/s,
+    /// 1 m/s² vertically, in a band of 30 to 120 m, 10 m above roofs.
     FixedWing,
     /// The paper's eq. (10) as printed: one constant speed (5 m/s) and a turn-rate limit
-    /// (1 rad/s), no other limit.
+    /// (1 rad/s), no other limit; vertically the multirotor's (the paper's helicopter).
     Constant,
 }
 
@@ -79,6 +112,7 @@ impl VehicleKind {
                 min_speed: 0.0,
                 max_accel: 3.0,
                 max_lateral_accel: 4.0,
+                ..MULTIROTOR_VERTICAL
             },
             VehicleKind::FixedWing => Vehicle {
                 speed: 12.0,
@@ -86,6 +120,12 @@ impl VehicleKind {
                 min_speed: 9.0,
                 max_accel: 1.5,
                 max_lateral_accel: 9.806_65 * std::f64::consts::FRAC_PI_6.tan(),
+                max_climb_rate: 2.5,
+                max_descent_rate: 2.0,
+                max_vertical_accel: 1.0,
+                min_altitude: 30.0,
+                max_altitude: vertical::DEFAULT_CEILING,
+                roof_clearance: 10.0,
             },
             VehicleKind::Constant => Vehicle::constant(5.0, 1.0),
         }
@@ -138,12 +178,13 @@ impl Vehicle {
             min_speed: speed,
             max_accel: MAX_ACCEL,
             max_lateral_accel: (max_turn_rate * speed).min(MAX_ACCEL),
+            ..MULTIROTOR_VERTICAL
         }
     }
 
     /// Checks every field: `speed` in `(0, MAX_SPEED]` m/s, `max_turn_rate` in
     /// `(0, MAX_TURN_RATE]` rad/s, `min_speed` in `[0, speed]`, the accelerations in
-    /// `(0, MAX_ACCEL]` m/s².
+    /// `(0, MAX_ACCEL]` m/s², and the vertical ones ([`vertical::check`]).
     pub fn validate(&self) -> Result<(), RequestError> {
         check_speed(self.speed)?;
         check_turn_rate(self.max_turn_rate)?;
@@ -158,7 +199,8 @@ impl Vehicle {
             });
         }
         check_accel("max_accel", self.max_accel)?;
-        check_accel("max_lateral_accel", self.max_lateral_accel)
+        check_accel("max_lateral_accel", self.max_lateral_accel)?;
+        vertical::check(&self.vertical())
     }
 
     /// The largest curvature flown at cruise speed, `max_turn_rate / speed`, 1/m: the bound
@@ -277,11 +319,15 @@ mod tests {
     }
 
     #[test]
-    fn its_json_is_its_two_fields_and_a_missing_one_is_the_default() {
+    fn its_json_is_its_fields_and_a_missing_one_is_the_default() {
         let v = Vehicle::new(7.5, 0.5).unwrap();
         assert_eq!(
             serde_json::to_string(&v).unwrap(),
-            r#"{"speed":7.5,"max_turn_rate":0.5,"min_speed":0.0,"max_accel":3.0,"max_lateral_accel":4.0}"#
+            concat!(
+                r#"{"speed":7.5,"max_turn_rate":0.5,"min_speed":0.0,"max_accel":3.0,"max_lateral_accel":4.0,"#,
+                r#""max_climb_rate":3.0,"max_descent_rate":2.0,"max_vertical_accel":2.0,"#,
+                r#""min_altitude":10.0,"max_altitude":120.0,"roof_clearance":5.0}"#
+            )
         );
         let half: Vehicle = serde_json::from_str(r#"{"speed":2}"#).unwrap();
         assert_eq!(half, Vehicle::new(2.0, 1.0).unwrap());

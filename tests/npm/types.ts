@@ -13,7 +13,10 @@ const map: BpptMap = {
   obstacles: [{ x: 40, y: 0, w: 10, h: 45, height: 20 }],
 };
 const r: PlanResult = plan(map, { mode: 'certified', seed: 7, speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 5.7, end_speed: null });
-const fixedWing: Vehicle = { speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 5.7 };
+const fixedWing: Vehicle = {
+  speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 5.7,
+  max_climb_rate: 2.5, max_descent_rate: 2, max_vertical_accel: 1, min_altitude: 30, max_altitude: 120, roof_clearance: 10,
+};
 plan(map, { ...fixedWing, seed: 2 });
 if (r.spline) exportPath(map, r.spline, 'csv', { ...fixedWing, vehicle: 'fixed_wing' });
 const flightTime: number | undefined = r.stats.flight_time_s;
@@ -54,7 +57,7 @@ exportPath(map, r.spline!, 'kml');
 const s: string = r.stats.flyable;
 // @ts-expect-error the clearance may be null (no curve, no obstacle at the altitude)
 const c: number = r.stats.clearance_kept;
-// @ts-expect-error a vehicle has all five limits
+// @ts-expect-error a vehicle has all its limits
 const v: Vehicle = { speed: 5, max_turn_rate: 1 };
 // @ts-expect-error the profile is absent without a curve
 const d: number = r.profile.duration_s;

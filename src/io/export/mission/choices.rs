@@ -27,6 +27,18 @@ pub struct MissionChoices {
     pub max_accel: Option<f64>,
     /// The vehicle's lateral acceleration limit, m/s².
     pub max_lateral_accel: Option<f64>,
+    /// The vehicle's largest climb rate, m/s.
+    pub max_climb_rate: Option<f64>,
+    /// The vehicle's largest descent rate, m/s.
+    pub max_descent_rate: Option<f64>,
+    /// The vehicle's largest vertical acceleration, m/s².
+    pub max_vertical_accel: Option<f64>,
+    /// The vehicle's altitude band's floor, metres above the ground.
+    pub min_altitude: Option<f64>,
+    /// The vehicle's altitude band's ceiling, metres above the ground.
+    pub max_altitude: Option<f64>,
+    /// The height the vehicle keeps above roofs, metres.
+    pub roof_clearance: Option<f64>,
     /// The kind of vehicle (`multirotor`, `fixed_wing`).
     pub vehicle: Option<Airframe>,
     /// How the mission ends.
@@ -66,6 +78,14 @@ impl MissionChoices {
                 max_lateral_accel: self
                     .max_lateral_accel
                     .unwrap_or(d.vehicle.max_lateral_accel),
+                max_climb_rate: self.max_climb_rate.unwrap_or(d.vehicle.max_climb_rate),
+                max_descent_rate: self.max_descent_rate.unwrap_or(d.vehicle.max_descent_rate),
+                max_vertical_accel: self
+                    .max_vertical_accel
+                    .unwrap_or(d.vehicle.max_vertical_accel),
+                min_altitude: self.min_altitude.unwrap_or(d.vehicle.min_altitude),
+                max_altitude: self.max_altitude.unwrap_or(d.vehicle.max_altitude),
+                roof_clearance: self.roof_clearance.unwrap_or(d.vehicle.roof_clearance),
             },
             airframe: self.vehicle.unwrap_or(d.airframe),
             end: self.end.unwrap_or(d.end),
