@@ -50,7 +50,7 @@ pub mod wasm;
 pub use curve::BSpline;
 pub use geometry::{Point, Rect, Vec2};
 pub use io::{Cover, ImportError};
-pub use planner::request::Criterion;
+pub use planner::request::{Criterion, Readings};
 pub use planner::trace::{FitTrace, Trace};
 pub use planner::{Mode, Plan, PlanError, PlanRequest, Planner, RequestError, Stats, Status, plan};
 pub use uav::{

@@ -9,7 +9,7 @@ use super::compare::{CompareOptions, experiment_compare};
 use super::figures::{Series, run_svg, scatter_svg};
 use super::load_map;
 use super::options::{Threads, seeds_parser};
-use bppt::{Map, Mode, PlanRequest, Status, plan};
+use bppt::{Map, Mode, PlanRequest, Readings, Status, plan};
 use clap::{Args, Subcommand};
 use rayon::prelude::*;
 use serde_json::{Value, json};
@@ -26,23 +26,35 @@ struct Figure {
     subarea: usize,
     /// "The algorithm needed N positions" (None: the paper reports a failure).
     paper_needed: Option<usize>,
+    /// Where the settings come from (the paper's sentence, or ours).
+    source: &'static str,
 }
 
 /// The paper's §4, figure by figure (Fig. 10 is area 2, where the paper's runs failed below a
 /// 10 m step; we run it at 5 m).
 const FIGURES: [Figure; 11] = [
-    fig("Fig. 4", 1, 200, 5.0, 0, Some(159)),
-    fig("Fig. 5", 1, 100, 5.0, 0, Some(77)),
-    fig("Fig. 6", 1, 70, 5.0, 0, Some(59)),
-    fig("Fig. 7", 1, 1000, 5.0, 0, Some(840)),
-    fig("Fig. 8", 1, 100, 0.5, 0, Some(79)),
-    fig("Fig. 9", 1, 1000, 0.5, 0, Some(815)),
-    fig("Fig. 10", 2, 200, 5.0, 0, None),
-    fig("Fig. 10 (0.5 m)", 2, 1000, 0.5, 0, None),
-    fig("Fig. 11", 2, 200, 10.0, 0, Some(165)),
-    fig("Fig. 12", 2, 1000, 10.0, 0, Some(840)),
-    fig("Fig. 13", 2, 200, 0.5, 200, Some(1250)),
+    fig("Fig. 4", 1, 200, 5.0, 0, Some(159), PAPER),
+    fig("Fig. 5", 1, 100, 5.0, 0, Some(77), PAPER),
+    fig("Fig. 6", 1, 70, 5.0, 0, Some(59), PAPER),
+    fig("Fig. 7", 1, 1000, 5.0, 0, Some(840), PAPER),
+    fig("Fig. 8", 1, 100, 0.5, 0, Some(79), PAPER),
+    fig("Fig. 9", 1, 1000, 0.5, 0, Some(815), PAPER),
+    fig("Fig. 10", 2, 200, 5.0, 0, None, OURS_FIG10),
+    fig("Fig. 10 (0.5 m)", 2, 1000, 0.5, 0, None, OURS_FIG10),
+    fig("Fig. 11", 2, 200, 10.0, 0, Some(165), PAPER),
+    fig("Fig. 12", 2, 1000, 10.0, 0, Some(840), PAPER),
+    fig("Fig. 13", 2, 200, 0.5, 200, Some(1250), PAPER),
 ];
+
+/// The settings are the paper's (its caption and text).
+const PAPER: &str = "the paper's (its caption and text)";
+
+/// The paper says only that its first runs on area 2 failed below a 10 m step.
+const OURS_FIG10: &str = "ours: the paper gives no settings for its failed runs on area 2, only \
+     that they failed below a 10 m step";
+
+/// The experiments run again with each of the project's readings of the paper (and all).
+const READING_FIGURES: [&str; 4] = ["Fig. 4", "Fig. 7", "Fig. 11", "Fig. 12"];
 
 const fn fig(
     name: &'static str,
@@ -51,6 +63,7 @@ const fn fig(
     step: f64,
     subarea: usize,
     paper_needed: Option<usize>,
+    source: &'static str,
 ) -> Figure {
     Figure {
         name,
@@ -59,6 +72,7 @@ const fn fig(
         step,
         subarea,
         paper_needed,
+        source,
     }
 }
 
@@ -75,8 +89,12 @@ const MODES: [Mode; 2] = [Mode::Paper, Mode::Certified];
 #[derive(Clone, Copy, Debug)]
 struct RunResult {
     seed: u64,
+    /// Found by the paper's notion: clear at the check points.
     found: bool,
+    /// Found and clear everywhere (the continuous check, to 1 mm).
+    clear: bool,
     samples: usize,
+    selected: usize,
     free: usize,
     used: usize,
     ms: f64,
@@ -97,7 +115,9 @@ fn runs(map: &Map, request: &PlanRequest, seeds: u64) -> Result<Vec<RunResult>, 
             Ok(RunResult {
                 seed,
                 found: p.status == Status::Found,
+                clear: p.status == Status::Found && p.stats.continuous_clear,
                 samples: p.stats.samples,
+                selected: p.stats.selected,
                 free: p.stats.free_samples,
                 used: p.stats.positions_used,
                 ms,
@@ -144,6 +164,8 @@ fn summary(results: &[RunResult]) -> Value {
     json!({
         "runs": results.len(),
         "found": found.len(),
+        "found_clear": found.iter().filter(|r| r.clear).count(),
+        "selected": q(&|r| r.selected as f64),
         "samples": quartiles(&results.iter().map(|r| r.samples as f64).collect::<Vec<_>>()),
         "free_share": quartiles(&results.iter().map(|r| r.free as f64 / r.samples.max(1) as f64).collect::<Vec<_>>()),
         "free_samples": q(&|r| r.free as f64),
@@ -173,6 +195,8 @@ struct Typical {
     file: String,
     used: usize,
     free: usize,
+    /// Where its curve crosses a building (though clear at the check points).
+    crossing: Option<bppt::Point>,
 }
 
 /// A figure's results in one mode.
@@ -264,6 +288,7 @@ fn experiment_paper(opts: &Options) -> Result<(), String> {
                     file,
                     used: traced.stats.positions_used,
                     free: traced.stats.free_samples,
+                    crossing: traced.stats.corner_cut_at,
                 };
                 per_mode.push((mode, summary(&results), Some(shown)));
             } else {
@@ -277,11 +302,12 @@ fn experiment_paper(opts: &Options) -> Result<(), String> {
             "modes": per_mode.iter().map(|(m, s, _)| json!({"mode": m.name(), "stats": s})).collect::<Vec<_>>(),
         }));
     }
+    let readings = readings_section(&maps, opts.seeds, &mut md)?;
     let sweep = correlation(&maps[0], opts.seeds, &fig_dir, &rel, &mut md)?;
     md.push_str(READING);
     write_file(out, &md)?;
     if let Some(path) = &opts.json {
-        let doc = json!({ "seeds": opts.seeds, "figures": records, "correlation": sweep });
+        let doc = json!({ "seeds": opts.seeds, "figures": records, "readings": readings, "correlation": sweep });
         write_file(
             Path::new(path),
             &serde_json::to_string_pretty(&doc).expect("json"),
@@ -366,16 +392,19 @@ fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str)
         .unwrap_or(f.samples as f64);
     let share = per_mode[0].1["free_share"][1].as_f64().unwrap_or(f64::NAN);
     let paper = match f.paper_needed {
+        // The positions generated are the paper's L, except with sub-areas, where the total
+        // (L + M per obstacle) follows from our reconstruction's obstacles.
+        Some(n) if f.subarea == 0 => format!(
+            "found, needed {n} positions ({:.0} % of the {} generated)",
+            100.0 * n as f64 / f.samples as f64,
+            f.samples
+        ),
         Some(n) => format!(
-            "found, needed {n} positions ({:.0} % of the {generated:.0} generated; here {:.0} % \
-             of the positions drawn are free, median over all runs)",
-            100.0 * n as f64 / generated,
-            100.0 * share
+            "found, needed {n} positions (the total generated, L + M per obstacle, is not \
+             given: ours is {generated:.0} on our area, so {n} would be {:.0} % of it)",
+            100.0 * n as f64 / generated
         ),
-        None => format!(
-            "failed (here {:.0} % of the positions drawn are free, median over all runs)",
-            100.0 * share
-        ),
+        None => "failed".into(),
     };
     let m = if f.subarea > 0 {
         format!(", M = {} per obstacle", f.subarea)
@@ -384,11 +413,18 @@ fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str)
     };
     let _ = writeln!(
         md,
-        "## {}: area {}, L = {}, Δ = {} m{m}\n\nThe paper: {paper}.\n",
-        f.name, f.area, f.samples, f.step
+        "## {}: area {}, L = {}, Δ = {} m{m}\n\nThe paper: {paper}.\n\nSettings: {}. Ours: \
+         {:.0} % of the positions drawn are free (median over all runs).\n",
+        f.name,
+        f.area,
+        f.samples,
+        f.step,
+        f.source,
+        100.0 * share
     );
     md.push_str(
-        "| mode | found | free_samples | positions_used | plan ms |\n|---|---|---|---|---|\n",
+        "| mode (ours) | found at the check points | found and clear everywhere | selected (Step 5) | free_samples | positions_used | plan ms |\n\
+         |---|---|---|---|---|---|---|\n",
     );
     for (mode, s, _) in per_mode {
         let ms = s["plan_ms"]
@@ -397,10 +433,13 @@ fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str)
             .unwrap_or(f64::NAN);
         let _ = writeln!(
             md,
-            "| {} | {}/{} | {} | {} | {ms:.2} |",
+            "| {} | {}/{} | {}/{} | {} | {} | {} | {ms:.2} |",
             mode.name(),
             s["found"],
             s["runs"],
+            s["found_clear"],
+            s["runs"],
+            fmt_q(&s["selected"]),
             fmt_q(&s["free_samples"]),
             fmt_q(&s["positions_used"]),
         );
@@ -408,11 +447,20 @@ fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str)
     md.push('\n');
     for (mode, _, shown) in per_mode {
         if let Some(t) = shown {
+            let crossing = match t.crossing {
+                Some(p) => format!(
+                    " **Its curve crosses a building** (near ({:.1}, {:.1}), ringed in red, the \
+                     part inside drawn red), though every check point is clear: found by the \
+                     paper's check, not clear everywhere.",
+                    p.x, p.y
+                ),
+                None => " Its curve is clear everywhere.".into(),
+            };
             let _ = writeln!(
                 md,
                 "![{} in {} mode, seed {}: a typical run]({rel}/{})\n\n*{} in {} mode, seed {} \
                  (the run whose `positions_used` is nearest the median): {} free positions \
-                 (blue; red: in a building), {} control points (teal), the curve (orange).*\n",
+                 (blue; red: in a building), {} control points (teal), the curve (orange).*{crossing}\n",
                 f.name,
                 mode.name(),
                 t.seed,
@@ -425,6 +473,74 @@ fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str)
             );
         }
     }
+}
+
+/// Each of the project's readings alone, then all, against the method as printed, on the
+/// figures of [`READING_FIGURES`] (paper mode), as a table.
+fn readings_section(maps: &[Map; 2], seeds: u64, md: &mut String) -> Result<Value, String> {
+    let variants: [(&str, Readings); 5] = [
+        ("as printed", Readings::default()),
+        (
+            "progress",
+            Readings {
+                progress: true,
+                ..Readings::default()
+            },
+        ),
+        (
+            "dense_check",
+            Readings {
+                dense_check: true,
+                ..Readings::default()
+            },
+        ),
+        (
+            "distinct",
+            Readings {
+                distinct: true,
+                ..Readings::default()
+            },
+        ),
+        ("all", Readings::ALL),
+    ];
+    let _ = writeln!(
+        md,
+        "## The project's readings, each against the method as printed\n\n\
+         Ours, paper mode, seeds 1 to {seeds}: each reading (`--readings NAME`, \
+         docs/paper-reading.md) alone and all together. Found: at the check points / and clear \
+         everywhere; selected: the Step 5 chain, median [q1, q3] over the found runs.\n\n\
+         | figure | readings | found at the check points | found and clear everywhere | selected (Step 5) | positions_used |\n\
+         |---|---|---|---|---|---|"
+    );
+    let mut out = Vec::new();
+    for name in READING_FIGURES {
+        let f = FIGURES
+            .iter()
+            .find(|f| f.name == name)
+            .expect("a listed figure");
+        let map = &maps[f.area as usize - 1];
+        for (label, readings) in variants {
+            let req = PlanRequest {
+                readings,
+                ..request(f, Mode::Paper)
+            };
+            let s = summary(&runs(map, &req, seeds)?);
+            let _ = writeln!(
+                md,
+                "| {} | {label} | {}/{} | {}/{} | {} | {} |",
+                f.name,
+                s["found"],
+                s["runs"],
+                s["found_clear"],
+                s["runs"],
+                fmt_q(&s["selected"]),
+                fmt_q(&s["positions_used"])
+            );
+            out.push(json!({"figure": f.name, "readings": label, "stats": s}));
+        }
+    }
+    md.push('\n');
+    Ok(Value::Array(out))
 }
 
 /// The sweep over positions generated (area 1, Δ = 5 m, paper mode) and its plot.

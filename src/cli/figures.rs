@@ -12,7 +12,9 @@ const DOT_FRACTION: f64 = 0.003;
 const FIGURE_WIDTH: f64 = 800.0;
 
 /// One run over the map: free positions (blue), rejected ones (red), the control polygon and
-/// its points (teal), and the curve (orange), as the paper draws its figures.
+/// its points (teal), and the curve (orange), as the paper draws its figures. Where the curve
+/// crosses a building (the paper's point check can pass such a curve) the part inside is drawn
+/// red and the first place found is ringed in red.
 pub fn run_svg(map: &Map, plan: &Plan) -> String {
     let curve = plan
         .trace
@@ -59,6 +61,7 @@ pub fn run_svg(map: &Map, plan: &Plan) -> String {
             points(&curve, map.height),
             r * 1.2
         );
+        crossing(&mut s, map, plan, &curve, r);
     }
     let sized = base.replacen(
         &format!(r#"width="{}" height="{}">"#, map.width, map.height),
@@ -69,6 +72,33 @@ pub fn run_svg(map: &Map, plan: &Plan) -> String {
         1,
     );
     insert_before_end(&sized, &s)
+}
+
+/// The curve's parts inside buildings (red) and a ring at the first crossing found.
+fn crossing(s: &mut String, map: &Map, plan: &Plan, curve: &[Point], r: f64) {
+    let Some(at) = plan.stats.corner_cut_at else {
+        return;
+    };
+    let world = bppt::world::collision::World::new(map);
+    for w in curve.windows(2) {
+        let mid = w[0].lerp(w[1], 0.5);
+        if !world.point_free(w[0]) || !world.point_free(w[1]) || !world.point_free(mid) {
+            let _ = writeln!(
+                s,
+                r##"<polyline class="crossing" points="{}" fill="none" stroke="#e5484d" stroke-width="{:.2}"/>"##,
+                points(w, map.height),
+                r * 2.0
+            );
+        }
+    }
+    let _ = writeln!(
+        s,
+        r##"<circle class="crossing-at" cx="{:.2}" cy="{:.2}" r="{:.2}" fill="none" stroke="#e5484d" stroke-width="{:.2}"/>"##,
+        at.x,
+        map.height - at.y,
+        r * 8.0,
+        r * 1.2
+    );
 }
 
 fn points(p: &[Point], height: f64) -> String {

@@ -7,7 +7,7 @@
 
 use bppt::io::import::ProjectedExtent;
 use bppt::world::map::GeoOrigin;
-use bppt::{Criterion, Mode, PlanRequest, Point, Vehicle, VehicleKind};
+use bppt::{Criterion, Mode, PlanRequest, Point, Readings, Vehicle, VehicleKind};
 use clap::Args;
 
 /// The planner's defaults, for the help and the unset options.
@@ -40,6 +40,10 @@ pub struct PlanOptions {
     /// Step 5's criterion: nearest (eq. 3) or closer_of_two (eq. 4)
     #[arg(long, value_name = "NAME", default_value = d().criterion.name())]
     pub criterion: Criterion,
+    /// The project's readings the paper mode adds to the method as printed: none, all, or
+    /// any of progress, dense_check, distinct (docs/paper-reading.md)
+    #[arg(long, value_name = "LIST", default_value_t = d().readings)]
+    pub readings: Readings,
     /// M: extra positions around each obstacle (the paper's §4 sub-areas)
     #[arg(long, value_name = "M", default_value_t = d().subarea_samples)]
     pub subarea_samples: usize,
@@ -169,6 +173,7 @@ impl PlanOptions {
             seed: self.seed,
             degree: self.degree,
             criterion: self.criterion,
+            readings: self.readings,
             subarea_samples: self.subarea_samples,
             mode: self.mode,
             max_iterations: self.max_iterations,

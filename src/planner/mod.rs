@@ -45,7 +45,7 @@ use crate::planner::certified::corners::CornerIndices;
 use crate::planner::certified::search::Search;
 use crate::planner::ending::{Curve, Ending, Inputs};
 use crate::planner::recorder::{NoTrace, Recorder};
-use crate::planner::sampling::{grid_positions, subarea};
+use crate::planner::sampling::{distinct_grid_positions, grid_positions, subarea};
 use crate::planner::trace::Trace;
 use crate::vehicle::profile::{ProfileError, SpeedProfile};
 use crate::world::check::{CONTINUOUS_TOLERANCE, first_continuous_hit_in};
@@ -309,13 +309,20 @@ fn sample(inputs: Inputs, rec: &mut dyn Recorder) -> Sampled {
     let mut rng = ChaCha8Rng::seed_from_u64(req.seed);
     let area = world.area();
     let mut positions = Vec::new();
-    grid_positions(&mut rng, area, req.step, req.samples, &mut positions);
+    // The paper mode's `distinct` reading draws without replacement (Step 3 as printed
+    // draws L random vectors, repeats allowed).
+    let draw = if req.mode == Mode::Paper && req.readings.distinct {
+        distinct_grid_positions
+    } else {
+        grid_positions
+    };
+    draw(&mut rng, area, req.step, req.samples, &mut positions);
     if req.subarea_samples > 0 {
         // §4 (Fig. 13): M more positions around each obstacle.
         for (i, &r) in world.obstacles().iter().enumerate() {
             if let Some(sub) = subarea(r, world.clearance(), req.step, area) {
                 let before = positions.len();
-                grid_positions(&mut rng, sub, req.step, req.subarea_samples, &mut positions);
+                draw(&mut rng, sub, req.step, req.subarea_samples, &mut positions);
                 rec.subarea(world.source_index(i), sub, before..positions.len());
             }
         }

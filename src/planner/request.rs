@@ -47,7 +47,8 @@ pub const DEFAULT_NEIGHBOURS: usize = 12;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Mode {
-    /// The paper's method, Steps 1 to 9, exactly as published (for teaching).
+    /// The paper's method, Steps 1 to 9, as printed (for teaching), with any of the
+    /// project's [`Readings`] added on request.
     Paper,
     /// The default: a roadmap search and a curve certified clear everywhere and within the
     /// vehicle's curvature bound.
@@ -104,11 +105,11 @@ impl FromStr for Mode {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Criterion {
-    /// Eq. (3): the nearest forward position.
+    /// Eq. (3): the nearest unused position.
     #[default]
     #[serde(alias = "eq3")]
     Nearest,
-    /// Eq. (4): of the two nearest forward positions, the one closer to the goal.
+    /// Eq. (4): of the two nearest unused positions, the one closer to the goal.
     #[serde(alias = "eq4")]
     CloserOfTwo,
 }
@@ -140,6 +141,82 @@ impl FromStr for Criterion {
     }
 }
 
+/// The project's readings of the paper that the paper mode adds to the method as printed,
+/// each off by default (`docs/paper-reading.md` quotes the sentence each reads and measures
+/// its effect). Other modes ignore them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Readings {
+    /// Step 5: a candidate must also be strictly closer to the goal than the current
+    /// position (the chain always progresses).
+    pub progress: bool,
+    /// Step 7: each span is first checked at points at most `Δ` apart by a bound on its
+    /// speed (denser than `Δ` along the arc), before the check at spacing `Δ`.
+    pub dense_check: bool,
+    /// Step 3: the `L` positions are distinct grid points (drawn without replacement; fewer
+    /// when the grid has fewer points), and so are each sub-area's `M`.
+    pub distinct: bool,
+}
+
+impl Readings {
+    /// The names accepted on the command line (`--readings progress,dense_check`).
+    pub const NAMES: [&'static str; 3] = ["progress", "dense_check", "distinct"];
+
+    /// Every reading on.
+    pub const ALL: Readings = Readings {
+        progress: true,
+        dense_check: true,
+        distinct: true,
+    };
+
+    /// Whether none is on (the method as printed).
+    pub fn is_none(&self) -> bool {
+        *self == Readings::default()
+    }
+}
+
+impl fmt::Display for Readings {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let on = [self.progress, self.dense_check, self.distinct];
+        let names: Vec<&str> = Readings::NAMES
+            .iter()
+            .zip(on)
+            .filter(|(_, on)| *on)
+            .map(|(n, _)| *n)
+            .collect();
+        if names.is_empty() {
+            f.write_str("none")
+        } else {
+            f.write_str(&names.join(","))
+        }
+    }
+}
+
+impl FromStr for Readings {
+    type Err = String;
+
+    /// A comma-separated list of [`Readings::NAMES`], `none` or `all`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let mut r = Readings::default();
+        for name in s.split(',').map(str::trim) {
+            match name {
+                "none" | "" => {}
+                "all" => r = Readings::ALL,
+                "progress" => r.progress = true,
+                "dense_check" => r.dense_check = true,
+                "distinct" => r.distinct = true,
+                other => {
+                    return Err(format!(
+                        "readings must be a comma-separated list of {}, none or all, got '{other}'",
+                        Readings::NAMES.join(", ")
+                    ));
+                }
+            }
+        }
+        Ok(r)
+    }
+}
+
 /// The parameters of one run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -154,6 +231,8 @@ pub struct PlanRequest {
     pub degree: usize,
     /// The selection criterion of Step 5 (paper mode).
     pub criterion: Criterion,
+    /// The project's readings the paper mode adds to the method as printed (none by default).
+    pub readings: Readings,
     /// `M`: extra positions in the sub-area around each obstacle (§4, Fig. 13).
     pub subarea_samples: usize,
     /// Which planner runs.
@@ -190,6 +269,7 @@ impl Default for PlanRequest {
             seed: 1,
             degree: 3,
             criterion: Criterion::Nearest,
+            readings: Readings::default(),
             subarea_samples: 0,
             mode: Mode::Certified,
             max_iterations: 10_000,

@@ -63,6 +63,49 @@ pub fn grid_positions(
     }
 }
 
+/// `count` distinct grid points `(i Δ, j Δ)` inside `region`, drawn uniformly without
+/// replacement (every grid point when it has no more than `count`): the paper mode's
+/// `distinct` reading of Step 3.
+///
+/// A draw that repeats a point already taken is drawn again; past half the grid a partial
+/// Fisher–Yates shuffle of all its points is cheaper than the repeats.
+pub fn distinct_grid_positions(
+    rng: &mut ChaCha8Rng,
+    region: Rect,
+    step: f64,
+    count: usize,
+    out: &mut Vec<Point>,
+) {
+    let (i0, i1) = ((region.x0 / step).ceil(), (region.x1 / step).floor());
+    let (j0, j1) = ((region.y0 / step).ceil(), (region.y1 / step).floor());
+    if i1 < i0 || j1 < j0 {
+        return;
+    }
+    let (i0, i1, j0, j1) = (i0 as u64, i1 as u64, j0 as u64, j1 as u64);
+    let (cols, rows) = (i1 - i0 + 1, j1 - j0 + 1);
+    let cells = cols.saturating_mul(rows);
+    let at = |c: u64| Point::new((i0 + c % cols) as f64 * step, (j0 + c / cols) as f64 * step);
+    let count = (count as u64).min(cells);
+    if count.saturating_mul(2) > cells {
+        // cells < 2 count <= 2 MAX_TOTAL_SAMPLES, so the list is small.
+        let mut all: Vec<u64> = (0..cells).collect();
+        for k in 0..count as usize {
+            let pick = rng.random_range(k as u64..cells) as usize;
+            all.swap(k, pick);
+            out.push(at(all[k]));
+        }
+        return;
+    }
+    let mut taken = std::collections::HashSet::with_capacity(count as usize);
+    while (taken.len() as u64) < count {
+        let i = rng.random_range(i0..=i1);
+        let j = rng.random_range(j0..=j1);
+        if taken.insert((i, j)) {
+            out.push(Point::new(i as f64 * step, j as f64 * step));
+        }
+    }
+}
+
 /// The sub-area around an obstacle footprint (paper §4), clipped to the flight area.
 pub fn subarea(obstacle: Rect, clearance: f64, step: f64, area: Rect) -> Option<Rect> {
     let side = obstacle.width().min(obstacle.height());
@@ -89,6 +132,36 @@ mod tests {
         }
         // Both extreme grid columns are reached.
         assert!(out.iter().any(|p| p.x == 3.5) && out.iter().any(|p| p.x == 13.0));
+    }
+
+    #[test]
+    fn distinct_positions_are_distinct_on_the_grid_and_cover_a_small_grid() {
+        let region = Rect::from_origin_size(0.0, 0.0, 20.0, 10.0);
+        // 5 x 3 = 15 grid points at 5 m: a request of 10 takes 10 distinct ones (the shuffle
+        // branch), 4 the rejection branch, 40 all 15.
+        for (count, want) in [(4, 4), (10, 10), (40, 15)] {
+            let mut rng = ChaCha8Rng::seed_from_u64(3);
+            let mut out = Vec::new();
+            distinct_grid_positions(&mut rng, region, 5.0, count, &mut out);
+            assert_eq!(out.len(), want);
+            let mut keys: Vec<(i64, i64)> = out.iter().map(|p| (p.x as i64, p.y as i64)).collect();
+            keys.sort_unstable();
+            keys.dedup();
+            assert_eq!(keys.len(), want, "{count}: repeated points");
+            for p in &out {
+                assert!(region.contains(*p));
+                assert_eq!((p.x / 5.0).fract(), 0.0);
+                assert_eq!((p.y / 5.0).fract(), 0.0);
+            }
+        }
+        // With replacement the same seed repeats points on this small grid.
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut out = Vec::new();
+        grid_positions(&mut rng, region, 5.0, 10, &mut out);
+        let mut keys: Vec<(i64, i64)> = out.iter().map(|p| (p.x as i64, p.y as i64)).collect();
+        keys.sort_unstable();
+        keys.dedup();
+        assert!(keys.len() < 10);
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! Steps 5 to 9 as the paper states them (paper §2): a greedy chain, a fit, a point check at
-//! spacing `Δ`, removal of the control points that carry a hit, and a refit.
+//! spacing `Δ`, removal of the control points that carry a hit, and a refit; with any of the
+//! project's [`Readings`] the request turns on.
 
 pub mod selection;
 
@@ -9,6 +10,7 @@ use crate::planner::ending::{Counts, Curve, Ending, Inputs};
 use crate::planner::neighbours::PointGrid;
 use crate::planner::paper::selection::select_chain;
 use crate::planner::recorder::Recorder;
+use crate::planner::request::Readings;
 use crate::world::check::{check_at_spacing, piece_hits};
 use crate::world::collision::World;
 use std::collections::HashMap;
@@ -21,7 +23,13 @@ pub fn plan(inputs: Inputs, free: Vec<Point>, rec: &mut dyn Recorder) -> Ending 
     let k = request.degree;
     let grid = PointGrid::new(free, world.area());
     // Step 5: the chain; start and goal are its first and last control points.
-    let chain = select_chain(&grid, start, goal, request.criterion);
+    let chain = select_chain(
+        &grid,
+        start,
+        goal,
+        request.criterion,
+        request.readings.progress,
+    );
     counts.selected = chain.len();
     let mut polygon: Vec<Point> = std::iter::once(start)
         .chain(chain.iter().map(|&i| grid.points()[i]))
@@ -39,12 +47,18 @@ pub fn plan(inputs: Inputs, free: Vec<Point>, rec: &mut dyn Recorder) -> Ending 
             BSpline::clamped_uniform(polygon.clone(), k).expect("degree validated, points finite");
         counts.iterations += 1;
         rec.fitted(&spline, &polygon);
-        // Step 7: check it, span by span, then at spacing Δ along the whole curve.
-        let mut hits = span_checks(&spline, &ids, &mut cache, world, request.step);
-        if hits.is_empty() {
-            let check = check_at_spacing(&spline, world, request.step);
-            counts.check_points = check.checked;
-            hits = check.hits;
+        // Step 7: check it at spacing Δ along the curve (the `dense_check` reading first
+        // checks it span by span, more densely).
+        let (checked, hits) = step7(
+            &spline,
+            &ids,
+            &mut cache,
+            world,
+            request.step,
+            request.readings,
+        );
+        if let Some(checked) = checked {
+            counts.check_points = checked;
         }
         if hits.is_empty() {
             counts.positions_used = polygon.len();
@@ -78,7 +92,29 @@ pub fn plan(inputs: Inputs, free: Vec<Point>, rec: &mut dyn Recorder) -> Ending 
     }
 }
 
-/// Step 7 span by span in `world` at spacing `step`, reusing the result of every span
+/// Step 7: the points of `spline` at arc-length spacing `step` that collide, and how many were
+/// checked. With the `dense_check` reading each span is first checked at points at most `step`
+/// apart by its speed bound ([`piece_hits`]), and the check at spacing `step` runs only when
+/// that finds nothing (`None` checked: it did not run).
+fn step7(
+    spline: &BSpline,
+    ids: &[u32],
+    cache: &mut HashMap<SpanKey, Vec<(f64, Point)>>,
+    world: &World,
+    step: f64,
+    readings: Readings,
+) -> (Option<usize>, Vec<CurvePoint>) {
+    if readings.dense_check {
+        let hits = span_checks(spline, ids, cache, world, step);
+        if !hits.is_empty() {
+            return (None, hits);
+        }
+    }
+    let check = check_at_spacing(spline, world, step);
+    (Some(check.checked), check.hits)
+}
+
+/// The `dense_check` reading of Step 7, span by span in `world` at spacing `step`, reusing the result of every span
 /// whose control points did not change since an earlier fit. Hits are returned in curve
 /// order.
 fn span_checks(
@@ -198,4 +234,82 @@ fn nearest_interior(polygon: &[Point], p: Point) -> usize {
                 .total_cmp(&polygon[b].distance_squared(p))
         })
         .expect("interior exists")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::map::{Map, Obstacle};
+
+    fn world(obstacle: Obstacle) -> World {
+        let mut m = Map::new(20.0, 20.0, Point::new(0.0, 10.0), Point::new(10.0, 10.0));
+        m.clearance = 0.0;
+        m.obstacles.push(obstacle);
+        World::new(&m)
+    }
+
+    /// Step 7 as printed, worked by hand: the straight curve from (0, 10) to (10, 10) at
+    /// Δ = 5 m is checked at (0, 10), (5, 10) and (10, 10), its arc length 0, Δ, 2Δ.
+    /// A building over x in [6, 8] lies between two check points: the check passes a curve
+    /// that crosses it. A building over x in [4, 6] holds the check point (5, 10).
+    #[test]
+    fn step7_as_printed_checks_only_the_points_spaced_delta() {
+        let line = BSpline::clamped_uniform(
+            vec![
+                Point::new(0.0, 10.0),
+                Point::new(5.0, 10.0),
+                Point::new(10.0, 10.0),
+            ],
+            1,
+        )
+        .unwrap();
+        let ids = [0, 1, 2];
+        let mut cache = HashMap::new();
+        let between = world(Obstacle::new(6.0, 9.0, 2.0, 2.0));
+        let (checked, hits) = step7(&line, &ids, &mut cache, &between, 5.0, Readings::default());
+        assert_eq!(checked, Some(3));
+        assert!(hits.is_empty(), "{hits:?}");
+        assert!(!between.segment_free(Point::new(0.0, 10.0), Point::new(10.0, 10.0)));
+        let on = world(Obstacle::new(4.0, 9.0, 2.0, 2.0));
+        let (checked, hits) = step7(&line, &ids, &mut cache, &on, 5.0, Readings::default());
+        assert_eq!(checked, Some(3));
+        assert_eq!(hits.len(), 1);
+        assert!(hits[0].point.distance(Point::new(5.0, 10.0)) < 1e-9);
+    }
+
+    /// The `dense_check` reading checks each span at its speed bound first; on a clear curve
+    /// it falls through to the check at spacing Δ, whose count is reported.
+    #[test]
+    fn dense_check_runs_span_checks_first_and_then_the_printed_check() {
+        let cubic = BSpline::clamped_uniform(
+            vec![
+                Point::new(0.0, 10.0),
+                Point::new(3.0, 16.0),
+                Point::new(7.0, 4.0),
+                Point::new(10.0, 10.0),
+            ],
+            3,
+        )
+        .unwrap();
+        let ids = [0, 1, 2, 3];
+        let far = world(Obstacle::new(18.0, 18.0, 1.0, 1.0));
+        let dense = Readings {
+            dense_check: true,
+            ..Readings::default()
+        };
+        let printed = step7(
+            &cubic,
+            &ids,
+            &mut HashMap::new(),
+            &far,
+            5.0,
+            Readings::default(),
+        );
+        let with = step7(&cubic, &ids, &mut HashMap::new(), &far, 5.0, dense);
+        assert!(printed.1.is_empty() && with.1.is_empty());
+        assert_eq!(
+            printed.0, with.0,
+            "a clear curve reports the printed check's count"
+        );
+    }
 }
