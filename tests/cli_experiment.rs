@@ -99,6 +99,11 @@ fn the_paper_experiment_covers_every_figure_and_does_not_depend_on_threads() {
             assert_eq!(s["runs"], SEEDS, "{name}");
             let found = s["found"].as_u64().unwrap() as usize;
             assert!(found <= SEEDS);
+            // Clear everywhere is a subset of found at the check points.
+            assert!(
+                s["found_clear"].as_u64().unwrap() as usize <= found,
+                "{name}"
+            );
             // Quartiles are ordered; absent only when nothing was found.
             match s["positions_used"].as_array() {
                 Some(q) => {

@@ -404,7 +404,10 @@ fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str)
              given: ours is {generated:.0} on our area, so {n} would be {:.0} % of it)",
             100.0 * n as f64 / generated
         ),
-        None => "failed".into(),
+        None => {
+            "failed (\"attempts have failed. Only for 10 [m] discretization step gives a goal\")"
+                .into()
+        }
     };
     let m = if f.subarea > 0 {
         format!(", M = {} per obstacle", f.subarea)
@@ -596,6 +599,24 @@ fn correlation(
     );
     write_file(&dir.join("correlation-used.svg"), &alone)?;
     let r = |v: Option<f64>| v.map_or("undefined".into(), |r| format!("{r:.3}"));
+    // The paper's own pairs (L, needed), sub-areas aside (their total is not given).
+    let paper_pairs: Vec<(f64, f64)> = FIGURES
+        .iter()
+        .filter(|f| f.subarea == 0)
+        .filter_map(|f| f.paper_needed.map(|n| (f.samples as f64, n as f64)))
+        .collect();
+    let r_paper = pearson(&paper_pairs);
+    let _ = writeln!(
+        md,
+        "## The paper's own counts and its correlation claim\n\n\
+         The paper concludes that \"it is difficult to find any correlation between the number \
+         of preset positions, and the number of selected locations\". Its own {} counts \
+         (L, needed) from Figs. 4 to 9, 11 and 12 give Pearson's r = {} (the paper's numbers, \
+         our arithmetic): under any reading of \"needed\", the count it reports grows with L \
+         almost exactly in proportion (77 % to 84 % of L).\n",
+        paper_pairs.len(),
+        r(r_paper)
+    );
     let _ = writeln!(
         md,
         "## Positions needed against positions generated\n\n\
@@ -609,7 +630,9 @@ fn correlation(
         r(r_free),
         r(r_used)
     );
-    Ok(json!({ "runs": free.len(), "r_free_samples": r_free, "r_positions_used": r_used }))
+    Ok(
+        json!({ "runs": free.len(), "r_free_samples": r_free, "r_positions_used": r_used, "r_paper_counts": r_paper }),
+    )
 }
 
 const READING: &str = "## Where our reading of the paper differs, and why the numbers differ
@@ -624,12 +647,19 @@ const READING: &str = "## Where our reading of the paper differs, and why the nu
   the free share of our reconstruction (about 70 %, the line under each figure's heading)
   is near the paper's counts; on area 2 it is much lower (under 40 %), so either our area 2
   has larger blocks than the paper's or the paper's count there is not the free positions:
-  the paper does not say. Fig. 13's 1250 of 3800 (200 in the area and 200 around each of the
-  18 blocks) fits neither reading exactly.
-- **Step 5 needs two rules the paper leaves implicit** (an unused candidate strictly closer to
-  the goal; the goal ends the chain once it is nearest), without which the chain of eq. (3)
-  does not reach the goal; and Step 8's removal is our reading of \"remove the checkpoints\"
-  (docs/paper-reading.md).
+  the paper does not say. The 3800 generated for Fig. 13 (200 in the area and 200 around each
+  of our 18 blocks) is ours: the paper gives its 1250 but not the total.
+- **The method as printed.** The paper mode runs Steps 1 to 9 as printed, the silences read in
+  the plainest way (docs/paper-reading.md): Step 5 walks to the nearest unused position, even
+  backwards, and ends once the goal is nearest; Step 7 checks the points spaced Δ along the
+  curve only; Step 3 draws with replacement. Step 8's removal is our reading of \"remove the
+  checkpoints\". The section above measures the project's readings (progress, dense_check,
+  distinct) against it.
+- **Found is the paper's notion.** A run counts as found when every check point is clear, as
+  in the paper; its curve can still cross a building between two check points. Every table
+  shows found at the check points and found and clear everywhere (the continuous check, to
+  1 mm) side by side; a typical-run picture whose curve crosses a building says so and draws
+  the crossing.
 - **One run against many.** The paper reports a single run per figure and says results are not
   repeatable; the quartiles above show how far one run can be from the median.
 - **Plan times.** The paper's 1 to 3 s are for its own implementation and machine; ours are
