@@ -1,9 +1,18 @@
 #!/usr/bin/env bash
-# Rebuilds the maps made from real data (maps/atlanta.*, maps/helsinki.json) from
-# ../shared/data (see that folder's README.md for sources and terms).
+# Rebuilds the shipped maps: the paper's two areas (maps/paper-area-*.json, from what the
+# paper says: scripts/paper-areas.sh gives the basis of every dimension), then the maps made
+# from real data (maps/atlanta.*, maps/helsinki.json) from ../shared/data (see that folder's
+# README.md for sources and terms).
 #   scripts/make-maps.sh [DATA_DIR]
+#   scripts/make-maps.sh --paper      # the paper's areas only (no data, no build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# shellcheck source=scripts/paper-areas.sh
+source scripts/paper-areas.sh
+paper_areas
+if [ "${1:-}" = "--paper" ]; then
+  exit 0
+fi
 DATA="${1:-../shared/data}"
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}"
 cargo build --quiet --release

@@ -48,6 +48,9 @@ fn without_times(mut v: Value) -> Value {
             m["stats"].as_object_mut().unwrap().remove("plan_ms");
         }
     }
+    for r in v["readings"].as_array_mut().unwrap() {
+        r["stats"].as_object_mut().unwrap().remove("plan_ms");
+    }
     v
 }
 
@@ -188,7 +191,7 @@ fn the_comparison_exports_the_maps_for_ompl_and_reads_its_results_back() {
         "{text}"
     );
     // Rectangles as the map has them (no clearance on the paper maps).
-    assert!(text.contains("rects 6\n20 22 62 55\n"), "{text}");
+    assert!(text.contains("rects 6\n24 25 58 52\n"), "{text}");
     // OMPL's lines (as the harness writes them) join the table beside bppt's planners.
     let ompl = dir.join("ompl.jsonl");
     std::fs::write(

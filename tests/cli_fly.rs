@@ -87,6 +87,12 @@ fn plan_without_fly_has_no_flight_block_and_summary_has_a_flight_line() {
             "maps/paper-area-1.json",
             "--mode",
             "paper",
+            // The walk as printed zig-zags into near-cusps that no vehicle flies at speed;
+            // the progress reading gives a chain a multirotor flies by slowing down (seed 2).
+            "--readings",
+            "progress",
+            "--seed",
+            "2",
             "--vehicle",
             vehicle,
             "--speed",

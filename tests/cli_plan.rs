@@ -7,6 +7,7 @@ use common::independent;
 
 #[test]
 fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
+    let seed = common::FixedRun::SEED.to_string();
     let v = bppt_json(&[
         "plan",
         "maps/paper-area-1.json",
@@ -17,7 +18,7 @@ fn plan_json_has_the_contract_and_its_spline_reproduces_the_curve() {
         "--step",
         "5",
         "--seed",
-        "7",
+        &seed,
         "--json",
     ]);
     assert_eq!(v["status"], "found");

@@ -185,12 +185,12 @@ fn a_corridor_narrower_than_the_turn_says_where_and_how_fast_it_can_go() {
 
 #[test]
 fn the_speed_a_too_tight_plan_names_is_flown_when_asked() {
-    // At 0.5 rad/s the paper's areas are too tight for 40 and 22 m/s. The roadmap's polygon
-    // alone flies area 1 at under 16 m/s and area 2 at about 7; the heading search turns
-    // where the polygon cannot, and the speed named must be one a plan then finds.
+    // At 0.5 rad/s the rebuilt paper areas (about 80 % free) are too tight for 60 m/s (a
+    // 120 m turn radius); the heading search turns where the roadmap's polygon cannot, and
+    // the speed named must be one a plan then finds.
     for (name, speed, at_least) in [
-        ("paper-area-1.json", 40.0, 25.0),
-        ("paper-area-2.json", 22.0, 10.0),
+        ("paper-area-1.json", 60.0, 25.0),
+        ("paper-area-2.json", 60.0, 25.0),
     ] {
         let m = common::shipped_map(name);
         let fast = PlanRequest {

@@ -391,23 +391,28 @@ fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str)
         .as_f64()
         .unwrap_or(f.samples as f64);
     let share = per_mode[0].1["free_share"][1].as_f64().unwrap_or(f64::NAN);
+    // Under "The paper:" only the paper's numbers (and arithmetic on them); ours below.
     let paper = match f.paper_needed {
-        // The positions generated are the paper's L, except with sub-areas, where the total
-        // (L + M per obstacle) follows from our reconstruction's obstacles.
         Some(n) if f.subarea == 0 => format!(
             "found, needed {n} positions ({:.0} % of the {} generated)",
             100.0 * n as f64 / f.samples as f64,
             f.samples
         ),
         Some(n) => format!(
-            "found, needed {n} positions (the total generated, L + M per obstacle, is not \
-             given: ours is {generated:.0} on our area, so {n} would be {:.0} % of it)",
-            100.0 * n as f64 / generated
+            "found, needed {n} positions (the total generated, L + M per obstacle, is not given)"
         ),
         None => {
             "failed (\"attempts have failed. Only for 10 [m] discretization step gives a goal\")"
                 .into()
         }
+    };
+    let ours_total = match f.paper_needed {
+        Some(n) if f.subarea > 0 => format!(
+            " {generated:.0} positions generated (L + M for each obstacle of our area), so the \
+             paper's {n} would be {:.0} % of ours.",
+            100.0 * n as f64 / generated
+        ),
+        _ => String::new(),
     };
     let m = if f.subarea > 0 {
         format!(", M = {} per obstacle", f.subarea)
@@ -417,7 +422,7 @@ fn write_figure(md: &mut String, f: &Figure, per_mode: &[ModeResult], rel: &str)
     let _ = writeln!(
         md,
         "## {}: area {}, L = {}, Δ = {} m{m}\n\nThe paper: {paper}.\n\nSettings: {}. Ours: \
-         {:.0} % of the positions drawn are free (median over all runs).\n",
+         {:.0} % of the positions drawn are free (median over all runs).{ours_total}\n",
         f.name,
         f.area,
         f.samples,
@@ -637,18 +642,16 @@ fn correlation(
 
 const READING: &str = "## Where our reading of the paper differs, and why the numbers differ
 
-- **The maps are reconstructions.** The paper gives no coordinates; `maps/paper-area-1.json` and
-  `paper-area-2.json` are drawn from its Fig. 3 and Fig. 10, so the share of free area, and with
-  it every count, differs from the paper's.
+- **The maps are rebuilt from the paper's text.** The paper gives no coordinates;
+  `maps/paper-area-1.json` and `paper-area-2.json` (`scripts/make-maps.sh --paper`, the basis
+  of every dimension in `scripts/paper-areas.sh`) are about 80 % free, as its needed-to-generated
+  ratios imply, and follow what its text says of Figs. 3 and 10; the rest of the layout is ours.
 - **\"The algorithm needed N positions\".** The paper's counts are 77 % to 84 % of the
   positions generated in every experiment but Fig. 13, on both areas: they match the free
   positions of Step 4 (`free_samples`) far better than the control points of the final curve
-  (`positions_used`), which are a few dozen; we report both (docs/paper-reading.md). On area 1
-  the free share of our reconstruction (about 70 %, the line under each figure's heading)
-  is near the paper's counts; on area 2 it is much lower (under 40 %), so either our area 2
-  has larger blocks than the paper's or the paper's count there is not the free positions:
-  the paper does not say. The 3800 generated for Fig. 13 (200 in the area and 200 around each
-  of our 18 blocks) is ours: the paper gives its 1250 but not the total.
+  (`positions_used`); we report both (docs/paper-reading.md). The free share of our areas is
+  the line under each figure's heading. The total generated for Fig. 13 (200 in the area and
+  200 around each of our 9 blocks) is ours: the paper gives its 1250 but not the total.
 - **The method as printed.** The paper mode runs Steps 1 to 9 as printed, the silences read in
   the plainest way (docs/paper-reading.md): Step 5 walks to the nearest unused position, even
   backwards, and ends once the goal is nearest; Step 7 checks the points spaced Δ along the

@@ -516,7 +516,7 @@ async function main() {
   await test('no path: the reason and what to try are shown in words', async () => {
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /7 buildings/.test(document.getElementById('map-size').textContent));
-    await page.fill('#p-seed', '2589957771806472');
+    await page.fill('#p-seed', '74'); // no_path in paper mode at L = 200, Δ = 5 m (bppt plan --seed 74)
     const status = await planAndWait(page);
     check(status === 'no_path', `expected no_path for this seed, got ${status}`);
     const msg = await page.textContent('#message');

@@ -70,7 +70,14 @@ pub const TOUCH: f64 = 1e-6;
 /// The point is inside the area and outside every obstacle that blocks the flight altitude,
 /// inflated by the clearance (to [`TOUCH`]).
 pub fn free(map: &Map, p: Point) -> bool {
-    if !(-TOUCH..=map.width + TOUCH).contains(&p.x) || !(-TOUCH..=map.height + TOUCH).contains(&p.y)
+    free_within(map, p, TOUCH)
+}
+
+/// [`free`], but a point may reach `touch` metres into an obstacle (or out of the area) and
+/// still count as free: for check points placed by this file's own arc length, which lie a
+/// few centimetres along the curve from the planner's.
+pub fn free_within(map: &Map, p: Point, touch: f64) -> bool {
+    if !(-touch..=map.width + touch).contains(&p.x) || !(-touch..=map.height + touch).contains(&p.y)
     {
         return false;
     }
@@ -87,9 +94,9 @@ pub fn free(map: &Map, p: Point) -> bool {
                     .min(o.x + o.w - p.x)
                     .min(p.y - o.y)
                     .min(o.y + o.h - p.y);
-                dx > 0.0 || dy > 0.0 || depth < TOUCH
+                dx > 0.0 || dy > 0.0 || depth < touch
             } else {
-                (dx * dx + dy * dy).sqrt() > map.clearance - TOUCH
+                (dx * dx + dy * dy).sqrt() > map.clearance - touch
             }
         })
 }

@@ -5,20 +5,21 @@
 /// The map of the fixed-seed run.
 pub const PAPER_AREA_1: &str = include_str!("../../maps/paper-area-1.json");
 
-/// `bppt plan maps/paper-area-1.json --samples 200 --step 5 --seed 7` (paper mode).
+/// `bppt plan maps/paper-area-1.json --mode paper --samples 200 --step 5 --seed 11`: a
+/// run whose first fit hits a building, so that a removal (Step 8) and a refit show.
 /// The fixed paper-mode run (`--mode paper`) whose numbers both targets must reproduce.
 pub struct FixedRun;
 
 impl FixedRun {
     pub const SAMPLES: usize = 200;
     pub const STEP: f64 = 5.0;
-    pub const SEED: u64 = 7;
-    pub const FREE_SAMPLES: usize = 139;
-    pub const SELECTED: usize = 27;
-    pub const POSITIONS_USED: usize = 28;
+    pub const SEED: u64 = 11;
+    pub const FREE_SAMPLES: usize = 170;
+    pub const SELECTED: usize = 59;
+    pub const POSITIONS_USED: usize = 60;
     pub const ITERATIONS: usize = 2;
     /// Bit for bit: the planner uses only IEEE-exact operations, so both targets agree.
-    pub const LENGTH: f64 = 302.18723116788;
+    pub const LENGTH: f64 = 483.26157131637575;
 }
 
 pub mod independent;

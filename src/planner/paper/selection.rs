@@ -10,7 +10,8 @@
 //!   `{c~1, c~2}` and keep the one closer to the goal `c_k` (`D(c_k, c~1) < D(c_k, c~2)`).
 //!
 //! `N_c` is "a set of selected points", so a position is selected once (unused positions
-//! only: otherwise eq. (3) steps back and forth between two mutually nearest positions), and
+//! only: otherwise eq. (3) steps back and forth between two mutually nearest positions; a
+//! grid point drawn twice is one position, and the start is used from the outset), and
 //! the walk ends with the goal once the goal is at least as near to `c` as the nearest
 //! candidate, or no candidate is left (the paper names no end; the goal is the curve's last
 //! control point). The paper mode's `progress` reading (not in the paper) also asks that a
@@ -20,6 +21,7 @@
 use crate::geometry::point::Point;
 use crate::planner::neighbours::PointGrid;
 pub use crate::planner::request::Criterion;
+use std::collections::HashMap;
 
 /// The chain of Step 5: indices into `grid.points()` in flight order, start and goal excluded.
 /// `progress`: only positions strictly closer to the goal than the current one are candidates.
@@ -31,7 +33,19 @@ pub fn select_chain(
     progress: bool,
 ) -> Vec<usize> {
     let points = grid.points();
+    // `N_c` is a set of points: a grid point drawn twice (Step 3 draws with replacement) is
+    // one point, so once selected (or when it is the start) its repeats are used too.
+    // `same[i]` is the first index of point i's place.
+    let mut first: HashMap<(u64, u64), usize> = HashMap::with_capacity(points.len());
+    let same: Vec<usize> = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| *first.entry((p.x.to_bits(), p.y.to_bits())).or_insert(i))
+        .collect();
     let mut used = vec![false; points.len()];
+    if let Some(&i) = first.get(&(start.x.to_bits(), start.y.to_bits())) {
+        used[i] = true;
+    }
     let mut chain = Vec::new();
     let mut current = start;
     let mut near = Vec::with_capacity(2);
@@ -42,7 +56,7 @@ pub fn select_chain(
     loop {
         let to_goal = current.distance_squared(goal);
         let candidate =
-            |i: usize| !used[i] && (!progress || points[i].distance_squared(goal) < to_goal);
+            |i: usize| !used[same[i]] && (!progress || points[i].distance_squared(goal) < to_goal);
         grid.k_nearest(current, wanted, candidate, &mut near);
         let Some(&(nearest_d2, _)) = near.first() else {
             break;
@@ -60,7 +74,7 @@ pub fn select_chain(
             })
             .map(|e| e.1)
             .expect("near is not empty");
-        used[pick] = true;
+        used[same[pick]] = true;
         chain.push(pick);
         current = points[pick];
     }
@@ -134,6 +148,24 @@ mod tests {
             false,
         );
         assert_eq!(chain, vec![1, 2, 3]);
+    }
+
+    /// Step 3 draws with replacement, so a grid point can be drawn twice; `N_c` is a set of
+    /// points, so the walk takes it once. Start (0, 0), goal (10, 0), positions a (2, 0),
+    /// a again, b (4, 0), and one on the start: from the start a at 2 m (its repeat is the
+    /// same point) -> a; from a: b at 2 m -> b; from b no candidate is left (the rest are
+    /// repeats of used points) -> end. Chain a, b: no control point twice.
+    #[test]
+    fn a_point_drawn_twice_is_selected_once() {
+        let g = grid(&[(2.0, 0.0), (2.0, 0.0), (4.0, 0.0), (0.0, 0.0)]);
+        let chain = select_chain(
+            &g,
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            Criterion::Nearest,
+            false,
+        );
+        assert_eq!(chain, vec![0, 2]);
     }
 
     #[test]
