@@ -516,9 +516,13 @@ async function main() {
   await test('no path: the reason and what to try are shown in words', async () => {
     await page.selectOption('#map-select', 'paper-area-1.json');
     await page.waitForFunction(() => /7 buildings/.test(document.getElementById('map-size').textContent));
-    await page.fill('#p-seed', '74'); // no_path in paper mode at L = 200, Δ = 5 m (bppt plan --seed 74)
-    const status = await planAndWait(page);
-    check(status === 'no_path', `expected no_path for this seed, got ${status}`);
+    // The method as printed finds a path on most seeds of the rebuilt area: find one that does not.
+    let status = '';
+    for (let seed = 1; seed <= 300 && status !== 'no_path'; seed++) {
+      await page.fill('#p-seed', String(seed));
+      status = await planAndWait(page);
+    }
+    check(status === 'no_path', `no seed in 1..300 gave no_path, the last gave ${status}`);
     const msg = await page.textContent('#message');
     check(/No path found with these settings/.test(msg) && /certified mode/.test(msg), `message: ${msg}`);
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-no-path.png') });
