@@ -164,10 +164,18 @@ pub fn fly(
     fly_profiled(spline, world, request, None)
 }
 
+/// How far, relative to the curve's length, the length a speed profile was built over may be
+/// from the flight's: both are Gauss–Legendre sums of the same curve, but the profile's over
+/// its stretches, which split the spans where the curve turns, and the flight's over whole
+/// spans. Near a cusp (the paper's method as printed can double back) `|s'|` has a kink the
+/// whole-span rule integrates to about 3e-6 only (1.4 mm in 483 m, seen on paper area 1);
+/// another curve differs by far more.
+pub const PROFILE_LENGTH_TOLERANCE: f64 = 1e-4;
+
 /// [`fly`] with the speed commanded along the curve by `profile` (eq. (8)'s `v^c`, and the
 /// speed of eqs. (9) and (10), varying in time): the profile's speed at each step's middle
 /// plus [`ALONG_TRACK_GAIN`] times the UAV's lag behind the profile's position. The profile
-/// must be of this curve (its length within a millimetre per kilometre).
+/// must be of this curve: its length within [`PROFILE_LENGTH_TOLERANCE`] of the curve's.
 pub fn fly_profiled(
     spline: &BSpline,
     world: &World,
@@ -180,7 +188,7 @@ pub fn fly_profiled(
     validate_curve(spline, request.timing_spacing)?;
     let curve = FlightCurve::new(spline, request.timing_spacing);
     if let Some(p) = profile
-        && (p.length() - curve.length()).abs() > 1e-6 * curve.length().max(1.0)
+        && (p.length() - curve.length()).abs() > PROFILE_LENGTH_TOLERANCE * curve.length().max(1.0)
     {
         return Err(FlightError::Curve(format!(
             "of {} m is not the {} m curve of the speed profile",

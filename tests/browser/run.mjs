@@ -1082,6 +1082,8 @@ async function main() {
       return Array.from(c.getContext('2d').getImageData(Math.round(c.width * 0.5), Math.round(c.height * 0.08), 1, 1).data);
     });
     check(g > r + 20, `the photo's green park is not drawn (pixel r=${r}, g=${g})`);
+    // The default method (the paper's as printed rarely crosses this block grid).
+    await page.selectOption('#p-mode', 'certified');
     const status = await planAndWait(page);
     check(status === 'found', `status ${status}`);
     await page.waitForTimeout(4500);
@@ -1259,7 +1261,11 @@ async function main() {
     await page.selectOption('#p-vehicle', 'constant');
     await page.fill('#p-samples', '200');
     await page.fill('#p-step', '5');
-    await page.fill('#p-seed', '1');
+    // The lesson's run (eq. (4), degree 7, seed 121): as printed, Step 5's walk may double
+    // back and turn almost in place (seed 6 needs a radius of 16 cm), no speed to advise.
+    await page.selectOption('#p-criterion', 'closer_of_two');
+    await page.selectOption('#p-degree', '7');
+    await page.fill('#p-seed', '121');
     await page.fill('#p-speed', '10');
     await page.fill('#p-turn', '0.5');
     check(await planAndWait(page) === 'found', 'paper plan on paper area 1 not found');
@@ -1276,6 +1282,15 @@ async function main() {
     await page.locator('#scrub').fill(String(max));
     await page.waitForTimeout(300);
     await page.screenshot({ path: join(SHOTS, 'bppt-desktop-flight.png') });
+    // A curve that doubles back gets no speed to try, but says why.
+    await page.selectOption('#p-criterion', 'nearest');
+    await page.selectOption('#p-degree', '3');
+    // Seed 6: clear between its check points, with a turn of 16 cm radius.
+    await page.fill('#p-seed', '6');
+    await page.fill('#p-speed', '10');
+    check(await planAndWait(page) === 'found', 'paper plan on paper area 1 at seed 6 not found');
+    msg = await page.textContent('#message');
+    check(/radius of [0-9.e-]+ m: only [0-9.e-]+ m\/s or less/.test(msg) && !/Try a speed/.test(msg), `a turn in place gets a speed to try: ${msg}`);
     await page.fill('#p-speed', '5');
     await page.fill('#p-turn', '1');
     await page.selectOption('#p-vehicle', 'multirotor');
@@ -1334,6 +1349,8 @@ async function main() {
     await p.selectOption('#p-mode', 'certified');
     await p.selectOption('#p-vehicle', 'constant');
     await p.fill('#p-speed', '5');
+    // The defaults' cubic (the lesson's degree 7 is smooth enough to need no search here).
+    await p.selectOption('#p-degree', '3');
     await p.selectOption('#map-select', '../fixtures/pocket.json');
     await p.waitForFunction(() => /tucked/.test(document.getElementById('map-name').textContent));
     check(await settled(p) === 'found', `status: ${await p.textContent('#status')}`);

@@ -32,7 +32,7 @@ async function test(name, fn) {
 }
 
 function native(map, args) {
-  const out = execFileSync(process.env.BPPT_BIN, ['plan', join(REPO, 'maps', map), '--json', ...args], { encoding: 'utf8' });
+  const out = execFileSync(process.env.BPPT_BIN, ['plan', join(REPO, 'maps', map), '--json', ...args], { encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 });
   return JSON.parse(out);
 }
 

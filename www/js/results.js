@@ -227,6 +227,9 @@ function flyableSpeed(kappa, u) {
   return kappa > 0 && u > 0 ? u / kappa : Infinity;
 }
 
+/** Below this a speed is no advice to give (m/s): the curve turns almost in place. */
+const PRACTICAL_SPEED = 0.5;
+
 /** Why the eq. (10) flight is not the curve, and what to try. */
 function flightMessage(f, planKappa) {
   // The larger of the planner's and the timing law's sampled peaks, and a 5 % allowance.
@@ -237,7 +240,13 @@ function flightMessage(f, planKappa) {
     parts.push(`<p><strong>The curve is too tight for the UAV at ${fmt(f.speed, 1)} m/s:</strong> it needs up to ${fmt(f.curveMaxCurvature * f.speed, 2)} rad/s of turn rate in ${f.tightSections} place${f.tightSections === 1 ? '' : 's'}, the limit is ${fmt(f.turnRateLimit, 2)} rad/s, so it flies wide (up to ${fmt(f.maxCrossTrack, 1)} m off the curve).</p>`);
   }
   if (!f.collisionFree) parts.push(`<p><strong>The flown trajectory hits a building</strong> at t = ${fmt(f.collisionAt, 1)} s, although the curve itself is clear.</p>`);
-  parts.push(`<p>Try a speed of at most ${fmt(v, 1)} m/s, a higher turn-rate limit, or a degree-5 curve or the certified mode with a larger margin for gentler turns.</p>`);
+  if (v >= PRACTICAL_SPEED) {
+    parts.push(`<p>Try a speed of at most ${fmt(v, 1)} m/s, a higher turn-rate limit, or a degree-5 curve or the certified mode with a larger margin for gentler turns.</p>`);
+  } else {
+    // A chain that doubles back (the paper's Step 5 as printed may) turns almost in place:
+    // a speed that flies it is no advice.
+    parts.push(`<p>Its tightest turn has a radius of ${Number((1 / kappa).toPrecision(2))} m: only ${Number(v.toPrecision(2))} m/s or less would fly it, which is no speed to fly a city at. The path doubles back there; try another seed, eq. (4) with a degree-5 or 7 curve, or the certified mode.</p>`);
+  }
   return parts.join('');
 }
 

@@ -596,4 +596,32 @@ mod profiled {
         .unwrap_err();
         assert!(err.to_string().contains("speed profile"), "{err}");
     }
+
+    #[test]
+    fn a_curve_that_doubles_back_is_flown_along_its_own_profile() {
+        // Out and back with a turn of about 1 cm radius: the profile's and the flight's
+        // quadratures of its length differ past a millimetre per kilometre (paper area 1's
+        // as-printed curve at seed 11 did so) and the flight must still take the profile.
+        let pts = [
+            (20.0, 50.0),
+            (100.0, 50.0),
+            (180.0, 50.0),
+            (100.0, 50.2),
+            (20.0, 50.4),
+        ];
+        let spline =
+            BSpline::clamped_uniform(pts.iter().map(|&(x, y)| Point::new(x, y)).collect(), 3)
+                .unwrap();
+        let p = profile_of(&spline);
+        let gap = (p.length() - spline.length()).abs() / spline.length();
+        assert!(gap > 1e-6 && gap < PROFILE_LENGTH_TOLERANCE, "{gap}");
+        let f = fly_profiled(
+            &spline,
+            &open_world(),
+            &request(FlightModel::Eq10),
+            Some(&p),
+        )
+        .unwrap();
+        assert!(f.reached_goal, "{:?}", f.end);
+    }
 }
