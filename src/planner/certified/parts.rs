@@ -26,6 +26,8 @@ pub struct Parts {
     xs: Vec<f64>,
     ys: Vec<f64>,
     label: Vec<u32>,
+    /// Cells inside a bare obstacle (the map's world blocks them whatever its clearance).
+    bare: Vec<bool>,
 }
 
 impl Parts {
@@ -34,6 +36,7 @@ impl Parts {
     pub fn new(world: &World) -> Option<Parts> {
         let area = world.area();
         let blocked = inner_blocked(world);
+        let bare_rects = inner_blocked(&world.grown(0.0));
         let xs = lines(blocked.iter().flat_map(|r| [r.x0, r.x1]), area.x0, area.x1);
         let ys = lines(blocked.iter().flat_map(|r| [r.y0, r.y1]), area.y0, area.y1);
         let (nx, ny) = (xs.len() - 1, ys.len() - 1);
@@ -48,6 +51,16 @@ impl Parts {
             let (j0, j1) = (at(&ys, r.y0), at(&ys, r.y1));
             for j in j0..j1 {
                 label[j * nx + i0..j * nx + i1.max(i0)].fill(BLOCKED);
+            }
+        }
+        // The bare obstacles' edges are lines too (the rectangles grown along one axis keep
+        // the other axis's edges).
+        let mut bare = vec![false; nx * ny];
+        for r in &bare_rects {
+            let (i0, i1) = (at(&xs, r.x0), at(&xs, r.x1));
+            let (j0, j1) = (at(&ys, r.y0), at(&ys, r.y1));
+            for j in j0..j1 {
+                bare[j * nx + i0..j * nx + i1.max(i0)].fill(true);
             }
         }
         let mut next = 1;
@@ -75,35 +88,74 @@ impl Parts {
             }
             next += 1;
         }
-        Some(Parts { xs, ys, label })
+        Some(Parts {
+            xs,
+            ys,
+            label,
+            bare,
+        })
     }
 
-    /// Whether no path through the free area joins a point within `reach` of `start` (along
-    /// either axis) to a point within `reach` of `goal`: no free cell touching the first square
-    /// shares a part with a free cell touching the second.
+    /// Whether no path through the free area joins a point that a straight move of at most
+    /// `reach` from `start` reaches, clear of the bare obstacles, to such a point of `goal`:
+    /// the parts of the free cells each end so reaches ([`Parts::reached`]) are disjoint.
     pub fn apart(&self, start: Point, goal: Point, reach: f64) -> bool {
-        let near_start = self.labels_near(start, reach);
-        let near_goal = self.labels_near(goal, reach);
-        !near_start.iter().any(|l| near_goal.contains(l))
+        let from = self.reached(start, reach);
+        !self.reached(goal, reach).iter().any(|l| from.contains(l))
     }
 
-    /// The parts of the free cells whose closures meet the square of half-side `reach` round
-    /// `p` (each once).
-    fn labels_near(&self, p: Point, reach: f64) -> Vec<u32> {
+    /// The parts of the free cells that hold a point of a move of at most `reach` from `p`
+    /// clear of the bare obstacles, each once: a flood from the cells round `p` through the
+    /// cells within `reach` of it and not inside a bare obstacle (a move passes through such
+    /// cells, one to the next across a side, and ends in a free one).
+    fn reached(&self, p: Point, reach: f64) -> Vec<u32> {
         let (nx, ny) = (self.xs.len() - 1, self.ys.len() - 1);
         // Cell `i` spans `[xs[i], xs[i + 1]]`: it meets `[lo, hi]` when `xs[i] <= hi` and
         // `xs[i + 1] >= lo`.
         let span = |v: &[f64], n: usize, lo: f64, hi: f64| {
             let first = v.partition_point(|&l| l < lo).saturating_sub(1).min(n - 1);
             let last = v.partition_point(|&l| l <= hi).saturating_sub(1).min(n - 1);
-            first..=last.max(first)
+            (first, last.max(first))
         };
+        let (i0, i1) = span(&self.xs, nx, p.x - reach, p.x + reach);
+        let (j0, j1) = span(&self.ys, ny, p.y - reach, p.y + reach);
+        let w = i1 - i0 + 1;
+        // The nearest point of a cell within `reach` of `p` (a hair of slack for rounding:
+        // taking a cell too many only joins more).
+        let near = |i: usize, j: usize| {
+            let dx = (self.xs[i] - p.x).max(p.x - self.xs[i + 1]).max(0.0);
+            let dy = (self.ys[j] - p.y).max(p.y - self.ys[j + 1]).max(0.0);
+            dx * dx + dy * dy <= reach * reach * (1.0 + 1e-9) + 1e-12
+        };
+        let mut seen = vec![false; w * (j1 - j0 + 1)];
+        let (si0, si1) = span(&self.xs, nx, p.x, p.x);
+        let (sj0, sj1) = span(&self.ys, ny, p.y, p.y);
+        let mut stack = Vec::new();
+        for j in sj0..=sj1 {
+            for i in si0..=si1 {
+                if !self.bare[j * nx + i] {
+                    seen[(j - j0) * w + i - i0] = true;
+                    stack.push((i, j));
+                }
+            }
+        }
         let mut out = Vec::new();
-        for j in span(&self.ys, ny, p.y - reach, p.y + reach) {
-            for i in span(&self.xs, nx, p.x - reach, p.x + reach) {
-                let l = self.label[j * nx + i];
-                if l != BLOCKED && !out.contains(&l) {
-                    out.push(l);
+        while let Some((i, j)) = stack.pop() {
+            let l = self.label[j * nx + i];
+            if l != BLOCKED && !out.contains(&l) {
+                out.push(l);
+            }
+            let sides = [
+                (i > i0).then(|| (i - 1, j)),
+                (i < i1).then(|| (i + 1, j)),
+                (j > j0).then(|| (i, j - 1)),
+                (j < j1).then(|| (i, j + 1)),
+            ];
+            for (a, b) in sides.into_iter().flatten() {
+                let k = (b - j0) * w + a - i0;
+                if !seen[k] && !self.bare[b * nx + a] && near(a, b) {
+                    seen[k] = true;
+                    stack.push((a, b));
                 }
             }
         }
@@ -193,10 +245,24 @@ mod tests {
     }
 
     #[test]
+    fn a_move_from_an_end_does_not_pass_through_a_wall() {
+        // A wall 0.5 m thick across the map, the start 1 m before it: a move of 3 m from the
+        // start reaches past the wall's far side only through it.
+        let mut m = Map::new(40.0, 20.0, Point::new(9.0, 10.0), Point::new(30.0, 10.0));
+        m.obstacles.push(Obstacle::new(10.0, 0.0, 0.5, 20.0));
+        let world = World::new(&m);
+        for c in [0.0, 0.2] {
+            let parts = Parts::new(&world.grown(c)).unwrap();
+            assert!(parts.apart(m.start, m.goal, 3.0), "{c}");
+            assert!(parts.apart(m.start, Point::new(11.0, 10.0), 3.0), "{c}");
+        }
+    }
+
+    #[test]
     fn parts_apart_have_no_free_segment_chain_between_them() {
         // Random blocks at random clearances: whenever the parts say apart, a witness (free
-        // points every 0.25 m joined by free segments, from every free point near the start)
-        // reaches no point near the goal.
+        // points every 0.25 m joined by free segments, from every free point a short move from
+        // the start reaches) reaches no point that such a move from the goal reaches.
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         let mut apart = 0;
         for _ in 0..120 {
@@ -211,19 +277,24 @@ mod tests {
             let reach = rng.random_range(0.0..2.0);
             if Parts::new(&world).unwrap().apart(m.start, m.goal, reach) {
                 apart += 1;
-                assert!(!witness(&world, m.start, m.goal, reach), "{c} {reach}");
+                let bare = World::new(&m);
+                assert!(
+                    !witness(&world, &bare, m.start, m.goal, reach),
+                    "{c} {reach}"
+                );
             }
         }
         assert!(apart > 10, "{apart}");
     }
 
-    /// Free lattice points within `reach` of `a` along both axes, grown through free segments
-    /// to their eight neighbours: whether one comes within `reach` of `b`.
-    fn witness(w: &World, a: Point, b: Point, reach: f64) -> bool {
+    /// Free lattice points that a move of at most `reach` from `a` clear in `bare` reaches,
+    /// grown through free segments to their eight neighbours: whether one is so reached from
+    /// `b`.
+    fn witness(w: &World, bare: &World, a: Point, b: Point, reach: f64) -> bool {
         let (step, n) = (0.25, 160);
         let at =
             |k: usize| Point::new((k % n) as f64 * step + 0.125, (k / n) as f64 * step + 0.125);
-        let near = |p: Point, q: Point| (p.x - q.x).abs() <= reach && (p.y - q.y).abs() <= reach;
+        let near = |p: Point, q: Point| p.distance(q) <= reach && bare.segment_free(q, p);
         let mut seen = vec![false; n * n];
         let mut stack: Vec<usize> = (0..n * n)
             .filter(|&k| near(at(k), a) && w.point_free(at(k)))

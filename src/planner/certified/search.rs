@@ -44,6 +44,13 @@ pub const DENSIFY_BUDGET: usize = 64_000;
 /// test fewer than 2,200 edges, and the median of those that find none tests 9,400.
 const PARTS_AFTER: usize = 1024;
 
+/// Most edges the roadmap search of a margin above none tests before that margin is given
+/// up: the searches that find no path in a margin's world that the parts do not prove apart
+/// (a goal whose own neighbourhood is narrower than the margin, joined by no roadmap edge)
+/// test 9,500 edges on Paris's lines and take 15 to 60 ms; every search that finds its path
+/// tests fewer than 3,400 on the 2,750 city lines of Berlin, Boston and Paris.
+const MARGIN_SEARCH_BUDGET: usize = 4096;
+
 /// The stream index of densification round `r` (kept apart from the request's own stream).
 const DENSIFY_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
 
@@ -258,6 +265,9 @@ impl Search<'_> {
                 if asked == PARTS_AFTER {
                     parted = apart(corners.parts());
                 }
+                // A margin is a preference: its search's work is bounded (the last margin's,
+                // none, is not: densifying needs to know that it found nothing).
+                parted |= margin > 0.0 && asked > MARGIN_SEARCH_BUDGET;
                 let pts = grid.points();
                 !parted && tests.clear(pts[u], pts[v], u < 2, v < 2)
             };
