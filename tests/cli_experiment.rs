@@ -449,3 +449,29 @@ fn the_scenario_bench_plans_the_same_lines_warm_and_cold() {
     assert_eq!(w, c);
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn the_bench_counts_the_paper_modes_found_beside_found_and_clear_everywhere() {
+    // Paper area 1 as printed at L = 200, Δ = 5 m: seeds 1 to 3 are found at their check
+    // points; seed 1's curve cuts a building between two of them (docs/paper-reproduction.md).
+    let map = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/paper-area-1.json");
+    let out = bppt_ok(&[
+        "bench",
+        map.to_str().unwrap(),
+        "--mode",
+        "paper",
+        "--samples",
+        "200",
+        "--steps",
+        "5",
+        "--budget-ms",
+        "0",
+    ]);
+    let header = out.lines().find(|l| l.starts_with("map ")).unwrap();
+    assert!(header.ends_with("found   clear  flyable"), "{header}");
+    let row: Vec<&str> = out.lines().last().unwrap().split_whitespace().collect();
+    let pct = |s: &str| s.trim_end_matches('%').parse::<f64>().unwrap();
+    let (runs, found, clear) = (row[3], pct(row[7]), pct(row[8]));
+    assert_eq!(runs, "3", "{out}");
+    assert!(found == 100.0 && clear < found, "{out}");
+}

@@ -84,7 +84,7 @@ pub fn cmd_bench(args: BenchArgs) -> Result<(), String> {
         "# ratio: median / median of the smallest L on the same map and step; L log L ratio for reference"
     );
     out!(
-        "{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7} {:>8}",
+        "{:<28} {:>6} {:>8} {:>6} {:>11} {:>9} {:>9} {:>7} {:>7} {:>8}",
         "map",
         "step",
         "L",
@@ -93,6 +93,7 @@ pub fn cmd_bench(args: BenchArgs) -> Result<(), String> {
         "ratio",
         "LlogL",
         "found",
+        "clear",
         "flyable"
     );
     for path in &maps {
@@ -104,14 +105,21 @@ pub fn cmd_bench(args: BenchArgs) -> Result<(), String> {
             let mut base: Option<(usize, f64)> = None;
             for &l in &samples {
                 let request = args.plan.request(l, step, &args.vehicle);
-                let (median, runs, found, flyable) = bench_case(&map, request, args.budget_ms)?;
+                let Case {
+                    median,
+                    runs,
+                    found,
+                    clear,
+                    flyable,
+                } = bench_case(&map, request, args.budget_ms)?;
                 let (l0, m0) = *base.get_or_insert((l, median));
                 let nlogn = |n: usize| (n.max(2) as f64) * (n.max(2) as f64).ln();
                 out!(
-                    "{name:<28} {step:>6} {l:>8} {runs:>6} {median:>11.4} {:>9.2} {:>9.2} {:>6.0}% {:>7.0}%",
+                    "{name:<28} {step:>6} {l:>8} {runs:>6} {median:>11.4} {:>9.2} {:>9.2} {:>6.0}% {:>6.0}% {:>7.0}%",
                     median / m0,
                     nlogn(l) / nlogn(l0),
                     100.0 * found as f64 / runs as f64,
+                    100.0 * clear as f64 / runs as f64,
                     100.0 * flyable as f64 / runs as f64
                 );
             }
@@ -196,16 +204,22 @@ fn cmd_bench_scenarios(args: &BenchArgs, map_path: &str, scen_path: &str) -> Res
     Ok(())
 }
 
-/// Runs one case with seeds 1, 2, ... until the time budget is spent (3 to 200 runs):
-/// the median time, the runs, how many found a path and how many of those are flyable (clear
-/// everywhere and within the vehicle's curvature bound).
-fn bench_case(
-    map: &Map,
-    request: PlanRequest,
-    budget_ms: f64,
-) -> Result<(f64, usize, usize, usize), String> {
+/// One case of the bench: its median plan time and counts over its runs.
+struct Case {
+    median: f64,
+    runs: usize,
+    /// Found a path (the paper mode's notion: clear at its check points).
+    found: usize,
+    /// Found and clear everywhere, between the check points too.
+    clear: usize,
+    /// Found, clear everywhere and within the vehicle's curvature bound.
+    flyable: usize,
+}
+
+/// Runs one case with seeds 1, 2, ... until the time budget is spent (3 to 200 runs).
+fn bench_case(map: &Map, request: PlanRequest, budget_ms: f64) -> Result<Case, String> {
     let mut times = Vec::new();
-    let (mut found, mut flyable) = (0, 0);
+    let (mut found, mut clear, mut flyable) = (0, 0, 0);
     let all = Instant::now();
     while times.len() < 3 || (times.len() < 200 && all.elapsed().as_secs_f64() * 1e3 < budget_ms) {
         let req = PlanRequest {
@@ -216,7 +230,9 @@ fn bench_case(
         let p = plan(map, &req).map_err(|e| e.to_string())?;
         times.push(t.elapsed().as_secs_f64() * 1e3);
         found += usize::from(p.status == bppt::Status::Found);
-        flyable += usize::from(p.status == bppt::Status::Found && p.stats.flyable);
+        let ok = p.status == bppt::Status::Found;
+        clear += usize::from(ok && p.stats.continuous_clear);
+        flyable += usize::from(ok && p.stats.flyable);
     }
     times.sort_by(f64::total_cmp);
     let n = times.len();
@@ -225,5 +241,11 @@ fn bench_case(
     } else {
         0.5 * (times[n / 2 - 1] + times[n / 2])
     };
-    Ok((median, n, found, flyable))
+    Ok(Case {
+        median,
+        runs: n,
+        found,
+        clear,
+        flyable,
+    })
 }

@@ -774,11 +774,14 @@ async function main() {
   });
 
   await test('run many seeds in a worker: progress, success rate and distributions', async () => {
+    // The paper's method: its "found" (clear at the check points) beside found and clear everywhere.
+    await page.selectOption('#p-mode', 'paper');
+    await settled(page);
     await page.fill('#seeds-n', '40');
     await page.click('#btn-seeds');
     await page.waitForFunction(() => document.getElementById('seeds-out').dataset.done === 'true', null, { timeout: 60000 });
     const sum = await page.textContent('#seeds-summary');
-    check(/of 40 found a path/.test(sum) && /Corner cuts/.test(sum) && /median/.test(sum), `summary: ${sum}`);
+    check(/of 40 found at the check points \([0-9]+ %\), [0-9]+ of 40 found and clear everywhere/.test(sum) && /Corner cuts/.test(sum) && /median/.test(sum), `summary: ${sum}`);
     check(Number(await page.getAttribute('#seeds-progress', 'value')) === 40, 'the progress bar did not reach 40');
     console.log(`     (${sum.slice(0, 120)}…)`);
     await page.locator('#seeds-panel').scrollIntoViewIfNeeded();
@@ -1294,6 +1297,52 @@ async function main() {
     await page.fill('#p-speed', '5');
     await page.fill('#p-turn', '1');
     await page.selectOption('#p-vehicle', 'multirotor');
+  });
+
+  await test('the paper mode runs the method as printed; the project\'s readings are options its caption names, and a link keeps them', async () => {
+    await page.selectOption('#map-select', 'paper-area-1.json');
+    await page.waitForFunction(() => /Paper area 1/.test(document.getElementById('map-name').textContent));
+    await page.selectOption('#p-mode', 'paper');
+    await page.selectOption('#p-criterion', 'nearest');
+    await page.selectOption('#p-degree', '3');
+    await page.fill('#p-samples', '200');
+    await page.fill('#p-step', '5');
+    await page.fill('#p-seed', '2');
+    check(await page.isVisible('#p-readings'), 'the paper mode shows no readings');
+    check(await page.inputValue('#p-readings') === 'none', 'the readings are not off by default');
+    // The chain Step 5 drew, from its caption.
+    const chain = async () => {
+      const max = Number(await page.getAttribute('#scrub', 'max'));
+      for (let i = 0; i <= max; i++) {
+        await page.locator('#scrub').fill(String(i));
+        const c = await page.textContent('#caption');
+        const m = /Step 5 · a chain of ([0-9,]+) positions?/.exec(c);
+        if (m) return { n: Number(m[1].replace(',', '')), caption: c };
+      }
+      return { n: NaN, caption: '' };
+    };
+    check(await planAndWait(page) === 'found', 'no plan as printed');
+    const printed = await chain();
+    check(/as printed: the chain may step away from the goal/.test(printed.caption), `the caption does not say as printed: ${printed.caption}`);
+    await page.selectOption('#p-readings', 'progress');
+    check(await planAndWait(page) === 'found', 'no plan with the progress reading');
+    const progress = await chain();
+    check(/progress reading, ours/.test(progress.caption), `the caption does not name the reading: ${progress.caption}`);
+    // The CLI: 2 and 3 times shorter chains at Fig. 4's settings; on this seed, shorter at all.
+    check(progress.n < printed.n, `the progress reading's chain (${progress.n}) is not shorter than as printed (${printed.n})`);
+    await page.evaluate(() => { document.getElementById('notice').hidden = true; document.getElementById('notice').innerHTML = ''; });
+    await page.click('#btn-share');
+    await page.waitForSelector('.share-url');
+    const url = await page.inputValue('.share-url');
+    const other = await browser.newContext({ viewport: DESKTOP });
+    const p2 = await openPage(other, url, 'shared-readings');
+    await settled(p2);
+    check(await p2.inputValue('#p-readings') === 'progress', 'the link lost the reading');
+    await other.close();
+    await page.click('#notice button');
+    console.log(`     (seed 2 chain: ${printed.n} positions as printed, ${progress.n} with progress)`);
+    await page.selectOption('#p-readings', 'none');
+    await page.fill('#p-seed', '1');
   });
 
   await test('not flyable, shown plainly: a narrow L corridor at 20 m/s says where and how fast, and "fly at" flies it', async () => {

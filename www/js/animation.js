@@ -44,7 +44,8 @@ export function buildStages(result, request, flight) {
     return stages;
   }
 
-  add('3', 'samples', `<strong>Step 3</strong> · ${plural(n, 'random position')} drawn on the Δ = ${fmt(request.step, 2)} m grid over the area${M ? `, ${M} more in each sub-area` : ''}.`,
+  const draws = certified || baseline || !(request.readings || {}).distinct ? '' : ', no grid point twice (the distinct reading, ours)';
+  add('3', 'samples', `<strong>Step 3</strong> · ${plural(n, 'random position')} drawn on the Δ = ${fmt(request.step, 2)} m grid over the area${M ? `, ${M} more in each sub-area` : ''}${draws}.`,
     (p) => ({ samples: samples(Math.ceil(p * n), false), subareas: t.subareas.length && p > 0.5 ? t.subareas : null }));
   add('4', 'classify', `<strong>Step 4</strong> · ${plural(free, 'free position')} kept (blue), ${plural(n - free, 'position')} inside buildings rejected (red).`,
     () => ({ samples: samples(n, true), subareas: t.subareas.length ? t.subareas : null, subareasAlpha: 0.6 }));
@@ -55,7 +56,9 @@ export function buildStages(result, request, flight) {
   if (certified) addRoadmapStages(add, t, result, background);
   else if (baseline === 'roadmap') addPrmStages(add, t, result, background);
   else {
-    const crit = request.criterion === 'closer_of_two' ? 'eq. (4): of the two nearest forward positions, the one closer to the goal' : 'eq. (3): the nearest forward position';
+    const r = request.readings || {};
+    const pool = r.progress ? 'unused positions closer to the goal than the last (the progress reading, ours)' : 'unused positions (as printed: the chain may step away from the goal)';
+    const crit = request.criterion === 'closer_of_two' ? `eq. (4): of the two nearest ${pool}, the one closer to the goal` : `eq. (3): the nearest of the ${pool}`;
     add('5', 'chain', `<strong>Step 5</strong> · a chain of ${plural(t.chain.length / 2 - 2, 'position')} from start to goal, each chosen by ${crit}.`,
       (p) => ({ ...background, chain: { points: t.chain, progress: p } }));
   }
@@ -127,7 +130,8 @@ function addFitStages(add, t, result, request, background, certified) {
     const checkText = nh
       ? `${plural(nh, 'check point')} at spacing Δ ${nh === 1 ? 'lies' : 'lie'} inside a building (red diamonds).`
       : 'every check point at spacing Δ is clear.';
-    add('7', 'check', `<strong>Step 7</strong> · ${label}: ${checkText}`, fitScene({ showHits: true }));
+    const dense = (request.readings || {}).dense_check ? ' (with the dense-check reading, ours: each span also at points ≤ Δ apart by its speed bound)' : '';
+    add('7', 'check', `<strong>Step 7</strong> · ${label}: ${checkText}${dense}`, fitScene({ showHits: true }));
     if (f.removed.length) {
       add('8', 'remove', `<strong>Step 8</strong> · ${label}: ${plural(f.removed.length, 'control point')} carrying a colliding point removed (circled); refit.`, fitScene({ showHits: true, showRemoved: true }));
     }

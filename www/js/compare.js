@@ -2,13 +2,13 @@
 //! in this panel (another method, seed or parameter set), planned in their own worker, each
 //! drawn finished on its own small map, their numbers in one table.
 
-import { PARAMS, METHODS, method, describeChange, requestFrom, vehicleKind } from './methods.js';
+import { PARAMS, METHODS, method, describeChange, requestFrom, vehicleKind, readingsText } from './methods.js';
 import { Renderer } from './renderer.js';
 import { PlannerClient } from './planner-client.js';
 import { humanize } from './words.js';
 
 /** The parameters run B may change (the method list and the parameters are data: methods.js). */
-export const COMPARE_KEYS = ['mode', 'seed', 'samples', 'step', 'degree', 'criterion', 'subarea_samples', 'margin', 'vehicle'];
+export const COMPARE_KEYS = ['mode', 'seed', 'samples', 'step', 'degree', 'criterion', 'readings', 'subarea_samples', 'margin', 'vehicle'];
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v, d) => (Number.isFinite(v) ? Number(v).toFixed(d) : '–');
@@ -19,6 +19,7 @@ const ROWS = [
   ['Method', (r) => method(r.request.mode).short],
   ['Seed', (r) => r.request.seed],
   ['L · Δ', (r) => `${r.request.samples} · ${r.request.step} m`],
+  ['Readings', (r) => (r.request.mode === 'paper' ? readingsText(r.request.readings) : '–')],
   ['Status', (r) => r.result.status.replace('_', ' ')],
   ['Length', (r) => (r.result.status === 'found' ? `${fmt(r.result.stats.length, 1)} m` : '–')],
   ['Max curvature', (r) => (r.result.status === 'found' ? `${fmt(r.result.stats.max_curvature, 4)} 1/m` : '–')],

@@ -16,9 +16,9 @@ export const METHODS = [
     uses: ['samples', 'step', 'degree', 'subarea_samples', 'margin', 'seed'],
   },
   {
-    id: 'paper', label: 'Paper (Steps 1–9 as published)', short: 'Paper',
-    help: 'The method as published: greedy chain, then fit, check at Δ and remove control points. Fast; can fail or cut a corner between check points, and knows nothing of the UAV\'s turn limit.',
-    uses: ['samples', 'step', 'degree', 'subarea_samples', 'criterion', 'seed'],
+    id: 'paper', label: 'Paper (Steps 1–9 as printed)', short: 'Paper',
+    help: 'The method as printed: a greedy chain of the nearest unused positions (it may step back), then fit, check at Δ and remove control points. Fast; can fail, double back or cut a corner between check points, and knows nothing of the UAV\'s turn limit. The readings are the project\'s own additions, off by default.',
+    uses: ['samples', 'step', 'degree', 'subarea_samples', 'criterion', 'readings', 'seed'],
   },
   {
     id: 'prm', label: 'PRM baseline (roadmap, eq. 1)', short: 'PRM', baseline: 'roadmap',
@@ -55,6 +55,8 @@ export const PARAMS = [
   { key: 'degree', id: 'p-degree', kind: 'int', label: 'degree', default: 3 },
   { key: 'subarea_samples', id: 'p-subarea', kind: 'int', label: 'M', default: 0 },
   { key: 'criterion', id: 'p-criterion', kind: 'choice', label: 'Selection', default: 'nearest' },
+  // The project's readings of the paper (the core's `Readings`), one menu choice: none, one or all.
+  { key: 'readings', id: 'p-readings', kind: 'choice', label: 'readings', default: 'none' },
   { key: 'margin', id: 'p-margin', kind: 'number', label: 'margin', unit: 'm', default: 2 },
   { key: 'seed', id: 'p-seed', kind: 'int', label: 'seed', default: 1 },
   // The vehicle: a kind (the page's only; it fills the limits below from its preset) and the
@@ -122,10 +124,25 @@ export function shortSeed(wasm) {
   return 1 + (wasm.randomSeed() % NEW_SEED_MAX);
 }
 
+/** The readings of the paper mode, by the name the menu gives them. */
+export const READING_NAMES = ['progress', 'dense_check', 'distinct'];
+
+/** The request's `readings` object for the menu's value (`none`, a reading's name or `all`). */
+export function readingsRequest(value) {
+  return Object.fromEntries(READING_NAMES.map((r) => [r, value === 'all' || value === r]));
+}
+
+/** The readings of a request in words: "as printed" when none is on. */
+export function readingsText(readings) {
+  const on = READING_NAMES.filter((r) => readings?.[r]);
+  return on.length ? on.join(', ').replace('_', ' ') : 'none (as printed)';
+}
+
 /** The planner request for parameter values `v`; `trace` asks for what the animation draws. */
 export function requestFrom(v, trace = true) {
   const req = { trace };
   for (const key of REQUEST_KEYS) req[key] = v[key];
+  req.readings = readingsRequest(v.readings);
   // Eq. (10) as printed: one constant speed, whatever the limit fields hold.
   const [speed, turn] = [req.speed, req.max_turn_rate];
   if (v.vehicle === 'constant' && typeof speed === 'number' && typeof turn === 'number' && speed > 0 && turn > 0) {

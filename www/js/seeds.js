@@ -24,8 +24,14 @@ export function summarise(runs, total, mode) {
   const cut = found.filter((r) => r.clear === false).length;
   const lengths = found.map((r) => r.length).sort((x, y) => x - y);
   const times = runs.map((r) => r.plan_ms).sort((x, y) => x - y);
+  const left = runs.length < total ? `, ${total - runs.length} to go` : '';
+  // The paper's "found" is clear at its check points only: beside it, found and clear everywhere.
+  const clear = found.length - cut;
+  const head = mode === 'paper'
+    ? `${method(mode).short}: ${found.length} of ${runs.length} found at the check points (${pct(found.length, runs.length)}), ${clear} of ${runs.length} found and clear everywhere (${pct(clear, runs.length)})`
+    : `${method(mode).short}: ${found.length} of ${runs.length} found a path (${pct(found.length, runs.length)})`;
   const parts = [
-    `<strong>${method(mode).short}: ${found.length} of ${runs.length} found a path (${pct(found.length, runs.length)})</strong>${runs.length < total ? `, ${total - runs.length} to go` : ''}.`,
+    `<strong>${head}</strong>${left}.`,
     `Corner cuts between check points: ${cut} (${pct(cut, found.length)} of the paths).`,
   ];
   if (lengths.length) parts.push(`Length: median ${quantile(lengths, 0.5).toFixed(1)} m, 10–90 % ${quantile(lengths, 0.1).toFixed(1)} to ${quantile(lengths, 0.9).toFixed(1)} m.`);
