@@ -230,19 +230,25 @@ fn the_comparison_exports_the_maps_for_ompl_and_reads_its_results_back() {
             found.parse::<u32>().unwrap() <= all.parse::<u32>().unwrap(),
             "{r:?}"
         );
+        // Clear everywhere is a part of found, of the same runs.
+        let (clear, all_c) = r[4].split_once('/').unwrap();
+        assert!(
+            all_c == all && clear.parse::<u32>().unwrap() <= found.parse::<u32>().unwrap(),
+            "{r:?}"
+        );
         if found != "0" {
             // Length over the best found on the map: never below 1 without a known optimum.
-            assert!(r[4].parse::<f64>().unwrap() >= 1.0 - 1e-9, "{r:?}");
+            assert!(r[5].parse::<f64>().unwrap() >= 1.0 - 1e-9, "{r:?}");
         }
     }
     let bit = rows.iter().find(|r| r[2] == "ompl BITstar").unwrap();
-    assert_eq!(bit[5], "corners", "a polyline has no curvature bound");
-    assert_eq!(bit[6], "0/1", "a polyline is not certified");
+    assert_eq!(bit[6], "corners", "a polyline has no curvature bound");
+    assert_eq!(bit[7], "0/1", "a polyline is not certified");
     let certified = rows
         .iter()
         .find(|r| r[1] == "paper area 1 (1)" && r[2] == "certified")
         .unwrap();
-    assert_eq!(certified[6], "1/1", "the default mode is certified");
+    assert_eq!(certified[7], "1/1", "the default mode is certified");
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -338,14 +344,14 @@ fn the_comparison_alternates_rounds_with_the_harness_and_runs_the_anytime_planne
         "counted once, from the first round: {rrtc:?}"
     );
     assert_eq!(
-        rrtc[7], "2.00",
+        rrtc[8], "2.00",
         "the median time over the rounds' 1, 2 and 3 ms: {rrtc:?}"
     );
     assert_eq!(row("ompl RRTstar")[3], "1/1");
     // A run the harness reports as crashed: not found, and no time.
     let crashed = row("ompl DubinsRRTConnect+simplify");
     assert_eq!(
-        (crashed[3].as_str(), crashed[7].as_str()),
+        (crashed[3].as_str(), crashed[8].as_str()),
         ("0/1", "–"),
         "{crashed:?}"
     );

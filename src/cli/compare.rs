@@ -60,6 +60,8 @@ pub struct Outcome {
     round: usize,
     planner: String,
     found: bool,
+    /// Found and clear everywhere: the paper mode's "found" is clear at its check points only.
+    clear: bool,
     length: f64,
     max_curvature: Option<f64>,
     certified: bool,
@@ -251,6 +253,7 @@ fn run_all(cases: &[Case], seeds: u64, round: usize) -> Result<Vec<Outcome>, Str
                 round,
                 planner: mode.name().into(),
                 found,
+                clear: found && p.stats.continuous_clear,
                 length: p.stats.length,
                 max_curvature: (found && !mode.is_baseline()).then_some(p.stats.max_curvature),
                 certified: found && p.stats.flyable,
@@ -310,7 +313,7 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
     }
     let groups = groups(cases);
     let mut s = String::from(
-        "| maps | planner | found | length / best | max curvature 1/m | certified | plan ms | positions used |\n|---|---|---|---|---|---|---|---|\n",
+        "| maps | planner | found | clear everywhere | length / best | max curvature 1/m | certified | plan ms | positions used |\n|---|---|---|---|---|---|---|---|---|\n",
     );
     for g in groups {
         let n_cases = cases.iter().filter(|c| c.group == g).count();
@@ -332,10 +335,12 @@ fn table(cases: &[Case], runs: &[Outcome]) -> String {
             let mut ms: Vec<f64> = all.iter().map(|r| r.ms).filter(|t| t.is_finite()).collect();
             let mut used: Vec<f64> = found.iter().map(|r| r.used as f64).collect();
             let certified = rs.iter().filter(|r| r.certified).count();
+            let clear = rs.iter().filter(|r| r.clear).count();
             let _ = writeln!(
                 s,
-                "| {g} ({n_cases}) | {p} | {}/{} | {} | {} | {}/{} | {} | {} |",
+                "| {g} ({n_cases}) | {p} | {}/{} | {clear}/{} | {} | {} | {}/{} | {} | {} |",
                 found.len(),
+                rs.len(),
                 rs.len(),
                 cell(median(&mut ratio), 3),
                 if found.is_empty() || !kappa.is_empty() {
@@ -517,7 +522,10 @@ fn report(opts: &CompareOptions, cases: &[Case], runs: &[Outcome]) -> String {
          not edit by hand), {} build, on {} threads. Every bppt method runs with the \
          default request (L = 200 positions, Δ = 5 m, degree 3, the default vehicle: 5 m/s, \
          1 rad/s) on each map, seeds 1 to {}. {ompl}\n\n\
-         - **found**: runs that found a path, of all runs.\n\
+         - **found**: runs that found a path, of all runs (the paper mode's notion: its curve \
+           is clear at its check points).\n\
+         - **clear everywhere**: runs that found a path clear of every obstacle along its \
+           whole length (OMPL's polylines are checked exactly, and counted only if clear).\n\
          - **length / best**: median path length over the best known: the Moving AI `.scen` \
            optimum (8-connected grid, no corner cutting, times the 2 m cell) for the street \
            maps, which an any-angle path can beat (ratios below 1); elsewhere the shortest path \

@@ -45,6 +45,8 @@ fn parse(text: &str, origin: &str, cases: &[Case], round: usize) -> Result<Vec<O
             round,
             planner: format!("ompl {}", field("planner")?.as_str().unwrap_or("?")),
             found: field("found")?.as_bool().unwrap_or(false),
+            // The harness checks every polyline exactly and reports only clear ones found.
+            clear: field("found")?.as_bool().unwrap_or(false),
             length: field("length")?.as_f64().unwrap_or(0.0),
             // Given by the planners whose curves have a bound (Dubins: 1 / radius).
             max_curvature: v.get("max_curvature").and_then(Value::as_f64),

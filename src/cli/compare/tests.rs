@@ -22,6 +22,7 @@ fn run(case: usize, planner: &str, round: usize, ms: f64) -> Outcome {
         round,
         planner: planner.into(),
         found: true,
+        clear: true,
         length: 1.0,
         max_curvature: None,
         certified: false,
@@ -105,4 +106,23 @@ fn the_ratio_rows_are_medians_of_per_scenario_ratios() {
     assert!(!table.contains("street scenarios"), "{table}");
     assert!(!table.contains("one by one"), "{table}");
     assert!(table.contains("| all scenarios | 2.00 |"), "{table}");
+}
+
+#[test]
+fn the_table_counts_found_beside_clear_everywhere() {
+    // Two paper-mode runs found at their check points, one of them cutting a building.
+    let cases = [
+        case("paper area 1", "a", None),
+        case("paper area 1", "b", None),
+    ];
+    let cut = Outcome {
+        clear: false,
+        ..run(1, "paper", 0, 1.0)
+    };
+    let t = table(&cases, &[run(0, "paper", 0, 1.0), cut]);
+    assert!(t.contains("| found | clear everywhere |"), "{t}");
+    assert!(
+        t.contains("| paper area 1 (2) | paper | 2/2 | 1/2 |"),
+        "{t}"
+    );
 }
