@@ -6,10 +6,7 @@
 //! wide, no move shorter than a cell, so a bucket's cells are final when it is reached).
 
 use crate::geometry::point::Point;
-use crate::planner::heap::Entry;
 use crate::world::collision::World;
-use std::cell::RefCell;
-use std::collections::BinaryHeap;
 
 /// The guiding distance from every cell of a grid over the area to the goal. The grid has a
 /// border of blocked cells all round (cell `(i, j)` of the area is at `(j + 1) * stride + i +
@@ -25,29 +22,7 @@ pub struct Guide {
     /// Where the Dijkstra stopped (metres): every cell it did not reach is at least this far
     /// from the goal (0 when it went on until no cell was left).
     reached: f64,
-    /// Where the Dijkstra would cover most of the grid: a search from the goal toward the
-    /// start, resumed whenever a cell not yet closed is asked for ([`Lazy`]); `dist` is then
-    /// unused.
-    lazy: Option<RefCell<Lazy>>,
 }
-
-/// Reverse resumable A* (Silver, "Cooperative pathfinding", AIIDE 2005): an A* from the goal
-/// toward the start over the same cells and moves as the Dijkstra, its heuristic the straight
-/// distance to the start's cell (consistent with the moves), so each cell it closes holds its
-/// shortest distance, the Dijkstra's; asked for a cell not closed yet, it goes on until that
-/// cell is closed or nothing is left open (the cell cannot be reached).
-struct Lazy {
-    /// Per cell: its distance so far (negative: blocked), and whether it is closed.
-    dist: Vec<f64>,
-    closed: Vec<bool>,
-    open: BinaryHeap<Entry>,
-    /// The start's cell centre, the heuristic's target.
-    target: Point,
-}
-
-/// The Dijkstra runs eagerly where the disk it covers (out to [`GUIDE_REACH`] times the start's
-/// distance) holds fewer than this share of the grid's cells; else the guide is [`Lazy`].
-const EAGER_SHARE: f64 = 0.25;
 
 /// The guide's Dijkstra stops once it is this many times the start's distance from the goal
 /// (plus [`GUIDE_SLACK_CELLS`]): a search that wanders farther is guided by the straight
@@ -74,116 +49,12 @@ impl Guide {
             nx,
             ny,
             stride: nx + 2,
-            dist: Vec::new(),
+            dist: vec![f64::INFINITY; (nx + 2) * (ny + 2)],
             reached: 0.0,
-            lazy: None,
         };
         let free = guide.free_cells(world);
-        // The A* first closes the start's cell: its distance says how much of the grid the
-        // Dijkstra would cover.
-        let lazy = guide.lazy_from(&free, start, goal);
-        let d = lazy.borrow().dist[guide.index(start)];
-        let covered = if d.is_finite() && d >= 0.0 {
-            let r = (GUIDE_REACH * d + GUIDE_SLACK_CELLS * cell) / cell;
-            std::f64::consts::PI * r * r
-        } else {
-            f64::INFINITY
-        };
-        if covered < EAGER_SHARE * (nx * ny) as f64 {
-            guide.dist = vec![f64::INFINITY; (nx + 2) * (ny + 2)];
-            guide.distances(&free, start, goal);
-        } else {
-            guide.lazy = Some(lazy);
-        }
+        guide.distances(&free, start, goal);
         guide
-    }
-
-    /// The [`Lazy`] search from `goal` over the `free` cells, run until the start's cell is
-    /// closed.
-    fn lazy_from(&self, free: &[bool], start: Point, goal: Point) -> RefCell<Lazy> {
-        let (s, g) = (self.index(start), self.index(goal));
-        let (i, j) = (s % self.stride - 1, s / self.stride - 1);
-        let mut lazy = Lazy {
-            dist: free
-                .iter()
-                .map(|&f| if f { f64::INFINITY } else { BLOCKED })
-                .collect(),
-            closed: vec![false; free.len()],
-            open: BinaryHeap::new(),
-            target: self.centre(i, j),
-        };
-        lazy.dist[g] = 0.0;
-        let h = self.heuristic(&lazy, g);
-        lazy.open.push(Entry {
-            key: h,
-            node: g as u32,
-        });
-        self.close_until(&mut lazy, s);
-        RefCell::new(lazy)
-    }
-
-    /// The straight distance from cell `k`'s centre to the A*'s target.
-    fn heuristic(&self, lazy: &Lazy, k: usize) -> f64 {
-        let (i, j) = (k % self.stride - 1, k / self.stride - 1);
-        self.centre(i, j).distance(lazy.target)
-    }
-
-    /// Goes on with the A* until cell `k` is closed or nothing is left open.
-    fn close_until(&self, lazy: &mut Lazy, k: usize) {
-        let cell = self.cell;
-        let diagonal = cell * std::f64::consts::SQRT_2;
-        let w = self.stride as isize;
-        let moves = [
-            (1, cell),
-            (-1, cell),
-            (w, cell),
-            (-w, cell),
-            (w + 1, diagonal),
-            (w - 1, diagonal),
-            (-w + 1, diagonal),
-            (-w - 1, diagonal),
-        ];
-        while !lazy.closed[k] {
-            let Some(Entry { node, .. }) = lazy.open.pop() else {
-                return;
-            };
-            let u = node as usize;
-            if lazy.closed[u] {
-                continue; // queued again with a shorter distance, and closed then
-            }
-            lazy.closed[u] = true;
-            let f = lazy.dist[u];
-            for (offset, length) in moves {
-                let n = u.wrapping_add_signed(offset);
-                let d = f + length;
-                // Blocked cells (the border too) hold a negative distance.
-                if d < lazy.dist[n] && !lazy.closed[n] {
-                    lazy.dist[n] = d;
-                    let key = d + self.heuristic(lazy, n);
-                    lazy.open.push(Entry {
-                        key,
-                        node: n as u32,
-                    });
-                }
-            }
-        }
-    }
-
-    /// The distance of bordered cell `k` to the goal: infinite where it is blocked or cannot
-    /// be reached; for the eager Dijkstra, as it left it (possibly an upper bound past where
-    /// it stopped).
-    fn distance_of(&self, k: usize) -> f64 {
-        match &self.lazy {
-            None => self.dist[k],
-            Some(lazy) => {
-                let mut lazy = lazy.borrow_mut();
-                if !lazy.closed[k] && lazy.dist[k] >= 0.0 {
-                    self.close_until(&mut lazy, k);
-                }
-                let d = lazy.dist[k];
-                if lazy.closed[k] { d } else { f64::INFINITY }
-            }
-        }
     }
 
     fn centre(&self, i: usize, j: usize) -> Point {
@@ -317,7 +188,7 @@ impl Guide {
     /// The guiding distance from `p` (the straight distance where the grid has none: a cell
     /// whose centre is blocked although `p` is free).
     pub(super) fn at(&self, p: Point, goal: Point) -> f64 {
-        let d = self.distance_of(self.index(p));
+        let d = self.dist[self.index(p)];
         if d.is_finite() {
             d.max(p.distance(goal))
         } else {
@@ -344,7 +215,7 @@ impl Guide {
             k + w + 1,
         ]
         .iter()
-        .any(|&n| self.distance_of(n).is_finite())
+        .any(|&n| self.dist[n].is_finite())
     }
 }
 
@@ -407,8 +278,8 @@ mod tests {
     }
 
     #[test]
-    fn rasterised_cells_and_bucketed_or_lazy_distances_are_the_point_test_and_the_heap_dijkstra() {
-        let (mut stopped, mut lazy) = (0, 0);
+    fn rasterised_cells_and_bucketed_distances_are_the_point_test_and_the_heap_dijkstra() {
+        let mut stopped = 0;
         let mut rng = ChaCha8Rng::seed_from_u64(5);
         for case in 0..12 {
             let (w, h) = (rng.random_range(40.0..300.0), rng.random_range(40.0..300.0));
@@ -458,13 +329,7 @@ mod tests {
             );
             // Each cell reached is at its distance; each cell not reached is at least as far
             // as where the Dijkstra stopped (or unreachable); the start is always reached.
-            // Asked for in a scattered order, as a search asks (the lazy guide resumes for each).
-            let mut asked = vec![0.0; guide.stride * (guide.ny + 2)];
-            for k in (0..asked.len()).rev().step_by(7).chain(0..asked.len()) {
-                asked[k] = guide.distance_of(k);
-            }
-            lazy += usize::from(guide.lazy.is_some());
-            for (k, (a, b)) in interior(&asked).iter().zip(&dist).enumerate() {
+            for (k, (a, b)) in interior(&guide.dist).iter().zip(&dist).enumerate() {
                 assert!(
                     a == b
                         || (a - b).abs() <= 1e-9 * b
@@ -476,13 +341,12 @@ mod tests {
             let s = guide.index(m.start);
             let (si, sj) = (s % guide.stride - 1, s / guide.stride - 1);
             assert_eq!(
-                guide.distance_of(s).is_finite(),
+                guide.dist[s].is_finite(),
                 dist[sj * guide.nx + si].is_finite(),
                 "case {case}"
             );
             stopped += usize::from(guide.reached > 0.0);
         }
         assert!(stopped > 0, "no case stopped early");
-        assert!(lazy > 0 && lazy < 12, "{lazy} of 12 cases lazy");
     }
 }
