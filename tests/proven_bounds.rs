@@ -9,27 +9,7 @@ use bppt::{BSpline, Map, Mode, Plan, PlanRequest, Point, Status, plan};
 
 mod common;
 
-/// `N_{i,k}(t)` by the Cox–de Boor recursion on `knots` (right-closed at `t_end`).
-fn basis(knots: &[f64], i: usize, k: usize, t: f64, t_end: f64) -> f64 {
-    if k == 0 {
-        let (a, b) = (knots[i], knots[i + 1]);
-        return if (a <= t && t < b) || (t == t_end && a < b && b == t_end) {
-            1.0
-        } else {
-            0.0
-        };
-    }
-    let mut v = 0.0;
-    let d1 = knots[i + k] - knots[i];
-    if d1 > 0.0 {
-        v += (t - knots[i]) / d1 * basis(knots, i, k - 1, t, t_end);
-    }
-    let d2 = knots[i + k + 1] - knots[i + 1];
-    if d2 > 0.0 {
-        v += (knots[i + k + 1] - t) / d2 * basis(knots, i + 1, k - 1, t, t_end);
-    }
-    v
-}
+use common::independent::basis;
 
 /// A B-spline as plain data: degree, knots, control points.
 #[derive(Clone)]

@@ -315,8 +315,7 @@ impl PlanRequest {
     /// The speeds the profile starts and ends at (`None`: as fast as the curve allows): the
     /// request's, or rest for a vehicle that hovers.
     pub fn profile_ends(&self) -> (Option<f64>, Option<f64>) {
-        let rest = self.vehicle.hovers().then_some(0.0);
-        (self.start_speed.or(rest), self.end_speed.or(rest))
+        self.vehicle.profile_ends(self.start_speed, self.end_speed)
     }
 
     /// Checks every parameter against `map` (the total sample count depends on its obstacles).

@@ -237,6 +237,14 @@ impl Vehicle {
     pub fn hovers(&self) -> bool {
         self.min_speed == 0.0
     }
+
+    /// The speeds a profile along a curve starts and ends at: `start` and `end` where given,
+    /// else at rest for a vehicle that hovers, and free (`None`: any speed its limits allow)
+    /// for one that cannot.
+    pub fn profile_ends(&self, start: Option<f64>, end: Option<f64>) -> (Option<f64>, Option<f64>) {
+        let rest = self.hovers().then_some(0.0);
+        (start.or(rest), end.or(rest))
+    }
 }
 
 /// An acceleration limit: finite, in `(0, MAX_ACCEL]` m/s².

@@ -9,28 +9,10 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { crc32, deflateSync } from 'node:zlib';
 import { startServer } from './server.mjs';
+import { CHROMIUM, ARGS, TIMEOUT_MS, results, problems, check, test } from './harness.mjs';
 
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const TIMEOUT_MS = 60000;
 /** The longest the page may go without a frame while a file is imported, ms. */
 const FROZEN_MS = 500;
-
-const results = [];
-const problems = [];
-const check = (cond, what) => { if (!cond) throw new Error(what); };
-
-async function test(name, fn) {
-  const t0 = Date.now();
-  try {
-    await fn();
-    results.push({ name, ok: true });
-    console.log(`ok   ${name} (${Date.now() - t0} ms)`);
-  } catch (e) {
-    results.push({ name, ok: false });
-    console.log(`FAIL ${name}: ${e.message.split('\n')[0]}`);
-  }
-}
 
 /** A `side` x `side` greyscale checkerboard PNG (8 bits a pixel): one building per dark cell. */
 function checkerPng(side) {

@@ -8,61 +8,15 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { crc32, deflateSync } from 'node:zlib';
 import { startServer, WWW } from './server.mjs';
+import { CHROMIUM, ARGS, SHOTS, results, problems, check, test, openPage, settled, screenAt } from './harness.mjs';
 
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const SHOTS = process.env.SCREENSHOT_DIR || '/tmp';
 const WIDE = { width: 1440, height: 900 };
-const TIMEOUT_MS = 60000;
-
-const results = [];
-const problems = [];
-const check = (cond, what) => { if (!cond) throw new Error(what); };
-
-async function test(name, fn) {
-  const t0 = Date.now();
-  try {
-    await fn();
-    results.push({ name, ok: true });
-    console.log(`ok   ${name} (${Date.now() - t0} ms)`);
-  } catch (e) {
-    results.push({ name, ok: false });
-    console.log(`FAIL ${name}: ${e.message.split('\n')[0]}`);
-  }
-}
-
-async function openPage(context, url, label) {
-  const page = await context.newPage();
-  page.setDefaultTimeout(TIMEOUT_MS);
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`${label}: console error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`${label}: page error: ${e.message}`));
-  await page.goto(url);
-  await page.waitForFunction(() => document.body.dataset.ready);
-  check(await page.evaluate(() => document.body.dataset.ready) === 'true', 'the page did not start');
-  return page;
-}
-
-async function settled(page) {
-  await page.waitForFunction(() => document.getElementById('status').dataset.status && !/Replanning/.test(document.getElementById('status').textContent));
-  return page.evaluate(() => document.getElementById('status').dataset.status);
-}
 
 async function pickMap(page, file, name) {
   await page.evaluate(() => window.scrollTo(0, 0));
   await page.selectOption('#map-select', file);
   await page.waitForFunction((n) => new RegExp(n).test(document.getElementById('map-name').textContent), name);
   return settled(page);
-}
-
-/** Screen position of map point (x, y) metres. */
-async function screenAt(page, x, y) {
-  const box = await page.locator('#map-canvas').boundingBox();
-  const { border, width, height } = await page.evaluate(() => ({
-    border: document.getElementById('map-canvas').clientLeft,
-    width: Number(document.getElementById('m-width').value), height: Number(document.getElementById('m-height').value),
-  }));
-  const w = box.width - 2 * border, h = box.height - 2 * border;
-  return [box.x + border + (x / width) * w, box.y + border + (1 - y / height) * h];
 }
 
 /** Resolves after the page has drawn two more frames (a switch or a seek asks for one). */

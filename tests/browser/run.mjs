@@ -8,64 +8,13 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { crc32, deflateRawSync } from 'node:zlib';
 import { startServer } from './server.mjs';
+import { CHROMIUM, ARGS, SHOTS, results, problems, check, test, openPage, waitReady, settled, screenAt, mapDims } from './harness.mjs';
 
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const SHOTS = process.env.SCREENSHOT_DIR || '/tmp';
 const DESKTOP = { width: 1280, height: 800 };
 const PHONE = { width: 390, height: 844 };
 const EMBED = { width: 900, height: 640 };
 const PROJECTOR = { width: 1920, height: 1080 };
 const AXE = new URL('../../node_modules/axe-core/axe.min.js', import.meta.url).pathname;
-const TIMEOUT_MS = 60000;
-
-const results = [];
-const problems = [];
-
-function check(cond, what) {
-  if (!cond) throw new Error(what);
-}
-
-async function test(name, fn) {
-  const t0 = Date.now();
-  try {
-    await fn();
-    results.push({ name, ok: true });
-    console.log(`ok   ${name} (${Date.now() - t0} ms)`);
-  } catch (e) {
-    results.push({ name, ok: false });
-    console.log(`FAIL ${name}: ${e.message.split('\n')[0]}`);
-  }
-}
-
-/** A page that records every console error and uncaught exception into `problems`. */
-async function openPage(context, url, label) {
-  const page = await context.newPage();
-  page.setDefaultTimeout(TIMEOUT_MS);
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`${label}: console error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`${label}: page error: ${e.message}`));
-  await page.goto(url);
-  await waitReady(page);
-  return page;
-}
-
-async function waitReady(page) {
-  await page.waitForFunction(() => document.body.dataset.ready);
-  check(await page.evaluate(() => document.body.dataset.ready) === 'true', 'the page did not start');
-}
-
-/** Screen position of map point (x, y) metres: y points north, the canvas's y down. */
-async function screenAt(page, x, y) {
-  const box = await page.locator('#map-canvas').boundingBox();
-  const border = await page.evaluate(() => document.getElementById('map-canvas').clientLeft);
-  const map = await mapDims(page);
-  const w = box.width - 2 * border, h = box.height - 2 * border;
-  return [box.x + border + (x / map.width) * w, box.y + border + (1 - y / map.height) * h];
-}
-
-async function mapDims(page) {
-  return page.evaluate(() => ({ width: Number(document.getElementById('m-width').value), height: Number(document.getElementById('m-height').value) }));
-}
 
 async function drag(page, from, to) {
   const a = await screenAt(page, ...from), b = await screenAt(page, ...to);
@@ -133,10 +82,6 @@ async function planAndWait(page) {
 }
 
 /** Waits until the page shows a settled plan (no replan pending) and returns its status. */
-async function settled(page) {
-  await page.waitForFunction(() => document.getElementById('status').dataset.status && !/Replanning/.test(document.getElementById('status').textContent));
-  return page.evaluate(() => document.getElementById('status').dataset.status);
-}
 
 /** Violations of axe-core's WCAG rules that are serious or critical, as "rule (n)" strings. */
 async function axeProblems(page) {

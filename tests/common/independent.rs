@@ -3,8 +3,8 @@
 
 use bppt::{BSpline, Map, Point};
 
-/// `N_{i,k}(t)` by the Cox–de Boor recursion (right-closed at the domain's end).
-fn basis(knots: &[f64], i: usize, k: usize, t: f64, t_end: f64) -> f64 {
+/// `N_{i,k}(t)` by the Cox–de Boor recursion (right-closed at the domain's end, `t_end`).
+pub fn basis(knots: &[f64], i: usize, k: usize, t: f64, t_end: f64) -> f64 {
     if k == 0 {
         let (a, b) = (knots[i], knots[i + 1]);
         return if (a <= t && t < b) || (t == t_end && a < b && b == t_end) {

@@ -142,9 +142,9 @@ pub fn path_export(
             // Flown as planned: the vehicle's speed profile along the curve, from rest to rest
             // for a vehicle that hovers (a constant-speed vehicle's profile is one speed).
             let v = &options.vehicle;
-            let rest = v.hovers().then_some(0.0);
+            let (start, end) = v.profile_ends(None, None);
             let profile =
-                SpeedProfile::of_pieces(&spline.bezier_spans(), v.speed_limits(), rest, rest)
+                SpeedProfile::of_pieces(&spline.bezier_spans(), v.speed_limits(), start, end)
                     .map_err(|e| ExportError::Speed(e.to_string()))?;
             let request = FlightRequest::of(*v);
             let flight = fly_profiled(spline, &World::new(map), &request, Some(&profile))
