@@ -43,26 +43,14 @@ impl Parts {
         if nx == 0 || ny == 0 || nx.saturating_mul(ny) > MAX_CELLS {
             return None;
         }
-        let at = |v: &[f64], e: f64| v.partition_point(|&l| l < e);
         // Free cells hold `u32::MAX` until labelled.
-        let mut label = vec![u32::MAX; nx * ny];
-        for r in &blocked {
-            let (i0, i1) = (at(&xs, r.x0), at(&xs, r.x1));
-            let (j0, j1) = (at(&ys, r.y0), at(&ys, r.y1));
-            for j in j0..j1 {
-                label[j * nx + i0..j * nx + i1.max(i0)].fill(BLOCKED);
-            }
-        }
+        let mut label: Vec<u32> = covered(&xs, &ys, &blocked)
+            .into_iter()
+            .map(|c| if c { BLOCKED } else { u32::MAX })
+            .collect();
         // The bare obstacles' edges are lines too (the rectangles grown along one axis keep
         // the other axis's edges).
-        let mut bare = vec![false; nx * ny];
-        for r in &bare_rects {
-            let (i0, i1) = (at(&xs, r.x0), at(&xs, r.x1));
-            let (j0, j1) = (at(&ys, r.y0), at(&ys, r.y1));
-            for j in j0..j1 {
-                bare[j * nx + i0..j * nx + i1.max(i0)].fill(true);
-            }
-        }
+        let bare = covered(&xs, &ys, &bare_rects);
         let mut next = 1;
         let mut stack = Vec::new();
         for first in 0..label.len() {
@@ -165,6 +153,46 @@ impl Parts {
 
 /// Rectangles inside `world`'s blocked area, clamped to the area: each obstacle bare, or
 /// grown by the clearance `c` along `x` and along `y` (every point of them within `c` of the
+/// The cells of the grid on lines `xs` and `ys` that lie inside one of `rects` (each a union
+/// of whole cells), in row order. By a difference table summed once, so that the work is the
+/// rectangles' count plus the cells', however much they overlap: a map of many stacked or
+/// near-duplicate obstacles filled their cells once per obstacle (a million copies of one
+/// building, 20 s).
+fn covered(xs: &[f64], ys: &[f64], rects: &[Rect]) -> Vec<bool> {
+    let (nx, ny) = (xs.len() - 1, ys.len() - 1);
+    let at = |v: &[f64], e: f64| v.partition_point(|&l| l < e);
+    // `diff` has one more column and row than the grid: a rectangle's +1 at its first cell,
+    // -1 past its last column and row, +1 past both.
+    let w = nx + 1;
+    let mut diff = vec![0i32; w * (ny + 1)];
+    for r in rects {
+        let (i0, i1) = (at(xs, r.x0), at(xs, r.x1));
+        let (j0, j1) = (at(ys, r.y0), at(ys, r.y1));
+        if i1 <= i0 || j1 <= j0 {
+            continue;
+        }
+        diff[j0 * w + i0] += 1;
+        diff[j0 * w + i1] -= 1;
+        diff[j1 * w + i0] -= 1;
+        diff[j1 * w + i1] += 1;
+    }
+    // Prefix sums along rows, then down columns: each cell's count of covering rectangles.
+    for j in 0..=ny {
+        for i in 1..=nx {
+            diff[j * w + i] += diff[j * w + i - 1];
+        }
+    }
+    for j in 1..=ny {
+        for i in 0..=nx {
+            diff[j * w + i] += diff[(j - 1) * w + i];
+        }
+    }
+    (0..ny)
+        .flat_map(|j| (0..nx).map(move |i| (j, i)))
+        .map(|(j, i)| diff[j * w + i] > 0)
+        .collect()
+}
+
 /// obstacle as [`Rect::within`] computes it, so within its blocked area).
 fn inner_blocked(world: &World) -> Vec<Rect> {
     let c = world.clearance();
@@ -223,6 +251,41 @@ mod tests {
     use super::*;
     use crate::world::map::{Map, Obstacle};
     use rand::{RngExt, SeedableRng};
+
+    #[test]
+    fn the_difference_table_covers_the_cells_a_fill_of_each_rectangle_covers() {
+        // Overlapping, nested, stacked and empty rectangles on their own grid lines, against
+        // the fill it replaced (each rectangle's cells set one by one).
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(30);
+        for _ in 0..50 {
+            let mut rects: Vec<Rect> = (0..rng.random_range(0..40))
+                .map(|_| {
+                    let (x, y) = (
+                        rng.random_range(0..20) as f64,
+                        rng.random_range(0..20) as f64,
+                    );
+                    let (w, h) = (rng.random_range(0..8) as f64, rng.random_range(0..8) as f64);
+                    Rect::from_origin_size(x, y, w, h)
+                })
+                .collect();
+            if let Some(&r) = rects.first() {
+                rects.extend([r; 5]);
+            }
+            let xs = lines(rects.iter().flat_map(|r| [r.x0, r.x1]), 0.0, 30.0);
+            let ys = lines(rects.iter().flat_map(|r| [r.y0, r.y1]), 0.0, 30.0);
+            let (nx, ny) = (xs.len() - 1, ys.len() - 1);
+            let mut fill = vec![false; nx * ny];
+            for j in 0..ny {
+                for i in 0..nx {
+                    let c = Point::new(0.5 * (xs[i] + xs[i + 1]), 0.5 * (ys[j] + ys[j + 1]));
+                    fill[j * nx + i] = rects
+                        .iter()
+                        .any(|r| r.x0 < c.x && c.x < r.x1 && r.y0 < c.y && c.y < r.y1);
+                }
+            }
+            assert_eq!(covered(&xs, &ys, &rects), fill);
+        }
+    }
 
     #[test]
     fn a_street_narrower_than_twice_the_clearance_parts_the_two_sides() {
