@@ -64,10 +64,11 @@ def number(d, key, where, default=None):
 
 
 def parse_map(d, path):
-    """Obstacles as (M, 4) [x0, y0, x1, y1]; every obstacle blocks (bppt plans in 2-D)."""
+    """Obstacles as (M, 4) [x0, y0, x1, y1] and their heights (inf where none is given): bppt
+    plans in the plane at the map's altitude, where a building lower than it blocks nothing."""
     if not isinstance(d, dict) or not isinstance(d.get("obstacles"), list):
         raise InputError(f"{path}: not a bppt map (no `obstacles` list)")
-    rects = []
+    rects, heights = [], []
     for i, o in enumerate(d["obstacles"]):
         where = f"{path}: obstacles[{i}]"
         if not isinstance(o, dict):
@@ -76,9 +77,11 @@ def parse_map(d, path):
         if w < 0 or h < 0:
             raise InputError(f"{where}: negative size {w} x {h}")
         rects.append((x, y, x + w, y + h))
+        heights.append(math.inf if o.get("height") is None else number(o, "height", where))
     return {
         "name": d.get("name", path),
         "rects": np.array(rects, dtype=float).reshape(-1, 4),
+        "heights": np.array(heights, dtype=float),
         "clearance": number(d, "clearance", path, 0.0),
         "altitude": number(d, "altitude", path, DEFAULT_ALTITUDE),
     }
@@ -233,6 +236,11 @@ def polyline_distance(poly, pts):
         d = np.linalg.norm(pts - (a + lam[:, None] * ab), axis=1)
         best = np.minimum(best, d)
     return best, i
+
+
+def blocking(mp, z):
+    """The obstacles a flight as low as `z` metres can touch: those at least that tall."""
+    return mp["rects"][mp["heights"] >= z]
 
 
 def segments_hit_rects(pts, rects, inflate=0.0):
@@ -412,11 +420,14 @@ def measure(name, mp, plan, params, wind, dt):
     t_goal = first_time_after_which(run["t"], to_goal <= GOAL_RADIUS)
     t_settle = first_time_after_which(run["t"], (to_goal <= SETTLE_RADIUS) & (speed <= SETTLE_SPEED))
 
-    rects, c = mp["rects"], mp["clearance"]
+    # In 3D: the flown path against every building as tall as its lowest point, the plan
+    # against those bppt keeps (as tall as the altitude or more).
+    rects, c = blocking(mp, float(np.min(run["x"][:, 2]))), mp["clearance"]
+    planned = blocking(mp, mp["altitude"])
     touched = segments_hit_rects(xy, rects)
     in_clear = segments_hit_rects(xy, rects, c) if c > 0 else touched
-    plan_touch = segments_hit_rects(poly, rects)
-    d_plan, _ = least_distance(poly, rects)
+    plan_touch = segments_hit_rects(poly, planned)
+    d_plan, _ = least_distance(poly, planned)
     d_flown, d_at = least_distance(xy, rects)
 
     # The profile's own limits checked on our rebuilt curve, sampled densely in time.

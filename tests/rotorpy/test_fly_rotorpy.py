@@ -197,9 +197,21 @@ def test_flights():
     assert res.returncode == 2 and "no `profile`" in res.stderr and res.stderr.count("\n") == 1, res.stderr
 
 
+def test_a_building_lower_than_the_flight_blocks_nothing():
+    # bppt flies over a building lower than the map's altitude: only the taller one counts.
+    mp = fly.parse_map({"altitude": 20, "obstacles": [
+        {"x": 0, "y": 0, "w": 5, "h": 5, "height": 12},
+        {"x": 10, "y": 0, "w": 5, "h": 5, "height": 30},
+        {"x": 20, "y": 0, "w": 5, "h": 5},
+    ]}, "m")
+    assert fly.blocking(mp, 20.0).tolist() == [[10, 0, 15, 5], [20, 0, 25, 5]]
+    assert len(fly.blocking(mp, 11.0)) == 3
+
+
 if __name__ == "__main__":
     tests = [v for k, v in sorted(globals().items()) if k.startswith("test_")]
     for t in tests:
         t()
         print(f"ok {t.__name__}")
     print(f"{len(tests)} passed")
+
