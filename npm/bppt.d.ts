@@ -226,7 +226,7 @@ export interface Phase {
 }
 
 /** What holds the speed below cruise on a stretch. */
-export type Cap = 'cruise' | 'turn_rate' | 'lateral_accel' | 'corner';
+export type Cap = 'cruise' | 'turn_rate' | 'lateral_accel' | 'corner' | 'climb' | 'descent' | 'vertical_accel';
 
 /** Where the vehicle flies below its cruise speed, and why. */
 export interface SlowSection {
@@ -259,8 +259,27 @@ export interface PlanResult {
   spline: Spline | null;
   /** The speed along the curve (absent without a curve, or where no profile keeps the limits). */
   profile?: SpeedProfile;
+  /** The height profile, where the plan flies over buildings (absent: one altitude throughout). */
+  height?: HeightPlan;
   stats: Stats;
   trace?: Trace;
+}
+
+/** A plan's height profile h(s) and what it proves (docs/heights.md). */
+export interface HeightPlan {
+  /** h(s), metres above the ground, a clamped cubic B-spline of the arc length. */
+  spline: { degree: number; knots: number[]; control_values: number[] };
+  cruise_altitude: number;
+  top_altitude: number;
+  /** Indices of the obstacles flown over. */
+  overflown: number[];
+  /** The least proven height above their roofs, metres. */
+  roof_margin: number | null;
+  max_climb_rate: number;
+  max_descent_rate: number;
+  max_vertical_accel: number;
+  /** The flight time of the plan round every building, seconds (null: none found). */
+  around_flight_time_s: number | null;
 }
 
 export type FlightModel = 'eq8' | 'eq9' | 'eq10';

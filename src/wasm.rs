@@ -119,7 +119,17 @@ fn plan_on(map: &Map, request: JsValue) -> Result<JsValue, JsError> {
         .with_borrow_mut(|planner| planner.plan(map, &request))
         .map_err(|e| JsError::new(&e.to_string()))?;
     let plan_ms = now_ms() - started;
-    LAST_PROFILE.set(result.spline.clone().zip(result.profile.clone()));
+    let overflown = result
+        .height
+        .as_ref()
+        .map_or(Vec::new(), |h| h.overflown.clone());
+    LAST_PROFILE.set(
+        result
+            .spline
+            .clone()
+            .zip(result.profile.clone())
+            .map(|(c, p)| (c, p, overflown)),
+    );
     plan_to_js(&result, plan_ms)
 }
 
@@ -142,15 +152,24 @@ fn fly_on(spline: JsValue, map: &Map, request: JsValue) -> Result<JsValue, JsErr
     let request: crate::uav::flight::FlightRequest = read_options(request, "flight")?;
     // The last plan's speed profile, when this is its curve flown at its vehicle's cruise
     // speed: the flight follows it (another speed asked is a constant-speed flight).
-    let profile = LAST_PROFILE.with_borrow(|last| {
+    let last = LAST_PROFILE.with_borrow(|last| {
         last.as_ref()
-            .filter(|(curve, p)| *curve == s && p.limits().max_speed == request.speed)
-            .map(|(_, p)| p.clone())
+            .filter(|(curve, p, _)| *curve == s && p.limits().max_speed == request.speed)
+            .map(|(_, p, over)| (p.clone(), over.clone()))
     });
-    // The planner's index of these obstacles, when it has one (it just planned on them).
+    let (profile, overflown) = last.unzip();
+    let overflown = overflown.unwrap_or_default();
+    // The planner's index of these obstacles, when it has one (it just planned on them); a
+    // plan over buildings is flown round the others (its height over them is proven).
     let mut flight = PLANNER
         .with_borrow_mut(|planner| {
-            let world = planner.obstacle_world(map);
+            let lower;
+            let world = if overflown.is_empty() {
+                planner.obstacle_world(map)
+            } else {
+                lower = crate::world::World::new(&crate::planner::height::without(map, &overflown));
+                &lower
+            };
             crate::uav::flight::fly_profiled(&s, world, &request, profile.as_ref())
         })
         .map_err(|e| JsError::new(&e.to_string()))?;
@@ -395,8 +414,16 @@ thread_local! {
     /// The planner, which keeps the last map's obstacle index (plans as a fresh one would).
     static PLANNER: std::cell::RefCell<crate::planner::Planner> = std::cell::RefCell::new(crate::planner::Planner::default());
     /// The last plan's curve and speed profile: a flight of that curve follows the profile.
-    static LAST_PROFILE: std::cell::RefCell<Option<(crate::curve::BSpline, crate::vehicle::profile::SpeedProfile)>> = const { std::cell::RefCell::new(None) };
+    /// (With the obstacles it flies over, which its flight is not checked against.)
+    static LAST_PROFILE: std::cell::RefCell<Option<LastPlan>> = const { std::cell::RefCell::new(None) };
 }
+
+/// The last plan's curve, speed profile and the obstacles it flies over.
+type LastPlan = (
+    crate::curve::BSpline,
+    crate::vehicle::profile::SpeedProfile,
+    Vec<usize>,
+);
 
 fn read_request(request: JsValue) -> Result<PlanRequest, JsError> {
     read_options(request, "request")

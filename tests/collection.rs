@@ -5,7 +5,7 @@
 mod common;
 
 use bppt::{Map, Mode, PlanRequest, Status, plan};
-use common::independent::{at_spacing, dense, free};
+use common::independent::{around_map, at_spacing, dense, free};
 use serde_json::Value;
 
 const SEEDS: u64 = 20;
@@ -58,8 +58,9 @@ fn certified_mode_plans_every_collection_map_clear_everywhere_and_flyable() {
                 p.stats.curvature_bound
             );
             let poly = dense(p.spline.as_ref().unwrap(), 3000);
+            let around = around_map(&map, &p);
             for q in at_spacing(&poly, req.step) {
-                assert!(free(&map, q), "{file} seed {seed}: {q:?} in collision");
+                assert!(free(&around, q), "{file} seed {seed}: {q:?} in collision");
             }
         }
     }

@@ -6,6 +6,8 @@
 //! stays closer to the curve than the curve's clearance. Paper area 1 has room everywhere, so
 //! every flyable curve must fly clear; on area 2 the test also measures the clearance.
 
+mod common;
+
 use bppt::{
     BSpline, Flight, FlightModel, FlightRequest, Map, Mode, PlanRequest, Point, Status, World, fly,
     plan,
@@ -52,7 +54,6 @@ fn chord_sag(f: &Flight) -> f64 {
 /// flyable curves and how many of those had a clearance larger than the tracking error.
 fn flights(path: &str) -> Vec<(u64, f64, Flight, f64)> {
     let map = load(path);
-    let world = World::new(&map);
     let mut out = Vec::new();
     for seed in 1..=SEEDS {
         let p = plan(
@@ -66,6 +67,8 @@ fn flights(path: &str) -> Vec<(u64, f64, Flight, f64)> {
         )
         .unwrap();
         assert_eq!(p.status, Status::Found, "{path} seed {seed}");
+        // A plan over buildings is flown round the others (its height over them is proven).
+        let world = World::new(&common::independent::around_map(&map, &p));
         let spline = p.spline.unwrap();
         let room = clearance(&spline, &world);
         for speed in SPEEDS {

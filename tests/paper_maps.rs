@@ -44,6 +44,7 @@ fn run(map: &Map, request: PlanRequest) -> Outcome {
             continue;
         }
         out.found += 1;
+        let around = common::independent::around_map(map, &p);
         let s = p.spline.unwrap();
         // The chains as printed have hundreds of control points: enough points per span.
         let poly = dense(&s, (64 * s.control_points().len()).max(4000));
@@ -56,7 +57,7 @@ fn run(map: &Map, request: PlanRequest) -> Outcome {
         // this file's arc length places them up to a few centimetres from the planner's.
         for q in at_spacing(&poly, request.step) {
             assert!(
-                free_within(map, q, CHECK_POINT_SLACK),
+                free_within(&around, q, CHECK_POINT_SLACK),
                 "seed {seed}: check point {q:?} in collision"
             );
         }
@@ -68,7 +69,7 @@ fn run(map: &Map, request: PlanRequest) -> Outcome {
         );
         assert!(p.stats.length >= straight - 1e-9);
         out.longest_ratio = out.longest_ratio.max(p.stats.length / straight);
-        if dense_hits(map, &s, p.stats.length, 0.01) > 0 {
+        if dense_hits(&around, &s, p.stats.length, 0.01) > 0 {
             out.corner_cuts += 1;
             assert!(
                 !p.stats.continuous_clear,

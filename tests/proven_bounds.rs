@@ -242,9 +242,10 @@ fn clearance_kept_is_the_distance_measured_apart_on_real_maps() {
             // Points 5 cm apart on the curve by the textbook evaluator: the distance changes
             // by at most 2.5 cm between them.
             let n = ((p.stats.length / 0.05) as usize).clamp(1000, 100_000);
+            let around = common::independent::around_map(&map, &p);
             let sampled = common::independent::dense(s, n)
                 .into_iter()
-                .filter_map(|q| brute_distance(&map, q))
+                .filter_map(|q| brute_distance(&around, q))
                 .reduce(f64::min);
             let (Some(kept), Some(sampled)) = (p.stats.clearance_kept, sampled) else {
                 assert_eq!(p.stats.clearance_kept, sampled, "{what}");

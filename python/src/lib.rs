@@ -43,6 +43,8 @@ struct LastProfile {
     /// The curve as planned, which the flight then flies.
     curve: BSpline,
     profile: SpeedProfile,
+    /// The obstacles it flies over: its flight is flown round the others.
+    overflown: Vec<usize>,
 }
 
 static STATE: LazyLock<Mutex<State>> = LazyLock::new(|| {
@@ -122,6 +124,7 @@ fn plan(map: &str, request: &str) -> PyResult<String> {
             read_back: read_spline(&to_json(curve)?)?,
             curve: curve.clone(),
             profile: profile.clone(),
+            overflown: result.height.as_ref().map_or(Vec::new(), |h| h.overflown.clone()),
         });
     }
     Ok(text)
@@ -141,12 +144,19 @@ fn fly(spline: &str, map: &str, request: &str) -> PyResult<String> {
         .iter()
         .rev()
         .find(|l| l.read_back == s && l.profile.limits().max_speed == request.speed)
-        .map(|l| (l.curve.clone(), l.profile.clone()));
-    let (s, profile) = match last {
-        Some((curve, profile)) => (curve, Some(profile)),
-        None => (s, None),
+        .map(|l| (l.curve.clone(), l.profile.clone(), l.overflown.clone()));
+    let (s, profile, overflown) = match last {
+        Some((curve, profile, over)) => (curve, Some(profile), over),
+        None => (s, None, Vec::new()),
     };
-    let world = st.planner.obstacle_world(&map);
+    // A plan over buildings is flown round the others (its height over them is proven).
+    let lower;
+    let world = if overflown.is_empty() {
+        st.planner.obstacle_world(&map)
+    } else {
+        lower = bppt::World::new(&bppt::planner::height::without(&map, &overflown));
+        &lower
+    };
     let flight =
         bppt::uav::flight::fly_profiled(&s, world, &request, profile.as_ref()).map_err(err)?;
     to_json(&flight)

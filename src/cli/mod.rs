@@ -341,6 +341,18 @@ fn print_summary(path: &str, result: &Plan, request: &PlanRequest, plan_ms: f64)
             );
         }
     }
+    if let Some(h) = &result.height {
+        let around = h
+            .around_flight_time_s
+            .map_or("no plan".to_string(), |t| format!("{t:.2} s"));
+        out!(
+            "  over {} building(s): from {} m up to {:.1} m, at least {:.2} m above their roofs (proven); round them: {around}",
+            h.overflown.len(),
+            h.cruise_altitude,
+            h.top_altitude,
+            h.roof_margin.unwrap_or(f64::NAN)
+        );
+    }
     if request.mode == bppt::Mode::Certified && s.roadmap_nodes > 0 {
         out!(
             "  roadmap: {} positions (with obstacle corners), {} edges tested, {} densification round(s), search margin {} m",
@@ -379,7 +391,14 @@ fn fly_plan(map: &Map, result: &Plan, request: &FlightRequest) -> Result<Option<
     result
         .spline
         .as_ref()
-        .map(|s| fly_profiled(s, &World::new(map), request, result.profile.as_ref()))
+        .map(|s| {
+            // A plan over buildings is flown round the others (its height over them is proven).
+            let world = match &result.height {
+                Some(h) => World::new(&bppt::planner::height::without(map, &h.overflown)),
+                None => World::new(map),
+            };
+            fly_profiled(s, &world, request, result.profile.as_ref())
+        })
         .transpose()
         .map_err(|e| e.to_string())
 }

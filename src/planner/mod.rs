@@ -23,6 +23,7 @@ pub mod baselines;
 pub mod certified;
 pub mod ending;
 pub mod heap;
+pub mod height;
 pub mod neighbours;
 pub mod outcome;
 pub mod paper;
@@ -79,6 +80,9 @@ pub struct Planner {
     kept: Option<(ObstacleKey, World)>,
     /// The certified search's corner indices on the kept obstacles ([`kept`]).
     corner_indices: CornerIndices,
+    /// The planner of the map without the buildings a plan may fly over ([`height`]), so
+    /// that both keep their obstacle indices.
+    over: Option<Box<Planner>>,
 }
 
 /// What a world's obstacle index depends on, besides the reach it was built for: the area,
@@ -153,8 +157,23 @@ impl Planner {
     }
 
     /// Plans like [`plan`], reusing the kept obstacle index when the map's obstacles are the
-    /// same.
+    /// same: in the certified mode, where the map has heights and the vehicle a band, the
+    /// quicker of a plan over the buildings it may fly over and [`Planner::plan_around`]
+    /// ([`height`]).
     pub fn plan(&mut self, map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
+        let around = self.plan_around(map, request)?;
+        Ok(match height::overflyable(map, request) {
+            Some(over) => {
+                let planner = self.over.get_or_insert_with(Box::default);
+                height::over_or_around(around, planner, map, request, &over)
+            }
+            None => around,
+        })
+    }
+
+    /// The flat plan: at the map's altitude throughout, round every building that blocks it
+    /// (what [`Planner::plan`] gives where nothing is flown over).
+    pub fn plan_around(&mut self, map: &Map, request: &PlanRequest) -> Result<Plan, PlanError> {
         self.validated_world(map, request)?;
         let world = &self.kept.as_ref().expect("validated just above").1;
         let (mut trace, mut no_trace) = (Trace::default(), NoTrace);
@@ -389,6 +408,7 @@ fn finish(inputs: Inputs, ending: Ending, sampled: (usize, usize), rec: &mut dyn
         reason,
         spline,
         profile: profile.and_then(Result::ok),
+        height: None,
         stats,
         trace: rec.take(),
     }

@@ -162,6 +162,10 @@ pub struct Plan {
     /// curve, or where no profile keeps the vehicle's limits: `reason` says why).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub profile: Option<SpeedProfile>,
+    /// The height profile along the curve, where the plan flies over buildings (`None`: it
+    /// flies at the map's altitude throughout, round every building that blocks it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height: Option<crate::planner::height::HeightPlan>,
     /// The numbers.
     pub stats: Stats,
     /// The trace, when asked for.
@@ -185,6 +189,9 @@ pub struct PlanReport<'a> {
     /// The speed along it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub profile: Option<&'a SpeedProfile>,
+    /// The height profile, where it flies over buildings.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height: Option<&'a crate::planner::height::HeightPlan>,
     /// The numbers and the plan time.
     pub stats: TimedStats<'a>,
 }
@@ -207,6 +214,7 @@ impl Plan {
             reason: self.reason.as_deref(),
             spline: self.spline.as_ref(),
             profile: self.profile.as_ref(),
+            height: self.height.as_ref(),
             stats: TimedStats {
                 stats: &self.stats,
                 plan_ms,

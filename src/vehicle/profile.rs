@@ -100,6 +100,13 @@ pub enum Cap {
     LateralAccel,
     /// A corner of a polyline (unbounded curvature): the vehicle stops to turn.
     Corner,
+    /// The climb rate over a rising height profile: `v = climb / h'`.
+    Climb,
+    /// The descent rate over a falling height profile: `v = descent / -h'`.
+    Descent,
+    /// The vertical acceleration where the height profile bends:
+    /// `|h''| v² + |h'| a_max <= a_vert`.
+    VerticalAccel,
 }
 
 /// A stretch of the curve with a proven bound of its curvature.
@@ -224,11 +231,25 @@ impl SpeedProfile {
         end_speed: Option<f64>,
         corners: &[f64],
     ) -> Result<SpeedProfile, ProfileError> {
+        let caps: Vec<(f64, Cap)> = stretches.iter().map(|s| limits.cap(s.kappa)).collect();
+        SpeedProfile::with_caps(stretches, caps, limits, start_speed, end_speed, corners)
+    }
+
+    /// As [`SpeedProfile::new`], with each stretch's cap given (`caps[i]` for `stretches[i]`,
+    /// at most what its curvature allows): a height profile's climb, descent and vertical
+    /// acceleration limits cap the speed too.
+    pub fn with_caps(
+        stretches: Vec<Stretch>,
+        caps: Vec<(f64, Cap)>,
+        limits: SpeedLimits,
+        start_speed: Option<f64>,
+        end_speed: Option<f64>,
+        corners: &[f64],
+    ) -> Result<SpeedProfile, ProfileError> {
         let length = stretches.last().map_or(0.0, |s| s.s1);
-        if length.is_nan() || length <= 0.0 {
+        if length.is_nan() || length <= 0.0 || caps.len() != stretches.len() {
             return Err(ProfileError::Empty);
         }
-        let caps: Vec<(f64, Cap)> = stretches.iter().map(|s| limits.cap(s.kappa)).collect();
         if let Some((i, c)) = caps
             .iter()
             .enumerate()

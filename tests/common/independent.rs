@@ -110,3 +110,13 @@ pub fn dense_hits(map: &Map, s: &BSpline, length: f64, spacing: f64) -> usize {
         .filter(|&p| !free(map, p))
         .count()
 }
+
+/// The map a plan's curve goes round: `map` without the buildings a plan in 3D flies over
+/// (its height over them is proven, and cross-checked by `tests/heights.rs`); `map` itself
+/// for a flat plan.
+pub fn around_map(map: &Map, p: &bppt::Plan) -> Map {
+    match &p.height {
+        Some(h) => bppt::planner::height::without(map, &h.overflown),
+        None => map.clone(),
+    }
+}

@@ -155,8 +155,13 @@ CASES = [
 ]
 
 
+# A band of one altitude: the flat plan, whose profile has only the four limits toppra is
+# given (a plan over buildings adds the climb, descent and vertical acceleration caps).
+FLAT = ["--min-altitude", "0", "--max-altitude", "0"]
+
+
 def plan(map_path, extra):
-    out = subprocess.run([BPPT, "plan", os.path.join(ROOT, map_path), "--json", *extra],
+    out = subprocess.run([BPPT, "plan", os.path.join(ROOT, map_path), "--json", *FLAT, *extra],
                          check=True, capture_output=True, text=True).stdout
     return json.loads(out)
 
