@@ -124,7 +124,10 @@ fn plan(map: &str, request: &str) -> PyResult<String> {
             read_back: read_spline(&to_json(curve)?)?,
             curve: curve.clone(),
             profile: profile.clone(),
-            overflown: result.height.as_ref().map_or(Vec::new(), |h| h.overflown.clone()),
+            overflown: result
+                .height
+                .as_ref()
+                .map_or(Vec::new(), |h| h.overflown.clone()),
         });
     }
     Ok(text)

@@ -106,9 +106,15 @@ def test_the_curve_from_the_arrays_starts_and_ends_at_start_and_goal_and_has_the
     chord = np.hypot(*np.diff(xy, axis=0).T).sum()
     assert chord <= r["stats"]["length"] + 1e-9
     assert abs(chord - r["stats"]["length"]) < 1e-4 * r["stats"]["length"]
-    # Every point stays clear of every blocking footprint by what the plan proved it keeps.
+    # Every point stays clear of every blocking footprint by what the plan proved it keeps,
+    # but for those a plan in 3D flies over (at least its roof clearance above their roofs).
     kept = r["stats"]["clearance_kept"]
-    for o in m["obstacles"]:
+    over = set(r.get("height", {}).get("overflown", []))
+    if over:
+        assert r["height"]["roof_margin"] >= bppt.vehicles()["multirotor"]["roof_clearance"] - 1e-9
+    for i, o in enumerate(m["obstacles"]):
+        if i in over:
+            continue
         dx = np.maximum(np.maximum(o["x"] - xy[:, 0], xy[:, 0] - (o["x"] + o["w"])), 0)
         dy = np.maximum(np.maximum(o["y"] - xy[:, 1], xy[:, 1] - (o["y"] + o["h"])), 0)
         assert np.hypot(dx, dy).min() >= kept - 1e-6

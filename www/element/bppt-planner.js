@@ -26,12 +26,18 @@ import { planShared } from './shared-planner.js';
 const MAPS = new URL('../maps/', import.meta.url);
 const MODES = ['certified', 'paper', 'prm', 'rrt', 'rrt_connect'];
 const EMBEDS = ['map', 'player'];
+/** The vertical limits and band of the multirotor (and the constant-speed helicopter). */
+const MULTIROTOR_VERTICAL = { max_climb_rate: 3, max_descent_rate: 2, max_vertical_accel: 2, min_altitude: 10, max_altitude: 120, roof_clearance: 5 };
 /** The CLI's `--vehicle` presets (src/vehicle/mod.rs, `VehicleKind::vehicle`; the element
- *  test holds them to the CLI's): the five limits a plan request takes. */
+ *  test holds them to the CLI's): the limits a plan request takes, the vertical ones included
+ *  (a plan over buildings keeps them). */
 export const VEHICLES = Object.freeze({
-  multirotor: { speed: 5, max_turn_rate: 1, min_speed: 0, max_accel: 3, max_lateral_accel: 4 },
-  'fixed-wing': { speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 9.80665 * Math.tan(Math.PI / 6) },
-  constant: { speed: 5, max_turn_rate: 1, min_speed: 5, max_accel: 100, max_lateral_accel: 5 },
+  multirotor: { speed: 5, max_turn_rate: 1, min_speed: 0, max_accel: 3, max_lateral_accel: 4, ...MULTIROTOR_VERTICAL },
+  'fixed-wing': {
+    speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 9.80665 * Math.tan(Math.PI / 6),
+    max_climb_rate: 2.5, max_descent_rate: 2, max_vertical_accel: 1, min_altitude: 30, max_altitude: 120, roof_clearance: 10,
+  },
+  constant: { speed: 5, max_turn_rate: 1, min_speed: 5, max_accel: 100, max_lateral_accel: 5, ...MULTIROTOR_VERTICAL },
 });
 /** Tallest the map is drawn, as a share of the element's width (a wide map is shorter). */
 const MAX_ASPECT = 0.75;
