@@ -35,7 +35,7 @@ try {
     try {
       const map = readFileSync(join(REPO, 'maps', name), 'utf8');
       const r = await page.evaluate(([m, q]) => window.bpptPlan(m, q), [map, request]);
-      const native = JSON.parse(execFileSync(process.env.BPPT_BIN, ['plan', join(REPO, 'maps', name), '--json', ...args], { encoding: 'utf8' }));
+      const native = JSON.parse(execFileSync(process.env.BPPT_BIN, ['plan', join(REPO, 'maps', name), '--json', ...args], { encoding: 'utf8', maxBuffer: 1 << 28 }));
       assertSamePlan(r, native);
       passed++;
       console.log(`ok   chromium: ${name} plans as the native CLI (${r.status}, ${r.stats.length.toFixed(2)} m, ${r.stats.plan_ms.toFixed(1)} ms)`);
