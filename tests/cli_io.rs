@@ -159,3 +159,39 @@ fn export_refuses_a_paper_curve_that_cuts_a_wall_unless_asked() {
     let (ok, _, err) = bppt(&["export", m, "--format", "wpl"]);
     assert!(!ok && err.contains("no path found (no_path)"), "{err}");
 }
+
+#[test]
+fn a_plan_that_climbs_over_a_building_is_not_exported_as_a_one_altitude_mission() {
+    // A 40 m block across a 260 m line at 20 m: the default multirotor climbs over it (issue
+    // 28), but missions and the CSV flight hold one altitude, so they would fly through it.
+    let dir = temp_dir("over");
+    let map = dir.join("over.json");
+    std::fs::write(
+        &map,
+        r#"{"version": 1, "width": 300, "height": 300, "start": [20, 150], "goal": [280, 150],
+            "altitude": 20, "origin": [60.17, 24.94],
+            "obstacles": [{"x": 120, "y": 20, "w": 60, "h": 260, "height": 40}]}"#,
+    )
+    .unwrap();
+    let m = map.to_str().unwrap();
+    for format in ["plan", "wpl", "csv"] {
+        let (ok, _, err) = bppt(&["export", m, "--format", format]);
+        assert!(
+            !ok && err.contains("climbs over 1 building(s)"),
+            "{format}: {err}"
+        );
+    }
+    // The path itself, and the mission round the block at one altitude, are exported.
+    assert!(bppt(&["export", m, "--format", "geojson"]).0);
+    let (ok, out, err) = bppt(&[
+        "export",
+        m,
+        "--format",
+        "wpl",
+        "--min-altitude",
+        "20",
+        "--max-altitude",
+        "20",
+    ]);
+    assert!(ok && out.starts_with("QGC WPL"), "{err}");
+}

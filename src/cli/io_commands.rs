@@ -420,6 +420,21 @@ pub fn cmd_export(args: ExportArgs) -> Result<(), String> {
                 result.status.name()
             )
         })?;
+        // Until missions and flights carry the height profile (issue 28), a plan that climbs
+        // over a building would be flown through it at the one altitude they hold.
+        let flown = matches!(args.format, Format::Plan | Format::Wpl | Format::Csv);
+        if let Some(h) = result
+            .height
+            .as_ref()
+            .filter(|h| flown && !h.overflown.is_empty())
+        {
+            return Err(format!(
+                "{path}: this plan climbs over {} building(s), but a mission or a flown trajectory \
+                 holds one altitude so far and would fly through them: nothing exported (plan \
+                 round every building with --max-altitude equal to --min-altitude)",
+                h.overflown.len()
+            ));
+        }
         match result.stats.corner_cut_at {
             Some(p) if !args.allow_cut => Err(format!(
                 "{path}: the curve cuts an obstacle near [{:.2}, {:.2}] between its check points \

@@ -155,9 +155,14 @@ async function main() {
   const tmp = await mkdtemp(join(tmpdir(), 'bppt-browser-'));
   await writeFile(join(tmp, 'l-corridor.json'), JSON.stringify(L_CORRIDOR));
   await writeFile(join(tmp, 'pocket.json'), JSON.stringify(POCKET));
+  // A 40 m block across the line at 20 m, geo-referenced: the multirotor climbs over it.
+  await writeFile(join(tmp, 'over.json'), JSON.stringify({
+    version: 1, name: 'Fixture: a block to fly over', width: 300, height: 300, start: [20, 150], goal: [280, 150], altitude: 20,
+    origin: [60.17, 24.94], obstacles: [{ x: 120, y: 20, w: 60, h: 260, height: 40 }],
+  }));
   const server = await startServer({
     mounts: { '/fixtures/': tmp },
-    manifestExtra: [{ file: '../fixtures/photo-map.json', name: 'Fixture: map with a photo' }, { file: '../fixtures/l-corridor.json', name: L_CORRIDOR.name }, { file: '../fixtures/pocket.json', name: POCKET.name }],
+    manifestExtra: [{ file: '../fixtures/photo-map.json', name: 'Fixture: map with a photo' }, { file: '../fixtures/l-corridor.json', name: L_CORRIDOR.name }, { file: '../fixtures/pocket.json', name: POCKET.name }, { file: '../fixtures/over.json', name: 'Fixture: a block to fly over' }],
   });
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: ARGS });
   const context = await browser.newContext({ viewport: DESKTOP, acceptDownloads: true });
@@ -1133,6 +1138,22 @@ async function main() {
     await page.setInputFiles('#file-import', broken);
     await page.waitForFunction(() => /not changed/.test(document.getElementById('notice').textContent));
     check((await page.textContent('#map-size')) === before, 'a broken grid file changed the map');
+  });
+
+  await test('a plan that climbs over a building is not exported as a one-altitude mission', async () => {
+    await page.selectOption('#map-select', '../fixtures/over.json');
+    await page.waitForFunction(() => /fly over/.test(document.getElementById('map-name').textContent));
+    await page.selectOption('#p-mode', 'certified');
+    await page.selectOption('#p-vehicle', 'multirotor');
+    check(await planAndWait(page) === 'found', 'no plan over the block');
+    await page.waitForSelector('#path-export:not([hidden])');
+    const note = await page.textContent('#path-export-note');
+    check(/No mission: this plan climbs over 1 building/.test(note), `the export panel offers a mission through the block: ${note}`);
+    let downloaded = false;
+    page.once('download', () => { downloaded = true; });
+    await page.click('#path-export button[data-format="wpl"]');
+    await page.waitForTimeout(500);
+    check(!downloaded, 'a one-altitude mission through the block was downloaded');
   });
 
   await test('exports a found path on the Atlanta map as a QGroundControl mission', async () => {

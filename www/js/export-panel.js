@@ -26,6 +26,15 @@ export const NOTES_DELAY_MS = 150;
 /** Formats that need a geo-referenced map. */
 const MISSION_FORMATS = new Set(['plan', 'wpl']);
 
+/** The formats that fly the path at one altitude (the mission and the flown trajectory). */
+const ONE_ALTITUDE = new Set(['plan', 'wpl', 'csv']);
+
+/** Why a plan that climbs over buildings is not exported as a one-altitude mission (the CLI's
+ *  words): until missions carry the height profile, it would fly through them. */
+function oneAltitude(n) {
+  return `this plan climbs over ${n} building${n === 1 ? '' : 's'}, but a mission or a flown trajectory holds one altitude so far and would fly through them (GeoJSON and the pictures are fine)`;
+}
+
 export class ExportPanel {
   /**
    * @param {object} wasm the core's bindings
@@ -99,6 +108,10 @@ export class ExportPanel {
       this.note.textContent = 'Missions need a geo-referenced map (an "origin"); GeoJSON is then in local metres.';
       return;
     }
+    if (run.overflown) {
+      this.note.textContent = `No mission: ${oneAltitude(run.overflown)}.`;
+      return;
+    }
     try {
       const { notes } = this.wasm.exportPath(run.map, run.spline, 'plan', this.options());
       for (const n of notes) {
@@ -118,6 +131,10 @@ export class ExportPanel {
     if (!format || !run || run.stale) return;
     if (format === 'png') {
       this.exportView(format);
+      return;
+    }
+    if (run.overflown && ONE_ALTITUDE.has(format)) {
+      notify(`Could not export the path: ${oneAltitude(run.overflown)}.`, 'bad');
       return;
     }
     try {
