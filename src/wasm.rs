@@ -119,16 +119,12 @@ fn plan_on(map: &Map, request: JsValue) -> Result<JsValue, JsError> {
         .with_borrow_mut(|planner| planner.plan(map, &request))
         .map_err(|e| JsError::new(&e.to_string()))?;
     let plan_ms = now_ms() - started;
-    let overflown = result
-        .height
-        .as_ref()
-        .map_or(Vec::new(), |h| h.overflown.clone());
     LAST_PROFILE.set(
         result
             .spline
             .clone()
             .zip(result.profile.clone())
-            .map(|(c, p)| (c, p, overflown)),
+            .map(|(c, p)| (c, p, result.height.clone())),
     );
     plan_to_js(&result, plan_ms)
 }
@@ -139,7 +135,8 @@ fn plan_on(map: &Map, request: JsValue) -> Result<JsValue, JsError> {
 /// altitude, initial_speed, initial_altitude, ...` (see `FlightRequest`). Returns the flight
 /// with `trajectory` as a flat `Float64Array` of rows `[t, x, y, psi, u]` (eq. 8 adds `v, h`),
 /// `columns` (5 or 7), and `duration_s, max_cross_track, rms_cross_track, max_turn_rate,
-/// collision_free, reached_goal, timing, altitude (eq. 8), ...`; `timing.profile` is a flat
+/// collision_free, reached_goal, timing, altitude (eq. 8), vertical (the last plan's height
+/// profile flown, checked in 3D), ...`; `timing.profile` is a flat
 /// `Float64Array` of rows named by `timing.profile_columns` (`s, time, t, param_rate,
 /// param_acceleration, curvature, turn_rate`; NaN where the parametrisation stops).
 #[wasm_bindgen]
@@ -151,28 +148,27 @@ fn fly_on(spline: JsValue, map: &Map, request: JsValue) -> Result<JsValue, JsErr
     let s = read_spline(spline)?;
     let request: crate::uav::flight::FlightRequest = read_options(request, "flight")?;
     // The last plan's speed profile, when this is its curve flown at its vehicle's cruise
-    // speed: the flight follows it (another speed asked is a constant-speed flight).
-    let last = LAST_PROFILE.with_borrow(|last| {
-        last.as_ref()
-            .filter(|(curve, p, _)| *curve == s && p.limits().max_speed == request.speed)
-            .map(|(_, p, over)| (p.clone(), over.clone()))
-    });
-    let (profile, overflown) = last.unzip();
-    let overflown = overflown.unwrap_or_default();
-    // The planner's index of these obstacles, when it has one (it just planned on them); a
-    // plan over buildings is flown round the others (its height over them is proven).
-    let mut flight = PLANNER
-        .with_borrow_mut(|planner| {
-            let lower;
-            let world = if overflown.is_empty() {
-                planner.obstacle_world(map)
-            } else {
-                lower = crate::world::World::new(&crate::planner::height::without(map, &overflown));
-                &lower
-            };
+    // speed: the flight follows it (another speed asked is a constant-speed flight); its
+    // height profile whatever the speed (one altitude would fly through what it climbs over).
+    let (profile, height) = last_plan_of(&s).unzip();
+    let profile = profile.filter(|p| p.limits().max_speed == request.speed);
+    let height = height.flatten();
+    // A plan with a height profile flies it, checked in 3D against every box; else the
+    // planner's index of these obstacles, when it has one (it just planned on them).
+    let mut flight = match &height {
+        Some(h) => crate::uav::flight::fly_over(
+            &s,
+            &crate::uav::flight::vertical::Boxes::new(map),
+            &request,
+            profile.as_ref(),
+            crate::uav::flight::vertical::HeightTrack::of(h),
+        ),
+        None => PLANNER.with_borrow_mut(|planner| {
+            let world = planner.obstacle_world(map);
             crate::uav::flight::fly_profiled(&s, world, &request, profile.as_ref())
-        })
-        .map_err(|e| JsError::new(&e.to_string()))?;
+        }),
+    }
+    .map_err(|e| JsError::new(&e.to_string()))?;
     let rows = std::mem::take(&mut flight.trajectory);
     let profile = std::mem::take(&mut flight.timing.profile);
     let out = to_js(&flight)?;
@@ -310,7 +306,14 @@ pub fn export_path(
     let format: crate::io::export::TextFormat = format
         .parse()
         .map_err(|e: crate::io::export::ExportError| JsError::new(&e.to_string()))?;
-    let e = crate::io::export::path_export(&map, &s, format, &mission)
+    // The last plan's speed and height profiles, when this is its curve: the CSV flies them.
+    let (profile, height) = last_plan_of(&s).unzip();
+    let height = height.flatten();
+    let planned = crate::io::export::Planned {
+        profile: profile.as_ref(),
+        height: height.as_ref(),
+    };
+    let e = crate::io::export::path_export(&map, &s, format, &mission, planned)
         .map_err(|e| JsError::new(&e.to_string()))?;
     let out = Object::new();
     set(&out, "text", &JsValue::from_str(&e.text))?;
@@ -413,17 +416,31 @@ thread_local! {
     static LOADED: std::cell::RefCell<Option<Map>> = const { std::cell::RefCell::new(None) };
     /// The planner, which keeps the last map's obstacle index (plans as a fresh one would).
     static PLANNER: std::cell::RefCell<crate::planner::Planner> = std::cell::RefCell::new(crate::planner::Planner::default());
-    /// The last plan's curve and speed profile: a flight of that curve follows the profile.
-    /// (With the obstacles it flies over, which its flight is not checked against.)
+    /// The last plan's curve, speed profile and height profile: a flight of that curve
+    /// follows them.
     static LAST_PROFILE: std::cell::RefCell<Option<LastPlan>> = const { std::cell::RefCell::new(None) };
 }
 
-/// The last plan's curve, speed profile and the obstacles it flies over.
+/// The last plan's curve, speed profile and height profile.
 type LastPlan = (
     crate::curve::BSpline,
     crate::vehicle::profile::SpeedProfile,
-    Vec<usize>,
+    Option<crate::planner::height::HeightPlan>,
 );
+
+/// The last plan's speed and height profiles, when `curve` is its curve.
+fn last_plan_of(
+    curve: &BSpline,
+) -> Option<(
+    crate::vehicle::profile::SpeedProfile,
+    Option<crate::planner::height::HeightPlan>,
+)> {
+    LAST_PROFILE.with_borrow(|last| {
+        last.as_ref()
+            .filter(|(c, _, _)| c == curve)
+            .map(|(_, p, h)| (p.clone(), h.clone()))
+    })
+}
 
 fn read_request(request: JsValue) -> Result<PlanRequest, JsError> {
     read_options(request, "request")

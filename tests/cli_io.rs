@@ -163,7 +163,8 @@ fn export_refuses_a_paper_curve_that_cuts_a_wall_unless_asked() {
 #[test]
 fn a_plan_that_climbs_over_a_building_is_not_exported_as_a_one_altitude_mission() {
     // A 40 m block across a 260 m line at 20 m: the default multirotor climbs over it (issue
-    // 28), but missions and the CSV flight hold one altitude, so they would fly through it.
+    // 28), but missions hold one altitude, so they would fly through it; the CSV's flight
+    // flies the plan's height profile.
     let dir = temp_dir("over");
     let map = dir.join("over.json");
     std::fs::write(
@@ -174,13 +175,33 @@ fn a_plan_that_climbs_over_a_building_is_not_exported_as_a_one_altitude_mission(
     )
     .unwrap();
     let m = map.to_str().unwrap();
-    for format in ["plan", "wpl", "csv"] {
+    for format in ["plan", "wpl"] {
         let (ok, _, err) = bppt(&["export", m, "--format", format]);
         assert!(
             !ok && err.contains("climbs over 1 building(s)"),
             "{format}: {err}"
         );
     }
+    // The CSV climbs from 20 m to at least the roof (40 m) plus the roof clearance (5 m) over
+    // the block (x in [120, 180]) and back down to 20 m, touching nothing.
+    let (ok, csv, err) = bppt(&["export", m, "--format", "csv"]);
+    assert!(ok && err.contains("touching no building in 3D"), "{err}");
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("t,x,y,psi,u,h,lat,lon"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|f| f.parse().unwrap()).collect())
+        .collect();
+    let (first, last) = (&rows[0], rows.last().unwrap());
+    assert!((first[5] - 20.0).abs() < 1e-3 && (last[5] - 20.0).abs() < 1e-2);
+    let over: Vec<f64> = rows
+        .iter()
+        .filter(|r| (120.0..=180.0).contains(&r[1]))
+        .map(|r| r[5])
+        .collect();
+    assert!(
+        !over.is_empty() && over.iter().all(|&h| h >= 45.0 - 1e-3),
+        "{over:?}"
+    );
     // The path itself, and the mission round the block at one altitude, are exported.
     assert!(bppt(&["export", m, "--format", "geojson"]).0);
     let (ok, out, err) = bppt(&[

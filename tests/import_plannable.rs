@@ -63,6 +63,29 @@ fn helsinki_imports_plans_and_exports_every_format_with_no_option() {
         serde_json::from_str(&ok(&["plan", &s(&map_path), "--json"])).unwrap();
     assert_eq!(plan["status"], "found", "{plan}");
     assert_eq!(plan["stats"]["flyable"], true, "{}", plan["stats"]);
+    // The default plan climbs over buildings (issue 28): the CSV's flight carries its height
+    // profile, from the cruise altitude up over the roofs and back, touching nothing in 3D.
+    if let Some(top) = plan["height"]["top_altitude"].as_f64() {
+        let cruise = plan["height"]["cruise_altitude"].as_f64().unwrap();
+        let (code, csv, err) = common::cli::run_text(&["export", "--format", "csv", &s(&map_path)]);
+        assert!(
+            code == 0 && err.contains("touching no building in 3D"),
+            "{err}"
+        );
+        let mut lines = csv.lines();
+        assert_eq!(lines.next(), Some("t,x,y,psi,u,h,lat,lon"));
+        let h: Vec<f64> = lines
+            .map(|l| l.split(',').nth(5).unwrap().parse().unwrap())
+            .collect();
+        let (lo, hi) = h.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+        assert!((h[0] - cruise).abs() < 1e-3 && (h[h.len() - 1] - cruise).abs() < 0.05);
+        assert!(
+            lo >= cruise - 0.05 && hi > cruise + 5.0 && hi <= top + 1.0,
+            "{lo} to {hi} m"
+        );
+    }
     for format in ["plan", "wpl", "geojson", "csv", "svg", "png"] {
         let out = dir.join(format!("helsinki.{format}"));
         ok(&["export", "--format", format, &s(&map_path), "-o", &s(&out)]);

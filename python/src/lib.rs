@@ -43,8 +43,8 @@ struct LastProfile {
     /// The curve as planned, which the flight then flies.
     curve: BSpline,
     profile: SpeedProfile,
-    /// The obstacles it flies over: its flight is flown round the others.
-    overflown: Vec<usize>,
+    /// Its height profile: its flight flies it, checked in 3D against every box.
+    height: Option<bppt::planner::height::HeightPlan>,
 }
 
 static STATE: LazyLock<Mutex<State>> = LazyLock::new(|| {
@@ -124,10 +124,7 @@ fn plan(map: &str, request: &str) -> PyResult<String> {
             read_back: read_spline(&to_json(curve)?)?,
             curve: curve.clone(),
             profile: profile.clone(),
-            overflown: result
-                .height
-                .as_ref()
-                .map_or(Vec::new(), |h| h.overflown.clone()),
+            height: result.height.clone(),
         });
     }
     Ok(text)
@@ -142,26 +139,34 @@ fn fly(spline: &str, map: &str, request: &str) -> PyResult<String> {
     let mut st = state();
     let map = read_map(&mut st, map)?;
     let request: FlightRequest = read_options(request, "flight")?;
-    let last = st
+    // The profile of the last plan of this curve at this speed (another speed asked is a
+    // constant-speed flight); the height profile of the last plan of this curve whatever the
+    // speed (one altitude would fly through what it climbs over).
+    let of_curve = |l: &&LastProfile| l.read_back == s;
+    let profile = st
         .last_profiles
         .iter()
         .rev()
-        .find(|l| l.read_back == s && l.profile.limits().max_speed == request.speed)
-        .map(|l| (l.curve.clone(), l.profile.clone(), l.overflown.clone()));
-    let (s, profile, overflown) = match last {
-        Some((curve, profile, over)) => (curve, Some(profile), over),
-        None => (s, None, Vec::new()),
-    };
-    // A plan over buildings is flown round the others (its height over them is proven).
-    let lower;
-    let world = if overflown.is_empty() {
-        st.planner.obstacle_world(&map)
-    } else {
-        lower = bppt::World::new(&bppt::planner::height::without(&map, &overflown));
-        &lower
-    };
-    let flight =
-        bppt::uav::flight::fly_profiled(&s, world, &request, profile.as_ref()).map_err(err)?;
+        .filter(of_curve)
+        .find(|l| l.profile.limits().max_speed == request.speed)
+        .map(|l| l.profile.clone());
+    let planned = st.last_profiles.iter().rev().find(of_curve);
+    let height = planned.and_then(|l| l.height.clone());
+    let s = planned.map_or(s.clone(), |l| l.curve.clone());
+    let flight = match &height {
+        Some(h) => bppt::uav::flight::fly_over(
+            &s,
+            &bppt::uav::flight::vertical::Boxes::new(&map),
+            &request,
+            profile.as_ref(),
+            bppt::uav::flight::vertical::HeightTrack::of(h),
+        ),
+        None => {
+            let world = st.planner.obstacle_world(&map);
+            bppt::uav::flight::fly_profiled(&s, world, &request, profile.as_ref())
+        }
+    }
+    .map_err(err)?;
     to_json(&flight)
 }
 
@@ -207,12 +212,20 @@ fn import_file(path: &str, options: &str) -> PyResult<String> {
 /// mission options (JSON text); returns the file's text and what it means, in sentences.
 #[pyfunction]
 fn export(map: &str, spline: &str, format: &str, options: &str) -> PyResult<(String, Vec<String>)> {
-    let map = read_map(&mut state(), map)?;
+    let mut st = state();
+    let map = read_map(&mut st, map)?;
     let s = read_spline(spline)?;
     let choices: bppt::io::export::MissionChoices = read_options(options, "export options")?;
     let mission = choices.options().map_err(err)?;
     let format: bppt::io::export::TextFormat = format.parse().map_err(err)?;
-    let e = bppt::io::export::path_export(&map, &s, format, &mission).map_err(err)?;
+    // The last plan of this curve: the CSV flies its speed and height profiles.
+    let last = st.last_profiles.iter().rev().find(|l| l.read_back == s);
+    let planned = bppt::io::export::Planned {
+        profile: last.map(|l| &l.profile),
+        height: last.and_then(|l| l.height.as_ref()),
+    };
+    let s = last.map_or(s.clone(), |l| l.curve.clone());
+    let e = bppt::io::export::path_export(&map, &s, format, &mission, planned).map_err(err)?;
     Ok((e.text, e.notes))
 }
 

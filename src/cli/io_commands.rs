@@ -420,18 +420,19 @@ pub fn cmd_export(args: ExportArgs) -> Result<(), String> {
                 result.status.name()
             )
         })?;
-        // Until missions and flights carry the height profile (issue 28), a plan that climbs
-        // over a building would be flown through it at the one altitude they hold.
-        let flown = matches!(args.format, Format::Plan | Format::Wpl | Format::Csv);
+        // Until missions carry the height profile (issue 28), a plan that climbs over a
+        // building would be flown through it at the one altitude they hold (the CSV's flight
+        // flies the profile).
+        let flown = matches!(args.format, Format::Plan | Format::Wpl);
         if let Some(h) = result
             .height
             .as_ref()
             .filter(|h| flown && !h.overflown.is_empty())
         {
             return Err(format!(
-                "{path}: this plan climbs over {} building(s), but a mission or a flown trajectory \
-                 holds one altitude so far and would fly through them: nothing exported (plan \
-                 round every building with --max-altitude equal to --min-altitude)",
+                "{path}: this plan climbs over {} building(s), but a mission holds one altitude \
+                 so far and would fly through them: nothing exported (the CSV flies the height \
+                 profile; plan round every building with --max-altitude equal to --min-altitude)",
                 h.overflown.len()
             ));
         }
@@ -457,7 +458,13 @@ pub fn cmd_export(args: ExportArgs) -> Result<(), String> {
     };
     let bytes: Vec<u8> = match (text_format, args.format) {
         (Some(f), _) => {
-            let e = export::path_export(&map, need()?, f, &mission).map_err(|e| e.to_string())?;
+            // The flown export follows the plan's own speed and height profiles.
+            let planned = export::Planned {
+                profile: result.profile.as_ref(),
+                height: result.height.as_ref(),
+            };
+            let e = export::path_export(&map, need()?, f, &mission, planned)
+                .map_err(|e| e.to_string())?;
             for note in &e.notes {
                 eprintln!("bppt: {note}");
             }

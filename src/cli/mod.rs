@@ -13,7 +13,8 @@
 //! stderr naming the problem: clap's usage errors, folded onto one line, and the core's
 //! validation errors, as `bppt: ...`.
 
-use bppt::uav::flight::fly_profiled;
+use bppt::uav::flight::vertical::{Boxes, HeightTrack};
+use bppt::uav::flight::{fly_over, fly_profiled};
 use bppt::{Flight, FlightModel, FlightRequest, Map, Plan, PlanRequest, World, plan};
 use clap::error::ErrorKind;
 use clap::{Args, Parser, Subcommand};
@@ -392,12 +393,17 @@ fn fly_plan(map: &Map, result: &Plan, request: &FlightRequest) -> Result<Option<
         .spline
         .as_ref()
         .map(|s| {
-            // A plan over buildings is flown round the others (its height over them is proven).
-            let world = match &result.height {
-                Some(h) => World::new(&bppt::planner::height::without(map, &h.overflown)),
-                None => World::new(map),
-            };
-            fly_profiled(s, &world, request, result.profile.as_ref())
+            // A plan with a height profile flies it, checked against every box in 3D.
+            match &result.height {
+                Some(h) => fly_over(
+                    s,
+                    &Boxes::new(map),
+                    request,
+                    result.profile.as_ref(),
+                    HeightTrack::of(h),
+                ),
+                None => fly_profiled(s, &World::new(map), request, result.profile.as_ref()),
+            }
         })
         .transpose()
         .map_err(|e| e.to_string())
@@ -445,6 +451,22 @@ fn print_flight(flight: Option<&Flight>) {
             sh.v,
             sh.h,
             f.speed
+        );
+    }
+    if let Some(v) = &f.vertical {
+        let roofs = v
+            .least_height_above_roofs
+            .map_or("over no roof".to_string(), |h| {
+                format!("at least {h:.2} m above the roofs passed over")
+            });
+        out!(
+            "  height profile flown: within {:.3} m of h(s), {:.1} to {:.1} m, {roofs}, climb up to {:.2} m/s, descent up to {:.2} m/s (checked in 3D against every box, clearance {} m)",
+            v.max_height_error,
+            v.height_range[0],
+            v.height_range[1],
+            v.max_climb_rate,
+            v.max_descent_rate,
+            v.clearance
         );
     }
     let t = &f.timing;

@@ -22,13 +22,18 @@ use crate::uav::guidance::{FollowGains, Tracker, turn_rate_command};
 use crate::uav::models::{
     AutopilotCommand, CourseModel, PathGenerator, Pose, SixState, SixStateModel,
 };
-use crate::uav::timing::{PathTiming, timing_along, timing_of};
+use crate::uav::timing::{timing_along, timing_of};
 use crate::vehicle::profile::SpeedProfile;
 use crate::world::collision::World;
-use serde::Serialize;
+use vertical::{Boxes, HeightTrack};
 
+mod report;
 mod request;
+mod sample;
+pub mod vertical;
+pub use report::{Flight, FlightEnd};
 pub use request::*;
+pub use sample::{SpeedHeight, TrajectorySample};
 
 /// Fraction of the domain probed for the start heading where `s'(t0) = 0`.
 const START_PROBE: f64 = 1e-6;
@@ -43,116 +48,6 @@ const TRACKER_REACH_STEPS: f64 = 3.0;
 /// profile's at the step's middle plus this times how far the UAV lags the profile's
 /// position, so the flight keeps the profile's schedule without a drift.
 pub const ALONG_TRACK_GAIN: f64 = 1.0;
-
-/// How a flight ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FlightEnd {
-    /// Within `goal_tolerance` of the goal.
-    ReachedGoal,
-    /// Past the end of the curve without coming within `goal_tolerance` of the goal.
-    PassedGoal,
-    /// The step budget ran out.
-    StepBudget,
-}
-
-/// The speed and height of an eq. (8) flight at one step (eqs. 9 and 10 hold them constant).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct SpeedHeight {
-    /// Speed `v`, m/s.
-    pub v: f64,
-    /// Height `h`, metres.
-    pub h: f64,
-}
-
-/// One step of a flown trajectory. Serializes as `[t, x, y, psi, u]`, the JSON contract, and
-/// for eq. (8) as `[t, x, y, psi, u, v, h]`.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct TrajectorySample {
-    /// Time, seconds.
-    pub t: f64,
-    /// East, metres.
-    pub x: f64,
-    /// North, metres.
-    pub y: f64,
-    /// Heading, rad from east counter-clockwise, unwrapped.
-    pub psi: f64,
-    /// The turn rate commanded from here, rad/s (for eq. 9, `α_ψ (ψ^c - ψ)`).
-    pub u: f64,
-    /// Speed and height, for eq. (8).
-    pub speed_height: Option<SpeedHeight>,
-}
-
-impl TrajectorySample {
-    /// The position.
-    pub fn position(&self) -> Point {
-        Point::new(self.x, self.y)
-    }
-
-    /// `[t, x, y, psi, u]`.
-    pub fn to_array(self) -> [f64; 5] {
-        [self.t, self.x, self.y, self.psi, self.u]
-    }
-
-    /// The row as serialized: `[t, x, y, psi, u]`, then `v, h` for eq. (8).
-    pub fn row(self) -> Vec<f64> {
-        let mut row = self.to_array().to_vec();
-        if let Some(SpeedHeight { v, h }) = self.speed_height {
-            row.extend([v, h]);
-        }
-        row
-    }
-}
-
-impl Serialize for TrajectorySample {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        self.row().serialize(s)
-    }
-}
-
-/// A flown trajectory and what it shows.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Flight {
-    /// The model that flew.
-    pub model: FlightModel,
-    /// The speed, m/s.
-    pub speed: f64,
-    /// The turn-rate limit `u_max` in force, rad/s.
-    pub turn_rate_limit: f64,
-    /// The step, seconds.
-    pub dt: f64,
-    /// Eq. (8): the commanded height `h^c`, m.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub altitude: Option<f64>,
-    /// Every step, serialized as `[t, x, y, ψ, u]` rows (`[t, x, y, ψ, u, v, h]` for eq. 8).
-    pub trajectory: Vec<TrajectorySample>,
-    /// Flight time, seconds.
-    pub duration_s: f64,
-    /// Largest `|e|`, the distance to the tracked closest point, metres.
-    pub max_cross_track: f64,
-    /// Root mean square of `e` over the trajectory samples, metres.
-    pub rms_cross_track: f64,
-    /// Largest `|u|` used, rad/s.
-    pub max_turn_rate: f64,
-    /// Every segment between consecutive trajectory points is clear of obstacles.
-    pub collision_free: bool,
-    /// The time of the first segment that is not, seconds.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub collision_at: Option<f64>,
-    /// The flight ended within `goal_tolerance` of the goal.
-    pub reached_goal: bool,
-    /// How it ended.
-    pub end: FlightEnd,
-    /// Distance from the last position to the goal, metres.
-    pub final_distance_to_goal: f64,
-    /// The curve's constant-speed timing law and the feasibility check `|κ| <= u_max / v`.
-    pub timing: PathTiming,
-    /// The flight time of the speed profile flown, seconds (`None`: flown at constant speed).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub profile_duration_s: Option<f64>,
-    /// The largest speed flown, m/s.
-    pub max_speed_flown: f64,
-}
 
 /// Flies `spline` from its start, heading along its tangent, through `world`, at the
 /// request's constant speed.
@@ -179,6 +74,48 @@ pub const PROFILE_LENGTH_TOLERANCE: f64 = 1e-4;
 pub fn fly_profiled(
     spline: &BSpline,
     world: &World,
+    request: &FlightRequest,
+    profile: Option<&SpeedProfile>,
+) -> Result<Flight, FlightError> {
+    fly_along(spline, Obstacles::Flat(world), request, profile)
+}
+
+/// [`fly_profiled`] of a plan with a height profile `h(s)` (issue 28): eq. (8)'s height loop
+/// is commanded by `h(s)` at the vehicle's progress along the curve, with the feed-forward
+/// that makes `h(s)` a solution of the loop ([`HeightTrack::command`]); eqs. (9) and (10),
+/// which hold no height of their own, carry a kinematic vertical channel at `h(s)`. The
+/// flight starts at `h(0)` (eq. (8): unless `initial_altitude` is given; `altitude` is not
+/// used) and its trajectory is checked in 3D against every box of `boxes`.
+pub fn fly_over(
+    spline: &BSpline,
+    boxes: &Boxes,
+    request: &FlightRequest,
+    profile: Option<&SpeedProfile>,
+    height: HeightTrack<'_>,
+) -> Result<Flight, FlightError> {
+    fly_along(spline, Obstacles::Boxes(boxes, height), request, profile)
+}
+
+/// What a flight is checked against: the obstacles at the flight altitude, or every box in
+/// 3D with the height profile flown.
+#[derive(Clone, Copy)]
+enum Obstacles<'a> {
+    Flat(&'a World),
+    Boxes(&'a Boxes, HeightTrack<'a>),
+}
+
+impl Obstacles<'_> {
+    fn track(&self) -> Option<HeightTrack<'_>> {
+        match self {
+            Obstacles::Flat(_) => None,
+            Obstacles::Boxes(_, t) => Some(*t),
+        }
+    }
+}
+
+fn fly_along(
+    spline: &BSpline,
+    world: Obstacles<'_>,
     request: &FlightRequest,
     profile: Option<&SpeedProfile>,
 ) -> Result<Flight, FlightError> {
@@ -244,13 +181,16 @@ pub fn fly_from(
         )));
     }
     let curve = FlightCurve::new(spline, request.timing_spacing);
-    within_budget(fly_checked(&curve, world, request, start, None), request)
+    within_budget(
+        fly_checked(&curve, Obstacles::Flat(world), request, start, None),
+        request,
+    )
 }
 
 /// The flight of a curve prepared once (request and curve already validated).
 fn fly_checked(
     curve: &FlightCurve,
-    world: &World,
+    world: Obstacles<'_>,
     request: &FlightRequest,
     start: Pose,
     profile: Option<&SpeedProfile>,
@@ -260,7 +200,11 @@ fn fly_checked(
         None => timing_of(curve, request.speed, request.turn_rate_limit()),
     };
     let mut tracker = Tracker::new(curve);
-    let mut sim = Simulation::new(request, start, world.altitude(), profile);
+    let altitude = match world {
+        Obstacles::Flat(w) => w.altitude(),
+        Obstacles::Boxes(..) => None,
+    };
+    let mut sim = Simulation::new(request, start, altitude, profile, world.track());
     let goal = curve.point(curve.spline().domain().1);
     let end = sim.run(curve, &mut tracker, goal);
     sim.finish(world, goal, end, timing)
@@ -293,11 +237,15 @@ struct Simulation<'r> {
     gains: FollowGains,
     /// The full state; eqs. (9) and (10) keep `v = v^c` and `h = h^c` in it.
     state: SixState,
-    /// The commanded height `h^c`.
+    /// The commanded height `h^c` (over the current step, when it follows `height`).
     altitude: f64,
+    /// The height profile flown, when there is one.
+    height: Option<HeightTrack<'r>>,
     time: f64,
     trajectory: Vec<TrajectorySample>,
     cross_track: Vec<f64>,
+    /// With a height profile: `h(s)` at each trajectory sample's closest point.
+    height_ref: Vec<f64>,
 }
 
 impl<'r> Simulation<'r> {
@@ -306,17 +254,24 @@ impl<'r> Simulation<'r> {
         start: Pose,
         map_altitude: Option<f64>,
         profile: Option<&'r SpeedProfile>,
+        height: Option<HeightTrack<'r>>,
     ) -> Self {
         let gains = FollowGains {
             lookahead: request.lookahead_time * request.speed,
             heading_gain: request.heading_gain,
             max_turn_rate: request.turn_rate_limit(),
         };
-        let altitude = request.commanded_altitude(map_altitude);
-        let (mut v, h) = match request.model {
+        // A flight of a height profile starts on it, at h(0).
+        let altitude = height.map_or(request.commanded_altitude(map_altitude), |t| {
+            t.spline.eval(0.0)
+        });
+        let (mut v, mut h) = match request.model {
             FlightModel::Eq8 => request.initial_speed_height(altitude),
             FlightModel::Eq9 | FlightModel::Eq10 => (request.speed, altitude),
         };
+        if height.is_some() && request.initial_altitude.is_none() {
+            h = altitude;
+        }
         if let Some(p) = profile {
             // A profiled flight starts at the profile's speed unless told otherwise.
             v = match request.model {
@@ -339,9 +294,11 @@ impl<'r> Simulation<'r> {
             gains,
             state,
             altitude,
+            height,
             time: 0.0,
             trajectory: Vec::new(),
             cross_track: Vec::new(),
+            height_ref: Vec::new(),
         }
     }
 
@@ -369,6 +326,7 @@ impl<'r> Simulation<'r> {
                 _ => self.command.0,
             };
             let u = turn_rate_command(&cp, pose.psi, v_now, &self.gains);
+            self.follow_height(cp.s, v_now);
             let (rate, next) = self.advance(u);
             self.trajectory.push(TrajectorySample {
                 t: self.time,
@@ -394,6 +352,8 @@ impl<'r> Simulation<'r> {
                     self.state = self.advance_by(u, tau);
                     self.time += tau;
                     let p = self.state.pose();
+                    let end = tracker.project(p.position(), reach);
+                    self.carry_height(end.s);
                     self.trajectory.push(TrajectorySample {
                         t: self.time,
                         x: p.x,
@@ -402,8 +362,7 @@ impl<'r> Simulation<'r> {
                         u: rate,
                         speed_height: self.speed_height(v_now),
                     });
-                    self.cross_track
-                        .push(tracker.project(p.position(), reach).cross_track);
+                    self.cross_track.push(end.cross_track);
                 }
                 let to_goal = self.state.pose().position().distance(goal);
                 return if to_goal <= req.goal_tolerance {
@@ -441,9 +400,11 @@ impl<'r> Simulation<'r> {
             gains: self.gains,
             state: self.state,
             altitude: self.altitude,
+            height: self.height,
             time: self.time,
             trajectory: Vec::new(),
             cross_track: Vec::new(),
+            height_ref: Vec::new(),
         }
         .advance(u)
         .1
@@ -482,17 +443,9 @@ impl<'r> Simulation<'r> {
             }
             FlightModel::Eq8 => {
                 // Eq. (8): the same course command; the autopilot holds v^c and h^c.
-                // The speed loop lags by 1 / α_v: lead the command by the profile's acceleration.
-                // Held within [0, v_max], the first-order loop never overshoots the cruise speed.
-                let (v, a) = self.command;
-                let top = self.profile.map_or(f64::INFINITY, |p| p.limits().max_speed);
                 let command = AutopilotCommand {
                     course: self.course_command(u),
-                    speed: if self.profile.is_some() {
-                        (v + a / req.gains.alpha_v).clamp(0.0, top)
-                    } else {
-                        v
-                    },
+                    speed: self.eq8_speed(),
                     height: self.altitude,
                 };
                 let m = SixStateModel { gains: req.gains };
@@ -501,6 +454,17 @@ impl<'r> Simulation<'r> {
                     m.step(self.state, command, req.dt),
                 )
             }
+        }
+    }
+
+    /// Eq. (8)'s `v^c` over the step: the speed loop lags by `1 / α_v`, so the command leads
+    /// by the profile's acceleration; held within `[0, v_max]`, the first-order loop never
+    /// overshoots the cruise speed.
+    fn eq8_speed(&self) -> f64 {
+        let (v, a) = self.command;
+        match self.profile {
+            Some(p) => (v + a / self.request.gains.alpha_v).clamp(0.0, p.limits().max_speed),
+            None => v,
         }
     }
 
@@ -516,18 +480,49 @@ impl<'r> Simulation<'r> {
         (v, a_ref)
     }
 
+    /// With a height profile, the UAV `s` metres along the curve at `v` m/s: eq. (8)'s `h^c`
+    /// over the next step (the reference at the step's middle, with its feed-forward), or the
+    /// kinematic channel's height `h(s)` now.
+    fn follow_height(&mut self, s: f64, v: f64) {
+        let Some(track) = self.height else {
+            return;
+        };
+        if self.request.model == FlightModel::Eq8 {
+            // The reference at the step's middle, as the vehicle moves: its own acceleration
+            // (the speed loop's), not the profile's, which it may differ from while it lags.
+            let (g, dt) = (&self.request.gains, self.request.dt);
+            let a = g.alpha_v * (self.eq8_speed() - v);
+            let mid = s + 0.5 * v * dt + 0.125 * a * dt * dt;
+            self.altitude = track.command(g, mid, v + 0.5 * a * dt, a);
+        }
+        self.carry_height(s);
+    }
+
+    /// The reference `h(s)` of the sample about to be written, which the kinematic channel of
+    /// eqs. (9) and (10) flies.
+    fn carry_height(&mut self, s: f64) {
+        let Some(track) = self.height else {
+            return;
+        };
+        let h = track.spline.eval(s);
+        if self.request.model != FlightModel::Eq8 {
+            self.state.h = h;
+        }
+        self.height_ref.push(h);
+    }
+
     /// The speed and height a trajectory row carries: eq. (8)'s state, or a profiled flight's
-    /// speed `v` at the commanded height.
+    /// (or a height profile's) speed `v` at the height flown.
     fn speed_height(&self, v: f64) -> Option<SpeedHeight> {
-        match (self.request.model, self.profile) {
+        match (
+            self.request.model,
+            self.profile.is_some() || self.height.is_some(),
+        ) {
             (FlightModel::Eq8, _) => Some(SpeedHeight {
                 v: self.state.v,
                 h: self.state.h,
             }),
-            (_, Some(_)) => Some(SpeedHeight {
-                v,
-                h: self.altitude,
-            }),
+            (_, true) => Some(SpeedHeight { v, h: self.state.h }),
             _ => None,
         }
     }
@@ -540,47 +535,6 @@ impl<'r> Simulation<'r> {
         let lead = u * dt / -(-alpha * dt).exp_m1();
         let limit = self.gains.max_turn_rate / alpha;
         self.state.psi + lead.clamp(-limit, limit)
-    }
-
-    fn finish(self, world: &World, goal: Point, end: FlightEnd, timing: PathTiming) -> Flight {
-        let n = self.cross_track.len() as f64;
-        let collision_at = self
-            .trajectory
-            .windows(2)
-            .find(|w| !world.segment_free(w[0].position(), w[1].position()))
-            .map(|w| w[0].t);
-        let collision_at = collision_at.or_else(|| {
-            (self.trajectory.len() == 1 && !world.point_free(self.trajectory[0].position()))
-                .then_some(0.0)
-        });
-        Flight {
-            model: self.request.model,
-            speed: self.request.speed,
-            altitude: (self.request.model == FlightModel::Eq8).then_some(self.altitude),
-            turn_rate_limit: self.gains.max_turn_rate,
-            dt: self.request.dt,
-            duration_s: self.time,
-            max_cross_track: self.cross_track.iter().map(|e| e.abs()).fold(0.0, f64::max),
-            rms_cross_track: (self.cross_track.iter().map(|e| e * e).sum::<f64>() / n).sqrt(),
-            max_turn_rate: self
-                .trajectory
-                .iter()
-                .map(|s| s.u.abs())
-                .fold(0.0, f64::max),
-            collision_free: collision_at.is_none(),
-            collision_at,
-            reached_goal: end == FlightEnd::ReachedGoal,
-            end,
-            final_distance_to_goal: self.state.pose().position().distance(goal),
-            max_speed_flown: self
-                .trajectory
-                .iter()
-                .map(|r| r.speed_height.map_or(self.request.speed, |sh| sh.v))
-                .fold(0.0, f64::max),
-            trajectory: self.trajectory,
-            timing,
-            profile_duration_s: self.profile.map(SpeedProfile::duration),
-        }
     }
 }
 

@@ -10,7 +10,7 @@ pub mod timing;
 
 pub use flight::{
     Flight, FlightEnd, FlightError, FlightModel, FlightRequest, FlightRequestError, SpeedHeight,
-    TrajectorySample, fly, fly_from,
+    TrajectorySample, fly, fly_from, fly_over,
 };
 pub use models::{AutopilotGains, CourseModel, PathGenerator, Pose, SixStateModel};
 pub use timing::{PathTiming, TightSection, TimingSample, timing_law};

@@ -192,6 +192,27 @@ impl World {
         hit.map(Some)
     }
 
+    /// The first obstacle (an index into [`World::obstacles`]) the closed segment comes within
+    /// the clearance of and for which `also` holds, walking from `a` (the area's edge is not
+    /// asked): a 3D check asks whether the segment is also below the roof there, and a
+    /// survey of every obstacle near it answers `false` each time.
+    pub fn segment_hit_where(
+        &self,
+        a: Point,
+        b: Point,
+        mut also: impl FnMut(usize) -> bool,
+    ) -> Option<usize> {
+        let mut hit = None;
+        self.grid.walk_segment(a, b, |items| {
+            hit = items
+                .iter()
+                .map(|&i| i as usize)
+                .find(|&i| self.rect_hits_segment(i, a, b) && also(i));
+            hit.is_none()
+        });
+        hit
+    }
+
     /// The closed segment comes within the clearance of obstacle `i` (an index into
     /// [`World::obstacles`]).
     pub fn rect_hits_segment(&self, i: usize, a: Point, b: Point) -> bool {

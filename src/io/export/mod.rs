@@ -29,7 +29,9 @@ pub use waypoints::{
 use crate::curve::bspline::BSpline;
 use crate::io::geo::LocalFrame;
 use crate::limits;
-use crate::uav::flight::{FlightRequest, fly_profiled};
+use crate::planner::height::HeightPlan;
+use crate::uav::flight::vertical::{Boxes, HeightTrack};
+use crate::uav::flight::{FlightRequest, fly_over, fly_profiled};
 use crate::vehicle::profile::SpeedProfile;
 use crate::world::collision::World;
 use crate::world::map::Map;
@@ -51,6 +53,17 @@ pub enum TextFormat {
     Svg,
     /// The eq. (10) flight as a trajectory CSV.
     Csv,
+}
+
+/// What a plan adds to its curve, which the flown export (the CSV) follows: its own speed
+/// profile (a 3D plan's is capped by its climb and descent, so no profile of the curve alone
+/// is its) and its height profile `h(s)`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Planned<'a> {
+    /// The plan's speed profile (`None`: the vehicle's along the curve, from its limits).
+    pub profile: Option<&'a SpeedProfile>,
+    /// The plan's height profile (`None`: one altitude).
+    pub height: Option<&'a HeightPlan>,
 }
 
 impl TextFormat {
@@ -92,13 +105,15 @@ pub struct PathExport {
 
 /// A planned curve on `map` in a [`TextFormat`]: the mission (`.plan`, WPL), the mission's
 /// waypoints as GeoJSON, the map and curve as SVG, or the eq. (10) flight of the same vehicle
-/// (its limits in `options`, along its speed profile) as CSV. The CLI and the wasm bindings
-/// both write through here.
+/// (its limits in `options`, along the plan's speed profile, and at its height profile
+/// `h(s)` when `planned` has one) as CSV. The CLI and the wasm bindings both write through
+/// here.
 pub fn path_export(
     map: &Map,
     spline: &BSpline,
     format: TextFormat,
     options: &MissionOptions,
+    planned: Planned<'_>,
 ) -> Result<PathExport, ExportError> {
     check_options(spline, options)?;
     let frame = map.origin.map(LocalFrame::new);
@@ -138,37 +153,82 @@ pub fn path_export(
             text: map_svg(map, Some(&spline.polyline(DRAW_SAMPLES))),
             notes: Vec::new(),
         }),
-        (TextFormat::Csv, _) => {
-            // Flown as planned: the vehicle's speed profile along the curve, from rest to rest
-            // for a vehicle that hovers (a constant-speed vehicle's profile is one speed).
-            let v = &options.vehicle;
-            let (start, end) = v.profile_ends(None, None);
-            let profile =
-                SpeedProfile::of_pieces(&spline.bezier_spans(), v.speed_limits(), start, end)
-                    .map_err(|e| ExportError::Speed(e.to_string()))?;
-            let request = FlightRequest::of(*v);
-            let flight = fly_profiled(spline, &World::new(map), &request, Some(&profile))
-                .map_err(|e| ExportError::Flight(e.to_string()))?;
-            let notes = vec![format!(
-                "The eq. (10) flight at up to {} m/s (the plan's speed profile), turn rate up to {} rad/s: {:.1} s, ends {:.3} m from the goal.",
-                v.speed, v.max_turn_rate, flight.duration_s, flight.final_distance_to_goal
-            )];
-            Ok(PathExport {
-                text: trajectory_csv(&flight.trajectory, map.origin),
-                notes,
-            })
-        }
+        (TextFormat::Csv, _) => csv_export(map, spline, options, planned),
     }
 }
 
-/// The text of [`path_export`].
+/// The CSV of [`path_export`]: the eq. (10) flight of the plan, along its speed profile (the
+/// vehicle's along the curve when the plan gives none), at its height profile when it has
+/// one (then checked in 3D against every box).
+fn csv_export(
+    map: &Map,
+    spline: &BSpline,
+    options: &MissionOptions,
+    planned: Planned<'_>,
+) -> Result<PathExport, ExportError> {
+    let v = &options.vehicle;
+    // The plan's own profile, when it is of this vehicle's speed.
+    let own = planned.profile.filter(|p| p.limits().max_speed == v.speed);
+    if let (Some(p), None) = (planned.profile.filter(|_| planned.height.is_some()), own) {
+        return Err(ExportError::Speed(format!(
+            "the plan climbs over buildings at up to {} m/s: its trajectory is flown at that speed, not {} m/s",
+            p.limits().max_speed,
+            v.speed
+        )));
+    }
+    // Else flown as planned: the vehicle's speed profile along the curve, from rest to rest
+    // for a vehicle that hovers (a constant-speed vehicle's profile is one speed).
+    let made;
+    let profile = match own {
+        Some(p) => p,
+        None => {
+            let (start, end) = v.profile_ends(None, None);
+            made = SpeedProfile::of_pieces(&spline.bezier_spans(), v.speed_limits(), start, end)
+                .map_err(|e| ExportError::Speed(e.to_string()))?;
+            &made
+        }
+    };
+    let request = FlightRequest::of(*v);
+    let flight = match planned.height {
+        Some(h) => fly_over(
+            spline,
+            &Boxes::new(map),
+            &request,
+            Some(profile),
+            HeightTrack::of(h),
+        ),
+        None => fly_profiled(spline, &World::new(map), &request, Some(profile)),
+    }
+    .map_err(|e| ExportError::Flight(e.to_string()))?;
+    let mut notes = vec![format!(
+        "The eq. (10) flight at up to {} m/s (the plan's speed profile), turn rate up to {} rad/s: {:.1} s, ends {:.3} m from the goal.",
+        v.speed, v.max_turn_rate, flight.duration_s, flight.final_distance_to_goal
+    )];
+    if let Some(vf) = &flight.vertical {
+        let clear = if flight.collision_free {
+            "touching no building"
+        } else {
+            "TOUCHING A BUILDING"
+        };
+        notes.push(format!(
+            "Its height (column h, metres above the ground) follows the plan's profile h(s) from {:.1} to {:.1} m, {clear} in 3D.",
+            vf.height_range[0], vf.height_range[1]
+        ));
+    }
+    Ok(PathExport {
+        text: trajectory_csv(&flight.trajectory, map.origin, planned.height.is_some()),
+        notes,
+    })
+}
+
+/// The text of [`path_export`] of a curve alone (no plan's profiles).
 pub fn path_text(
     map: &Map,
     spline: &BSpline,
     format: TextFormat,
     options: &MissionOptions,
 ) -> Result<String, ExportError> {
-    path_export(map, spline, format, options).map(|e| e.text)
+    path_export(map, spline, format, options, Planned::default()).map(|e| e.text)
 }
 
 /// The options of an export within the shared [`crate::limits`] and their own ranges

@@ -93,8 +93,7 @@ pub fn over_or_around(
 type Over = (Plan, (SpeedProfile, HeightPlan));
 
 /// `map` without the obstacles `these` (indices into its own): the map a plan over them
-/// goes round the rest of. A flight of a plan over buildings is checked against it (its
-/// height over the others is the plan's proof) until the flight flies `h(s)`.
+/// goes round the rest of (its flight flies `h(s)` and is checked against every box).
 pub fn without(map: &Map, these: &[usize]) -> Map {
     let mut skip = vec![false; map.obstacles.len()];
     for &i in these {
