@@ -627,3 +627,40 @@ fn the_vehicle_presets_are_the_cli_kinds_and_each_plans_as_its_request() {
         }
     }
 }
+
+/// Issue 28: the last plan climbs over a 40 m box; its flight flies the height profile,
+/// checked in 3D, and its CSV carries the height flown.
+#[wasm_bindgen_test]
+fn a_plan_over_a_building_is_flown_and_exported_at_its_height_profile() {
+    let over = || {
+        JSON::parse(
+            r#"{"version": 1, "width": 300, "height": 300, "start": [20, 150], "goal": [280, 150],
+                "altitude": 20, "obstacles": [{"x": 120, "y": 20, "w": 60, "h": 260, "height": 40}]}"#,
+        )
+        .unwrap()
+    };
+    let result = bppt::wasm::plan(over(), JsValue::UNDEFINED)
+        .map_err(JsValue::from)
+        .unwrap();
+    let top = num(&get(&result, "height"), "top_altitude");
+    let spline = get(&result, "spline");
+    let req = JSON::parse(r#"{"speed": 5, "max_turn_rate": 1, "model": "eq8"}"#).unwrap();
+    let flight = bppt::wasm::fly(spline.clone(), over(), req)
+        .map_err(JsValue::from)
+        .unwrap();
+    assert_eq!(get(&flight, "collision_free").as_bool(), Some(true));
+    let vertical = get(&flight, "vertical");
+    assert!(num(&vertical, "max_height_error") < 1.0);
+    assert!(num(&vertical, "least_height_above_roofs") >= 5.0 - 1e-3);
+    let rows: Float64Array = get(&flight, "trajectory").dyn_into().unwrap();
+    let rows = rows.to_vec();
+    let highest = rows.chunks(7).map(|r| r[6]).fold(0.0, f64::max);
+    assert!(highest >= 45.0 - 1e-3 && highest <= top + 1.0, "{highest}");
+    let csv = bppt::wasm::export_path(over(), spline, "csv", JsValue::UNDEFINED)
+        .map_err(JsValue::from)
+        .unwrap();
+    let text = get(&csv, "text").as_string().unwrap();
+    assert!(text.starts_with("t,x,y,psi,u,h\n"), "{}", &text[..40]);
+    let notes = js_sys::Array::from(&get(&csv, "notes"));
+    assert!(notes.iter().any(|n| n.as_string().unwrap().contains("touching no building")));
+}

@@ -146,6 +146,24 @@ def test_fly_follows_the_profile_and_returns_the_trajectory_as_an_array():
     assert g["trajectory"].shape[1] == 5 and "profile_duration_s" not in g
 
 
+def test_a_plan_over_a_building_is_flown_and_exported_at_its_height_profile():
+    # Issue 28: a 40 m box across the line at 20 m; the default multirotor climbs over it.
+    m = {"version": 1, "width": 300, "height": 300, "start": [20, 150], "goal": [280, 150], "altitude": 20,
+         "obstacles": [{"x": 120, "y": 20, "w": 60, "h": 260, "height": 40}]}
+    r = bppt.plan(m)
+    top = r["height"]["top_altitude"]
+    for model in ["eq8", "eq9", "eq10"]:
+        f = bppt.fly(r["spline"], m, speed=5, max_turn_rate=1, model=model)
+        assert f["collision_free"] and f["reached_goal"], model
+        assert f["columns"][-1] == "h" and f["vertical"]["max_height_error"] < 1
+        x, h = f["trajectory"][:, 1], f["trajectory"][:, 6]
+        over = h[(x >= 120) & (x <= 180)]
+        assert over.size > 50 and over.min() >= 45 - 1e-3 and h.max() <= top + 1, model
+        assert abs(h[0] - 20) < 1e-9 and abs(h[-1] - 20) < 0.1
+    text, notes = bppt.export(m, r["spline"], "csv")
+    assert text.startswith("t,x,y,psi,u,h\n") and any("touching no building" in n for n in notes)
+
+
 def test_import_file_and_export():
     grid = REPO / "target" / "python-test.map"
     grid.write_text("type octile\nheight 4\nwidth 6\nmap\n......\n..@@..\n..@@..\n......\n")
