@@ -347,9 +347,9 @@ export interface Flight {
   speed: number;
   turn_rate_limit: number;
   dt: number;
-  /** Eq. (8) only: the commanded height. */
+  /** Eq. (8) only: the commanded height (absent where it follows the plan's height profile). */
   altitude?: number;
-  /** Flat rows [t, x, y, psi, u], plus v, h for eq. (8) and a flight that follows the plan's speed profile: `columns` numbers a row. */
+  /** Flat rows [t, x, y, psi, u], plus v, h for eq. (8) and a flight that follows the plan's speed or height profile: `columns` numbers a row. */
   trajectory: Float64Array;
   columns: 5 | 7;
   duration_s: number;
@@ -367,6 +367,24 @@ export interface Flight {
   profile_duration_s?: number;
   /** The highest speed flown, m/s. */
   max_speed_flown: number;
+  /** A flight of the last plan's height profile h(s) (issue 28), checked in 3D against every box. */
+  vertical?: VerticalFlight;
+}
+
+/** How a flight flew the plan's height profile. */
+export interface VerticalFlight {
+  /** Largest |h - h(s)| at the trajectory samples, m. */
+  max_height_error: number;
+  /** The least height above a roof passed over (within the clearance of its footprint), m; null: over none. */
+  least_height_above_roofs: number | null;
+  /** The lowest and highest heights flown, m. */
+  height_range: [number, number];
+  /** The largest climb rate flown, m/s. */
+  max_climb_rate: number;
+  /** The largest descent rate flown, m/s. */
+  max_descent_rate: number;
+  /** The clearance the touch test kept round every box, m. */
+  clearance: number;
 }
 
 /** What `editMap` changes on the loaded map; each key optional. */
