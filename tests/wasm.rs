@@ -662,5 +662,9 @@ fn a_plan_over_a_building_is_flown_and_exported_at_its_height_profile() {
     let text = get(&csv, "text").as_string().unwrap();
     assert!(text.starts_with("t,x,y,psi,u,h\n"), "{}", &text[..40]);
     let notes = js_sys::Array::from(&get(&csv, "notes"));
-    assert!(notes.iter().any(|n| n.as_string().unwrap().contains("touching no building")));
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.as_string().unwrap().contains("touching no building"))
+    );
 }
