@@ -6,7 +6,8 @@
 //! The clock is passed in by the caller.
 
 use bppt::io::import::{ImportError, Scenario, import_movingai};
-use bppt::uav::flight::fly_profiled;
+use bppt::uav::flight::vertical::{Boxes, HeightTrack};
+use bppt::uav::flight::{fly_over, fly_profiled};
 use bppt::{FlightRequest, PlanError, PlanRequest, Planner, Status, World};
 
 /// One scenario's numbers.
@@ -117,7 +118,18 @@ pub fn run_scenario(
         }
     }
     let fr = FlightRequest::of(request.vehicle);
-    if let Ok(f) = fly_profiled(spline, &World::new(&map), &fr, result.profile.as_ref()) {
+    // A plan with a height profile flies it, checked in 3D against every box.
+    let flight = match &result.height {
+        Some(h) => fly_over(
+            spline,
+            &Boxes::new(&map),
+            &fr,
+            result.profile.as_ref(),
+            HeightTrack::of(h),
+        ),
+        None => fly_profiled(spline, &World::new(&map), &fr, result.profile.as_ref()),
+    };
+    if let Ok(f) = flight {
         run.cross_track = f.max_cross_track;
         run.flown = f.collision_free && f.reached_goal;
     }
