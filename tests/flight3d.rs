@@ -183,3 +183,55 @@ fn a_height_profile_that_does_not_climb_is_caught_flying_through_the_roof() {
             .collision_free
     );
 }
+
+#[test]
+fn helsinki_plans_over_buildings_are_flown_within_the_targets_touching_nothing() {
+    // The shared OpenStreetMap buildings of central Helsinki (skipped when absent): the default
+    // plan of seed 5 climbs over buildings; each model flies it within 0.5 m of the curve and
+    // 1 m of h(s), touching no box in 3D.
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/data/osm-helsinki/buildings.geojson");
+    if !data.is_file() {
+        eprintln!("skipped: {} is absent", data.display());
+        return;
+    }
+    let out = common::cli::temp_dir("flight3d", "helsinki").join("h.json");
+    let (code, _, err) = common::cli::run_text(&[
+        "import",
+        data.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let map = Map::from_json_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let req = PlanRequest {
+        seed: 5,
+        ..PlanRequest::default()
+    };
+    let plan = bppt::plan(&map, &req).unwrap();
+    let hp = plan.height.as_ref().expect("seed 5 climbs over buildings");
+    assert!(!hp.overflown.is_empty());
+    let boxes = Boxes::new(&map);
+    for model in [FlightModel::Eq8, FlightModel::Eq9, FlightModel::Eq10] {
+        let request = FlightRequest {
+            model,
+            ..FlightRequest::of(req.vehicle)
+        };
+        let f = fly_over(
+            plan.spline.as_ref().unwrap(),
+            &boxes,
+            &request,
+            plan.profile.as_ref(),
+            HeightTrack::of(hp),
+        )
+        .unwrap();
+        let v = f.vertical.as_ref().unwrap();
+        assert!(f.reached_goal && f.collision_free, "{model:?}");
+        assert!(
+            f.max_cross_track <= 0.5 && v.max_height_error <= 1.0,
+            "{model:?} {v:?}"
+        );
+        assert!(v.least_height_above_roofs.unwrap() >= req.vehicle.roof_clearance - 0.05);
+        assert!(v.height_range[1] > hp.cruise_altitude + 5.0);
+    }
+}

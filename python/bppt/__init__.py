@@ -117,10 +117,12 @@ def plan(map: MapLike, **request: Any) -> dict[str, Any]:
 def fly(spline: Mapping[str, Any], map: MapLike, **flight: Any) -> dict[str, Any]:
     """Flies ``spline`` over ``map``'s buildings with the UAV model of eq. (8), (9) or (10)
     (``model="eq10"``, the default; ``speed``, ``max_turn_rate``, ``dt``, ...). A flight of one
-    of the last 16 plans' curves at its plan's cruise speed follows that plan's speed profile.
+    of the last 16 plans' curves at its plan's cruise speed follows that plan's speed profile;
+    at any speed it flies that plan's height profile ``h(s)`` when it has one (eq. (8)'s height
+    loop commanded by it), checked in 3D against every building, reported in ``vertical``.
 
     Returns the flight with ``trajectory`` as an array of rows ``[t, x, y, psi, u]`` (then
-    ``v, h`` for eq. (8) and a profiled flight), ``columns`` naming them, and
+    ``v, h`` for eq. (8) and a profiled flight or height profile), ``columns`` naming them, and
     ``timing["profile"]`` as a dict of arrays.
     """
     out = json.loads(_core.fly(_spline_text(spline), _map_text(map), _options(flight)))
