@@ -1,6 +1,7 @@
 //! A simulated flight of the planned curve: the eq. (8), (9) or (10) UAV under the guidance of
 //! [`crate::uav::guidance`], integrated by RK4 at a fixed `dt`, and what it shows (cross-track
-//! error, turn rate used, collisions of the flown trajectory, reaching the goal).
+//! error, turn rate used, collisions of the flown trajectory, reaching the goal); a plan with
+//! a height profile is flown at `h(s)` and checked in 3D ([`fly_over`], [`vertical`]).
 //!
 //! The flight stops when the UAV is within `goal_tolerance` of the goal, when it has passed
 //! the end of the curve, or when the step budget `max_steps` is spent: never on the clock.

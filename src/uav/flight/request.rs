@@ -96,7 +96,8 @@ pub struct FlightRequest {
     /// The constants `α_*` (eq. 9 uses `α_ψ`).
     pub gains: AutopilotGains,
     /// Eq. (8): the commanded height `h^c`, m; `None` for the map's flight altitude, or
-    /// [`DEFAULT_ALTITUDE`] where the map has none.
+    /// [`DEFAULT_ALTITUDE`] where the map has none (not used by a flight of a height profile,
+    /// which commands `h(s)`: [`crate::uav::flight::fly_over`]).
     pub altitude: Option<f64>,
     /// Eq. (8): the speed at the start, m/s; `None` for
     /// [`DEFAULT_INITIAL_SPEED_FRACTION`] of `speed`.

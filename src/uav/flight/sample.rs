@@ -14,7 +14,7 @@ pub struct SpeedHeight {
 }
 
 /// One step of a flown trajectory. Serializes as `[t, x, y, psi, u]`, the JSON contract, and
-/// for eq. (8) as `[t, x, y, psi, u, v, h]`.
+/// for eq. (8), a profiled flight or a flight of a height profile as `[t, x, y, psi, u, v, h]`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TrajectorySample {
     /// Time, seconds.
@@ -27,7 +27,8 @@ pub struct TrajectorySample {
     pub psi: f64,
     /// The turn rate commanded from here, rad/s (for eq. 9, `α_ψ (ψ^c - ψ)`).
     pub u: f64,
-    /// Speed and height, for eq. (8).
+    /// Speed and height: eq. (8)'s state, or a profiled flight's (or height profile's) speed at
+    /// the height flown.
     pub speed_height: Option<SpeedHeight>,
 }
 
