@@ -17,6 +17,8 @@ node tests/browser/run.mjs
 node tests/browser/lesson.mjs
 # Issue 30: hostile files through the page's Import (a message, the map kept, the page live).
 node tests/browser/hostile.mjs
+# Issue 28: the side view under the map, buildings' heights and the vehicle's band edited.
+node tests/browser/side.mjs
 # The single-file page, opened from file:// as course material would be.
 node scripts/build-single.mjs
 node tests/browser/single.mjs

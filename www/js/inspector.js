@@ -3,6 +3,10 @@
 
 import { scaleMap } from './model.js';
 
+/** The tallest building the editor takes, metres (the tallest on Earth is 828 m): a taller
+ *  value is a slip of the keyboard, and a building of no height is already a wall. */
+export const MAX_BUILDING_HEIGHT = 1000;
+
 const num = (el) => (el.value.trim() === '' ? null : Number(el.value));
 const $ = (id) => document.getElementById(id);
 
@@ -39,6 +43,11 @@ export class Inspector {
     $('map-form').addEventListener('change', () => this.commitMap());
     $('sel-form').addEventListener('change', () => this.commitSelection());
     for (const f of ['map-form', 'sel-form']) $(f).addEventListener('submit', (e) => e.preventDefault());
+    // Clearing the height makes the building a wall of no height: always gone round.
+    $('btn-height-clear').addEventListener('click', () => { $('o-height').value = ''; this.commitSelection(); });
+    // The same height under the map, beside the building just selected on it.
+    $('q-height').addEventListener('change', () => this.commitSelection('q-height'));
+    $('btn-q-clear').addEventListener('click', () => { $('q-height').value = ''; this.commitSelection('q-height'); });
   }
 
   commitMap() {
@@ -68,16 +77,20 @@ export class Inspector {
     });
   }
 
-  commitSelection() {
+  /** Commits the Selected-building form, its height read from field `from` (`o-height`, or
+   *  `q-height` under the map). */
+  commitSelection(from = 'o-height') {
     const i = this.selected;
     if (i == null) return;
     const err = $('sel-err');
-    const x = num($('o-x')), y = num($('o-y')), w = num($('o-w')), h = num($('o-h')), height = num($('o-height'));
+    const x = num($('o-x')), y = num($('o-y')), w = num($('o-w')), h = num($('o-h')), height = num($(from));
     const problems = [];
     const bad = (ids, text) => problems.push({ ids, text });
     if (![x, y].every(Number.isFinite)) bad([['o-x', x], ['o-y', y]].filter(([, v]) => !Number.isFinite(v)).map(([id]) => id), 'Enter the corner as numbers.');
     if (!(w > 0) || !(h > 0)) bad([['o-w', w], ['o-h', h]].filter(([, v]) => !(v > 0)).map(([id]) => id), 'Width and depth must be above 0 m.');
-    if (height != null && !(height >= 0)) bad(['o-height'], 'The height must be 0 m or more (or empty).');
+    // A number input holding what is not a number reads as empty: never take that for "clear".
+    if ($(from).validity.badInput) bad([from], 'The building height is not a number: enter metres, or press Clear for a building taller than any flight.');
+    else if (height != null && !(height >= 0 && height <= MAX_BUILDING_HEIGHT)) bad([from], `The building height must be between 0 and ${MAX_BUILDING_HEIGHT} m, got ${$(from).value} m (empty, or Clear: taller than any flight).`);
     if (!this.report('sel-form', err, problems)) return;
     const label = $('o-label').value.trim();
     this.commitChecked(err, (m) => {
@@ -94,14 +107,21 @@ export class Inspector {
    * "Path found" standing beside it.
    */
   report(formId, err, problems) {
-    for (const el of $(formId).querySelectorAll('input')) el.removeAttribute('aria-invalid');
+    for (const el of this.inputs(formId)) el.removeAttribute('aria-invalid');
     for (const p of problems) for (const id of p.ids) $(id).setAttribute('aria-invalid', 'true');
     err.textContent = problems.map((p) => p.text).join(' ');
+    if (formId === 'sel-form') $('q-err').textContent = err.textContent;
     const was = Object.values(this.invalid).some(Boolean);
     this.invalid = { ...this.invalid, [formId]: problems.length > 0 };
     if (problems.length) this.onInvalid(err.textContent);
     else if (was && !Object.values(this.invalid).some(Boolean)) this.onValid();
     return problems.length === 0;
+  }
+
+  /** The inputs of form `formId` (the selection's include its height under the map). */
+  inputs(formId) {
+    const own = [...$(formId).querySelectorAll('input')];
+    return formId === 'sel-form' ? [...own, $('q-height')] : own;
   }
 
   /** Commits `mutate` when the core accepts the map it makes; else shows why in `err`. */
@@ -113,6 +133,7 @@ export class Inspector {
         this.validate(candidate);
       } catch (e) {
         err.textContent = `${e.message}. The map was not changed.`;
+        if (err.id === 'sel-err') $('q-err').textContent = err.textContent;
         this.invalid = { ...this.invalid, validated: true };
         this.onInvalid(err.textContent);
         return;
@@ -129,9 +150,10 @@ export class Inspector {
     const put = (id, v) => { const el = $(id); if (document.activeElement !== el) el.value = v ?? ''; };
     // A form left with a refused value shows the map's values again (the map was not changed).
     for (const [formId, errId] of [['map-form', 'map-err'], ['sel-form', 'sel-err']]) {
-      if (!this.invalid[formId] || $(formId).contains(document.activeElement)) continue;
-      for (const el of $(formId).querySelectorAll('input')) el.removeAttribute('aria-invalid');
+      if (!this.invalid[formId] || this.inputs(formId).includes(document.activeElement)) continue;
+      for (const el of this.inputs(formId)) el.removeAttribute('aria-invalid');
       $(errId).textContent = '';
+      if (formId === 'sel-form') $('q-err').textContent = '';
       this.invalid[formId] = false;
     }
     put('m-name', m.name || '');
@@ -141,7 +163,10 @@ export class Inspector {
     put('m-alt', m.altitude); put('m-clear', m.clearance || 0);
     const o = selected != null ? m.obstacles[selected] : null;
     $('sel-panel').hidden = !o;
+    $('quick-height').hidden = !o;
     if (!o) return;
+    $('q-name').textContent = o.label || `Building ${selected + 1}`;
+    put('q-height', o.height);
     put('o-label', o.label || ''); put('o-x', o.x); put('o-y', o.y); put('o-w', o.w); put('o-h', o.h); put('o-height', o.height);
   }
 }

@@ -22,6 +22,7 @@ import { buildStepChips, updatePlayer } from './player.js';
 import { notify } from './notice.js';
 import { ExportPanel } from './export-panel.js';
 import { ShownRun } from './shown-run.js';
+import { SideView, sideCut } from './sideview.js';
 import { Layers } from './layers.js';
 import { ZoomPan } from './zoom.js';
 import { Playground } from './playground.js';
@@ -62,7 +63,7 @@ const app = Object.seal({
   layers: new Layers(),
   /** Zoom and pan of the map (zoom.js). */
   zoomPan: null,
-  renderer: null, editor: null, inspector: null, params: null, timeline: null,
+  renderer: null, editor: null, inspector: null, params: null, timeline: null, sideView: null,
   explainer: null, presenter: null, compare: null, seeds: null, exportPanel: null, files: null,
   client: new PlannerClient(),
   replanner: null,
@@ -110,6 +111,7 @@ function drawFrame(stage, index, progress) {
     const t = scene?.clock ?? null;
     const along = run.flight?.followsProfile && t != null ? arcAtTime(run.result.profile, t) : progress * run.result.stats.length;
     drawPlots(run.series, flying ? { s: along, t } : null);
+    app.sideView.draw(flying ? along : null, flying ? scene.uav : null);
     run.marked = flying;
   }
 }
@@ -180,6 +182,7 @@ function markStale() {
   el.className = 'status status-busy';
   delete el.dataset.status;
   $('stats').classList.add('stale');
+  app.sideView.markStale();
   requestDraw();
 }
 
@@ -216,6 +219,7 @@ function onPlanResult(reply, snap, opts) {
 function dropRun(text, caption) {
   planEnded();
   app.run.clear();
+  app.sideView.set(null);
   app.renderer.setTrace(null);
   app.timeline.clear();
   $('caption').innerHTML = caption;
@@ -233,6 +237,7 @@ function onMapInvalid() {
   el.className = 'status status-bad';
   delete el.dataset.status;
   $('stats').classList.add('stale');
+  app.sideView.markStale();
   requestDraw();
 }
 
@@ -266,6 +271,7 @@ function applyResult(reply, snap) {
   const autopilot = flight?.speedHeight?.();
   if (autopilot) series.autopilot = { ...autopilot, followsProfile: flight.followsProfile };
   app.run.set({ result, request, flight, series, map, params });
+  app.sideView.set(sideCut(wasm, result, request, map));
   app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError, map });
   document.getElementById('status').dataset.seed = String(request.seed);
@@ -392,7 +398,7 @@ function cancelPlan() {
   app.replanner.cancel();
   planEnded();
   showIdle('Planning cancelled');
-  if (app.run.present) { app.run.clear(); app.timeline.clear(); app.renderer.setTrace(null); requestDraw(); }
+  if (app.run.present) { app.run.clear(); app.sideView.set(null); app.timeline.clear(); app.renderer.setTrace(null); requestDraw(); }
 }
 
 function wireMapSelect(list) {
@@ -521,6 +527,8 @@ async function main() {
   app.model = new MapModel(previous?.map ?? start.map, previous?.map ? previous.base : start.base);
   app.source = previous?.map ? previous.source ?? null : start.source ?? null;
   app.renderer = new Renderer($('map-canvas'));
+  app.sideView = new SideView({ figure: $('side-fig'), canvas: $('side-canvas'), caption: $('side-caption'), readout: $('side-readout'),
+    onHover: (probe) => { app.renderer.probe = probe; requestDraw(); } });
   // Playing, each tick draws its frame at once (it runs in the frame's own callback); a seek or
   // a new plan asks for one frame, so a result that loads and seeks is drawn once, not thrice.
   app.timeline = new Timeline((stage, index, progress) => { if (app.timeline?.playing) drawFrame(stage, index, progress); else requestDraw(); },

@@ -67,6 +67,14 @@ export const PARAMS = [
   { key: 'min_speed', id: 'p-vmin', kind: 'number', label: 'least speed', unit: 'm/s', default: 0, vehicle: true, limit: true },
   { key: 'max_accel', id: 'p-accel', kind: 'positive', label: 'acceleration', unit: 'm/s²', default: 3, vehicle: true, limit: true },
   { key: 'max_lateral_accel', id: 'p-alat', kind: 'positive', label: 'lateral acceleration', unit: 'm/s²', default: 4, vehicle: true, limit: true },
+  // The vertical limits and the altitude band: a plan over buildings keeps them (the map's
+  // heights and a band of more than one altitude make the certified mode plan in 3D).
+  { key: 'max_climb_rate', id: 'p-climb', kind: 'positive', label: 'climb rate', unit: 'm/s', default: 3, vehicle: true },
+  { key: 'max_descent_rate', id: 'p-descent', kind: 'positive', label: 'descent rate', unit: 'm/s', default: 2, vehicle: true },
+  { key: 'max_vertical_accel', id: 'p-vaccel', kind: 'positive', label: 'vertical acceleration', unit: 'm/s²', default: 2, vehicle: true },
+  { key: 'min_altitude', id: 'p-floor', kind: 'number', label: 'floor', unit: 'm', default: 10, vehicle: true },
+  { key: 'max_altitude', id: 'p-ceiling', kind: 'number', label: 'ceiling', unit: 'm', default: 120, vehicle: true },
+  { key: 'roof_clearance', id: 'p-roof', kind: 'number', label: 'roof clearance', unit: 'm', default: 5, vehicle: true },
   { key: 'model', id: 'p-model', kind: 'choice', label: 'UAV model', default: 'eq10', flight: true },
 ];
 
@@ -77,26 +85,34 @@ export const FLIGHT_MODELS = [
   { id: 'eq8', label: 'Eq. (8): + speed and height' },
 ];
 
+/** The multirotor's vertical limits and band (also the constant-speed helicopter's: the
+ *  core's `Vehicle::constant`). */
+const MULTIROTOR_VERTICAL = { max_climb_rate: 3, max_descent_rate: 2, max_vertical_accel: 2, min_altitude: 10, max_altitude: 120, roof_clearance: 5 };
+
 /**
  * The vehicles the panel offers, as the core's `vehicles()` has them (a browser test holds the
- * two equal): `limits` are the plan request's vehicle fields; the constant-speed vehicle's
- * least speed, acceleration and lateral acceleration follow from its speed and turn rate.
+ * two equal): `limits` are the plan request's vehicle fields, the vertical ones included; the
+ * constant-speed vehicle's least speed, acceleration and lateral acceleration follow from its
+ * speed and turn rate.
  */
 export const VEHICLES = [
   {
     id: 'multirotor', label: 'Helicopter or multirotor',
     help: 'Slows for a tight corner and speeds up on the straight, starts from a hover and ends in one: every clear path can be flown, a little slower where it turns tight.',
-    limits: { speed: 5, max_turn_rate: 1, min_speed: 0, max_accel: 3, max_lateral_accel: 4 },
+    limits: { speed: 5, max_turn_rate: 1, min_speed: 0, max_accel: 3, max_lateral_accel: 4, ...MULTIROTOR_VERTICAL },
   },
   {
     id: 'fixed-wing', label: 'Fixed wing',
     help: 'Never flies below its stall margin, so a corner tighter than that speed allows cannot be flown: the plan says where.',
-    limits: { speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 9.80665 * Math.tan(Math.PI / 6) },
+    limits: {
+      speed: 12, max_turn_rate: 0.6, min_speed: 9, max_accel: 1.5, max_lateral_accel: 9.80665 * Math.tan(Math.PI / 6),
+      max_climb_rate: 2.5, max_descent_rate: 2, max_vertical_accel: 1, min_altitude: 30, max_altitude: 120, roof_clearance: 10,
+    },
   },
   {
     id: 'constant', label: 'Constant speed: eq. (10) as printed',
     help: 'The paper\'s UAV: one speed from start to goal, turning at most at its turn rate, so every turn must be at least speed ÷ turn rate in radius.',
-    limits: { speed: 5, max_turn_rate: 1 },
+    limits: { speed: 5, max_turn_rate: 1, ...MULTIROTOR_VERTICAL },
   },
 ];
 

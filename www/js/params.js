@@ -25,7 +25,9 @@ function parseField(spec, raw) {
 function fieldMessage(message) {
   const m = /^([a-z_]+) (.*)$/.exec(message);
   if (!m || !FIELDS[m[1]]) return null;
-  const text = m[2].charAt(0).toUpperCase() + m[2].slice(1);
+  // Another field named in the message is named as the panel names it ("min_altitude": the floor).
+  const named = m[2].replace(/\b[a-z]+(?:_[a-z]+)+\b/g, (k) => (FIELDS[k] ? `the ${FIELDS[k].label}` : k));
+  const text = named.charAt(0).toUpperCase() + named.slice(1);
   return { field: m[1], text: text.endsWith('.') ? text : `${text}.` };
 }
 

@@ -4,7 +4,7 @@
 
 import { makeView, WHOLE } from './view.js';
 import { COLOURS, MARKER_RADIUS, RING_RADIUS, HANDLE_SIZE } from './palette.js';
-import { drawClock, drawCrash, drawCornerCut, drawTight, drawMarker, drawDraft, drawMeasure, drawSelection, drawUav } from './marks.js';
+import { drawClock, drawCrash, drawCornerCut, drawTight, drawMarker, drawDraft, drawMeasure, drawSelection, drawUav, drawRing } from './marks.js';
 
 export { COLOURS, MARKER_RADIUS, RING_RADIUS, HANDLE_SIZE };
 
@@ -66,6 +66,8 @@ export class Renderer {
     this.roadmapDirty = false;
     this.photo = null;
     /** The building drawn over the base layer instead of into it (being dragged), or null. */
+    /** The side view's pointed-at point of the path, `{at: [x, y], text}`, or null. */
+    this.probe = null;
     this.floating = null;
     this.onPhoto = false;
     /** The zoom shown (view.js `{s, cx, cy}`). */
@@ -318,6 +320,8 @@ export class Renderer {
     drawMarker(ctx, v, this.map.start, COLOURS.start, 'S', edit?.active === 'start');
     drawMarker(ctx, v, this.map.goal, COLOURS.goal, 'G', edit?.active === 'goal');
     if (scene?.uav) drawUav(ctx, v, scene.uav);
+    // The point of the path the side view is pointed at (sideview.js).
+    if (this.probe) drawRing(ctx, v, this.probe.at, COLOURS.selection, this.probe.text);
   }
 
   /** A cleared offscreen layer the size of the view, for a faded scene. */
