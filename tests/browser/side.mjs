@@ -40,9 +40,9 @@ async function readAt(page, s) {
   const [x, y] = await sideAt(page, s);
   await page.mouse.move(x, y);
   const text = await page.textContent('#side-readout');
-  const m = /^s ([0-9.]+) m · h ([0-9.]+) m · (.*)$/.exec(text);
+  const m = /^s ([0-9.]+) m · h ([0-9.]+) m · (?:flown ([0-9.]+) m · )?(.*)$/.exec(text);
   check(m, `the readout does not say s and h: ${text}`);
-  return { s: Number(m[1]), h: Number(m[2]), text: m[3] };
+  return { s: Number(m[1]), h: Number(m[2]), flown: m[3] == null ? null : Number(m[3]), text: m[4] };
 }
 
 /** The map as saved (localStorage, a quarter second after each edit). */
@@ -141,6 +141,7 @@ async function main() {
     const mid = await readAt(page, 130);
     check(Math.abs(mid.s - 130) < 2, `the readout is at s = ${mid.s} m, the cursor at 130 m`);
     check(mid.h >= 45 - 0.05, `h over the block reads ${mid.h} m`);
+    check(mid.flown != null && Math.abs(mid.flown - mid.h) <= 1, `the flight's own height over the block reads ${mid.flown} m against h ${mid.h} m`);
     check(/^Building 1 \(roof 40 m\), climbed over: [0-9.]+ m above its roof$/.test(mid.text), `readout over the block: ${mid.text}`);
     check(Math.abs(Number(/([0-9.]+) m above/.exec(mid.text)[1]) - (mid.h - 40)) < 0.051, `the height above the roof does not match h: ${mid.text}`);
     // The map rings the point pointed at: the path's point at s = 130 m is (150, 150).
@@ -172,7 +173,9 @@ async function main() {
     await page.locator('#side-fig').screenshot({ path: join(SHOTS, 'bppt-side-over.png') });
   });
 
-  await test('the flight marker moves along the side view in step with the map\'s', async () => {
+  await test('the flight marker moves along the side view in step with the map\'s, and eq. (8)\'s flown height is drawn within 1 m of h(s)', async () => {
+    await page.selectOption('#p-model', 'eq8');
+    await waitFlat(page, false);
     await page.locator('#speed').fill('1');
     await page.click('#steps li[data-step="fly"] button');
     const seen = [];
@@ -189,9 +192,26 @@ async function main() {
     // The UAV on the map flies eq. (10) after the curve: within a metre of the path's point at s.
     const worst = Math.max(...seen.map((v) => v.gap));
     check(worst < 1, `the side view's marker is ${worst.toFixed(2)} m from the map's UAV`);
+    // The flight's own height against h(s), placed by the side view at its nearest point of
+    // the path: within the issue's 1 m, and as the core's report of the flight says.
+    const d = await side(page);
+    const core = await page.evaluate(async () => {
+      const wasm = await import('./pkg/bppt.js');
+      await wasm.default();
+      const { requestFrom, DEFAULT_PARAMS } = await import('./js/methods.js');
+      const map = await (await fetch('fixtures/over.json')).json();
+      const request = requestFrom({ ...DEFAULT_PARAMS, mode: 'certified', speed: 2 }, false);
+      const r = wasm.plan(map, request);
+      return wasm.fly(r.spline, map, { speed: 2, max_turn_rate: 1, model: 'eq8' }).vertical;
+    });
+    check(d.flownGap != null && Number(d.flownGap) <= 1, `the flown height strays ${d.flownGap} m from h(s)`);
+    check(Math.abs(Number(d.flownGap) - core.max_height_error) <= 0.05, `the side view's flown gap ${d.flownGap} m, the core's ${core.max_height_error} m`);
     await page.locator('#side-fig').screenshot({ path: join(SHOTS, 'bppt-side-flight.png') });
+    console.log(`     (eq. 8 flown height: side view ${Number(d.flownGap).toFixed(3)} m from h(s), the core ${core.max_height_error.toFixed(3)} m)`);
+    check(core.max_height_error > 0.01, `eq. (8) flies h(s) exactly (${core.max_height_error} m): nothing is compared`);
     await page.click('#btn-play');
     await page.locator('#speed').fill('0');
+    await page.selectOption('#p-model', 'eq10');
   });
 
   await test('editing the block\'s height replans: above the ceiling it goes round, cleared it is a wall, back at 40 m it climbs', async () => {

@@ -72,7 +72,7 @@ export function trajectoryFlight(out, speed, maxTurnRate) {
       const t0 = tr[i * stride], t1 = tr[j * stride];
       const r = t1 > t0 ? (time - t0) / (t1 - t0) : 0;
       const lerp = (k) => tr[i * stride + k] + r * (tr[j * stride + k] - tr[i * stride + k]);
-      return { x: lerp(1), y: lerp(2), psi: tr[(r < 0.5 ? i : j) * stride + 3], t: time };
+      return { x: lerp(1), y: lerp(2), psi: tr[(r < 0.5 ? i : j) * stride + 3], t: time, h: stride === EQ8_STRIDE ? lerp(6) : null };
     },
     trail(p) {
       const i = rowAt(Math.min(1, Math.max(0, p)) * duration);
@@ -87,6 +87,14 @@ export function trajectoryFlight(out, speed, maxTurnRate) {
         us[i] = tr[i * stride + 4];
       }
       return { ts, us, psis };
+    },
+    /** The rows' positions (flat `[x, y, ...]`) and flown heights, m, when the flight carries
+     *  a height (7 columns: eq. 8, or any model flying a plan's height profile); else null. */
+    heightTrack() {
+      if (stride !== EQ8_STRIDE) return null;
+      const hs = new Float64Array(rows);
+      for (let i = 0; i < rows; i++) hs[i] = tr[i * stride + 6];
+      return { xy, hs };
     },
     /** Eq. (8): time, speed and height columns with their commands, for the plots; else null. */
     speedHeight() {

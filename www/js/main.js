@@ -272,6 +272,7 @@ function applyResult(reply, snap) {
   if (autopilot) series.autopilot = { ...autopilot, followsProfile: flight.followsProfile };
   app.run.set({ result, request, flight, series, map, params });
   app.sideView.set(sideCut(wasm, result, request, map));
+  app.sideView.setFlight(flight?.heightTrack?.() ?? null);
   app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError, map });
   document.getElementById('status').dataset.seed = String(request.seed);

@@ -170,6 +170,35 @@ export function pathPointAt(cut, at) {
   return [xy[2 * lo] + w * (xy[2 * hi] - xy[2 * lo]), xy[2 * lo + 1] + w * (xy[2 * hi + 1] - xy[2 * lo + 1])];
 }
 
+/** Rows of the path searched ahead of the last nearest one, for each flown position. */
+const PROJECT_AHEAD = 400;
+
+/**
+ * The arc length of the nearest point of the cut's path to each position of `xy` (flat), a
+ * flight's positions in order: each is looked for from the last one's segment on (a few
+ * back, `PROJECT_AHEAD` ahead), so a path that passes near itself is not jumped along.
+ */
+export function alongPath(cut, xy) {
+  const { s, xy: p } = cut;
+  const m = s.length, n = xy.length / 2;
+  const out = new Float64Array(n);
+  let j = 0;
+  for (let i = 0; i < n; i++) {
+    const x = xy[2 * i], y = xy[2 * i + 1];
+    let best = Infinity, at = 0, bestJ = j;
+    for (let k = Math.max(0, j - 3); k < Math.min(m - 1, j + PROJECT_AHEAD); k++) {
+      const ax = p[2 * k], ay = p[2 * k + 1], dx = p[2 * k + 2] - ax, dy = p[2 * k + 3] - ay;
+      const len2 = dx * dx + dy * dy;
+      const u = len2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / len2)) : 0;
+      const d = Math.hypot(ax + u * dx - x, ay + u * dy - y);
+      if (d < best) { best = d; bestJ = k; at = s[k] + u * (s[k + 1] - s[k]); }
+    }
+    j = bestJ;
+    out[i] = m > 1 ? at : 0;
+  }
+  return out;
+}
+
 /** The buildings under or beside the path at arc length `at`, those flown over first. */
 export function buildingsAt(cut, at) {
   const inside = (list) => list.some(([a, b]) => at >= a && at <= b);
@@ -220,7 +249,9 @@ export class SideView {
   set(cut, stale = false) {
     this.cut = cut;
     this.marker = null;
+    this.flown = null;
     delete this.figure.dataset.marker;
+    delete this.figure.dataset.flownGap;
     this.figure.hidden = !cut;
     this.figure.classList.toggle('stale', stale);
     if (!cut) { delete this.figure.dataset.flat; this.hover = null; this.onHover(null); return; }
@@ -233,6 +264,22 @@ export class SideView {
     this.caption.textContent = this.summary(cut, over, beside);
     if (this.hover != null && this.hover <= cut.length) this.readout.textContent = this.readoutAt(this.hover);
     else { this.hover = null; this.readout.textContent = this.idleText(); }
+    this.draw(this.marker);
+  }
+
+  /** Takes the flight's track (`{xy, hs}`: its positions and flown heights), or null: each
+   *  position is placed at the arc length of its nearest point of the path, and the flown
+   *  height drawn against it; `data-flown-gap` is the most the flown height strays from
+   *  `h(s)` there, metres. */
+  setFlight(track) {
+    this.flown = null;
+    delete this.figure.dataset.flownGap;
+    if (!this.cut || !track) { this.draw(this.marker); return; }
+    const s = alongPath(this.cut, track.xy);
+    let gap = 0;
+    for (let i = 0; i < s.length; i++) gap = Math.max(gap, Math.abs(track.hs[i] - cutHeightAt(this.cut, s[i])));
+    this.flown = { s, h: track.hs };
+    this.figure.dataset.flownGap = String(gap);
     this.draw(this.marker);
   }
 
@@ -283,6 +330,8 @@ export class SideView {
     this.marker = marker;
     if (marker == null) delete this.figure.dataset.marker;
     if (uav) this.figure.dataset.uavXy = `${uav.x},${uav.y}`;
+    // The UAV's own height then, when its flight carries one: the marker sits at it.
+    this.uavH = uav && Number.isFinite(uav.h) ? uav.h : null;
     const cut = this.cut;
     if (!cut || this.figure.hidden) return;
     const c = this.canvas;
@@ -348,6 +397,15 @@ export class SideView {
     ctx.strokeStyle = curve; ctx.lineWidth = 2.4;
     trace();
     this.clearanceLines();
+    if (this.flown) {
+      // The flight's own height, in the map's flown-track colour.
+      const f = this.flown;
+      ctx.strokeStyle = cssColour('--c-track', COLOURS.track); ctx.lineWidth = 1.6; ctx.setLineDash([5, 3]);
+      ctx.beginPath();
+      for (let i = 0; i < f.s.length; i++) { if (i) ctx.lineTo(X(f.s[i]), Y(f.h[i])); else ctx.moveTo(X(f.s[i]), Y(f.h[i])); }
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
     // Axes.
     ctx.strokeStyle = ink; ctx.lineWidth = 1;
     ctx.beginPath(); ctx.moveTo(pl, pt); ctx.lineTo(pl, pt + h); ctx.lineTo(pl + w, pt + h); ctx.stroke();
@@ -423,7 +481,7 @@ export class SideView {
     ctx.strokeStyle = colour; ctx.lineWidth = 1; ctx.setLineDash(dot ? [3, 3] : []);
     ctx.beginPath(); ctx.moveTo(x, L.pt); ctx.lineTo(x, L.pt + L.h); ctx.stroke();
     ctx.setLineDash([]);
-    const y = L.Y(cutHeightAt(this.cut, at));
+    const y = L.Y(dot && this.uavH != null ? this.uavH : cutHeightAt(this.cut, at));
     ctx.fillStyle = colour; ctx.strokeStyle = '#ffffff'; ctx.lineWidth = 1.5;
     ctx.beginPath(); ctx.arc(x, y, dot ? 5 : 3.5, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
     if (dot) {
@@ -438,6 +496,13 @@ export class SideView {
     const here = buildingsAt(cut, at);
     const hNow = cutHeightAt(cut, at);
     const parts = [`s ${fmt(at)} m`, `h ${hNow.toFixed(1)} m`];
+    if (this.flown) {
+      // The flight's height at the flown position nearest this arc length.
+      const f = this.flown;
+      let k = 0;
+      for (let i = 1; i < f.s.length; i++) if (Math.abs(f.s[i] - at) < Math.abs(f.s[k] - at)) k = i;
+      parts.push(`flown ${f.h[k].toFixed(1)} m`);
+    }
     if (!here.length) parts.push('no building beside the path here');
     else {
       const b = here[0];
