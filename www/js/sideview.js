@@ -49,7 +49,7 @@ export function heightAt(spline, s) {
 function rectDistance(o, x, y) {
   const dx = Math.max(o.x - x, 0, x - (o.x + o.w));
   const dy = Math.max(o.y - y, 0, y - (o.y + o.h));
-  return Math.hypot(dx, dy);
+  return Math.sqrt(dx * dx + dy * dy);
 }
 
 /** Runs of consecutive sample indices (sorted), as `[[first, last], ...]`. */
@@ -92,31 +92,38 @@ export function sideCut(wasm, result, request, map) {
   const grow = (map.clearance || 0) + margin;
   const reach = grow + BESIDE_M;
   const overflown = new Set(hp?.overflown ?? []);
-  // A grid of cells `cell` metres wide: each building is listed in the cells its footprint
-  // grown by `reach` covers, so each point of the path looks at a few buildings, not all.
+  // The path's points binned in cells `cell` metres wide: each building looks at the points
+  // in the cells its footprint grown by `reach` covers (none, for most of a city), so the
+  // cut costs one look per building, not one per building and point.
   const cell = Math.max(4 * reach, 20);
   const grid = new Map();
   const key = (cx, cy) => cx * 1048576 + cy;
+  for (let p = 0; p < n; p++) {
+    const k = key(Math.floor(pts[2 * p] / cell), Math.floor(pts[2 * p + 1] / cell));
+    const list = grid.get(k);
+    if (list) list.push(p); else grid.set(k, [p]);
+  }
+  const near = new Map(), onIt = new Map(), dist = new Map();
   map.obstacles.forEach((o, i) => {
     const x0 = Math.floor((o.x - reach) / cell), x1 = Math.floor((o.x + o.w + reach) / cell);
     const y0 = Math.floor((o.y - reach) / cell), y1 = Math.floor((o.y + o.h + reach) / cell);
+    let hits = null;
     for (let cx = x0; cx <= x1; cx++) for (let cy = y0; cy <= y1; cy++) {
-      const k = key(cx, cy);
-      if (!grid.has(k)) grid.set(k, []);
-      grid.get(k).push(i);
+      const list = grid.get(key(cx, cy));
+      if (!list) continue;
+      for (const p of list) {
+        const d = rectDistance(o, pts[2 * p], pts[2 * p + 1]);
+        if (d <= reach) (hits ??= []).push([p, d]);
+      }
     }
+    if (!hits) return;
+    // In path order (the cells are visited out of it).
+    hits.sort((a, b) => a[0] - b[0]);
+    near.set(i, hits.map((h) => h[0]));
+    dist.set(i, hits.map((h) => h[1]));
+    const on = hits.filter((h) => h[1] <= grow).map((h) => h[0]);
+    if (on.length) onIt.set(i, on);
   });
-  const near = new Map(), onIt = new Map();
-  const add = (m, i, at) => { if (!m.has(i)) m.set(i, []); m.get(i).push(at); };
-  const dist = new Map();
-  for (let p = 0; p < n; p++) {
-    const x = pts[2 * p], y = pts[2 * p + 1];
-    for (const i of grid.get(key(Math.floor(x / cell), Math.floor(y / cell))) ?? []) {
-      const d = rectDistance(map.obstacles[i], x, y);
-      if (d <= reach) { add(near, i, p); add(dist, i, d); }
-      if (d <= grow) add(onIt, i, p);
-    }
-  }
   // A stretch of sample points covers half a step beyond its end points.
   const stretch = ([a, b]) => [Math.max(0, s[a] - step / 2), Math.min(length, s[b] + step / 2)];
   const buildings = [...near.keys()].sort((a, b) => a - b).map((i) => {
