@@ -490,12 +490,14 @@ export function parseMap(text: string): BpptMap;
 export function limits(): Limits;
 /** A file (.geojson/.json footprints, Moving AI .map, occupancy .png) into a new map. */
 export function importFile(name: string, bytes: Uint8Array, options?: ImportOptions | null): BpptMap;
-/** A planned spline on `map` as a file of `format`. */
+/** A planned spline on `map` as a file of `format`; `height`: the plan's, where it climbs over
+ *  buildings (the mission then flies that profile). */
 export function exportPath(
   map: MapInput,
   spline: Spline,
   format: ExportFormat,
   options?: ExportOptions | null,
+  height?: HeightPlan | null,
 ): ExportResult;
 /** Points, derivatives and curvature at the parameters `ts` (within the spline's domain). */
 export function evalCurve(spline: Spline, ts: Float64Array | number[]): CurveEval;

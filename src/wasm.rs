@@ -288,17 +288,26 @@ pub fn import_file(name: &str, bytes: &[u8], options: JsValue) -> Result<JsValue
 /// `options`: `{tolerance?: chord error m | spacing?: m, speed?: m/s, max_turn_rate?: rad/s,
 /// vehicle?: 'multirotor' | 'fixed_wing', end?: 'land' | 'rtl' | 'loiter',
 /// yaw?: 'unchanged' | 'heading', fence_vertices?, fence_reach?: m, home_altitude?: m AMSL}`;
-/// the defaults are the CLI's. Returns `{text, notes}`: the file, and what the autopilot will
-/// do with it in sentences.
+/// the defaults are the CLI's. `height`: the plan's `height` (its profile over buildings;
+/// `undefined` or `null` for a plan at one altitude), which the mission then flies. Returns
+/// `{text, notes}`: the file, and what the autopilot will do with it in sentences.
 #[wasm_bindgen(js_name = exportPath)]
 pub fn export_path(
     map: JsValue,
     spline: JsValue,
     format: &str,
     options: JsValue,
+    height: JsValue,
 ) -> Result<JsValue, JsError> {
     let map = read_map(map)?;
     let s = read_spline(spline)?;
+    let climb = if height.is_undefined() || height.is_null() {
+        None
+    } else {
+        let raw: crate::io::export::ClimbInput = serde_wasm_bindgen::from_value(height)
+            .map_err(|e| JsError::new(&format!("height: {e}")))?;
+        Some(raw.climb().map_err(|e| JsError::new(&e))?)
+    };
     let choices: crate::io::export::MissionChoices = read_options(options, "export options")?;
     let mission = choices
         .options()
@@ -312,6 +321,7 @@ pub fn export_path(
     let planned = crate::io::export::Planned {
         profile: profile.as_ref(),
         height: height.as_ref(),
+        climb: climb.as_ref(),
     };
     let e = crate::io::export::path_export(&map, &s, format, &mission, planned)
         .map_err(|e| JsError::new(&e.to_string()))?;

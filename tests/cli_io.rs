@@ -161,10 +161,10 @@ fn export_refuses_a_paper_curve_that_cuts_a_wall_unless_asked() {
 }
 
 #[test]
-fn a_plan_that_climbs_over_a_building_is_not_exported_as_a_one_altitude_mission() {
+fn a_plan_that_climbs_over_a_building_exports_missions_and_a_flight_that_climb_over_it() {
     // A 40 m block across a 260 m line at 20 m: the default multirotor climbs over it (issue
-    // 28), but missions hold one altitude, so they would fly through it; the CSV's flight
-    // flies the plan's height profile.
+    // 28): the missions carry each waypoint's altitude and the CSV's flight flies the plan's
+    // height profile.
     let dir = temp_dir("over");
     let map = dir.join("over.json");
     std::fs::write(
@@ -175,13 +175,6 @@ fn a_plan_that_climbs_over_a_building_is_not_exported_as_a_one_altitude_mission(
     )
     .unwrap();
     let m = map.to_str().unwrap();
-    for format in ["plan", "wpl"] {
-        let (ok, _, err) = bppt(&["export", m, "--format", format]);
-        assert!(
-            !ok && err.contains("climbs over 1 building(s)"),
-            "{format}: {err}"
-        );
-    }
     // The CSV climbs from 20 m to at least the roof (40 m) plus the roof clearance (5 m) over
     // the block (x in [120, 180]) and back down to 20 m, touching nothing.
     let (ok, csv, err) = bppt(&["export", m, "--format", "csv"]);
@@ -202,8 +195,40 @@ fn a_plan_that_climbs_over_a_building_is_not_exported_as_a_one_altitude_mission(
         !over.is_empty() && over.iter().all(|&h| h >= 45.0 - 1e-3),
         "{over:?}"
     );
-    // The path itself, and the mission round the block at one altitude, are exported.
+    // WPL rows: index, current, frame, command, params 1-4, lat, lon, alt, autocontinue.
+    let (ok, out, err) = bppt(&["export", m, "--format", "wpl"]);
+    assert!(ok, "{err}");
+    assert!(err.contains("Climbs over 1 building(s)"), "{err}");
+    let rows: Vec<Vec<f64>> = out
+        .lines()
+        .skip(2)
+        .map(|l| {
+            l.split('\t')
+                .map(|f| f.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    let alt = |command: f64| rows.iter().filter(move |r| r[3] == command).map(|r| r[10]);
+    assert_eq!(
+        alt(22.0).collect::<Vec<_>>(),
+        vec![20.0],
+        "takeoff to the map's altitude"
+    );
+    let top = alt(16.0).fold(0.0, f64::max);
+    assert!(
+        (45.0..=120.0).contains(&top),
+        "over the 40 m roof + 5 m: {top}"
+    );
+    let (ok, out, err) = bppt(&["export", m, "--format", "plan"]);
+    assert!(ok, "{err}");
+    let plan: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(
+        plan["bppt"]["altitude"]["overflown"],
+        serde_json::json!([0])
+    );
+    assert_eq!(plan["bppt"]["altitude"]["ceiling_m"], 120.0);
     assert!(bppt(&["export", m, "--format", "geojson"]).0);
+    // Round the block at one altitude, with a band of one altitude.
     let (ok, out, err) = bppt(&[
         "export",
         m,
@@ -215,4 +240,5 @@ fn a_plan_that_climbs_over_a_building_is_not_exported_as_a_one_altitude_mission(
         "20",
     ]);
     assert!(ok && out.starts_with("QGC WPL"), "{err}");
+    assert!(!err.contains("Climbs over"), "{err}");
 }

@@ -91,11 +91,25 @@ fn helsinki_imports_plans_and_exports_every_format_with_no_option() {
         ok(&["export", "--format", format, &s(&map_path), "-o", &s(&out)]);
         assert!(std::fs::metadata(&out).unwrap().len() > 100, "{format}");
     }
-    // A real mission: take-off, the waypoints along the curve, landing.
+    // A real mission: take-off, the waypoints along the curve, landing; over the buildings
+    // the plan climbs over, its waypoints climb too.
     let mission: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("helsinki.plan")).unwrap()).unwrap();
     let items = mission["mission"]["items"].as_array().unwrap();
     assert!(items.len() > 10, "{} items", items.len());
+    if let Some(top) = plan["height"]["top_altitude"].as_f64() {
+        let alts: Vec<f64> = items
+            .iter()
+            .filter(|i| i["command"] == 16)
+            .map(|i| i["params"][6].as_f64().unwrap())
+            .collect();
+        let highest = alts.iter().copied().fold(0.0, f64::max);
+        assert!(
+            highest > plan["height"]["cruise_altitude"].as_f64().unwrap() + 5.0
+                && highest <= top + 1e-6,
+            "waypoints up to {highest} m, the plan up to {top} m"
+        );
+    }
 }
 
 #[test]

@@ -31,7 +31,7 @@ fn city_missions_keep_their_tolerance_their_clearance_and_their_fence_budget() {
                     "{name}: a chord is not clear"
                 );
             }
-            let m = build_mission(&map, &spline, &o, "test").unwrap();
+            let m = build_mission(&map, &spline, None, &o, "test").unwrap();
             assert!(
                 (m.chord_error - dense).abs() <= 0.05 * tol + 1e-9,
                 "{name}: reported {}",

@@ -146,13 +146,17 @@ def import_file(path: Union[str, "os.PathLike[str]"], *, cell: float | None = No
     return json.loads(_core.import_file(os.fspath(path), _options({"cell": cell, "cover": cover, "origin": origin})))
 
 
-def export(map: MapLike, spline: Mapping[str, Any], format: str, **options: Any) -> tuple[str, list[str]]:
+def export(map: MapLike, spline: Mapping[str, Any], format: str,
+           height: Mapping[str, Any] | None = None, **options: Any) -> tuple[str, list[str]]:
     """Exports ``spline`` on ``map`` as ``format``: ``plan`` (a QGroundControl mission),
     ``wpl``, ``geojson``, ``svg`` or ``csv`` (the flight), with the mission options as
     keywords (``tolerance``, ``spacing``, ``speed``, ``max_turn_rate``, ``vehicle``
-    (``multirotor``, ``fixed_wing``), ``end``, ``yaw``, ``fence_vertices``, ...). Returns the
-    file's text and what the autopilot will do with it, in sentences."""
-    return _core.export(_map_text(map), _spline_text(spline), format, _options(options))
+    (``multirotor``, ``fixed_wing``), ``end``, ``yaw``, ``fence_vertices``, ...). ``height``
+    is the plan's ``height`` (``r.get("height")``) where it climbs over buildings: the
+    mission then flies that profile. Returns the file's text and what the autopilot will do
+    with it, in sentences."""
+    h = None if height is None else json.dumps(_plain(height))
+    return _core.export(_map_text(map), _spline_text(spline), format, _options(options), h)
 
 
 def vehicles() -> dict[str, dict[str, float]]:

@@ -209,12 +209,28 @@ fn import_file(path: &str, options: &str) -> PyResult<String> {
 }
 
 /// Exports a spline on a map as `format` (`plan`, `wpl`, `geojson`, `svg`, `csv`) with the
-/// mission options (JSON text); returns the file's text and what it means, in sentences.
+/// mission options (JSON text) and the plan's `height` (JSON text; `None` for a plan at one
+/// altitude), which the mission then flies; returns the file's text and what it means, in
+/// sentences.
 #[pyfunction]
-fn export(map: &str, spline: &str, format: &str, options: &str) -> PyResult<(String, Vec<String>)> {
+#[pyo3(signature = (map, spline, format, options, height=None))]
+fn export(
+    map: &str,
+    spline: &str,
+    format: &str,
+    options: &str,
+    height: Option<&str>,
+) -> PyResult<(String, Vec<String>)> {
     let mut st = state();
     let map = read_map(&mut st, map)?;
     let s = read_spline(spline)?;
+    let climb = match height {
+        None => None,
+        Some(h) => {
+            let raw: bppt::io::export::ClimbInput = read_options(h, "height")?;
+            Some(raw.climb().map_err(err)?)
+        }
+    };
     let choices: bppt::io::export::MissionChoices = read_options(options, "export options")?;
     let mission = choices.options().map_err(err)?;
     let format: bppt::io::export::TextFormat = format.parse().map_err(err)?;
@@ -223,6 +239,7 @@ fn export(map: &str, spline: &str, format: &str, options: &str) -> PyResult<(Str
     let planned = bppt::io::export::Planned {
         profile: last.map(|l| &l.profile),
         height: last.and_then(|l| l.height.as_ref()),
+        climb: climb.as_ref(),
     };
     let s = last.map_or(s.clone(), |l| l.curve.clone());
     let e = bppt::io::export::path_export(&map, &s, format, &mission, planned).map_err(err)?;

@@ -6,6 +6,7 @@ evaluation, flights, imports, exports and errors with the core's text.
 """
 
 import json
+import re
 import math
 import os
 import subprocess
@@ -179,6 +180,27 @@ def test_import_file_and_export():
     assert mission["fileType"] == "Plan" and notes and all(isinstance(n, str) for n in notes)
     svg, _ = bppt.export(m, r["spline"], "svg")
     assert svg.lstrip().startswith("<svg") or svg.lstrip().startswith("<?xml")
+
+
+def test_a_plan_over_a_building_exports_a_mission_that_climbs_over_it():
+    # A 40 m block across a 260 m line flown at 20 m: the default multirotor climbs over it.
+    m = {"version": 1, "width": 300, "height": 300, "start": [20, 150], "goal": [280, 150],
+         "altitude": 20, "origin": [60.17, 24.94],
+         "obstacles": [{"x": 120, "y": 20, "w": 60, "h": 260, "height": 40}]}
+    r = bppt.plan(m)
+    assert r["height"]["overflown"] == [0]
+    text, notes = bppt.export(m, r["spline"], "wpl", height=r["height"])
+    rows = [line.split("\t") for line in text.splitlines()[2:]]
+    alts = [float(f[10]) for f in rows if f[3] == "16"]
+    assert max(alts) >= 45.0, alts
+    assert any(n.startswith("Climbs over 1 building(s)") for n in notes)
+    # Without the height the mission holds one altitude, through the block's 40 m, and says so.
+    flat, warned = bppt.export(m, r["spline"], "wpl")
+    assert {float(f[10]) for f in (line.split("\t") for line in flat.splitlines()[2:]) if f[3] == "16"} == {20.0}
+    assert any(re.match(r"Warning: \d+ of \d+ legs pass through a building", n) for n in warned), warned
+    with pytest.raises(bppt.BpptError, match="height: .*cubic"):
+        bppt.export(m, r["spline"], "plan", height={"spline": {"degree": 2, "knots": [0, 0, 0, 1, 1, 1],
+                                                                "control_values": [1, 2, 3]}, "overflown": [0]})
 
 
 @pytest.mark.skipif(not (SHARED / "osm-helsinki").is_dir(), reason="the shared Helsinki buildings are absent")

@@ -420,22 +420,6 @@ pub fn cmd_export(args: ExportArgs) -> Result<(), String> {
                 result.status.name()
             )
         })?;
-        // Until missions carry the height profile (issue 28), a plan that climbs over a
-        // building would be flown through it at the one altitude they hold (the CSV's flight
-        // flies the profile).
-        let flown = matches!(args.format, Format::Plan | Format::Wpl);
-        if let Some(h) = result
-            .height
-            .as_ref()
-            .filter(|h| flown && !h.overflown.is_empty())
-        {
-            return Err(format!(
-                "{path}: this plan climbs over {} building(s), but a mission holds one altitude \
-                 so far and would fly through them: nothing exported (the CSV flies the height \
-                 profile; plan round every building with --max-altitude equal to --min-altitude)",
-                h.overflown.len()
-            ));
-        }
         match result.stats.corner_cut_at {
             Some(p) if !args.allow_cut => Err(format!(
                 "{path}: the curve cuts an obstacle near [{:.2}, {:.2}] between its check points \
@@ -458,10 +442,11 @@ pub fn cmd_export(args: ExportArgs) -> Result<(), String> {
     };
     let bytes: Vec<u8> = match (text_format, args.format) {
         (Some(f), _) => {
-            // The flown export follows the plan's own speed and height profiles.
+            // The flown exports follow the plan's own speed and height profiles.
             let planned = export::Planned {
                 profile: result.profile.as_ref(),
                 height: result.height.as_ref(),
+                climb: None,
             };
             let e = export::path_export(&map, need()?, f, &mission, planned)
                 .map_err(|e| e.to_string())?;

@@ -127,6 +127,12 @@ impl Rect {
 
     /// The closed segment `a b` meets the closed rectangle (Liang–Barsky clipping).
     pub fn intersects_segment(self, a: Point, b: Point) -> bool {
+        self.clip_segment(a, b).is_some()
+    }
+
+    /// The parameters `[t0, t1]` (within `[0, 1]`) of the part of the segment `a + t (b - a)`
+    /// inside the closed rectangle, or `None` when they do not meet (Liang–Barsky clipping).
+    pub fn clip_segment(self, a: Point, b: Point) -> Option<(f64, f64)> {
         let d = b - a;
         let mut t0 = 0.0_f64;
         let mut t1 = 1.0_f64;
@@ -138,7 +144,7 @@ impl Rect {
         ] {
             if p == 0.0 {
                 if q < 0.0 {
-                    return false;
+                    return None;
                 }
             } else {
                 let r = q / p;
@@ -148,11 +154,11 @@ impl Rect {
                     t1 = t1.min(r);
                 }
                 if t0 > t1 {
-                    return false;
+                    return None;
                 }
             }
         }
-        true
+        Some((t0, t1))
     }
 
     /// Distance from the segment `a b` to the rectangle (0 when they meet).

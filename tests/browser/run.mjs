@@ -1140,20 +1140,28 @@ async function main() {
     check((await page.textContent('#map-size')) === before, 'a broken grid file changed the map');
   });
 
-  await test('a plan that climbs over a building is not exported as a one-altitude mission', async () => {
+  await test('a plan that climbs over a building exports a mission that climbs, and no one-altitude flight', async () => {
     await page.selectOption('#map-select', '../fixtures/over.json');
     await page.waitForFunction(() => /fly over/.test(document.getElementById('map-name').textContent));
     await page.selectOption('#p-mode', 'certified');
     await page.selectOption('#p-vehicle', 'multirotor');
     check(await planAndWait(page) === 'found', 'no plan over the block');
     await page.waitForSelector('#path-export:not([hidden])');
-    const note = await page.textContent('#path-export-note');
-    check(/No mission: this plan climbs over 1 building/.test(note), `the export panel offers a mission through the block: ${note}`);
+    await page.waitForFunction(() => document.querySelectorAll('#mission-notes li').length > 0);
+    const notes = await page.$$eval('#mission-notes li', (li) => li.map((l) => l.textContent));
+    check(notes.some((n) => /^Climbs over 1 building/.test(n)), `the mission notes do not say it climbs: ${notes.join(' | ')}`);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.click('#path-export button[data-format="wpl"]'),
+    ]);
+    const wpl = await readFile(await download.path(), 'utf8');
+    const alts = wpl.trim().split('\n').slice(2).map((l) => l.split('\t')).filter((f) => f[3] === '16').map((f) => Number(f[10]));
+    check(Math.max(...alts) >= 45, `the mission's waypoints do not climb over the 40 m block: ${alts}`);
     let downloaded = false;
     page.once('download', () => { downloaded = true; });
-    await page.click('#path-export button[data-format="wpl"]');
+    await page.click('#path-export button[data-format="csv"]');
     await page.waitForTimeout(500);
-    check(!downloaded, 'a one-altitude mission through the block was downloaded');
+    check(!downloaded, 'a one-altitude flight through the block was downloaded');
   });
 
   await test('exports a found path on the Atlanta map as a QGroundControl mission', async () => {

@@ -271,6 +271,75 @@ class Missions(unittest.TestCase):
                     self.assertLess(v[-1], 0.5 * speed)
 
 
+# A 40 m block across a 260 m line flown at 20 m: the default multirotor climbs over it.
+OVER = {"version": 1, "width": 300, "height": 300, "start": [20, 150], "goal": [280, 150],
+        "altitude": 20, "origin": [60.17, 24.94],
+        "obstacles": [{"x": 120, "y": 20, "w": 60, "h": 260, "height": 40}]}
+
+
+class MissionsOverABuilding(unittest.TestCase):
+    """A plan that climbs over a building: both readers see each waypoint's own altitude, and
+    the straight 3D legs between them (checked here from the files alone) clear the roof."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.vehicle = Vehicle().__enter__()
+        os.makedirs(os.path.join(ROOT, "target", "missions"), exist_ok=True)
+        cls.map_path = os.path.join(ROOT, "target", "missions", "over.json")
+        with open(cls.map_path, "w") as f:
+            json.dump(OVER, f)
+        cls.plan, cls.notes = export(cls.map_path, "plan", [])
+        cls.wpl, _ = export(cls.map_path, "wpl", [])
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.vehicle.__exit__(None, None, None)
+
+    def test_pymavlink_and_mavsdk_read_the_climb_and_every_leg_clears_the_roof(self):
+        path = os.path.join(ROOT, "target", "missions", "over.waypoints")
+        with open(path, "w") as f:
+            f.write(self.wpl)
+        loader = mavwp.MAVWPLoader()
+        items = [loader.wp(i) for i in range(loader.load(path))]
+        self.assertEqual(items[1].command, TAKEOFF)
+        self.assertEqual(items[1].z, 20.0, "takeoff to the map's altitude")
+        self.assertEqual(items[-1].command, LAND)
+        nav = [w for w in items[1:] if w.command in (TAKEOFF, NAV_WAYPOINT, LAND)]
+        frame = LocalFrame({"lat": 60.17, "lon": 24.94})
+        # The landing item's altitude is the ground: the leg into it is flown at the last
+        # waypoint's altitude, then the vehicle descends over the goal.
+        track = [(*frame.to_local(w.x, w.y), w.z) for w in nav[:-1]]
+        track.append((*frame.to_local(nav[-1].x, nav[-1].y), track[-1][2]))
+        self.assertGreaterEqual(max(z for _, _, z in track), 45.0)
+        self.assertLessEqual(max(z for _, _, z in track), 120.0)
+        plan = json.loads(self.plan)
+        reach = plan["bppt"]["deviation_bound_m"] - plan["bppt"]["chord_error_m"] + 2.0
+        o = OVER["obstacles"][0]
+        least = math.inf
+        for (xa, ya, za), (xb, yb, zb) in zip(track, track[1:]):
+            for k in range(1001):
+                u = k / 1000
+                x, y, z = xa + u * (xb - xa), ya + u * (yb - ya), za + u * (zb - za)
+                dx = max(o["x"] - x, x - (o["x"] + o["w"]), 0.0)
+                dy = max(o["y"] - y, y - (o["y"] + o["h"]), 0.0)
+                if math.hypot(dx, dy) <= reach - 0.05:
+                    least = min(least, z - (o["height"] + 5.0))
+        self.assertGreaterEqual(least, -1e-6, "a leg passes below the roof + 5 m")
+        self.assertLess(least, math.inf, "the path passes over the block")
+        # MAVSDK reads the same altitudes from the .plan and the WPL.
+        qgc = self.vehicle.mission_raw.import_qgroundcontrol_mission_from_string(self.plan)
+        wpl = self.vehicle.mission_raw.import_mission_planner_mission_from_string(self.wpl)
+        za, zb = [a.z for a in qgc.mission_items], [b.z for b in wpl.mission_items[1:]]
+        self.assertEqual(len(za), len(zb))
+        for a, b in zip(za, zb):
+            self.assertAlmostEqual(a, b, delta=2e-3)  # the WPL writes millimetres
+        self.assertEqual(plan["bppt"]["altitude"]["overflown"], [0])
+        self.assertEqual(plan["bppt"]["altitude"]["ceiling_m"], 120.0)
+        # The block is flown over, so it is not a no-fly polygon.
+        self.assertEqual(plan["geoFence"]["polygons"], [])
+        self.assertIn("Climbs over 1 building(s)", self.notes)
+
+
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result
     failed = len(result.failures) + len(result.errors)

@@ -26,19 +26,20 @@ export const NOTES_DELAY_MS = 150;
 /** Formats that need a geo-referenced map. */
 const MISSION_FORMATS = new Set(['plan', 'wpl']);
 
-/** The formats that fly the path at one altitude (the mission and the flown trajectory). */
-const ONE_ALTITUDE = new Set(['plan', 'wpl', 'csv']);
+/** The formats that fly the path at one altitude (the flown trajectory; missions carry the
+ *  plan's height profile). */
+const ONE_ALTITUDE = new Set(['csv']);
 
-/** Why a plan that climbs over buildings is not exported as a one-altitude mission (the CLI's
- *  words): until missions carry the height profile, it would fly through them. */
+/** Why a plan that climbs over buildings is not exported as a one-altitude trajectory (the
+ *  CLI's words): until the flight carries the height profile, it would fly through them. */
 function oneAltitude(n) {
-  return `this plan climbs over ${n} building${n === 1 ? '' : 's'}, but a mission or a flown trajectory holds one altitude so far and would fly through them (GeoJSON and the pictures are fine)`;
+  return `this plan climbs over ${n} building${n === 1 ? '' : 's'}, but a flown trajectory holds one altitude so far and would fly through them (the missions, GeoJSON and the pictures are fine)`;
 }
 
 export class ExportPanel {
   /**
    * @param {object} wasm the core's bindings
-   * @param {() => {map: object, spline: object, stale: boolean, request: object, params: object} | null} current
+   * @param {() => {map: object, spline: object, stale: boolean, request: object, params: object, height: object | null, overflown: number} | null} current
    *   the plan to export, with the request and parameters it was planned with
    * @param {(format: string) => void} exportView exports what the page draws (PNG)
    */
@@ -108,12 +109,8 @@ export class ExportPanel {
       this.note.textContent = 'Missions need a geo-referenced map (an "origin"); GeoJSON is then in local metres.';
       return;
     }
-    if (run.overflown) {
-      this.note.textContent = `No mission: ${oneAltitude(run.overflown)}.`;
-      return;
-    }
     try {
-      const { notes } = this.wasm.exportPath(run.map, run.spline, 'plan', this.options());
+      const { notes } = this.wasm.exportPath(run.map, run.spline, 'plan', this.options(), run.height ?? null);
       for (const n of notes) {
         const li = document.createElement('li');
         li.textContent = n;
@@ -138,7 +135,7 @@ export class ExportPanel {
       return;
     }
     try {
-      const { text } = this.wasm.exportPath(run.map, run.spline, format, this.options());
+      const { text } = this.wasm.exportPath(run.map, run.spline, format, this.options(), run.height ?? null);
       const { ext, type } = PATH_EXPORTS[format];
       download(fileName(run.map).replace(/\.json$/, `-path.${ext}`), text, type);
     } catch (err) {

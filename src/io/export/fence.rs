@@ -93,10 +93,12 @@ impl Fence {
     }
 }
 
-/// The fence of a path flown at `altitude` on `map`; `returns` is a straight return to launch.
+/// The fence of a path flown at `altitude` on `map`, over the obstacles `overflown` (indices,
+/// not fenced: the mission climbs over them); `returns` is a straight return to launch.
 pub fn fence(
     map: &Map,
     altitude: f64,
+    overflown: &[usize],
     path: &[Point],
     returns: Option<(Point, Point)>,
     options: &FenceOptions,
@@ -108,7 +110,9 @@ pub fn fence(
     let near: Vec<(Rect, f64)> = map
         .obstacles
         .iter()
-        .filter(|o| o.height.is_none_or(|h| h >= altitude))
+        .enumerate()
+        .filter(|(i, o)| !overflown.contains(i) && o.height.is_none_or(|h| h >= altitude))
+        .map(|(_, o)| o)
         .map(|o| o.rect())
         .filter_map(|r| {
             let d = lines
@@ -250,7 +254,7 @@ mod tests {
             max_vertices: 1000,
             reach: 15.0,
         };
-        let f = fence(&m, 30.0, &street_path(), None, &opts);
+        let f = fence(&m, 30.0, &[], &street_path(), None, &opts);
         assert_eq!(f.near, 72, "the far building is not near");
         assert_eq!(f.polygons.len(), 24);
         assert_eq!((f.dropped_for_budget, f.dropped_on_line), (0, 0));
@@ -275,7 +279,7 @@ mod tests {
             max_vertices: 12,
             reach: 40.0,
         };
-        let f = fence(&m, 30.0, &path, None, &opts);
+        let f = fence(&m, 30.0, &[], &path, None, &opts);
         assert!(f.vertices() <= 12);
         assert_eq!(f.polygons.len(), 3);
         let kept: usize = f.polygons.iter().map(|p| p.obstacles).sum();
@@ -286,6 +290,7 @@ mod tests {
             fence(
                 &m,
                 30.0,
+                &[],
                 &path,
                 None,
                 &FenceOptions {
@@ -307,7 +312,7 @@ mod tests {
         };
         // Straight home from (395, 50) to (5, 62): across the northern row.
         let back = (Point::new(395.0, 50.0), Point::new(5.0, 62.0));
-        let f = fence(&m, 30.0, &street_path(), Some(back), &opts);
+        let f = fence(&m, 30.0, &[], &street_path(), Some(back), &opts);
         assert!(f.dropped_on_line > 0);
         for p in &f.polygons {
             assert!(polygon_segment_distance(&p.vertices, back.0, back.1) >= MIN_GAP);

@@ -12,9 +12,10 @@ use super::waypoints::{
     waypoints_along,
 };
 use crate::curve::bspline::{BSpline, CurvePoint};
-use crate::geometry::point::{Point, Vec2};
+use crate::geometry::point::Point;
 use crate::io::geo::LocalFrame;
 use crate::names::parse_name;
+use crate::planner::height::without;
 use crate::vehicle::Vehicle;
 use crate::world::collision::World;
 use crate::world::map::{GeoOrigin, Map};
@@ -22,8 +23,12 @@ use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 
 pub mod choices;
+pub mod describe;
+pub mod heights;
 pub mod speeds;
 pub use choices::MissionChoices;
+pub use describe::describe;
+pub use heights::{Climb, ClimbInput};
 use speeds::{LegSpeeds, leg_speeds};
 
 /// `MAV_CMD_NAV_WAYPOINT`.
@@ -250,8 +255,16 @@ pub struct Mission {
     pub home: GeoOrigin,
     /// The planned home's altitude, metres AMSL.
     pub home_altitude: f64,
-    /// The flight altitude above home, metres.
+    /// The altitude above home at the start (the takeoff's), metres.
     pub altitude: f64,
+    /// The altitude above home of each entry of `path`, metres: all `altitude` for a plan at
+    /// one altitude, the plan's height profile for one over buildings.
+    pub altitudes: Vec<f64>,
+    /// The buildings the mission flies over (indices into the map's obstacles; empty at one
+    /// altitude).
+    pub overflown: Vec<usize>,
+    /// The band's ceiling the mission keeps below, metres above home (the vehicle's).
+    pub ceiling: f64,
     /// The options it was made with.
     pub options: MissionOptions,
     /// Items in flight order.
@@ -277,20 +290,42 @@ pub struct Mission {
 /// Probes per waypoint interval when measuring the chord error of an export.
 const CHORD_ERROR_PROBES: usize = 32;
 
-/// The mission of a curve on a geo-referenced map.
+/// The mission of a curve on a geo-referenced map; with a `climb`, over the buildings it
+/// names along its height profile ([`heights`]).
 pub fn build_mission(
     map: &Map,
     spline: &BSpline,
+    climb: Option<&Climb>,
     options: &MissionOptions,
     format: &'static str,
 ) -> Result<Mission, ExportError> {
     options.validate()?;
     let origin = map.origin.ok_or(ExportError::NotGeoReferenced(format))?;
     let frame = LocalFrame::new(origin);
-    let world = World::new(map);
-    let wps = waypoints_along(spline, options.waypoints, Some(&world));
+    let vertical = options.vehicle.vertical();
+    if let Some(c) = climb {
+        c.check(map, spline, &vertical)?;
+        if let Some(a) = options.altitude {
+            return Err(ExportError::BadOption {
+                option: "altitude",
+                message: format!(
+                    "{a} m cannot be held by a plan that climbs over {} building(s): it flies its \
+                     own height profile ({} m at its ends); leave the altitude out",
+                    c.overflown.len(),
+                    c.profile.eval(0.0)
+                ),
+            });
+        }
+    }
+    // The buildings flown over are not walls: the waypoints' chords are kept clear of the rest.
+    let overflown: &[usize] = climb.map_or(&[], |c| &c.overflown);
+    let world = World::new(&without(map, overflown));
+    let mut wps = waypoints_along(spline, options.waypoints, Some(&world));
     if wps.len() < 2 {
         return Err(ExportError::NoWaypoints);
+    }
+    if let Some(c) = climb {
+        wps = heights::refine(spline, &wps, &c.profile);
     }
     let path: Vec<Point> = wps.iter().map(|c| c.point).collect();
     let acceptance = acceptance_radii(&path, options.turn_radius());
@@ -302,23 +337,35 @@ pub fn build_mission(
         .zip(&acceptance)
         .map(|(&th, &r)| corner_cut(options.turn_radius(), th).max(r * th.sin()))
         .fold(0.0, f64::max);
-    let altitude = options.altitude_for(map);
-    let returns = (options.end == MissionEnd::Rtl).then(|| (path[path.len() - 1], path[0]));
-    let fence = fence(map, altitude, &path, returns, &options.fence);
-    let speeds = leg_speeds(spline, &wps, &options.vehicle)
+    let mut speeds = leg_speeds(spline, &wps, &options.vehicle)
         .map_err(|e| ExportError::Speed(e.to_string()))?;
+    let altitudes = match climb {
+        None => vec![options.altitude_for(map); path.len()],
+        Some(c) => {
+            let arcs = speeds::arc_lengths_at(spline, &wps);
+            let alt = heights::altitudes(map, &path, &arcs, c, roof_reach(map, cut), &vertical)?;
+            heights::cap_for_climb(&mut speeds, &path, &alt, &vertical);
+            alt
+        }
+    };
+    let altitude = altitudes[0];
+    let returns = (options.end == MissionEnd::Rtl).then(|| (path[path.len() - 1], path[0]));
+    let fence = fence(map, altitude, overflown, &path, returns, &options.fence);
     let items = Items {
         spline,
         frame,
         heading_rotation: origin.rotation,
         options,
-        altitude,
+        altitudes: &altitudes,
     }
     .build(&wps, &acceptance, &speeds.legs);
     let mut mission = Mission {
         home: frame.to_geo(path[0]),
         home_altitude: options.home_altitude,
         altitude,
+        altitudes,
+        overflown: overflown.to_vec(),
+        ceiling: vertical.max_altitude,
         options: *options,
         items,
         path,
@@ -330,7 +377,28 @@ pub fn build_mission(
         notes: Vec::new(),
     };
     mission.notes = describe(&mission, map, &world);
+    // The waypoints were refined until each leg is as clear as the curve: a leg still through
+    // a building is a curve through it (a cut allowed, or a plan over it given without its
+    // height profile).
+    let blocked = mission
+        .path
+        .windows(2)
+        .filter(|w| !world.segment_free(w[0], w[1]))
+        .count();
+    if blocked > 0 {
+        mission.notes.push(format!(
+            "Warning: {blocked} of {} legs pass through a building at the mission's altitude; if the plan climbs over buildings, export it with its height profile.",
+            mission.path.len() - 1
+        ));
+    }
     Ok(mission)
+}
+
+/// How far past a roof's edge a mission over it keeps the roof clearance, with a turn that
+/// strays `cut` metres from the straight legs: the map's clearance, the stray and
+/// [`heights::ROOF_EDGE_MARGIN`].
+fn roof_reach(map: &Map, cut: f64) -> f64 {
+    map.clearance + cut + heights::ROOF_EDGE_MARGIN
 }
 
 /// Builds the items.
@@ -339,7 +407,8 @@ struct Items<'a> {
     frame: LocalFrame,
     heading_rotation: f64,
     options: &'a MissionOptions,
-    altitude: f64,
+    /// The altitude at each waypoint, metres above home.
+    altitudes: &'a [f64],
 }
 
 impl Items<'_> {
@@ -356,7 +425,7 @@ impl Items<'_> {
             MAV_CMD_NAV_TAKEOFF,
             [pitch, 0.0, 0.0, self.yaw(first.t)],
             first.point,
-            self.altitude,
+            self.altitudes[0],
         )];
         let speed_type = match o.airframe {
             Airframe::Multirotor => SPEED_TYPE_GROUNDSPEED,
@@ -377,7 +446,12 @@ impl Items<'_> {
         };
         for i in 1..through {
             let params = [0.0, acceptance[i], 0.0, self.yaw(wps[i].t)];
-            items.push(self.at(MAV_CMD_NAV_WAYPOINT, params, wps[i].point, self.altitude));
+            items.push(self.at(
+                MAV_CMD_NAV_WAYPOINT,
+                params,
+                wps[i].point,
+                self.altitudes[i],
+            ));
             // The leg after waypoint i, when its speed differs from the leg before.
             if i < legs.len() && legs[i] != legs[i - 1] {
                 items.push(change(legs[i]));
@@ -396,7 +470,7 @@ impl Items<'_> {
                     MAV_CMD_NAV_LOITER_UNLIM,
                     [0.0, 0.0, radius, yaw],
                     last.point,
-                    self.altitude,
+                    self.altitudes[wps.len() - 1],
                 )
             }
             MissionEnd::Rtl => MissionItem {
@@ -446,155 +520,4 @@ pub fn compass_heading(spline: &BSpline, t: f64, rotation: f64) -> f64 {
     let east = d.x * c + d.y * s;
     let north = d.y * c - d.x * s;
     east.atan2(north).to_degrees().rem_euclid(360.0)
-}
-
-// What the autopilot will do with a mission, in plain sentences: the CLI prints them, the
-// page shows them and the `.plan` carries them, so all three say the same.
-
-/// Points on the loiter circle checked against the obstacles.
-const LOITER_PROBES: usize = 72;
-
-/// The sentences, in flight order, then the fence, then warnings.
-pub fn describe(m: &Mission, map: &Map, world: &World) -> Vec<String> {
-    let o = &m.options;
-    let mut out = vec![format!(
-        "Takes off at the start and climbs to {} m above it (NAV_TAKEOFF).",
-        m.altitude
-    )];
-    out.push(match o.airframe {
-        Airframe::Multirotor => format!(
-            "Flies at up to {} m/s ground speed (DO_CHANGE_SPEED; hoverSpeed {} m/s for a multirotor).",
-            o.vehicle.speed, o.vehicle.speed
-        ),
-        Airframe::FixedWing => format!(
-            "Flies at up to {} m/s airspeed (DO_CHANGE_SPEED; cruiseSpeed {} m/s for a fixed wing).",
-            o.vehicle.speed, o.vehicle.speed
-        ),
-    });
-    out.push(speed_sentence(&m.speeds, &o.vehicle));
-    let (lo, hi) = m
-        .acceptance
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(a, b), &r| (a.min(r), b.max(r)));
-    out.push(format!(
-        "Follows the curve through {} waypoints (start and goal included) within {:.2} m of it (chord error), accepting each within {lo:.1} to {hi:.1} m; turning at its {:.1} m turn radius it stays within {:.2} m of the curve.",
-        m.path.len(),
-        m.chord_error,
-        o.turn_radius(),
-        m.deviation_bound
-    ));
-    out.push(match o.yaw {
-        Yaw::Unchanged => {
-            "Keeps the autopilot's own yaw behaviour (yaw NaN: PX4 faces the next waypoint).".into()
-        }
-        Yaw::Heading => "Faces along the curve (yaw is the curve's heading at each item).".into(),
-    });
-    out.push(end_sentence(m, world));
-    out.push(fence_sentence(m));
-    out.push(format!(
-        "Planned home: the start at {} m above mean sea level (maps carry no ground elevation; the vehicle sets its own home when it arms, and all altitudes are relative to it).",
-        m.home_altitude
-    ));
-    if o.airframe == Airframe::FixedWing {
-        out.push("Warning: a fixed wing climbs out along its launch heading before the first waypoint; launch it facing along the path.".into());
-        if o.end == MissionEnd::Land {
-            out.push("Warning: a fixed wing lands along the last leg; it needs a long clear approach the city may not give (consider --end loiter).".into());
-        }
-    }
-    if map.altitude.is_none() && o.altitude.is_none() {
-        out.push(format!(
-            "Note: the map gives no flight altitude; {} m is assumed.",
-            m.altitude
-        ));
-    }
-    out
-}
-
-/// Where the mission slows, and what the autopilot must do for it to hold.
-fn speed_sentence(sp: &LegSpeeds, v: &Vehicle) -> String {
-    let slow = sp.slow_legs();
-    let mut s = if slow == 0 {
-        format!(
-            "Holds {} m/s on every leg: no corner of the curve needs less (the plan's speed profile, {:.1} s along the curve).",
-            sp.cruise, sp.duration
-        )
-    } else {
-        format!(
-            "Slows where the plan does: {slow} of {} legs are commanded below cruise, down to {} m/s, by a DO_CHANGE_SPEED at the waypoint before each (each leg's speed is the plan's least on it, rounded down to a step of {} m/s; {:.1} s along the curve at the plan's speed). An autopilot that brakes at {} m/s² or harder then never takes a corner faster than planned.",
-            sp.legs.len(),
-            sp.least(),
-            speeds::SPEED_STEP,
-            sp.duration,
-            v.max_accel
-        )
-    };
-    if !sp.below_step.is_empty() {
-        s += &format!(
-            " Warning: on {} legs the curve allows less than {} m/s, the least speed a mission commands; the vehicle must slow further there by itself.",
-            sp.below_step.len(),
-            speeds::FINE_SPEED_STEP
-        );
-    }
-    s
-}
-
-fn end_sentence(m: &Mission, world: &World) -> String {
-    let o = &m.options;
-    match o.end {
-        MissionEnd::Land => "Lands at the goal (NAV_LAND).".into(),
-        MissionEnd::Rtl => "Returns to launch after the goal (NAV_RETURN_TO_LAUNCH): straight back to the start at the autopilot's return altitude (PX4 RTL_RETURN_ALT, 60 m by default), not along the path; make sure that altitude clears every building.".into(),
-        MissionEnd::Loiter => {
-            let goal = m.path[m.path.len() - 1];
-            let r = o.turn_radius();
-            if o.airframe == Airframe::Multirotor {
-                return format!("Holds over the goal at {} m until told otherwise (NAV_LOITER_UNLIM).", m.altitude);
-            }
-            let clear = (0..LOITER_PROBES).all(|k| {
-                let a = std::f64::consts::TAU * k as f64 / LOITER_PROBES as f64;
-                world.point_free(goal + Vec2::new(r * a.cos(), r * a.sin()))
-            });
-            let warn = if clear { "" } else { " Warning: that circle crosses a building or leaves the map." };
-            format!(
-                "Circles the goal at {} m, radius {r:.1} m, until told otherwise (NAV_LOITER_UNLIM).{warn}",
-                m.altitude
-            )
-        }
-    }
-}
-
-fn fence_sentence(m: &Mission) -> String {
-    let f = &m.fence;
-    let budget = m.options.fence.max_vertices;
-    if budget == 0 {
-        return "No geofence (fence vertex budget 0).".into();
-    }
-    let kept: usize = f.polygons.iter().map(|p| p.obstacles).sum();
-    let mut s = if f.polygons.is_empty() {
-        format!(
-            "No geofence: no building within {} m of the path could be fenced.",
-            m.options.fence.reach
-        )
-    } else {
-        format!(
-            "Geofence: {} exclusion polygons around {kept} of the {} map obstacles within {} m of the path, {} of {budget} vertices (merged from {} outline vertices, never inside a footprint).",
-            f.polygons.len(),
-            f.near,
-            m.options.fence.reach,
-            f.vertices(),
-            f.outline_vertices
-        )
-    };
-    if f.dropped_for_budget > 0 {
-        s += &format!(
-            " Left out for the vertex budget: {} obstacles, the farthest from the path.",
-            f.dropped_for_budget
-        );
-    }
-    if f.dropped_on_line > 0 {
-        s += &format!(
-            " Left out because a flown line touches them: {} obstacles.",
-            f.dropped_on_line
-        );
-    }
-    s
 }

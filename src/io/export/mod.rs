@@ -16,8 +16,8 @@ pub use csv::trajectory_csv;
 pub use fence::{DEFAULT_FENCE_REACH, DEFAULT_FENCE_VERTICES, Fence, FenceOptions};
 pub use geojson::path_geojson;
 pub use mission::{
-    Airframe, DEFAULT_MISSION_ALTITUDE, Mission, MissionChoices, MissionEnd, MissionItem,
-    MissionOptions, Yaw, build_mission,
+    Airframe, Climb, ClimbInput, DEFAULT_MISSION_ALTITUDE, Mission, MissionChoices, MissionEnd,
+    MissionItem, MissionOptions, Yaw, build_mission,
 };
 pub use qgc::{qgc_plan, qgc_wpl};
 pub use raster::{DEFAULT_PNG_SCALE, MAX_PNG_SIDE, map_png};
@@ -55,15 +55,18 @@ pub enum TextFormat {
     Csv,
 }
 
-/// What a plan adds to its curve, which the flown export (the CSV) follows: its own speed
-/// profile (a 3D plan's is capped by its climb and descent, so no profile of the curve alone
-/// is its) and its height profile `h(s)`.
+/// What a plan adds to its curve, which the flown exports follow: its own speed profile (a 3D
+/// plan's is capped by its climb and descent, so no profile of the curve alone is its; the
+/// CSV flies it) and its height profile `h(s)` (the CSV and the missions fly it).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Planned<'a> {
     /// The plan's speed profile (`None`: the vehicle's along the curve, from its limits).
     pub profile: Option<&'a SpeedProfile>,
     /// The plan's height profile (`None`: one altitude).
     pub height: Option<&'a HeightPlan>,
+    /// A height profile given without its plan (the page's or Python's `height`): the
+    /// missions fly it when `height` is `None` (checked against the map: [`Climb::check`]).
+    pub climb: Option<&'a Climb>,
 }
 
 impl TextFormat {
@@ -106,8 +109,8 @@ pub struct PathExport {
 /// A planned curve on `map` in a [`TextFormat`]: the mission (`.plan`, WPL), the mission's
 /// waypoints as GeoJSON, the map and curve as SVG, or the eq. (10) flight of the same vehicle
 /// (its limits in `options`, along the plan's speed profile, and at its height profile
-/// `h(s)` when `planned` has one) as CSV. The CLI and the wasm bindings both write through
-/// here.
+/// `h(s)` when `planned` has one) as CSV; the missions fly the plan's height profile too
+/// ([`mission::heights`]). The CLI, the wasm bindings and Python all write through here.
 pub fn path_export(
     map: &Map,
     spline: &BSpline,
@@ -116,17 +119,22 @@ pub fn path_export(
     planned: Planned<'_>,
 ) -> Result<PathExport, ExportError> {
     check_options(spline, options)?;
+    let climb = planned
+        .climb
+        .cloned()
+        .or_else(|| planned.height.map(Climb::from));
+    let climb = climb.as_ref();
     let frame = map.origin.map(LocalFrame::new);
     match (format, frame) {
         (TextFormat::Plan, Some(f)) => {
-            let m = build_mission(map, spline, options, "QGroundControl plan")?;
+            let m = build_mission(map, spline, climb, options, "QGroundControl plan")?;
             Ok(PathExport {
                 text: qgc_plan(&m, &f),
                 notes: m.notes,
             })
         }
         (TextFormat::Wpl, Some(_)) => {
-            let m = build_mission(map, spline, options, "QGC WPL file")?;
+            let m = build_mission(map, spline, climb, options, "QGC WPL file")?;
             let mut notes = m.notes.clone();
             notes.push("The WPL format holds no geofence: export the .plan for one.".into());
             Ok(PathExport {
@@ -137,7 +145,9 @@ pub fn path_export(
         (TextFormat::Plan, None) => Err(ExportError::NotGeoReferenced("QGroundControl plan")),
         (TextFormat::Wpl, None) => Err(ExportError::NotGeoReferenced("QGC WPL file")),
         (TextFormat::GeoJson, _) => {
-            let world = World::new(map);
+            // The buildings flown over are not walls for the waypoints' chords.
+            let overflown = climb.map_or(&[][..], |c| &c.overflown);
+            let world = World::new(&crate::planner::height::without(map, overflown));
             let wps = waypoints_along(spline, options.waypoints, Some(&world));
             let points: Vec<_> = wps.iter().map(|c| c.point).collect();
             let err = waypoints::chord_error(spline, &wps, 32);

@@ -88,6 +88,12 @@ pub fn qgc_plan(m: &Mission, frame: &LocalFrame) -> String {
             "speed_mps": o.vehicle.speed,
             "chord_error_m": m.chord_error,
             "deviation_bound_m": m.deviation_bound,
+            "altitude": {
+                "takeoff_m": m.altitude,
+                "top_m": m.altitudes.iter().copied().fold(m.altitude, f64::max),
+                "ceiling_m": m.ceiling,
+                "overflown": m.overflown,
+            },
             "fence": {
                 "max_vertices": o.fence.max_vertices,
                 "vertices": m.fence.vertices(),

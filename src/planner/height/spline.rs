@@ -54,6 +54,54 @@ impl HeightSpline {
         }
     }
 
+    /// A profile from its parts, as a plan's JSON writes them (`degree`, `knots`,
+    /// `control_values`), checked: cubic, clamped at `0` and at its length, knots finite and
+    /// non-decreasing, one finite control value per basis function.
+    pub fn from_parts(
+        degree: usize,
+        knots: Vec<f64>,
+        control_values: Vec<f64>,
+    ) -> Result<HeightSpline, String> {
+        let k = HEIGHT_DEGREE;
+        if degree != k {
+            return Err(format!(
+                "a height profile is cubic (degree {k}), got degree {degree}"
+            ));
+        }
+        let n = control_values.len();
+        if n < k + 1 || knots.len() != n + k + 1 {
+            return Err(format!(
+                "a height profile needs at least {} control values and one knot more than control                  values + {k}, got {n} control values and {} knots",
+                k + 1,
+                knots.len()
+            ));
+        }
+        if let Some(bad) = knots.iter().chain(&control_values).find(|v| !v.is_finite()) {
+            return Err(format!(
+                "a height profile's knots and control values must be finite, got {bad}"
+            ));
+        }
+        if knots.windows(2).any(|w| w[1] < w[0]) {
+            return Err("a height profile's knots must not decrease".into());
+        }
+        let length = knots[knots.len() - 1];
+        if knots[..=k].iter().any(|&t| t != 0.0)
+            || knots[n..].iter().any(|&t| t != length)
+            || length <= 0.0
+        {
+            return Err(format!(
+                "a height profile is clamped: its first {} knots are 0 and its last {} its length (> 0)",
+                k + 1,
+                k + 1
+            ));
+        }
+        Ok(HeightSpline {
+            degree,
+            knots,
+            control_values,
+        })
+    }
+
     /// The knots.
     pub fn knots(&self) -> &[f64] {
         &self.knots

@@ -95,7 +95,7 @@ pub fn leg_speeds(
 }
 
 /// `v` rounded down to its step: whole steps divided, so `4.5` is written `4.5`.
-fn rounded_down(v: f64) -> f64 {
+pub fn rounded_down(v: f64) -> f64 {
     let step = if v >= 1.0 {
         SPEED_STEP
     } else {
@@ -106,7 +106,7 @@ fn rounded_down(v: f64) -> f64 {
 
 /// The arc length from the curve's start to each of `points` (in curve order), by the same
 /// Gauss–Legendre rule as the curve's pieces.
-fn arc_lengths_at(spline: &BSpline, points: &[CurvePoint]) -> Vec<f64> {
+pub fn arc_lengths_at(spline: &BSpline, points: &[CurvePoint]) -> Vec<f64> {
     let pieces = spline.pieces();
     let mut out = Vec::with_capacity(points.len());
     let (mut i, mut before) = (0, 0.0);

@@ -29,7 +29,7 @@ fn curve() -> BSpline {
 }
 
 fn mission(o: MissionOptions) -> Mission {
-    build_mission(&atlanta_like(), &curve(), &o, "test").unwrap()
+    build_mission(&atlanta_like(), &curve(), None, &o, "test").unwrap()
 }
 
 fn frame() -> LocalFrame {
@@ -168,7 +168,7 @@ fn bad_options_are_named_and_missions_need_a_geo_referenced_map() {
         },
         ..MissionOptions::default()
     };
-    let e = build_mission(&map, &curve(), &o, "QGroundControl plan").unwrap_err();
+    let e = build_mission(&map, &curve(), None, &o, "QGroundControl plan").unwrap_err();
     assert_eq!(
         e.to_string(),
         "mission: speed must be a speed in [0.01, 1000] m/s, got -1"
@@ -178,7 +178,7 @@ fn bad_options_are_named_and_missions_need_a_geo_referenced_map() {
         ..MissionOptions::default()
     };
     assert!(
-        build_mission(&map, &curve(), &o, "x")
+        build_mission(&map, &curve(), None, &o, "x")
             .unwrap_err()
             .to_string()
             .starts_with("home_altitude")
@@ -187,6 +187,7 @@ fn bad_options_are_named_and_missions_need_a_geo_referenced_map() {
     let e = build_mission(
         &map,
         &curve(),
+        None,
         &MissionOptions::default(),
         "QGroundControl plan",
     )
@@ -225,7 +226,7 @@ fn a_tight_corner_is_flown_slower_by_speed_changes_at_the_waypoints_before_it() 
         waypoints: crate::io::export::Waypoints::Spacing(5.0),
         ..MissionOptions::default()
     };
-    let m = build_mission(&atlanta_like(), &spline, &o, "test").unwrap();
+    let m = build_mission(&atlanta_like(), &spline, None, &o, "test").unwrap();
     let legs = &m.speeds.legs;
     assert_eq!(legs.len(), m.path.len() - 1);
     assert!(m.speeds.least() < 3.0, "least {}", m.speeds.least());
@@ -274,7 +275,7 @@ fn a_tight_corner_is_flown_slower_by_speed_changes_at_the_waypoints_before_it() 
         airframe: Airframe::FixedWing,
         ..o
     };
-    let e = build_mission(&atlanta_like(), &spline, &fw, "test").unwrap_err();
+    let e = build_mission(&atlanta_like(), &spline, None, &fw, "test").unwrap_err();
     assert!(
         e.to_string().starts_with("speed: the curve is too tight"),
         "{e}"
