@@ -293,7 +293,6 @@ fn the_atlanta_map_exports_a_mission_ending_at_the_goal() {
     let text = export::path_text(
         &map,
         spline,
-        None,
         export::TextFormat::Plan,
         &MissionOptions::default(),
     )

@@ -6,7 +6,6 @@ evaluation, flights, imports, exports and errors with the core's text.
 """
 
 import json
-import re
 import math
 import os
 import subprocess
@@ -194,10 +193,9 @@ def test_a_plan_over_a_building_exports_a_mission_that_climbs_over_it():
     alts = [float(f[10]) for f in rows if f[3] == "16"]
     assert max(alts) >= 45.0, alts
     assert any(n.startswith("Climbs over 1 building(s)") for n in notes)
-    # Without the height the mission holds one altitude, through the block's 40 m, and says so.
-    flat, warned = bppt.export(m, r["spline"], "wpl")
-    assert {float(f[10]) for f in (line.split("\t") for line in flat.splitlines()[2:]) if f[3] == "16"} == {20.0}
-    assert any(re.match(r"Warning: \d+ of \d+ legs pass through a building", n) for n in warned), warned
+    # Without the height argument the last plan of this curve gives it: the same climb.
+    same, _ = bppt.export(m, r["spline"], "wpl")
+    assert same == text
     with pytest.raises(bppt.BpptError, match="height: .*cubic"):
         bppt.export(m, r["spline"], "plan", height={"spline": {"degree": 2, "knots": [0, 0, 0, 1, 1, 1],
                                                                 "control_values": [1, 2, 3]}, "overflown": [0]})
