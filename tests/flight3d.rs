@@ -80,9 +80,9 @@ fn eq8_climbs_over_the_box_within_a_metre_of_h_and_never_below_the_roof_clearanc
             over_roof += 1;
         }
     }
-    // Not 0: where the speed loop lags behind the profile's slowing for the climb, h'(s) v
-    // asks more than the proven climb, which the reference holds to (0.14 m, seen).
-    assert!(worst <= 1.0, "{worst} m from h(s)");
+    // The target is 1 m; the feed-forward makes h(s) a solution of the loop, so what is left
+    // is the command held over each step (2 mm, seen).
+    assert!(worst <= 0.05, "{worst} m from h(s)");
     assert!(over_roof > 100, "{over_roof} samples over the roof");
     // It starts on the profile, at the cruise altitude, and ends there.
     let first = f.trajectory[0].speed_height.unwrap().h;
@@ -98,11 +98,9 @@ fn eq8_climbs_over_the_box_within_a_metre_of_h_and_never_below_the_roof_clearanc
     );
     assert!(v.least_height_above_roofs.unwrap() >= roof_clearance - 1e-4);
     assert!(v.height_range[1] >= 45.0 - 1e-4 && v.height_range[1] <= hp.top_altitude + 1.0);
-    assert!(v.max_climb_rate <= hp.max_climb_rate * 1.05 + 0.05, "{v:?}");
-    assert!(
-        v.max_descent_rate <= hp.max_descent_rate * 1.05 + 0.05,
-        "{v:?}"
-    );
+    // No faster than the profile where it is, so no steeper than the proven climb and descent.
+    assert!(v.max_climb_rate <= hp.max_climb_rate * 1.01, "{v:?}");
+    assert!(v.max_descent_rate <= hp.max_descent_rate * 1.01, "{v:?}");
     assert!(v.max_climb_rate > 0.5 && v.max_descent_rate > 0.5);
     // The flight keeps the plan's schedule.
     let planned = plan.stats.flight_time_s.unwrap();
@@ -142,11 +140,7 @@ fn a_height_profile_that_does_not_climb_is_caught_flying_through_the_roof() {
     let boxes = Boxes::new(&map);
     for (level, clear) in [(20.0, false), (50.0, true)] {
         let flat = HeightSpline::uniform(len, 1, vec![level; 4]);
-        let track = HeightTrack {
-            spline: &flat,
-            max_climb_rate: 3.0,
-            max_descent_rate: 2.0,
-        };
+        let track = HeightTrack { spline: &flat };
         for model in [FlightModel::Eq8, FlightModel::Eq10] {
             let request = FlightRequest {
                 model,
@@ -172,11 +166,7 @@ fn a_height_profile_that_does_not_climb_is_caught_flying_through_the_roof() {
     };
     let flat_2d = bppt::uav::flight::fly_profiled(spline, &bppt::World::new(&high), &request, None);
     assert!(flat_2d.unwrap().collision_free);
-    let track = HeightTrack {
-        spline: &flat,
-        max_climb_rate: 3.0,
-        max_descent_rate: 2.0,
-    };
+    let track = HeightTrack { spline: &flat };
     assert!(
         !fly_over(spline, &Boxes::new(&high), &request, None, track)
             .unwrap()

@@ -477,7 +477,14 @@ impl<'r> Simulation<'r> {
             return (self.request.speed, 0.0);
         };
         let (s_ref, v_ref, a_ref) = p.state_at_time(self.time + 0.5 * self.request.dt);
-        let v = (v_ref + ALONG_TRACK_GAIN * (s_ref - s)).clamp(0.0, p.limits().max_speed);
+        let mut v = (v_ref + ALONG_TRACK_GAIN * (s_ref - s)).clamp(0.0, p.limits().max_speed);
+        if self.height.is_some() {
+            // Catching up the schedule no faster than the profile where the UAV is (at the
+            // step's end): there the profile's speed is capped by the proven climb and
+            // descent, so h'(s) v keeps within them; never below the schedule's own speed.
+            let there = (s + v_ref * self.request.dt).clamp(0.0, p.length());
+            v = v.min(p.speed_at(there).max(v_ref));
+        }
         (v, a_ref)
     }
 

@@ -105,16 +105,13 @@ fn clip(a: Point, b: Point, lo: [f64; 2], hi: [f64; 2]) -> Option<(f64, f64)> {
     (t0 <= t1).then_some((t0, t1))
 }
 
-/// The height a flight follows: the plan's `h(s)`, its climb and descent limited to the
-/// plan's proven ones.
+/// The height a flight follows: the plan's `h(s)`. Its climb `h'(s) v` keeps within the
+/// plan's proven one as long as the vehicle is no faster than the plan's speed profile where
+/// it is, which the flight of a height profile sees to (it catches up its schedule no faster).
 #[derive(Clone, Copy, Debug)]
 pub struct HeightTrack<'a> {
     /// `h(s)`.
     pub spline: &'a HeightSpline,
-    /// The most climb rate the reference asks, m/s.
-    pub max_climb_rate: f64,
-    /// The most descent rate the reference asks, m/s.
-    pub max_descent_rate: f64,
 }
 
 impl<'a> HeightTrack<'a> {
@@ -122,18 +119,15 @@ impl<'a> HeightTrack<'a> {
     pub fn of(plan: &'a HeightPlan) -> HeightTrack<'a> {
         HeightTrack {
             spline: &plan.spline,
-            max_climb_rate: plan.max_climb_rate,
-            max_descent_rate: plan.max_descent_rate,
         }
     }
 
     /// The reference height, climb rate and vertical acceleration of a vehicle `s` metres
     /// along the curve, moving along it at `v` m/s and accelerating at `a` m/s²:
-    /// `h(s)`, `h'(s) v` (within the proven climb and descent) and `h''(s) v² + h'(s) a`.
+    /// `h(s)`, `h'(s) v` and `h''(s) v² + h'(s) a`.
     pub fn reference(&self, s: f64, v: f64, a: f64) -> (f64, f64, f64) {
         let (d1, d2) = self.spline.derivatives(s);
-        let rate = (d1 * v).clamp(-self.max_descent_rate, self.max_climb_rate);
-        (self.spline.eval(s), rate, d2 * v * v + d1 * a)
+        (self.spline.eval(s), d1 * v, d2 * v * v + d1 * a)
     }
 
     /// Eq. (8)'s commanded height `h^c` that makes its height loop `ḧ = α_h (h^c - h) - α_ḣ ḣ`
@@ -299,15 +293,14 @@ mod tests {
         let probe = HeightSpline::uniform(100.0, 4, vec![0.0; 7]);
         let c = probe.greville().iter().map(|g| 10.0 + 0.1 * g).collect();
         let h = HeightSpline::uniform(100.0, 4, c);
-        let track = HeightTrack {
-            spline: &h,
-            max_climb_rate: 3.0,
-            max_descent_rate: 2.0,
-        };
+        let track = HeightTrack { spline: &h };
         let g = AutopilotGains::DEFAULT;
         let hc = track.command(&g, 40.0, 5.0, 0.0);
         assert!((hc - (14.0 + g.alpha_h_dot * 0.5 / g.alpha_h)).abs() < 1e-12);
-        // At 50 m/s the climb asked (5 m/s) is held to the proven 3 m/s.
-        assert!((track.reference(40.0, 50.0, 0.0).1 - 3.0).abs() < 1e-12);
+        // Accelerating along it at 2 m/s²: ḧ = h' a = 0.2 m/s², fed forward as 0.2 / α_h.
+        let (_, rate, accel) = track.reference(40.0, 5.0, 2.0);
+        assert!((rate - 0.5).abs() < 1e-12 && (accel - 0.2).abs() < 1e-12);
+        let hc = track.command(&g, 40.0, 5.0, 2.0);
+        assert!((hc - (14.0 + (g.alpha_h_dot * 0.5 + 0.2) / g.alpha_h)).abs() < 1e-12);
     }
 }
