@@ -177,31 +177,47 @@ export function pathPointAt(cut, at) {
   return [xy[2 * lo] + w * (xy[2 * hi] - xy[2 * lo]), xy[2 * lo + 1] + w * (xy[2 * hi + 1] - xy[2 * lo + 1])];
 }
 
-/** Rows of the path searched ahead of the last nearest one, for each flown position. */
-const PROJECT_AHEAD = 400;
+/** Segments of the path searched ahead of the last flown position's, for the next one (a
+ *  flight step is far shorter than a segment). */
+const PROJECT_AHEAD = 16;
+/** A flown position farther than this from the segments searched, metres, is looked for
+ *  along the whole path (the flight strayed, or the path doubled back). */
+const PROJECT_FAR_M = 3;
+
+/** The nearest point of the cut's segments `[from, to)` to (x, y): `{d, k, at}` (distance,
+ *  segment, arc length). */
+function nearestOn(cut, x, y, from, to) {
+  const { s, xy: p } = cut;
+  let d = Infinity, k = from, at = s[from];
+  for (let j = from; j < to; j++) {
+    const ax = p[2 * j], ay = p[2 * j + 1], dx = p[2 * j + 2] - ax, dy = p[2 * j + 3] - ay;
+    const len2 = dx * dx + dy * dy;
+    const u = len2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / len2)) : 0;
+    const ex = ax + u * dx - x, ey = ay + u * dy - y;
+    const e = ex * ex + ey * ey;
+    if (e < d) { d = e; k = j; at = s[j] + u * (s[j + 1] - s[j]); }
+  }
+  return { d: Math.sqrt(d), k, at };
+}
 
 /**
  * The arc length of the nearest point of the cut's path to each position of `xy` (flat), a
- * flight's positions in order: each is looked for from the last one's segment on (a few
- * back, `PROJECT_AHEAD` ahead), so a path that passes near itself is not jumped along.
+ * flight's positions in order: each is looked for near the last one's segment (a few back,
+ * `PROJECT_AHEAD` ahead), along the whole path only when none there is within
+ * `PROJECT_FAR_M`, so a path that passes near itself is not jumped along and a long flight
+ * costs a few segments a position.
  */
 export function alongPath(cut, xy) {
-  const { s, xy: p } = cut;
-  const m = s.length, n = xy.length / 2;
+  const m = cut.s.length, n = xy.length / 2;
   const out = new Float64Array(n);
-  let j = 0;
+  if (m < 2) return out;
+  let k = 0;
   for (let i = 0; i < n; i++) {
     const x = xy[2 * i], y = xy[2 * i + 1];
-    let best = Infinity, at = 0, bestJ = j;
-    for (let k = Math.max(0, j - 3); k < Math.min(m - 1, j + PROJECT_AHEAD); k++) {
-      const ax = p[2 * k], ay = p[2 * k + 1], dx = p[2 * k + 2] - ax, dy = p[2 * k + 3] - ay;
-      const len2 = dx * dx + dy * dy;
-      const u = len2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / len2)) : 0;
-      const d = Math.hypot(ax + u * dx - x, ay + u * dy - y);
-      if (d < best) { best = d; bestJ = k; at = s[k] + u * (s[k + 1] - s[k]); }
-    }
-    j = bestJ;
-    out[i] = m > 1 ? at : 0;
+    let best = nearestOn(cut, x, y, Math.max(0, k - 2), Math.min(m - 1, k + PROJECT_AHEAD));
+    if (best.d > PROJECT_FAR_M) best = nearestOn(cut, x, y, 0, m - 1);
+    k = best.k;
+    out[i] = best.at;
   }
   return out;
 }
