@@ -22,8 +22,10 @@ const OVER = {
 };
 
 /** The side view's figure: its data attributes, caption and readout. */
-const side = (page) => page.evaluate(() => {
+const side = (page) => page.evaluate(async () => {
   const f = document.getElementById('side-fig');
+  // The side view takes a new plan two frames after the map (sideview.js, update).
+  while (f.dataset.pending) await new Promise((r) => requestAnimationFrame(r));
   return { hidden: f.hidden, ...f.dataset, caption: document.getElementById('side-caption').textContent, readout: document.getElementById('side-readout').textContent };
 });
 
@@ -69,7 +71,7 @@ async function setHeight(page, value, field = 'o-height') {
 /** Waits for a settled plan whose side view is flat (`flat` true) or climbs. */
 async function waitFlat(page, flat) {
   try {
-    await page.waitForFunction((f) => document.getElementById('side-fig').dataset.flat === String(f) && !/Replanning/.test(document.getElementById('status').textContent), flat, { timeout: 20000 });
+    await page.waitForFunction((f) => !document.getElementById('side-fig').dataset.pending && document.getElementById('side-fig').dataset.flat === String(f) && !/Replanning/.test(document.getElementById('status').textContent), flat, { timeout: 20000 });
   } catch {
     throw new Error(`the side view is not ${flat ? 'flat' : 'a climb'}: ${JSON.stringify(await side(page))}, status "${await page.textContent('#status')}"`);
   }
@@ -314,6 +316,37 @@ async function main() {
     const d = await side(page);
     check(!d.hidden && (d.passed.split(',').length + (d.overflown ? d.overflown.split(',').length : 0)) > 10, `Helsinki's cut: ${d.passed}`);
     await page.locator('#side-fig').screenshot({ path: join(SHOTS, 'bppt-side-helsinki.png') });
+    // The flight's positions placed along the path near the last one's place, against the
+    // nearest point of the whole path for each (an independent brute force).
+    const worst = await page.evaluate(async () => {
+      const wasm = await import('./pkg/bppt.js');
+      await wasm.default();
+      const { sideCut, alongPath } = await import('./js/sideview.js');
+      const { requestFrom, DEFAULT_PARAMS } = await import('./js/methods.js');
+      const map = await (await fetch('maps/helsinki.json')).json();
+      const request = requestFrom({ ...DEFAULT_PARAMS, seed: 5 }, false);
+      const r = wasm.plan(map, request);
+      const f = wasm.fly(r.spline, map, { speed: 5, max_turn_rate: 1, model: 'eq8' });
+      const rows = f.trajectory.length / f.columns;
+      const xy = new Float64Array(2 * rows);
+      for (let i = 0; i < rows; i++) { xy[2 * i] = f.trajectory[i * f.columns + 1]; xy[2 * i + 1] = f.trajectory[i * f.columns + 2]; }
+      const cut = sideCut(wasm, r, request, map);
+      const s = alongPath(cut, xy);
+      let most = 0;
+      for (let i = 0; i < rows; i += 7) {
+        let best = Infinity, at = 0;
+        for (let j = 0; j + 1 < cut.s.length; j++) {
+          const [ax, ay, bx, by] = [cut.xy[2 * j], cut.xy[2 * j + 1], cut.xy[2 * j + 2], cut.xy[2 * j + 3]];
+          const len2 = (bx - ax) ** 2 + (by - ay) ** 2;
+          const u = len2 > 0 ? Math.min(1, Math.max(0, ((xy[2 * i] - ax) * (bx - ax) + (xy[2 * i + 1] - ay) * (by - ay)) / len2)) : 0;
+          const d = Math.hypot(ax + u * (bx - ax) - xy[2 * i], ay + u * (by - ay) - xy[2 * i + 1]);
+          if (d < best) { best = d; at = cut.s[j] + u * (cut.s[j + 1] - cut.s[j]); }
+        }
+        most = Math.max(most, Math.abs(at - s[i]));
+      }
+      return { most, rows, overflown: r.height?.overflown.length ?? 0 };
+    });
+    check(worst.most < 1e-6, `the flight's ${worst.rows} positions are placed up to ${worst.most} m from their nearest point of the path`);
     const pc = await browser.newContext({ viewport: PHONE, isMobile: true, hasTouch: true });
     const p = await openPage(pc, `${server.url}`, 'side-phone');
     await settled(p);

@@ -271,8 +271,6 @@ function applyResult(reply, snap) {
   const autopilot = flight?.speedHeight?.();
   if (autopilot) series.autopilot = { ...autopilot, followsProfile: flight.followsProfile };
   app.run.set({ result, request, flight, series, map, params });
-  app.sideView.set(sideCut(wasm, result, request, map));
-  app.sideView.setFlight(flight?.heightTrack?.() ?? null);
   app.renderer.setTrace(result.trace || null, request.step);
   showResult(result, { request, flight, flyError: reply.flyError, map });
   document.getElementById('status').dataset.seed = String(request.seed);
@@ -288,6 +286,7 @@ function applyResult(reply, snap) {
   }
   app.explainer?.refresh();
   requestDraw();
+  app.sideView.update(() => sideCut(wasm, result, request, map), flight?.heightTrack?.() ?? null);
 }
 
 // ---------------------------------------------------------------- model changes

@@ -181,8 +181,9 @@ export function pathPointAt(cut, at) {
  *  flight step is far shorter than a segment). */
 const PROJECT_AHEAD = 16;
 /** A flown position farther than this from the segments searched, metres, is looked for
- *  along the whole path (the flight strayed, or the path doubled back). */
+ *  in a wider stretch (the flight strayed from a tight corner): `PROJECT_WIDE` ahead. */
 const PROJECT_FAR_M = 3;
+const PROJECT_WIDE = 512;
 
 /** The nearest point of the cut's segments `[from, to)` to (x, y): `{d, k, at}` (distance,
  *  segment, arc length). */
@@ -203,9 +204,9 @@ function nearestOn(cut, x, y, from, to) {
 /**
  * The arc length of the nearest point of the cut's path to each position of `xy` (flat), a
  * flight's positions in order: each is looked for near the last one's segment (a few back,
- * `PROJECT_AHEAD` ahead), along the whole path only when none there is within
- * `PROJECT_FAR_M`, so a path that passes near itself is not jumped along and a long flight
- * costs a few segments a position.
+ * `PROJECT_AHEAD` ahead), farther along only when none there is within `PROJECT_FAR_M`, so
+ * a path that passes near itself is not jumped along and a long flight costs a few segments
+ * a position.
  */
 export function alongPath(cut, xy) {
   const m = cut.s.length, n = xy.length / 2;
@@ -215,7 +216,7 @@ export function alongPath(cut, xy) {
   for (let i = 0; i < n; i++) {
     const x = xy[2 * i], y = xy[2 * i + 1];
     let best = nearestOn(cut, x, y, Math.max(0, k - 2), Math.min(m - 1, k + PROJECT_AHEAD));
-    if (best.d > PROJECT_FAR_M) best = nearestOn(cut, x, y, 0, m - 1);
+    if (best.d > PROJECT_FAR_M) best = nearestOn(cut, x, y, Math.max(0, k - 64), Math.min(m - 1, k + PROJECT_WIDE));
     k = best.k;
     out[i] = best.at;
   }
@@ -264,12 +265,30 @@ export class SideView {
     this.frame = null;
     canvas.addEventListener('pointermove', (e) => this.hoverAt(e));
     // The page's width changes (a phone turned, the window resized): drawn again to fit.
-    new ResizeObserver(() => this.draw(this.marker)).observe(canvas);
-    canvas.addEventListener('pointerleave', () => { this.hover = null; this.readout.textContent = this.idleText(); this.onHover(null); this.draw(this.marker); });
+    new ResizeObserver(() => this.paint()).observe(canvas);
+    canvas.addEventListener('pointerleave', () => { this.hover = null; this.readout.textContent = this.idleText(); this.onHover(null); this.paint(); });
+  }
+
+  /**
+   * Takes a new plan's cut and flight two frames later (`compute()` makes the cut, `track`
+   * is the flight's, or null): the map's own frame of the new plan is drawn first, and a
+   * plan superseded before then is never cut. `data-pending` is set until then.
+   */
+  update(compute, track) {
+    this.pending = { compute, track };
+    this.figure.dataset.pending = 'true';
+    requestAnimationFrame(() => requestAnimationFrame(() => {
+      const p = this.pending;
+      if (!p) return;
+      this.set(p.compute());
+      this.setFlight(p.track);
+    }));
   }
 
   /** Takes the cut of a new plan (null hides the view); `stale` draws it faint. */
   set(cut, stale = false) {
+    this.pending = null;
+    delete this.figure.dataset.pending;
     this.cut = cut;
     this.marker = null;
     this.flown = null;
@@ -287,7 +306,7 @@ export class SideView {
     this.caption.textContent = this.summary(cut, over, beside);
     if (this.hover != null && this.hover <= cut.length) this.readout.textContent = this.readoutAt(this.hover);
     else { this.hover = null; this.readout.textContent = this.idleText(); }
-    this.draw(this.marker);
+    this.schedule();
   }
 
   /** Takes the flight's track (`{xy, hs}`: its positions and flown heights), or null: each
@@ -297,13 +316,13 @@ export class SideView {
   setFlight(track) {
     this.flown = null;
     delete this.figure.dataset.flownGap;
-    if (!this.cut || !track) { this.draw(this.marker); return; }
+    if (!this.cut || !track) { this.schedule(); return; }
     const s = alongPath(this.cut, track.xy);
     let gap = 0;
     for (let i = 0; i < s.length; i++) gap = Math.max(gap, Math.abs(track.hs[i] - cutHeightAt(this.cut, s[i])));
     this.flown = { s, h: track.hs };
     this.figure.dataset.flownGap = String(gap);
-    this.draw(this.marker);
+    this.schedule();
   }
 
   /** The plan shown is being replaced (or its map was refused): drawn faint until then. */
@@ -355,6 +374,20 @@ export class SideView {
     if (uav) this.figure.dataset.uavXy = `${uav.x},${uav.y}`;
     // The UAV's own height then, when its flight carries one: the marker sits at it.
     this.uavH = uav && Number.isFinite(uav.h) ? uav.h : null;
+    this.paint();
+  }
+
+  /** Asks for one paint at the next frame (a new cut and its flight paint once). */
+  schedule() {
+    this.dirty = true;
+    if (this.queued) return;
+    this.queued = true;
+    requestAnimationFrame(() => { this.queued = false; this.paint(); });
+  }
+
+  /** The cached picture (drawn again only when the cut, the flight or the size changed),
+   *  then the markers: a frame of the flight costs a copy and two dots. */
+  paint() {
     const cut = this.cut;
     if (!cut || this.figure.hidden) return;
     const c = this.canvas;
@@ -362,7 +395,29 @@ export class SideView {
     const cssW = c.clientWidth || 600, cssH = c.clientHeight || 180;
     if (c.width !== Math.round(cssW * dpr)) c.width = Math.round(cssW * dpr);
     if (c.height !== Math.round(cssH * dpr)) c.height = Math.round(cssH * dpr);
+    const key = `${c.width}x${c.height}`;
+    if (this.dirty || this.layerKey !== key) {
+      this.layer ??= document.createElement('canvas');
+      this.layer.width = c.width;
+      this.layer.height = c.height;
+      this.renderLayer(cssW, cssH, dpr);
+      this.layerKey = key;
+      this.dirty = false;
+    }
     const ctx = c.getContext('2d');
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, c.width, c.height);
+    ctx.drawImage(this.layer, 0, 0);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const L = this.frame;
+    if (this.marker != null) this.drawMarker(ctx, L, this.marker, cssColour('--c-uav', COLOURS.uav), true);
+    if (this.hover != null) this.drawMarker(ctx, L, this.hover, cssColour('--accent', '#1f5fbf'), false);
+  }
+
+  /** Draws the band, the buildings, h(s), the flight's height and the axes into the layer. */
+  renderLayer(cssW, cssH, dpr) {
+    const cut = this.cut;
+    const ctx = this.layer.getContext('2d');
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, cssW, cssH);
     const L = this.layout(cssW, cssH);
@@ -425,15 +480,16 @@ export class SideView {
       const f = this.flown;
       ctx.strokeStyle = cssColour('--c-track', COLOURS.track); ctx.lineWidth = 1.6; ctx.setLineDash([5, 3]);
       ctx.beginPath();
-      for (let i = 0; i < f.s.length; i++) { if (i) ctx.lineTo(X(f.s[i]), Y(f.h[i])); else ctx.moveTo(X(f.s[i]), Y(f.h[i])); }
+      // About two points a pixel: a long flight has many thousand rows.
+      const every = Math.max(1, Math.floor(f.s.length / (2 * w)));
+      for (let i = 0; i < f.s.length; i += every) { if (i) ctx.lineTo(X(f.s[i]), Y(f.h[i])); else ctx.moveTo(X(f.s[i]), Y(f.h[i])); }
+      ctx.lineTo(X(f.s[f.s.length - 1]), Y(f.h[f.h.length - 1]));
       ctx.stroke();
       ctx.setLineDash([]);
     }
     // Axes.
     ctx.strokeStyle = ink; ctx.lineWidth = 1;
     ctx.beginPath(); ctx.moveTo(pl, pt); ctx.lineTo(pl, pt + h); ctx.lineTo(pl + w, pt + h); ctx.stroke();
-    if (marker != null) this.drawMarker(ctx, L, marker, cssColour('--c-uav', COLOURS.uav), true);
-    if (this.hover != null) this.drawMarker(ctx, L, this.hover, cssColour('--accent', '#1f5fbf'), false);
   }
 
   drawBuildings(ctx, L) {
@@ -548,6 +604,6 @@ export class SideView {
       this.hover = at; this.readout.textContent = this.readoutAt(at);
       this.onHover({ at: pathPointAt(this.cut, at), text: `s ${fmt(at)} m · h ${cutHeightAt(this.cut, at).toFixed(1)} m` });
     }
-    this.draw(this.marker);
+    this.paint();
   }
 }
