@@ -347,6 +347,14 @@ async function main() {
       return { most, rows, overflown: r.height?.overflown.length ?? 0 };
     });
     check(worst.most < 1e-6, `the flight's ${worst.rows} positions are placed up to ${worst.most} m from their nearest point of the path`);
+    // Seed 5 with the defaults climbs over buildings of the city (the core's measurement).
+    await page.selectOption('#p-degree', '3');
+    await page.fill('#p-seed', '5');
+    await page.waitForFunction(() => document.getElementById('status').dataset.seed === '5', null, { timeout: 20000 });
+    check(await settled(page) === 'found', 'no plan on Helsinki, seed 5');
+    const over = await side(page);
+    check(over.flat === 'false' && over.overflown.split(',').length === worst.overflown, `Helsinki seed 5 climbs over ${over.overflown || 'nothing'} on the page, ${worst.overflown} buildings by the core`);
+    await page.locator('#side-fig').screenshot({ path: join(SHOTS, 'bppt-side-helsinki-over.png') });
     const pc = await browser.newContext({ viewport: PHONE, isMobile: true, hasTouch: true });
     const p = await openPage(pc, `${server.url}`, 'side-phone');
     await settled(p);
