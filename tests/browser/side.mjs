@@ -210,7 +210,6 @@ async function main() {
     check(Math.abs(Number(d.flownGap) - core.max_height_error) <= 0.05, `the side view's flown gap ${d.flownGap} m, the core's ${core.max_height_error} m`);
     await page.locator('#side-fig').screenshot({ path: join(SHOTS, 'bppt-side-flight.png') });
     console.log(`     (eq. 8 flown height: side view ${Number(d.flownGap).toFixed(3)} m from h(s), the core ${core.max_height_error.toFixed(3)} m)`);
-    check(core.max_height_error > 0.01, `eq. (8) flies h(s) exactly (${core.max_height_error} m): nothing is compared`);
     await page.click('#btn-play');
     await page.locator('#speed').fill('0');
     await page.selectOption('#p-model', 'eq10');

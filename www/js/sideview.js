@@ -184,6 +184,9 @@ const PROJECT_AHEAD = 16;
  *  in a wider stretch (the flight strayed from a tight corner): `PROJECT_WIDE` ahead. */
 const PROJECT_FAR_M = 3;
 const PROJECT_WIDE = 512;
+/** Segments either side of where the flight's schedule has the UAV that its marker is
+ *  looked for in. */
+const MARKER_WINDOW = 128;
 
 /** The nearest point of the cut's segments `[from, to)` to (x, y): `{d, k, at}` (distance,
  *  segment, arc length). */
@@ -366,9 +369,19 @@ export class SideView {
   }
 
   /** Draws the view; `marker` is the flight's arc length (null: none) and `uav` the map's
-   *  flight marker then (`{x, y}`), kept beside the side view's own point of the path at
-   *  `marker` (`data-marker-xy`, `data-uav-xy`) so the two are seen to move in step. */
+   *  flight marker then (`{x, y, h}`; the marker goes to its nearest point of the path, kept
+   *  as `data-marker-xy` beside `data-uav-xy`, so the two are seen to move in step). */
   draw(marker = null, uav = null) {
+    // The map's UAV placed at its nearest point of the path near where its schedule has it
+    // (`marker`): the two markers show one place even where the flight runs behind or ahead.
+    if (marker != null && uav && this.cut && this.cut.s.length > 1) {
+      const { s } = this.cut, m = s.length;
+      let lo = 0, hi = m - 1;
+      while (hi - lo > 1) { const mid = (lo + hi) >> 1; if (s[mid] <= marker) lo = mid; else hi = mid; }
+      let near = nearestOn(this.cut, uav.x, uav.y, Math.max(0, lo - MARKER_WINDOW), Math.min(m - 1, lo + MARKER_WINDOW));
+      if (near.d > PROJECT_FAR_M) near = nearestOn(this.cut, uav.x, uav.y, 0, m - 1);
+      marker = near.at;
+    }
     this.marker = marker;
     if (marker == null) delete this.figure.dataset.marker;
     if (uav) this.figure.dataset.uavXy = `${uav.x},${uav.y}`;
