@@ -225,3 +225,49 @@ fn helsinki_plans_over_buildings_are_flown_within_the_targets_touching_nothing()
         assert!(v.height_range[1] > hp.cruise_altitude + 5.0);
     }
 }
+
+#[test]
+fn a_height_profile_given_without_its_plan_is_exported_as_csv_along_its_own_3d_profile() {
+    // The page and Python give back the plan's height without the plan: the CSV flies it along
+    // the 3D speed profile of that height (so within the vehicle's climb), and a profile that
+    // does not clear the box is refused.
+    use bppt::io::export::{Climb, MissionOptions, Planned, TextFormat, path_export};
+    let map = one_box();
+    let plan = bppt::plan(&map, &PlanRequest::default()).unwrap();
+    let spline = plan.spline.as_ref().unwrap();
+    let hp = plan.height.as_ref().unwrap();
+    let options = MissionOptions::default();
+    let csv = |climb: &Climb| {
+        let planned = Planned {
+            climb: Some(climb),
+            ..Planned::default()
+        };
+        path_export(&map, spline, TextFormat::Csv, &options, planned)
+    };
+    let climb = Climb::from(hp);
+    let text = csv(&climb).unwrap().text;
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,x,y,psi,u,h"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|f| f.parse().unwrap()).collect())
+        .collect();
+    let over: Vec<f64> = rows
+        .iter()
+        .filter(|r| (120.0..=180.0).contains(&r[1]))
+        .map(|r| r[5])
+        .collect();
+    assert!(!over.is_empty() && over.iter().all(|&h| h >= 45.0 - 1e-3));
+    // Its climb rate between rows, within the multirotor's 3 m/s (the 3D profile's cap).
+    let v = PlanRequest::default().vehicle;
+    for w in rows.windows(2) {
+        let rate = (w[1][5] - w[0][5]) / (w[1][0] - w[0][0]);
+        assert!(rate <= v.max_climb_rate + 1e-6 && -rate <= v.max_descent_rate + 1e-6);
+    }
+    // Flat at 30 m: through the 40 m box.
+    let low = Climb {
+        profile: HeightSpline::uniform(spline.length(), 1, vec![30.0; 4]),
+        overflown: vec![0],
+    };
+    let e = csv(&low).unwrap_err().to_string();
+    assert!(e.contains("touches a building"), "{e}");
+}

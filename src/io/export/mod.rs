@@ -29,7 +29,7 @@ pub use waypoints::{
 use crate::curve::bspline::BSpline;
 use crate::io::geo::LocalFrame;
 use crate::limits;
-use crate::planner::height::HeightPlan;
+use crate::planner::height::{HeightPlan, lift};
 use crate::uav::flight::vertical::{Boxes, HeightTrack};
 use crate::uav::flight::{FlightRequest, fly_over, fly_profiled};
 use crate::vehicle::profile::SpeedProfile;
@@ -169,7 +169,8 @@ pub fn path_export(
 
 /// The CSV of [`path_export`]: the eq. (10) flight of the plan, along its speed profile (the
 /// vehicle's along the curve when the plan gives none), at its height profile when it has
-/// one (then checked in 3D against every box).
+/// one or one is given without its plan (then along the 3D speed profile of that height,
+/// checked in 3D against every box, and refused where it touches one).
 fn csv_export(
     map: &Map,
     spline: &BSpline,
@@ -177,6 +178,16 @@ fn csv_export(
     planned: Planned<'_>,
 ) -> Result<PathExport, ExportError> {
     let v = &options.vehicle;
+    // The height flown: the plan's, or one given without its plan, checked as the missions
+    // check it.
+    let given = planned.climb.filter(|_| planned.height.is_none());
+    if let Some(c) = given {
+        c.check(map, spline, &v.vertical())?;
+    }
+    let height = planned
+        .height
+        .map(|h| &h.spline)
+        .or(given.map(|c| &c.profile));
     // The plan's own profile, when it is of this vehicle's speed.
     let own = planned.profile.filter(|p| p.limits().max_speed == v.speed);
     if let (Some(p), None) = (planned.profile.filter(|_| planned.height.is_some()), own) {
@@ -187,46 +198,61 @@ fn csv_export(
         )));
     }
     // Else flown as planned: the vehicle's speed profile along the curve, from rest to rest
-    // for a vehicle that hovers (a constant-speed vehicle's profile is one speed).
+    // for a vehicle that hovers (a constant-speed vehicle's profile is one speed), capped by
+    // the climb and descent of the height flown.
     let made;
-    let profile = match own {
-        Some(p) => p,
-        None => {
-            let (start, end) = v.profile_ends(None, None);
+    let (start, end) = v.profile_ends(None, None);
+    let profile = match (own, height) {
+        (Some(p), _) if planned.height.is_some() || height.is_none() => p,
+        (_, Some(h)) => {
+            let spans = spline.bezier_spans();
+            made = lift::profile_3d(&spans, h, v.speed_limits(), &v.vertical(), (start, end))
+                .ok_or_else(|| {
+                    ExportError::Speed(
+                        "the vehicle cannot fly the height profile within its climb, descent \
+                         and vertical acceleration"
+                            .into(),
+                    )
+                })?
+                .0;
+            &made
+        }
+        (_, None) => {
             made = SpeedProfile::of_pieces(&spline.bezier_spans(), v.speed_limits(), start, end)
                 .map_err(|e| ExportError::Speed(e.to_string()))?;
             &made
         }
     };
     let request = FlightRequest::of(*v);
-    let flight = match planned.height {
+    let flight = match height {
         Some(h) => fly_over(
             spline,
             &Boxes::new(map),
             &request,
             Some(profile),
-            HeightTrack::of(h),
+            HeightTrack { spline: h },
         ),
         None => fly_profiled(spline, &World::new(map), &request, Some(profile)),
     }
     .map_err(|e| ExportError::Flight(e.to_string()))?;
+    if let (Some(_), Some(t)) = (height, flight.collision_at) {
+        return Err(ExportError::Flight(format!(
+            "flown at its height profile, the trajectory touches a building at t = {t:.2} s: \
+             nothing exported"
+        )));
+    }
     let mut notes = vec![format!(
         "The eq. (10) flight at up to {} m/s (the plan's speed profile), turn rate up to {} rad/s: {:.1} s, ends {:.3} m from the goal.",
         v.speed, v.max_turn_rate, flight.duration_s, flight.final_distance_to_goal
     )];
     if let Some(vf) = &flight.vertical {
-        let clear = if flight.collision_free {
-            "touching no building"
-        } else {
-            "TOUCHING A BUILDING"
-        };
         notes.push(format!(
-            "Its height (column h, metres above the ground) follows the plan's profile h(s) from {:.1} to {:.1} m, {clear} in 3D.",
+            "Its height (column h, metres above the ground) follows the height profile h(s) from {:.1} to {:.1} m, touching no building in 3D.",
             vf.height_range[0], vf.height_range[1]
         ));
     }
     Ok(PathExport {
-        text: trajectory_csv(&flight.trajectory, map.origin, planned.height.is_some()),
+        text: trajectory_csv(&flight.trajectory, map.origin, height.is_some()),
         notes,
     })
 }
