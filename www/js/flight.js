@@ -1,6 +1,8 @@
 //! The "UAV flying" stage: the eq. (8), (9) or (10) trajectory when the core offers `fly`, otherwise a point
 //! moving along the curve at constant speed with its heading taken from the curve's tangent.
 
+import { follows } from './profile.js';
+
 /** Samples per path for the constant-speed stand-in. */
 export const FLIGHT_SAMPLES = 800;
 /** Values per trajectory row: `t, x, y, psi, u` (eq. 8 adds `v, h`; `fly` says `columns`). */
@@ -110,4 +112,18 @@ export function trajectoryFlight(out, speed, maxTurnRate) {
       return { ts, vs, hs, speed, altitude: out.altitude };
     },
   };
+}
+
+/** The flight of a worker's `reply` (its plan, and `fly`'s trajectory when the core has it)
+ *  flown with `flightParams` (`speed`, `max_turn_rate`); null without a found curve. */
+export function flightOf(wasm, reply, flightParams) {
+  const r = reply.result;
+  if (r.status !== 'found' || !r.spline) return null;
+  if (reply.trajectory) {
+    const f = trajectoryFlight(reply.trajectory, flightParams.speed, flightParams.max_turn_rate);
+    // The core flies the plan's speed profile when asked for its cruise speed.
+    f.followsProfile = follows(r.profile, flightParams.speed);
+    return f;
+  }
+  return constantSpeedFlight(wasm, r.spline, r.stats.length, flightParams.speed);
 }

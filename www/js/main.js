@@ -11,7 +11,7 @@ import { ParamsPanel, DEFAULT_PARAMS } from './params.js';
 import { PlannerClient } from './planner-client.js';
 import { Replanner } from './replan.js';
 import { FIRST_STEPS } from './lessons.js';
-import { arcAtTime, follows, profileSeries } from './profile.js';
+import { arcAtTime, profileSeries } from './profile.js';
 import { Explainer } from './explain.js';
 import { ComparePanel } from './compare.js';
 import { SeedsPanel } from './seeds.js';
@@ -29,7 +29,7 @@ import { Playground } from './playground.js';
 import { wireControls } from './controls.js';
 import { WHOLE } from './view.js';
 import { FileActions } from './file-actions.js';
-import { constantSpeedFlight, trajectoryFlight } from './flight.js';
+import { flightOf } from './flight.js';
 import { showIdle, showBusy, showError, showResult, curvatureSeries, drawPlots } from './results.js';
 import { saveLocal, loadLocal, decodeScenario, readLocation } from './storage.js';
 import { mapFromLink } from './share.js';
@@ -142,18 +142,6 @@ function fitCanvas() {
 
 // ---------------------------------------------------------------- planning
 
-function makeFlight(reply, flightParams) {
-  const r = reply.result;
-  if (r.status !== 'found' || !r.spline) return null;
-  if (reply.trajectory) {
-    const f = trajectoryFlight(reply.trajectory, flightParams.speed, flightParams.max_turn_rate);
-    // The core flies the plan's speed profile when asked for its cruise speed.
-    f.followsProfile = follows(r.profile, flightParams.speed);
-    return f;
-  }
-  return constantSpeedFlight(wasm, r.spline, r.stats.length, flightParams.speed);
-}
-
 /** The state to plan: the map, the request and the flight, or null when a parameter is wrong. */
 function snapshot() {
   if (!app.params.validate()) return null;
@@ -263,7 +251,7 @@ function schedulePlots() {
 function applyResult(reply, snap) {
   const { request, map, params } = snap;
   const result = reply.result;
-  const flight = makeFlight(reply, params);
+  const flight = flightOf(wasm, reply, params);
   const series = {};
   if (result.status === 'found') series.curvature = curvatureSeries(wasm, result.spline);
   if (result.status === 'found' && result.profile) series.profile = profileSeries(result.profile);
