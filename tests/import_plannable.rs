@@ -36,13 +36,23 @@ fn helsinki_imports_plans_and_exports_every_format_with_no_option() {
     }
     let dir = temp_dir("helsinki");
     let map_path = dir.join("helsinki.json");
-    ok(&[
+    let (code, _, err) = common::cli::run_text(&[
         "import",
         &s(&data.join("buildings.geojson")),
         "-o",
         &s(&map_path),
     ]);
+    assert_eq!(code, 0, "{err}");
     let map = Map::from_json_str(&std::fs::read_to_string(&map_path).unwrap()).unwrap();
+    // Buildings without a height say how they are treated (issue 28).
+    let heights = map.obstacles.iter().filter(|o| o.height.is_some()).count();
+    assert!(heights > 0 && heights < map.obstacles.len());
+    let said = format!(
+        "{heights} of them have a height (GeoJSON `height`, else `levels` or `building:levels` x 3 m); \
+         the other {} are taken as taller than any flight",
+        map.obstacles.len() - heights
+    );
+    assert!(err.contains(&said), "{err}");
     // Far apart: more than half the area's diagonal (1.0 x 1.6 km), each with room to turn.
     let diagonal = map.width.hypot(map.height);
     assert!(

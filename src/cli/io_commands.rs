@@ -118,6 +118,17 @@ pub fn cmd_import(args: ImportArgs) -> Result<(), String> {
         map.width,
         map.height
     );
+    let heights = map.obstacles.iter().filter(|o| o.height.is_some()).count();
+    if heights < map.obstacles.len() {
+        // Issue 28: what a 3D plan may climb over, and what it must go round.
+        eprintln!(
+            "bppt: {heights} of them have a height (GeoJSON `height`, else `levels` or \
+             `building:levels` x {} m); the other {} are taken as taller than any flight and \
+             are never flown over",
+            import::geojson::LEVEL_HEIGHT,
+            map.obstacles.len() - heights
+        );
+    }
     let text = map.to_json_string() + "\n";
     if let Some((image_path, png)) = &image {
         files::write_file(&image_path.to_string_lossy(), png)?;

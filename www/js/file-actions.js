@@ -43,7 +43,12 @@ export class FileActions {
       const map = await this.convert(file, name);
       this.page.forgetSource();
       model.replace(map, null);
-      notify(`Imported ${file.name}: ${map.obstacles.length} buildings.`);
+      // What a plan may climb over, and what it must go round (the CLI's words).
+      const n = map.obstacles.length;
+      const tall = map.obstacles.filter((o) => o.height == null).length;
+      const heights = tall === 0 || n === 0 ? ''
+        : ` ${n - tall} of them have a height; the other ${tall} are taken as taller than any flight and are never flown over.`;
+      notify(`Imported ${file.name}: ${n} buildings.${heights}`);
     } catch (e) {
       if (e.cancelled) return; // another import took its place
       notify(`Could not import ${file.name}: ${humanize(e.message)}. The map was not changed.`, 'bad');
