@@ -1140,7 +1140,7 @@ async function main() {
     check((await page.textContent('#map-size')) === before, 'a broken grid file changed the map');
   });
 
-  await test('a plan that climbs over a building exports a mission that climbs, and no one-altitude flight', async () => {
+  await test('a plan that climbs over a building exports a mission and a flight that climb over it', async () => {
     await page.selectOption('#map-select', '../fixtures/over.json');
     await page.waitForFunction(() => /fly over/.test(document.getElementById('map-name').textContent));
     await page.selectOption('#p-mode', 'certified');
@@ -1157,11 +1157,16 @@ async function main() {
     const wpl = await readFile(await download.path(), 'utf8');
     const alts = wpl.trim().split('\n').slice(2).map((l) => l.split('\t')).filter((f) => f[3] === '16').map((f) => Number(f[10]));
     check(Math.max(...alts) >= 45, `the mission's waypoints do not climb over the 40 m block: ${alts}`);
-    let downloaded = false;
-    page.once('download', () => { downloaded = true; });
-    await page.click('#path-export button[data-format="csv"]');
-    await page.waitForTimeout(500);
-    check(!downloaded, 'a one-altitude flight through the block was downloaded');
+    // The CSV flies the height profile the page passed: its h column climbs over the block.
+    const [flown] = await Promise.all([
+      page.waitForEvent('download'),
+      page.click('#path-export button[data-format="csv"]'),
+    ]);
+    const rows = (await readFile(await flown.path(), 'utf8')).trim().split('\n');
+    const col = rows[0].split(',').indexOf('h');
+    check(col >= 0, `the CSV has no h column: ${rows[0]}`);
+    const hs = rows.slice(1).map((r) => Number(r.split(',')[col]));
+    check(Math.max(...hs) >= 45 && Math.abs(hs[0] - 20) < 1e-3, `the CSV's flight does not climb over the block from 20 m: ${Math.min(...hs)} to ${Math.max(...hs)}`);
   });
 
   await test('exports a found path on the Atlanta map as a QGroundControl mission', async () => {

@@ -26,20 +26,10 @@ export const NOTES_DELAY_MS = 150;
 /** Formats that need a geo-referenced map. */
 const MISSION_FORMATS = new Set(['plan', 'wpl']);
 
-/** The formats that fly the path at one altitude (the flown trajectory; missions carry the
- *  plan's height profile). */
-const ONE_ALTITUDE = new Set(['csv']);
-
-/** Why a plan that climbs over buildings is not exported as a one-altitude trajectory (the
- *  CLI's words): until the flight carries the height profile, it would fly through them. */
-function oneAltitude(n) {
-  return `this plan climbs over ${n} building${n === 1 ? '' : 's'}, but a flown trajectory holds one altitude so far and would fly through them (the missions, GeoJSON and the pictures are fine)`;
-}
-
 export class ExportPanel {
   /**
    * @param {object} wasm the core's bindings
-   * @param {() => {map: object, spline: object, stale: boolean, request: object, params: object, height: object | null, overflown: number} | null} current
+   * @param {() => {map: object, spline: object, stale: boolean, request: object, params: object, height: object | null} | null} current
    *   the plan to export, with the request and parameters it was planned with
    * @param {(format: string) => void} exportView exports what the page draws (PNG)
    */
@@ -128,10 +118,6 @@ export class ExportPanel {
     if (!format || !run || run.stale) return;
     if (format === 'png') {
       this.exportView(format);
-      return;
-    }
-    if (run.overflown && ONE_ALTITUDE.has(format)) {
-      notify(`Could not export the path: ${oneAltitude(run.overflown)}.`, 'bad');
       return;
     }
     try {

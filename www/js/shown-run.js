@@ -81,7 +81,7 @@ export class ShownRun {
   /** What the export panel exports: the map and spline, or null without a found path. */
   exportable() {
     return this.result?.spline
-      ? { map: this.map, spline: this.result.spline, stale: this.stale, request: this.request, params: this.params, height: this.result.height ?? null, overflown: this.result.height?.overflown?.length || 0 }
+      ? { map: this.map, spline: this.result.spline, stale: this.stale, request: this.request, params: this.params, height: this.result.height ?? null }
       : null;
   }
 }
