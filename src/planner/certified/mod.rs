@@ -8,6 +8,8 @@ pub mod corners;
 pub mod edges;
 pub mod fit;
 pub mod heading;
+#[cfg(test)]
+mod lattice;
 pub mod parts;
 pub mod reach;
 pub mod roadmap;

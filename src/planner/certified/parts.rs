@@ -358,39 +358,14 @@ mod tests {
         let at =
             |k: usize| Point::new((k % n) as f64 * step + 0.125, (k / n) as f64 * step + 0.125);
         let near = |p: Point, q: Point| p.distance(q) <= reach && bare.segment_free(q, p);
-        let mut seen = vec![false; n * n];
-        let mut stack: Vec<usize> = (0..n * n)
+        let seeds: Vec<usize> = (0..n * n)
             .filter(|&k| near(at(k), a) && w.point_free(at(k)))
             .collect();
-        for &k in &stack {
-            seen[k] = true;
-        }
-        while let Some(c) = stack.pop() {
-            if near(at(c), b) {
-                return true;
-            }
-            let (i, j) = ((c % n) as i64, (c / n) as i64);
-            for (di, dj) in [
-                (1, 0),
-                (-1, 0),
-                (0, 1),
-                (0, -1),
-                (1, 1),
-                (1, -1),
-                (-1, 1),
-                (-1, -1),
-            ] {
-                let (x, y) = (i + di, j + dj);
-                if x < 0 || y < 0 || x >= n as i64 || y >= n as i64 {
-                    continue;
-                }
-                let k = y as usize * n + x as usize;
-                if !seen[k] && w.segment_free(at(c), at(k)) {
-                    seen[k] = true;
-                    stack.push(k);
-                }
-            }
-        }
-        false
+        crate::planner::certified::lattice::flood(
+            n,
+            seeds,
+            |c, k| w.segment_free(at(c), at(k)),
+            |c| near(at(c), b),
+        )
     }
 }

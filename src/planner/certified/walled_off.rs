@@ -132,39 +132,15 @@ mod tests {
         let n = 600;
         let at = |k: usize| Point::new((k % n) as f64 * 0.1 + 0.05, (k / n) as f64 * 0.1 + 0.05);
         let of = |p: Point| ((p.y / 0.1) as usize) * n + (p.x / 0.1) as usize;
-        let mut seen = vec![false; n * n];
         let (from, to) = (of(start), of(goal));
         if !w.segment_free(start, at(from)) || !w.segment_free(goal, at(to)) {
             return false;
         }
-        let mut stack = vec![from];
-        seen[from] = true;
-        while let Some(c) = stack.pop() {
-            if c == to {
-                return true;
-            }
-            let (i, j) = ((c % n) as i64, (c / n) as i64);
-            for (di, dj) in [
-                (1, 0),
-                (-1, 0),
-                (0, 1),
-                (0, -1),
-                (1, 1),
-                (1, -1),
-                (-1, 1),
-                (-1, -1),
-            ] {
-                let (a, b) = (i + di, j + dj);
-                if a < 0 || b < 0 || a >= n as i64 || b >= n as i64 {
-                    continue;
-                }
-                let k = b as usize * n + a as usize;
-                if !seen[k] && w.segment_free(at(c), at(k)) {
-                    seen[k] = true;
-                    stack.push(k);
-                }
-            }
-        }
-        false
+        crate::planner::certified::lattice::flood(
+            n,
+            vec![from],
+            |c, k| w.segment_free(at(c), at(k)),
+            |c| c == to,
+        )
     }
 }
