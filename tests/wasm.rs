@@ -302,9 +302,15 @@ fn exports_parse_back() {
         .map_err(JsValue::from)
         .unwrap();
     let spline = get(&result, "spline");
-    let out = bppt::wasm::export_path(map(), spline.clone(), "geojson", JsValue::UNDEFINED)
-        .map_err(JsValue::from)
-        .unwrap();
+    let out = bppt::wasm::export_path(
+        map(),
+        spline.clone(),
+        "geojson",
+        JsValue::UNDEFINED,
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)
+    .unwrap();
     let text = get(&out, "text").as_string().unwrap();
     assert!(js_sys::Array::from(&get(&out, "notes")).length() >= 1);
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
@@ -315,9 +321,15 @@ fn exports_parse_back() {
         Some("LineString")
     );
     // The paper map has no geographic origin: a QGroundControl mission cannot be placed.
-    let e = bppt::wasm::export_path(map(), spline.clone(), "plan", JsValue::UNDEFINED)
-        .map_err(JsValue::from)
-        .unwrap_err();
+    let e = bppt::wasm::export_path(
+        map(),
+        spline.clone(),
+        "plan",
+        JsValue::UNDEFINED,
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)
+    .unwrap_err();
     assert_eq!(
         error_message(e),
         "a QGroundControl plan needs latitude and longitude, but the map has no \"origin\""
@@ -327,6 +339,7 @@ fn exports_parse_back() {
         spline.clone(),
         "csv",
         JSON::parse(r#"{"speed": 3}"#).unwrap(),
+        JsValue::UNDEFINED,
     )
     .map_err(JsValue::from)
     .unwrap();
@@ -337,11 +350,12 @@ fn exports_parse_back() {
         spline.clone(),
         "csv",
         JSON::parse(r#"{"vehicle": "boat"}"#).unwrap(),
+        JsValue::UNDEFINED,
     )
     .map_err(JsValue::from)
     .unwrap_err();
     assert!(error_message(e).contains("boat"));
-    let e = bppt::wasm::export_path(map(), spline, "kml", JsValue::UNDEFINED)
+    let e = bppt::wasm::export_path(map(), spline, "kml", JsValue::UNDEFINED, JsValue::UNDEFINED)
         .map_err(JsValue::from)
         .unwrap_err();
     assert_eq!(
@@ -656,9 +670,15 @@ fn a_plan_over_a_building_is_flown_and_exported_at_its_height_profile() {
     let rows = rows.to_vec();
     let highest = rows.chunks(7).map(|r| r[6]).fold(0.0, f64::max);
     assert!(highest >= 45.0 - 1e-3 && highest <= top + 1.0, "{highest}");
-    let csv = bppt::wasm::export_path(over(), spline, "csv", JsValue::UNDEFINED)
-        .map_err(JsValue::from)
-        .unwrap();
+    let csv = bppt::wasm::export_path(
+        over(),
+        spline,
+        "csv",
+        JsValue::UNDEFINED,
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)
+    .unwrap();
     let text = get(&csv, "text").as_string().unwrap();
     assert!(text.starts_with("t,x,y,psi,u,h\n"), "{}", &text[..40]);
     let notes = js_sys::Array::from(&get(&csv, "notes"));
@@ -667,4 +687,46 @@ fn a_plan_over_a_building_is_flown_and_exported_at_its_height_profile() {
             .iter()
             .any(|n| n.as_string().unwrap().contains("touching no building"))
     );
+}
+
+/// Issue 28: the page passes a plan's `height` to `exportPath`, and the mission climbs over the
+/// 40 m box with it; a broken profile is refused, naming it.
+#[wasm_bindgen_test]
+fn export_path_flies_the_height_it_is_given_and_refuses_a_broken_one() {
+    let over = || {
+        JSON::parse(
+            r#"{"version": 1, "width": 300, "height": 300, "start": [20, 150], "goal": [280, 150],
+                "altitude": 20, "origin": [60.17, 24.94],
+                "obstacles": [{"x": 120, "y": 20, "w": 60, "h": 260, "height": 40}]}"#,
+        )
+        .unwrap()
+    };
+    let result = bppt::wasm::plan(over(), JsValue::UNDEFINED)
+        .map_err(JsValue::from)
+        .unwrap();
+    let (spline, height) = (get(&result, "spline"), get(&result, "height"));
+    let wpl = bppt::wasm::export_path(over(), spline.clone(), "wpl", JsValue::UNDEFINED, height)
+        .map_err(JsValue::from)
+        .unwrap();
+    let text = get(&wpl, "text").as_string().unwrap();
+    let top = text
+        .lines()
+        .skip(2)
+        .map(|l| l.split('\t').collect::<Vec<_>>())
+        .filter(|f| f[3] == "16")
+        .map(|f| f[10].parse::<f64>().unwrap())
+        .fold(0.0, f64::max);
+    assert!(
+        top >= 45.0,
+        "the waypoints stay at {top} m, under the roof + 5 m"
+    );
+    let broken = JSON::parse(
+        r#"{"spline": {"degree": 2, "knots": [0, 0, 0, 1, 1, 1], "control_values": [1, 2, 3]},
+            "overflown": [0]}"#,
+    )
+    .unwrap();
+    let e = bppt::wasm::export_path(over(), spline, "plan", JsValue::UNDEFINED, broken)
+        .map_err(JsValue::from)
+        .unwrap_err();
+    assert!(error_message(e).starts_with("height: a height profile is cubic"));
 }
