@@ -7,24 +7,7 @@ mod common;
 use bppt::planner::height::{HeightPlan, HeightSpline};
 use bppt::uav::flight::fly_over;
 use bppt::uav::flight::vertical::{Boxes, HeightTrack};
-use bppt::world::map::Obstacle;
-use bppt::{Flight, FlightModel, FlightRequest, Map, Plan, PlanRequest, Point};
-
-/// A 300 m square, start and goal 260 m apart on the line y = 150 across one box 60 m deep
-/// (x in [120, 180]) and 260 m wide, 40 m tall; flown at 20 m.
-fn one_box() -> Map {
-    let mut m = Map::new(
-        300.0,
-        300.0,
-        Point::new(20.0, 150.0),
-        Point::new(280.0, 150.0),
-    );
-    m.altitude = Some(20.0);
-    let mut o = Obstacle::new(120.0, 20.0, 60.0, 260.0);
-    o.height = Some(40.0);
-    m.obstacles.push(o);
-    m
-}
+use bppt::{Flight, FlightModel, FlightRequest, Map, Plan, PlanRequest};
 
 /// `h(s)` by the textbook Cox–de Boor recursion (apart from the core's de Boor).
 fn h_independent(h: &HeightSpline, s: f64) -> f64 {
@@ -36,7 +19,7 @@ fn h_independent(h: &HeightSpline, s: f64) -> f64 {
 }
 
 fn plan_and_fly(model: FlightModel) -> (Map, Plan, Flight) {
-    let map = one_box();
+    let map = common::one_box(40.0);
     let req = PlanRequest::default();
     let plan = bppt::plan(&map, &req).unwrap();
     let request = FlightRequest {
@@ -133,7 +116,7 @@ fn eqs_9_and_10_carry_the_height_profile_in_a_kinematic_channel() {
 fn a_height_profile_that_does_not_climb_is_caught_flying_through_the_roof() {
     // The plan's curve flown at a flat 20 m: through the 40 m box, which the 3D test catches
     // where the flight reaches its footprint (x = 120); at 50 m it is clear.
-    let map = one_box();
+    let map = common::one_box(40.0);
     let plan = bppt::plan(&map, &PlanRequest::default()).unwrap();
     let spline = plan.spline.as_ref().unwrap();
     let len = plan.profile.as_ref().unwrap().length();
@@ -232,7 +215,7 @@ fn a_height_profile_given_without_its_plan_is_exported_as_csv_along_its_own_3d_p
     // the 3D speed profile of that height (so within the vehicle's climb), and a profile that
     // does not clear the box is refused.
     use bppt::io::export::{Climb, MissionOptions, Planned, TextFormat, path_export};
-    let map = one_box();
+    let map = common::one_box(40.0);
     let plan = bppt::plan(&map, &PlanRequest::default()).unwrap();
     let spline = plan.spline.as_ref().unwrap();
     let hp = plan.height.as_ref().unwrap();

@@ -14,42 +14,12 @@ fn map_file(name: &str) -> Map {
     Map::from_json_str(&text).unwrap()
 }
 
-/// A 300 m square, start and goal 260 m apart on a line across one box 60 m deep and 260 m
-/// wide, `height` tall; flown at 20 m.
-fn one_box(height: f64) -> Map {
-    let mut m = Map::new(
-        300.0,
-        300.0,
-        Point::new(20.0, 150.0),
-        Point::new(280.0, 150.0),
-    );
-    m.altitude = Some(20.0);
-    let mut o = Obstacle::new(120.0, 20.0, 60.0, 260.0);
-    o.height = Some(height);
-    m.obstacles.push(o);
-    m
-}
-
 /// A textbook Cox–de Boor evaluation of a scalar spline (apart from the core's de Boor).
 fn eval_h(knots: &[f64], c: &[f64], s: f64) -> f64 {
-    fn basis(t: &[f64], i: usize, k: usize, x: f64, end: f64) -> f64 {
-        if k == 0 {
-            let (a, b) = (t[i], t[i + 1]);
-            return f64::from((a <= x && x < b) || (x == end && a < b && b == end));
-        }
-        let mut v = 0.0;
-        if t[i + k] > t[i] {
-            v += (x - t[i]) / (t[i + k] - t[i]) * basis(t, i, k - 1, x, end);
-        }
-        if t[i + k + 1] > t[i + 1] {
-            v += (t[i + k + 1] - x) / (t[i + k + 1] - t[i + 1]) * basis(t, i + 1, k - 1, x, end);
-        }
-        v
-    }
     let end = *knots.last().unwrap();
     let x = s.clamp(0.0, end);
     (0..c.len())
-        .map(|i| c[i] * basis(knots, i, 3, x, end))
+        .map(|i| c[i] * independent::basis(knots, i, 3, x, end))
         .sum()
 }
 
@@ -127,7 +97,7 @@ fn cross_check(map: &Map, plan: &Plan, v: &Vehicle) -> usize {
 
 #[test]
 fn a_low_box_across_a_straight_line_is_flown_over_quicker_than_the_detour() {
-    let map = one_box(40.0);
+    let map = common::one_box(40.0);
     let req = PlanRequest::default();
     let v = req.vehicle;
     let plan = bppt::plan(&map, &req).unwrap();
@@ -165,13 +135,13 @@ fn a_low_box_across_a_straight_line_is_flown_over_quicker_than_the_detour() {
 
 #[test]
 fn a_box_above_the_ceiling_or_a_flat_band_goes_round() {
-    let tall = one_box(118.0); // 118 + 5 m is above the 120 m ceiling
+    let tall = common::one_box(118.0); // 118 + 5 m is above the 120 m ceiling
     let req = PlanRequest::default();
     let mut planner = Planner::default();
     let plan = planner.plan(&tall, &req).unwrap();
     assert!(plan.height.is_none());
     assert_eq!(plan, planner.plan_around(&tall, &req).unwrap());
-    let low = one_box(40.0);
+    let low = common::one_box(40.0);
     for (lo, hi) in [(20.0, 20.0), (10.0, 30.0)] {
         let mut r = req.clone();
         (r.vehicle.min_altitude, r.vehicle.max_altitude) = (lo, hi);
@@ -254,7 +224,7 @@ fn on_the_paper_maps_a_3d_plan_is_never_slower_and_passes_the_dense_check() {
 
 #[test]
 fn a_start_over_a_low_roof_is_refused_as_round_everything_refuses_it() {
-    let mut map = one_box(40.0);
+    let mut map = common::one_box(40.0);
     map.start = Point::new(150.0, 150.0);
     let req = PlanRequest::default();
     let plan = bppt::plan(&map, &req).unwrap();

@@ -3,24 +3,16 @@
 //! here, densely and apart from the exporter's own clipping, above every roof it passes over
 //! (roof + roof clearance), within the band's ceiling and the vehicle's climb and descent rates.
 
+mod common;
+
 use bppt::io::export::{Climb, ClimbInput, Mission, MissionOptions, build_mission};
-use bppt::world::map::{GeoOrigin, Obstacle};
+use bppt::world::map::GeoOrigin;
 use bppt::{Map, Plan, PlanRequest, Point, Vehicle};
 
-/// A 300 m square, geo-referenced, start and goal 260 m apart on a line across one box 60 m
-/// deep and 260 m wide, 40 m tall; flown at 20 m: the default multirotor climbs over it.
+/// Issue 28's one-box map (a 40 m box across a 260 m line flown at 20 m), geo-referenced.
 fn one_box() -> Map {
-    let mut m = Map::new(
-        300.0,
-        300.0,
-        Point::new(20.0, 150.0),
-        Point::new(280.0, 150.0),
-    );
-    m.altitude = Some(20.0);
+    let mut m = common::one_box(40.0);
     m.origin = Some(GeoOrigin::new(60.17, 24.94));
-    let mut o = Obstacle::new(120.0, 20.0, 60.0, 260.0);
-    o.height = Some(40.0);
-    m.obstacles.push(o);
     m
 }
 

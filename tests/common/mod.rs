@@ -59,3 +59,20 @@ pub fn random_map(rng: &mut ChaCha8Rng, side: Range<f64>, obstacles: Range<i32>)
     }
     m
 }
+
+/// Issue 28's closed-form map: a 300 m square, start and goal 260 m apart on the line
+/// y = 150 across one box 60 m deep (x in [120, 180]) and 260 m wide, `height` tall; flown at
+/// 20 m (the default multirotor climbs over a 40 m box).
+pub fn one_box(height: f64) -> bppt::Map {
+    let mut m = bppt::Map::new(
+        300.0,
+        300.0,
+        bppt::Point::new(20.0, 150.0),
+        bppt::Point::new(280.0, 150.0),
+    );
+    m.altitude = Some(20.0);
+    let mut o = bppt::Obstacle::new(120.0, 20.0, 60.0, 260.0);
+    o.height = Some(height);
+    m.obstacles.push(o);
+    m
+}

@@ -133,13 +133,9 @@ impl Climb {
                  it belongs to another plan"
             )));
         }
-        let (lo, hi) = self
-            .profile
-            .control_values()
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
-                (a.min(c), b.max(c))
-            });
+        // The least and largest control values: the profile's own proven bounds over all of it.
+        let b = self.profile.bounds(0.0, length);
+        let (lo, hi) = (b.lo, b.hi);
         if lo < 0.0 || hi > v.max_altitude {
             return Err(bad(format!(
                 "the height profile goes from {lo:.2} to {hi:.2} m, outside the band's [0, {}] m",
